@@ -1,0 +1,3 @@
+//! The rig's surroundings: heave motion (sea states later).
+
+pub mod heave;

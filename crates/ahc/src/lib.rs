@@ -1,0 +1,13 @@
+//! `ahc`: hydro-mechanical model, simulation and design of an active heave compensated
+//! draw-works (SPEC.md; the paper in `shared/seed`). No printing, no files: front-ends do that.
+
+pub mod design;
+pub mod environment;
+mod error;
+pub mod mechanics;
+pub mod params;
+pub mod plant;
+pub mod scenario;
+pub mod sim;
+
+pub use error::{Error, Result};

@@ -1,0 +1,12 @@
+//! Mechanical model (SPEC §3; paper §3.2–3.4): pure component laws, the reeving of n sheaves,
+//! and [`Rig`], the derived constants of one design.
+
+pub mod drum;
+pub mod payload;
+pub mod reeving;
+mod rig;
+pub mod sheave;
+pub mod wire;
+
+pub use reeving::Reeving;
+pub use rig::{DrumDrive, Rig};

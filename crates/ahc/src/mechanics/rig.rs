@@ -1,0 +1,250 @@
+//! Derived constants of one design (n sheaves), its static equilibrium, and the force
+//! evaluation shared by the equations of motion and the recorder.
+
+use super::{Reeving, drum, payload, sheave, wire};
+use crate::params::Params;
+use crate::{Error, Result};
+
+/// Largest sheave count the fixed-size work arrays hold (the config allows up to 41).
+pub const MAX_SECTIONS: usize = 42;
+
+/// How the drum moves.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum DrumDrive {
+    /// Held still (brake on): the uncompensated reference.
+    Held,
+    /// Driven by a torque at the drum shaft [N m] (the hydraulic drive plugs in here).
+    Torque(f64),
+}
+
+/// Constants of the mechanical model of one design, SI.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rig {
+    pub reeving: Reeving,
+    /// Section lengths L_j [m].
+    pub length: Vec<f64>,
+    /// Section stiffness k_j [N/m] and damping c_j = τ_c k_j [N s/m].
+    pub stiffness: Vec<f64>,
+    pub damping: Vec<f64>,
+    /// Half the apparent weight of each section, w_j/2 [N] (SPEC §3).
+    pub half_weight: Vec<f64>,
+    /// Pre-stretch δ_j0 [m] that makes `s = 0, x = 0` the static equilibrium.
+    pub prestretch: Vec<f64>,
+    /// Combined payload mass m_c [kg] and buoyancy B [N] (eq 1 fixed).
+    pub payload_mass: f64,
+    pub buoyancy: f64,
+    /// ½ ρ C_d A_pl [kg/m].
+    pub half_rho_cd_a: f64,
+    pub seabed_x: f64,
+    pub seabed_k: f64,
+    pub seabed_c: f64,
+    /// Sheave: tread radius r, equivalent tread mass I_sh/r², mass, bearing μ and radius R_b.
+    pub sheave_radius: f64,
+    pub sheave_mass_equiv: f64,
+    pub sheave_mass: f64,
+    pub bearing_friction: f64,
+    pub bearing_radius: f64,
+    pub friction_velocity: f64,
+    pub sheaves_locked: bool,
+    /// Drum radius and equivalent tread mass J/r².
+    pub drum_radius: f64,
+    pub drum_inertia: f64,
+    pub gravity: f64,
+    pub slip_ratio: f64,
+}
+
+/// Forces of one instant, per section and per sheave.
+#[derive(Debug, Clone, Copy)]
+pub struct Forces {
+    /// Spring force W_j (the middle of section j).
+    pub spring: [f64; MAX_SECTIONS],
+    /// Tension at S_j from the drum-side section, and from the anchor-side section.
+    pub left: [f64; MAX_SECTIONS],
+    pub right: [f64; MAX_SECTIONS],
+    /// Friction force at the tread of S_j.
+    pub friction: [f64; MAX_SECTIONS],
+    pub drum_tension: f64,
+    pub seabed: f64,
+    pub drag: f64,
+    pub payload_accel: f64,
+}
+
+impl Rig {
+    /// Build the model of `n` sheaves from validated parameters.
+    pub fn new(p: &Params, n: u32) -> Result<Rig> {
+        Params::check_sheaves("sheaves", n)?;
+        let reeving = Reeving::new(n as usize);
+        let g = p.environment.gravity_m_s2;
+        let rho = p.environment.water_density_kg_m3;
+        let w = &p.wire;
+        let sections = reeving.sections();
+        let length: Vec<f64> = (0..sections)
+            .map(|j| {
+                if reeving.is_fall(j) {
+                    w.fall_length_m
+                } else {
+                    w.lead_length_m
+                }
+            })
+            .collect();
+        let stiffness: Vec<f64> = length
+            .iter()
+            .map(|l| wire::stiffness(w.modulus_pa, w.metallic_area_m2, *l))
+            .collect();
+        let damping = stiffness.iter().map(|k| w.damping_time_s * k).collect();
+        let half_weight = (0..sections)
+            .map(|j| {
+                let fall = reeving.is_fall(j);
+                let m = w.mass_per_length_kg_m * length[j];
+                let v = w.metallic_area_m2 * length[j];
+                0.5 * wire::apparent_weight(m, v, rho, g, fall && w.falls_submerged)
+            })
+            .collect();
+        let n_f = reeving.falls() as f64;
+        let fall_mass = w.mass_per_length_kg_m * w.fall_length_m;
+        let fall_volume = w.metallic_area_m2 * w.fall_length_m;
+        let submerged_wire = if w.falls_submerged {
+            n_f * fall_volume / 2.0
+        } else {
+            0.0
+        };
+        let s = &p.sheave;
+        let r = s.outer_diameter_m / 2.0;
+        let mut rig = Rig {
+            reeving,
+            length,
+            stiffness,
+            damping,
+            half_weight,
+            prestretch: vec![0.0; sections],
+            payload_mass: p.payload.mass_kg
+                + p.travelling_block.mass_kg
+                + s.mass_kg * reeving.travelling_sheaves() as f64
+                + 0.5 * n_f * fall_mass,
+            buoyancy: rho * g * (p.payload.volume_m3 + submerged_wire),
+            half_rho_cd_a: 0.5 * rho * p.payload.drag_coefficient * p.payload.area_m2,
+            seabed_x: p.seabed.position_m,
+            seabed_k: p.seabed.stiffness_n_m,
+            seabed_c: p.seabed.damping_n_s_m,
+            sheave_radius: r,
+            sheave_mass_equiv: sheave::inertia(s.mass_kg, s.bore_diameter_m, s.outer_diameter_m)
+                / (r * r),
+            sheave_mass: s.mass_kg,
+            bearing_friction: s.bearing_friction,
+            bearing_radius: s.bore_diameter_m / 2.0,
+            friction_velocity: s.friction_velocity_m_s,
+            sheaves_locked: s.locked,
+            drum_radius: p.drum.diameter_m / 2.0,
+            drum_inertia: drum::inertia(&p.drum),
+            gravity: g,
+            slip_ratio: (p.slip.wire_sheave_friction * p.slip.wrap_angle_rad).exp(),
+        };
+        let springs = rig.static_spring_forces()?;
+        rig.prestretch = springs
+            .iter()
+            .zip(&rig.stiffness)
+            .map(|(w, k)| w / k)
+            .collect();
+        Ok(rig)
+    }
+
+    /// Payload's net downward load `m_c g − B` [N]; positive when it hangs.
+    pub fn submerged_weight(&self) -> f64 {
+        self.payload_mass * self.gravity - self.buoyancy
+    }
+
+    /// Frictionless static equilibrium at `x = 0` (paper §3.1, generalized): every fall carries
+    /// `W = (m_c g − B)/n_f`; crown sheaves equalize upper-end tensions, so lead and dead line
+    /// carry `W + (w_fall − w_lead)/2`.
+    pub fn static_spring_forces(&self) -> Result<Vec<f64>> {
+        let fall = self.submerged_weight() / self.reeving.falls() as f64;
+        if fall <= 0.0 {
+            return Err(Error::invalid(
+                "payload.volume_m3",
+                "(floats)",
+                format!(
+                    "payload must sink: m_c g = {:.0} N must exceed buoyancy {:.0} N",
+                    self.payload_mass * self.gravity,
+                    self.buoyancy
+                ),
+            ));
+        }
+        let n = self.reeving.sheaves;
+        Ok((0..=n)
+            .map(|j| {
+                if self.reeving.is_fall(j) {
+                    fall
+                } else {
+                    let inner = if j == 0 { 1 } else { n - 1 };
+                    fall + self.half_weight[inner] - self.half_weight[j]
+                }
+            })
+            .collect())
+    }
+
+    /// Tension of section j at its upper end (`W + w/2`) and lower end (`max(0, W − w/2)`).
+    pub fn upper_tension(&self, j: usize, spring: f64) -> f64 {
+        spring + self.half_weight[j]
+    }
+    pub fn lower_tension(&self, j: usize, spring: f64) -> f64 {
+        (spring - self.half_weight[j]).max(0.0)
+    }
+
+    /// All forces for wire-transport positions `s[0..=n]` (drum first), their rates, payload
+    /// `(x, ẋ)` and heave `(z, ż)` (SPEC §3: elongation, one-sided wire, eq 1, sheave loads).
+    pub fn forces(&self, s: &[f64], v: &[f64], x: f64, xd: f64, z: f64, zd: f64) -> Forces {
+        let n = self.reeving.sheaves;
+        let mut f = Forces {
+            spring: [0.0; MAX_SECTIONS],
+            left: [0.0; MAX_SECTIONS],
+            right: [0.0; MAX_SECTIONS],
+            friction: [0.0; MAX_SECTIONS],
+            drum_tension: 0.0,
+            seabed: 0.0,
+            drag: 0.0,
+            payload_accel: 0.0,
+        };
+        let mut pull = 0.0;
+        for j in 0..=n {
+            let (s_next, v_next) = if j < n {
+                (s[j + 1], v[j + 1])
+            } else {
+                (0.0, 0.0)
+            };
+            let g = if self.reeving.is_fall(j) { 1.0 } else { 0.0 };
+            let delta = self.prestretch[j] + s[j] - s_next + g * (z - x);
+            let rate = v[j] - v_next + g * (zd - xd);
+            f.spring[j] = wire::spring_force(delta, rate, self.stiffness[j], self.damping[j]);
+            pull += g * f.spring[j];
+        }
+        f.drag = payload::drag(xd, self.half_rho_cd_a);
+        f.seabed = payload::seabed_force(x, xd, self.seabed_x, self.seabed_k, self.seabed_c);
+        f.payload_accel = (pull + self.buoyancy - self.payload_mass * self.gravity - f.drag
+            + f.seabed)
+            / self.payload_mass;
+        f.drum_tension = self.lower_tension(0, f.spring[0]);
+        let m_sh_g = self.sheave_mass * self.gravity;
+        for j in 1..=n {
+            let crown = self.reeving.is_crown(j);
+            let (l, r, normal) = if crown {
+                let l = self.upper_tension(j - 1, f.spring[j - 1]);
+                let r = self.upper_tension(j, f.spring[j]);
+                (l, r, l + r + m_sh_g)
+            } else {
+                let (l, r) = (f.spring[j - 1], f.spring[j]);
+                (l, r, l + r - m_sh_g - self.sheave_mass * f.payload_accel)
+            };
+            f.left[j] = l;
+            f.right[j] = r;
+            f.friction[j] = sheave::friction_force(
+                v[j],
+                normal,
+                self.bearing_friction,
+                self.bearing_radius,
+                self.sheave_radius,
+                self.friction_velocity,
+            );
+        }
+        f
+    }
+}

@@ -1,0 +1,320 @@
+//! Typed parameter set of the whole rig (SPEC §9 + paper Table 1), with defaults, a TOML overlay
+//! and validation. SI units inside; every key carries its unit in its name.
+
+mod overlay;
+mod schema;
+
+pub use overlay::{from_toml_str, to_commented_toml};
+pub use schema::{KeyDoc, Rule, SCHEMA};
+
+use serde::{Deserialize, Serialize};
+
+/// The complete parameter set of one rig design and one study.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct Params {
+    pub rig: Rig,
+    pub payload: Payload,
+    pub travelling_block: TravellingBlock,
+    pub sheave: Sheave,
+    pub wire: Wire,
+    pub drum: Drum,
+    pub seabed: Seabed,
+    pub environment: Environment,
+    pub heave: Heave,
+    pub slip: Slip,
+    pub solver: Solver,
+}
+
+/// Reeving choice.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Rig {
+    /// Total sheave count n (odd, ≥ 3); the paper's chosen design has 7.
+    pub sheaves: u32,
+}
+
+/// Submerged payload (paper Table 1; volume SPEC §9).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Payload {
+    pub mass_kg: f64,
+    pub volume_m3: f64,
+    pub area_m2: f64,
+    pub drag_coefficient: f64,
+}
+
+/// Travelling block body (without its sheaves).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TravellingBlock {
+    pub mass_kg: f64,
+}
+
+/// One sheave (all sheaves identical, paper Table 1).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Sheave {
+    pub mass_kg: f64,
+    pub outer_diameter_m: f64,
+    pub bore_diameter_m: f64,
+    pub bearing_friction: f64,
+    pub friction_velocity_m_s: f64,
+    pub locked: bool,
+}
+
+/// Wire rope (22 mm, SPEC §9).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Wire {
+    pub diameter_m: f64,
+    pub mass_per_length_kg_m: f64,
+    pub fall_length_m: f64,
+    pub lead_length_m: f64,
+    pub metallic_area_m2: f64,
+    pub modulus_pa: f64,
+    pub damping_time_s: f64,
+    pub min_breaking_load_n: f64,
+    pub design_safety_factor: f64,
+    pub falls_submerged: bool,
+}
+
+/// Active drum (paper Table 1, Fig 2; wall thickness SPEC §9).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Drum {
+    pub diameter_m: f64,
+    pub width_m: f64,
+    pub wall_thickness_m: f64,
+    pub end_disk_diameter_m: f64,
+    pub end_disk_thickness_m: f64,
+    pub density_kg_m3: f64,
+}
+
+/// One-sided seabed spring-damper (paper §3.2.2).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Seabed {
+    pub position_m: f64,
+    pub stiffness_n_m: f64,
+    pub damping_n_s_m: f64,
+}
+
+/// Sea water and gravity.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Environment {
+    pub water_density_kg_m3: f64,
+    pub gravity_m_s2: f64,
+}
+
+/// Rig heave `z = A sin(2π f t)` (paper eq 10).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Heave {
+    pub amplitude_m: f64,
+    pub frequency_hz: f64,
+}
+
+/// Slip (Eytelwein, paper eq 33) and bending (paper §3.1) checks.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Slip {
+    pub wire_sheave_friction: f64,
+    pub wrap_angle_rad: f64,
+    pub min_d_over_d: f64,
+}
+
+/// Integration method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Method {
+    /// Adaptive SDIRK3 (L-stable, implicit): the default for the stiff plant.
+    Sdirk3,
+    /// Adaptive Dormand–Prince 5(4) (explicit): only for non-stiff variants (damping off).
+    Dopri5,
+    /// SDIRK3 at a fixed step (`fixed_step_s`): for real-time use.
+    Sdirk3Fixed,
+}
+
+/// Integrator settings.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Solver {
+    pub method: Method,
+    pub rel_tol: f64,
+    pub abs_tol: f64,
+    pub max_step_s: f64,
+    pub fixed_step_s: f64,
+    pub output_interval_s: f64,
+}
+
+impl Default for Rig {
+    fn default() -> Self {
+        Rig { sheaves: 7 }
+    }
+}
+
+impl Default for Payload {
+    fn default() -> Self {
+        Payload {
+            mass_kg: 10_000.0,
+            volume_m3: 2.025,
+            area_m2: 1.5,
+            drag_coefficient: 1.8,
+        }
+    }
+}
+
+impl Default for TravellingBlock {
+    fn default() -> Self {
+        TravellingBlock { mass_kg: 400.0 }
+    }
+}
+
+impl Default for Sheave {
+    fn default() -> Self {
+        Sheave {
+            mass_kg: 26.0,
+            outer_diameter_m: 0.525,
+            bore_diameter_m: 0.075,
+            bearing_friction: 0.1,
+            friction_velocity_m_s: 1e-3,
+            locked: false,
+        }
+    }
+}
+
+impl Default for Wire {
+    fn default() -> Self {
+        Wire {
+            diameter_m: 0.022,
+            mass_per_length_kg_m: 2.0,
+            fall_length_m: 262.5,
+            lead_length_m: 43.75,
+            metallic_area_m2: 0.06 / 262.5,
+            modulus_pa: 1.0e11,
+            damping_time_s: 0.1,
+            min_breaking_load_n: 340e3,
+            design_safety_factor: 5.0,
+            falls_submerged: true,
+        }
+    }
+}
+
+impl Default for Drum {
+    fn default() -> Self {
+        Drum {
+            diameter_m: 0.44,
+            width_m: 0.44,
+            wall_thickness_m: 0.03,
+            end_disk_diameter_m: 0.71,
+            end_disk_thickness_m: 0.03,
+            density_kg_m3: 7850.0,
+        }
+    }
+}
+
+impl Default for Seabed {
+    fn default() -> Self {
+        Seabed {
+            position_m: -5.0,
+            stiffness_n_m: 1e6,
+            damping_n_s_m: 1e2,
+        }
+    }
+}
+
+impl Default for Environment {
+    fn default() -> Self {
+        Environment {
+            water_density_kg_m3: 1027.0,
+            gravity_m_s2: 9.81,
+        }
+    }
+}
+
+impl Default for Heave {
+    fn default() -> Self {
+        Heave {
+            amplitude_m: 1.0,
+            frequency_hz: 0.1,
+        }
+    }
+}
+
+impl Default for Slip {
+    fn default() -> Self {
+        Slip {
+            wire_sheave_friction: 0.25,
+            wrap_angle_rad: std::f64::consts::PI,
+            min_d_over_d: 24.0,
+        }
+    }
+}
+
+impl Default for Solver {
+    fn default() -> Self {
+        Solver {
+            method: Method::Sdirk3,
+            rel_tol: 1e-6,
+            abs_tol: 1e-8,
+            max_step_s: 0.1,
+            fixed_step_s: 1e-3,
+            output_interval_s: 0.01,
+        }
+    }
+}
+
+impl Params {
+    /// Cross-field checks that a per-key range cannot express.
+    pub fn validate(&self) -> crate::Result<()> {
+        use crate::Error;
+        if self.sheave.bore_diameter_m >= self.sheave.outer_diameter_m {
+            return Err(Error::invalid(
+                "sheave.bore_diameter_m",
+                self.sheave.bore_diameter_m,
+                format!(
+                    "< sheave.outer_diameter_m = {}",
+                    self.sheave.outer_diameter_m
+                ),
+            ));
+        }
+        if 2.0 * self.drum.wall_thickness_m >= self.drum.diameter_m {
+            return Err(Error::invalid(
+                "drum.wall_thickness_m",
+                self.drum.wall_thickness_m,
+                format!("< drum.diameter_m / 2 = {}", self.drum.diameter_m / 2.0),
+            ));
+        }
+        if self.drum.end_disk_diameter_m < self.drum.diameter_m {
+            return Err(Error::invalid(
+                "drum.end_disk_diameter_m",
+                self.drum.end_disk_diameter_m,
+                format!(">= drum.diameter_m = {}", self.drum.diameter_m),
+            ));
+        }
+        if self.solver.output_interval_s < self.solver.fixed_step_s
+            && self.solver.method == Method::Sdirk3Fixed
+        {
+            return Err(Error::invalid(
+                "solver.output_interval_s",
+                self.solver.output_interval_s,
+                format!(">= solver.fixed_step_s = {}", self.solver.fixed_step_s),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Check a sheave count given outside the config (e.g. on the command line).
+    pub fn check_sheaves(key: &str, n: u32) -> crate::Result<()> {
+        match SCHEMA
+            .iter()
+            .find(|k| k.key == "rig.sheaves")
+            .map(|k| k.rule)
+        {
+            Some(rule) => rule.check(key, &toml::Value::Integer(n as i64)),
+            None => Ok(()),
+        }
+    }
+}

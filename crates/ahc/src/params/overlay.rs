@@ -1,0 +1,185 @@
+//! Partial TOML configs laid over the defaults, with key, type and range checks, and the
+//! commented default config of `ahc init`.
+
+use super::{Params, SCHEMA};
+use crate::{Error, Result};
+use toml::{Table, Value};
+
+/// Parse a (possibly partial) TOML config: given keys override the defaults.
+///
+/// Errors name the offending key: unknown keys (with the nearest known key), wrong TOML types,
+/// values outside the [`SCHEMA`] range, and cross-field conflicts ([`Params::validate`]).
+pub fn from_toml_str(text: &str) -> Result<Params> {
+    let user: Table = text
+        .parse()
+        .map_err(|e: toml::de::Error| Error::Syntax(e.to_string()))?;
+    let mut merged = default_table();
+    overlay(&mut merged, &user, "")?;
+    for doc in SCHEMA {
+        if let Some(v) = lookup(&merged, doc.key) {
+            doc.rule.check(doc.key, v)?;
+        }
+    }
+    let params: Params = Value::Table(merged)
+        .try_into()
+        .map_err(|e: toml::de::Error| Error::Syntax(e.to_string()))?;
+    params.validate()?;
+    Ok(params)
+}
+
+/// The full default config, every key preceded by a comment: meaning, unit, source, range.
+pub fn to_commented_toml(params: &Params) -> String {
+    let table = as_table(params);
+    let mut out = String::from(
+        "# ahc configuration: the paper's rig (Table 1, Table 2) with SPEC §9 defaults.\n\
+         # Every key is optional: a partial file overrides only the keys it names.\n\
+         # SI units unless the key name says otherwise.\n",
+    );
+    let mut section = "";
+    for doc in SCHEMA {
+        let (sec, key) = doc.key.split_once('.').unwrap_or(("", doc.key));
+        if sec != section {
+            out.push_str(&format!("\n[{sec}]\n"));
+            section = sec;
+        }
+        let value = lookup(&table, doc.key)
+            .map(Value::to_string)
+            .unwrap_or_default();
+        out.push_str(&format!(
+            "# {} — source: {}; allowed: {}\n{key} = {value}\n",
+            doc.meaning,
+            doc.source,
+            doc.rule.allowed()
+        ));
+    }
+    out
+}
+
+fn as_table(params: &Params) -> Table {
+    match Value::try_from(params) {
+        Ok(Value::Table(t)) => t,
+        _ => Table::new(),
+    }
+}
+
+fn default_table() -> Table {
+    as_table(&Params::default())
+}
+
+fn lookup<'a>(table: &'a Table, dotted: &str) -> Option<&'a Value> {
+    let mut parts = dotted.split('.');
+    let mut v = table.get(parts.next()?)?;
+    for p in parts {
+        v = v.as_table()?.get(p)?;
+    }
+    Some(v)
+}
+
+fn overlay(base: &mut Table, user: &Table, prefix: &str) -> Result<()> {
+    for (key, value) in user {
+        let path = if prefix.is_empty() {
+            key.clone()
+        } else {
+            format!("{prefix}.{key}")
+        };
+        let Some(slot) = base.get_mut(key) else {
+            return Err(Error::UnknownKey {
+                suggestion: nearest_key(&path),
+                key: path,
+            });
+        };
+        match (slot, value) {
+            (Value::Table(b), Value::Table(u)) => overlay(b, u, &path)?,
+            (Value::Float(f), Value::Integer(i)) => *f = *i as f64,
+            (slot, v) if std::mem::discriminant(slot) == std::mem::discriminant(v) => {
+                *slot = v.clone()
+            }
+            (slot, v) => {
+                return Err(Error::WrongType {
+                    key: path,
+                    expected: slot.type_str().to_string(),
+                    found: v.type_str().to_string(),
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The known key closest to `path` (edit distance on the dotted path and on the leaf name).
+fn nearest_key(path: &str) -> Option<String> {
+    let leaf = path.rsplit('.').next().unwrap_or(path);
+    let candidates = SCHEMA.iter().map(|d| d.key.to_string()).chain(
+        SCHEMA
+            .iter()
+            .filter_map(|d| d.key.split_once('.'))
+            .map(|(s, _)| s.to_string()),
+    );
+    candidates
+        .map(|k| {
+            let k_leaf = k.rsplit('.').next().unwrap_or(&k).to_string();
+            let d = strsim::levenshtein(path, &k).min(strsim::levenshtein(leaf, &k_leaf));
+            (d, k)
+        })
+        .filter(|(d, k)| *d <= (k.len() / 3).max(2))
+        .min()
+        .map(|(_, k)| k)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every key of the parameter structs has a schema entry and vice versa, so `init`
+    /// documents all keys and validation checks all of them.
+    #[test]
+    fn schema_covers_every_key_once() {
+        fn leaves(t: &Table, prefix: &str, out: &mut Vec<String>) {
+            for (k, v) in t {
+                let p = if prefix.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{prefix}.{k}")
+                };
+                match v {
+                    Value::Table(s) => leaves(s, &p, out),
+                    _ => out.push(p),
+                }
+            }
+        }
+        let mut keys = Vec::new();
+        leaves(&default_table(), "", &mut keys);
+        let schema: Vec<String> = SCHEMA.iter().map(|d| d.key.to_string()).collect();
+        assert_eq!(keys, schema);
+    }
+
+    #[test]
+    fn defaults_pass_their_own_rules() {
+        assert_eq!(from_toml_str("").unwrap(), Params::default());
+    }
+
+    #[test]
+    fn init_text_round_trips_to_the_defaults() {
+        let text = to_commented_toml(&Params::default());
+        assert_eq!(from_toml_str(&text).unwrap(), Params::default());
+    }
+
+    #[test]
+    fn partial_file_overrides_only_its_keys() {
+        let p = from_toml_str("[payload]\nmass_kg = 12000\n").unwrap();
+        assert_eq!(p.payload.mass_kg, 12000.0);
+        assert_eq!(p.payload.volume_m3, Params::default().payload.volume_m3);
+    }
+
+    #[test]
+    fn misspelled_key_suggests_the_nearest() {
+        let e = from_toml_str("[payload]\nmas_kg = 1.0\n").unwrap_err();
+        assert_eq!(
+            e,
+            Error::UnknownKey {
+                key: "payload.mas_kg".into(),
+                suggestion: Some("payload.mass_kg".into())
+            }
+        );
+    }
+}

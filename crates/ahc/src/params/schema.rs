@@ -1,0 +1,387 @@
+//! One table that documents and bounds every config key: `ahc init` writes its comments from it
+//! and validation checks each value against its rule, so the two can never disagree.
+
+use crate::{Error, Result};
+use toml::Value;
+
+/// What values a key accepts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Rule {
+    /// A real number in `(min, max]` when `open_min`, else `[min, max]`.
+    Real { min: f64, max: f64, open_min: bool },
+    /// An odd integer in `[min, max]`.
+    OddInt { min: i64, max: i64 },
+    /// `true` or `false`.
+    Bool,
+    /// One of the listed strings.
+    Choice(&'static [&'static str]),
+}
+
+const fn positive(max: f64) -> Rule {
+    Rule::Real {
+        min: 0.0,
+        max,
+        open_min: true,
+    }
+}
+
+const fn closed(min: f64, max: f64) -> Rule {
+    Rule::Real {
+        min,
+        max,
+        open_min: false,
+    }
+}
+
+impl Rule {
+    /// Human text of the allowed range, used in error messages.
+    pub fn allowed(&self) -> String {
+        match self {
+            Rule::Real {
+                min,
+                max,
+                open_min: true,
+            } => format!("{min} < value <= {max}"),
+            Rule::Real { min, max, .. } => format!("{min} <= value <= {max}"),
+            Rule::OddInt { min, max } => format!("odd integer {min}..={max}"),
+            Rule::Bool => "true or false".into(),
+            Rule::Choice(c) => format!("one of {}", c.join(", ")),
+        }
+    }
+
+    /// Check one value; `key` names it in the error.
+    pub fn check(&self, key: &str, value: &Value) -> Result<()> {
+        let ok = match (self, value) {
+            (Rule::Real { min, max, open_min }, v) => match as_f64(v) {
+                Some(x) => {
+                    x.is_finite() && x <= *max && (if *open_min { x > *min } else { x >= *min })
+                }
+                None => false,
+            },
+            (Rule::OddInt { min, max }, Value::Integer(i)) => {
+                i % 2 != 0 && (*min..=*max).contains(i)
+            }
+            (Rule::Bool, Value::Boolean(_)) => true,
+            (Rule::Choice(c), Value::String(s)) => c.contains(&s.as_str()),
+            _ => false,
+        };
+        if ok {
+            Ok(())
+        } else {
+            Err(Error::invalid(key, display(value), self.allowed()))
+        }
+    }
+}
+
+/// A TOML number as f64 (integers are accepted where reals are expected).
+pub(crate) fn as_f64(v: &Value) -> Option<f64> {
+    match v {
+        Value::Float(f) => Some(*f),
+        Value::Integer(i) => Some(*i as f64),
+        _ => None,
+    }
+}
+
+fn display(v: &Value) -> String {
+    match v {
+        Value::String(s) => format!("\"{s}\""),
+        other => other.to_string(),
+    }
+}
+
+/// Documentation and rule of one config key.
+#[derive(Debug, Clone, Copy)]
+pub struct KeyDoc {
+    /// Dotted path, `section.key`.
+    pub key: &'static str,
+    /// Meaning, symbol and unit.
+    pub meaning: &'static str,
+    /// Where the default comes from.
+    pub source: &'static str,
+    pub rule: Rule,
+}
+
+const fn doc(key: &'static str, meaning: &'static str, source: &'static str, rule: Rule) -> KeyDoc {
+    KeyDoc {
+        key,
+        meaning,
+        source,
+        rule,
+    }
+}
+
+/// Every config key, in file order.
+pub const SCHEMA: &[KeyDoc] = &[
+    doc(
+        "rig.sheaves",
+        "total sheave count n (crown + travelling block); falls = n - 1",
+        "paper §6.2: 7 is the chosen design",
+        Rule::OddInt { min: 3, max: 41 },
+    ),
+    doc(
+        "payload.mass_kg",
+        "payload mass m_pl [kg]",
+        "paper Table 1",
+        positive(1e7),
+    ),
+    doc(
+        "payload.volume_m3",
+        "displaced volume V_pl [m³]",
+        "SPEC §9: reproduces Table 1's 40,940 N",
+        closed(0.0, 1e4),
+    ),
+    doc(
+        "payload.area_m2",
+        "cross-section A_pl for drag [m²]",
+        "paper Table 1",
+        closed(0.0, 1e3),
+    ),
+    doc(
+        "payload.drag_coefficient",
+        "drag coefficient C_d [-]",
+        "paper §3.2.2",
+        closed(0.0, 10.0),
+    ),
+    doc(
+        "travelling_block.mass_kg",
+        "travelling block body mass m_tb, sheaves excluded [kg]",
+        "paper Table 1",
+        closed(0.0, 1e6),
+    ),
+    doc(
+        "sheave.mass_kg",
+        "mass of one sheave m_sh [kg]",
+        "paper Table 1",
+        positive(1e5),
+    ),
+    doc(
+        "sheave.outer_diameter_m",
+        "sheave tread diameter D_sh [m]",
+        "paper Table 1",
+        positive(10.0),
+    ),
+    doc(
+        "sheave.bore_diameter_m",
+        "bearing bore diameter D_sh_i; bearing radius R_b = D_sh_i/2 [m]",
+        "paper Table 1, SPEC §9",
+        positive(10.0),
+    ),
+    doc(
+        "sheave.bearing_friction",
+        "bearing-pin friction coefficient μ [-]",
+        "paper §3.2.8",
+        closed(0.0, 1.0),
+    ),
+    doc(
+        "sheave.friction_velocity_m_s",
+        "tanh smoothing width v_ε of the Coulomb friction [m/s]",
+        "SPEC §3 (paper appendix 'transitional slope')",
+        positive(1.0),
+    ),
+    doc(
+        "sheave.locked",
+        "sheaves braked (no rotation): for verification against locked-sheave formulas",
+        "modelling option, default off",
+        Rule::Bool,
+    ),
+    doc(
+        "wire.diameter_m",
+        "rope diameter D_w [m]",
+        "paper Table 1",
+        positive(0.5),
+    ),
+    doc(
+        "wire.mass_per_length_kg_m",
+        "rope mass per metre μ_w [kg/m]",
+        "SPEC §9: 525 kg / 262.5 m",
+        positive(1e3),
+    ),
+    doc(
+        "wire.fall_length_m",
+        "length of one fall L_i (crown to travelling block) [m]",
+        "SPEC §9",
+        positive(1e4),
+    ),
+    doc(
+        "wire.lead_length_m",
+        "length of the lead line and of the dead line L_o [m]",
+        "SPEC §9",
+        positive(1e4),
+    ),
+    doc(
+        "wire.metallic_area_m2",
+        "metallic cross-section A_m [m²]",
+        "SPEC §9: V_w / L_i",
+        positive(1.0),
+    ),
+    doc(
+        "wire.modulus_pa",
+        "rope modulus E [Pa]",
+        "SPEC §9",
+        positive(1e13),
+    ),
+    doc(
+        "wire.damping_time_s",
+        "damping time τ_c, c = τ_c·k [s]",
+        "paper §3.2.3 ('10 % of the spring coefficient')",
+        closed(0.0, 10.0),
+    ),
+    doc(
+        "wire.min_breaking_load_n",
+        "minimum breaking load MBL [N]",
+        "SPEC §9 (catalogue, 22 mm rope)",
+        positive(1e9),
+    ),
+    doc(
+        "wire.design_safety_factor",
+        "required safety factor against MBL [-]",
+        "SPEC §6 (assumed)",
+        closed(1.0, 100.0),
+    ),
+    doc(
+        "wire.falls_submerged",
+        "falls are in water (buoyant wire); lead and dead line are in air",
+        "SPEC §3 (assumed: the block hangs 260 m down)",
+        Rule::Bool,
+    ),
+    doc(
+        "drum.diameter_m",
+        "drum barrel diameter d_D [m]",
+        "paper Table 1",
+        positive(10.0),
+    ),
+    doc(
+        "drum.width_m",
+        "drum barrel width B_d [m]",
+        "paper Table 1",
+        positive(10.0),
+    ),
+    doc(
+        "drum.wall_thickness_m",
+        "barrel wall thickness h_D [m]",
+        "SPEC §9 (Table 1's 320 mm cannot be a wall)",
+        positive(1.0),
+    ),
+    doc(
+        "drum.end_disk_diameter_m",
+        "end disk diameter d_DE [m]",
+        "paper Table 1",
+        positive(20.0),
+    ),
+    doc(
+        "drum.end_disk_thickness_m",
+        "end disk thickness [m]",
+        "SPEC §9",
+        positive(1.0),
+    ),
+    doc(
+        "drum.density_kg_m3",
+        "drum material density [kg/m³]",
+        "SPEC §9 (steel)",
+        positive(3e4),
+    ),
+    doc(
+        "seabed.position_m",
+        "seabed level x_sb below the initial payload position [m]",
+        "paper §2 (5 m lowering)",
+        closed(-1e4, 0.0),
+    ),
+    doc(
+        "seabed.stiffness_n_m",
+        "seabed spring k_sb [N/m]",
+        "paper §3.2.2",
+        closed(0.0, 1e12),
+    ),
+    doc(
+        "seabed.damping_n_s_m",
+        "seabed damper c_sb [N s/m]",
+        "paper §3.2.2",
+        closed(0.0, 1e12),
+    ),
+    doc(
+        "environment.water_density_kg_m3",
+        "sea water density ρ [kg/m³]",
+        "paper §3.2.2",
+        closed(0.0, 2000.0),
+    ),
+    doc(
+        "environment.gravity_m_s2",
+        "gravity g [m/s²]",
+        "SPEC §9",
+        positive(100.0),
+    ),
+    doc(
+        "heave.amplitude_m",
+        "rig heave amplitude A [m]",
+        "paper eq 10",
+        closed(0.0, 20.0),
+    ),
+    doc(
+        "heave.frequency_hz",
+        "rig heave frequency f [Hz]",
+        "paper eq 10",
+        positive(10.0),
+    ),
+    doc(
+        "slip.wire_sheave_friction",
+        "wire-sheave friction μ_wsh [-]",
+        "paper eq 33",
+        positive(2.0),
+    ),
+    doc(
+        "slip.wrap_angle_rad",
+        "wrap angle β [rad]",
+        "paper eq 33",
+        positive(20.0),
+    ),
+    doc(
+        "slip.min_d_over_d",
+        "required sheave-to-wire diameter ratio D_sh/D_w [-]",
+        "paper §3.1",
+        closed(0.0, 200.0),
+    ),
+    doc(
+        "solver.method",
+        "integrator: sdirk3 (adaptive implicit), dopri5 (adaptive explicit, non-stiff only), sdirk3-fixed (fixed step)",
+        "README 'Integrator'",
+        Rule::Choice(&["sdirk3", "dopri5", "sdirk3-fixed"]),
+    ),
+    doc(
+        "solver.rel_tol",
+        "relative tolerance of the adaptive methods [-]",
+        "benchmark: 1e-6 meets the accuracy target",
+        Rule::Real {
+            min: 1e-13,
+            max: 0.1,
+            open_min: false,
+        },
+    ),
+    doc(
+        "solver.abs_tol",
+        "absolute tolerance (m, m/s) [-]",
+        "benchmark",
+        Rule::Real {
+            min: 1e-15,
+            max: 1.0,
+            open_min: false,
+        },
+    ),
+    doc(
+        "solver.max_step_s",
+        "largest step the adaptive methods may take [s]",
+        "resolves the 0.1 Hz heave",
+        positive(100.0),
+    ),
+    doc(
+        "solver.fixed_step_s",
+        "step of sdirk3-fixed [s]",
+        "1 kHz controller period",
+        positive(1.0),
+    ),
+    doc(
+        "solver.output_interval_s",
+        "time between recorded samples [s]",
+        "100 Hz output",
+        positive(100.0),
+    ),
+];

@@ -1,0 +1,7 @@
+//! Reference experiments (SPEC §6): what to run, for how long, and the metrics to judge it.
+
+pub mod metrics;
+mod run;
+pub mod static_hold;
+
+pub use run::{Recording, simulate};

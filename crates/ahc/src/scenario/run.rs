@@ -1,0 +1,51 @@
+//! Run a plant from an initial state and keep every output sample.
+
+use crate::params::Solver;
+use crate::plant::{Plant, Sample};
+use crate::sim::{self, RunStats};
+use crate::{Error, Result};
+
+/// Payload excursion beyond which a run is declared diverging [m].
+const DIVERGENCE_LIMIT_M: f64 = 1e3;
+
+/// Samples of one run and the solver's work.
+#[derive(Debug, Clone)]
+pub struct Recording {
+    pub samples: Vec<Sample>,
+    pub stats: RunStats,
+}
+
+/// Integrate `plant` from `y0` for `duration_s` with the configured solver, recording at the
+/// configured output interval. Stops with the time and reason if the payload runs away.
+pub fn simulate(
+    plant: &Plant,
+    y0: &[f64],
+    settings: &Solver,
+    duration_s: f64,
+) -> Result<Recording> {
+    if !(duration_s.is_finite() && duration_s > 0.0) {
+        return Err(Error::invalid("duration", duration_s, "> 0 s"));
+    }
+    let mut stepper = sim::stepper(settings);
+    let mut samples = Vec::with_capacity((duration_s / settings.output_interval_s) as usize + 2);
+    let stats = sim::run(
+        plant,
+        stepper.as_mut(),
+        0.0,
+        y0,
+        duration_s,
+        settings.output_interval_s,
+        |t, y| {
+            let s = plant.sample(t, y);
+            if s.payload.abs() > DIVERGENCE_LIMIT_M {
+                return Err(Error::SolverFailed {
+                    t,
+                    reason: format!("payload at {:.1} m: simulation diverges", s.payload),
+                });
+            }
+            samples.push(s);
+            Ok(())
+        },
+    )?;
+    Ok(Recording { samples, stats })
+}

@@ -1,0 +1,185 @@
+//! The integration loop: step, sample the dense output on a fixed output grid, time the run.
+
+use super::{OdeSystem, SolverStats, Stepper};
+use crate::Result;
+use std::time::Instant;
+
+/// Work and speed of one run.
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
+pub struct RunStats {
+    #[serde(flatten)]
+    pub solver: SolverStats,
+    pub simulated_time_s: f64,
+    pub wall_time_s: f64,
+    /// Simulated seconds per wall-clock second.
+    pub real_time_factor: f64,
+}
+
+/// Integrate from `(t0, y0)` to `t_end`, calling `observe(t, y)` at `t0 + k·dt_out` (and at
+/// `t_end`). `observe` may stop the run with an error (e.g. a divergence check).
+pub fn run(
+    sys: &dyn OdeSystem,
+    stepper: &mut dyn Stepper,
+    t0: f64,
+    y0: &[f64],
+    t_end: f64,
+    dt_out: f64,
+    mut observe: impl FnMut(f64, &[f64]) -> Result<()>,
+) -> Result<RunStats> {
+    let start = Instant::now();
+    stepper.init(sys, t0, y0);
+    observe(t0, y0)?;
+    let mut buf = vec![0.0; y0.len()];
+    let mut k = 1u64;
+    let next = |k: u64| (t0 + k as f64 * dt_out).min(t_end);
+    while stepper.t() < t_end {
+        stepper.step(sys, t_end)?;
+        while k as f64 * dt_out <= (t_end - t0) * (1.0 + 1e-12) && next(k) <= stepper.t() + 1e-12 {
+            stepper.interpolate(next(k), &mut buf);
+            observe(next(k), &buf)?;
+            k += 1;
+        }
+    }
+    let wall = start.elapsed().as_secs_f64();
+    let simulated = t_end - t0;
+    Ok(RunStats {
+        solver: stepper.stats(),
+        simulated_time_s: simulated,
+        wall_time_s: wall,
+        real_time_factor: if wall > 0.0 {
+            simulated / wall
+        } else {
+            f64::INFINITY
+        },
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::{Dopri5, Sdirk3};
+    use super::*;
+
+    /// `ẏ = λ (y − cos t) − sin t` has the solution `y = cos t` for any λ; with λ = −1e4 it is
+    /// stiff (Hairer–Wanner II, the Prothero–Robinson test).
+    struct ProtheroRobinson;
+    impl OdeSystem for ProtheroRobinson {
+        fn dim(&self) -> usize {
+            1
+        }
+        fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
+            dy[0] = -1e4 * (y[0] - t.cos()) - t.sin();
+        }
+    }
+
+    /// Undamped oscillator `ẍ = −ω² x`, ω = 2π: exact solution `cos ωt`.
+    struct Oscillator;
+    impl OdeSystem for Oscillator {
+        fn dim(&self) -> usize {
+            2
+        }
+        fn rhs(&self, _t: f64, y: &[f64], dy: &mut [f64]) {
+            let w = 2.0 * std::f64::consts::PI;
+            dy[0] = y[1];
+            dy[1] = -w * w * y[0];
+        }
+    }
+
+    fn max_error(
+        sys: &dyn OdeSystem,
+        st: &mut dyn Stepper,
+        y0: &[f64],
+        t_end: f64,
+        exact: impl Fn(f64) -> f64,
+    ) -> f64 {
+        let mut worst: f64 = 0.0;
+        run(sys, st, 0.0, y0, t_end, 0.01, |t, y| {
+            worst = worst.max((y[0] - exact(t)).abs());
+            Ok(())
+        })
+        .unwrap();
+        worst
+    }
+
+    /// Source: exact solution; the adaptive stiff method meets its tolerance on a stiff problem
+    /// in far fewer steps than the stability limit of an explicit method (h < 2.8e-4) allows.
+    /// Output between steps is cubic Hermite: its error is ≈ h⁴/384 (2.6e-7 at h = 0.1 s).
+    #[test]
+    fn sdirk3_solves_stiff_prothero_robinson() {
+        let mut st = Sdirk3::adaptive(1e-6, 1e-9, 0.1);
+        let e = max_error(&ProtheroRobinson, &mut st, &[1.0], 10.0, f64::cos);
+        assert!(e < 1e-5, "error {e}");
+        assert!(st.stats().steps < 2000, "steps {}", st.stats().steps);
+    }
+
+    /// Source: exact solution; error shrinks with the tolerance (convergence, not luck).
+    #[test]
+    fn adaptive_methods_converge_on_the_oscillator() {
+        let exact = |t: f64| (2.0 * std::f64::consts::PI * t).cos();
+        for (loose, tight) in [
+            (
+                max_error(
+                    &Oscillator,
+                    &mut Sdirk3::adaptive(1e-4, 1e-7, 0.1),
+                    &[1.0, 0.0],
+                    10.0,
+                    exact,
+                ),
+                max_error(
+                    &Oscillator,
+                    &mut Sdirk3::adaptive(1e-7, 1e-10, 0.1),
+                    &[1.0, 0.0],
+                    10.0,
+                    exact,
+                ),
+            ),
+            (
+                max_error(
+                    &Oscillator,
+                    &mut Dopri5::new(1e-4, 1e-7, 0.1),
+                    &[1.0, 0.0],
+                    10.0,
+                    exact,
+                ),
+                max_error(
+                    &Oscillator,
+                    &mut Dopri5::new(1e-9, 1e-12, 0.1),
+                    &[1.0, 0.0],
+                    10.0,
+                    exact,
+                ),
+            ),
+        ] {
+            // Error per step is controlled, so the global error after 10 periods is
+            // roughly steps × tolerance: ∝ tol^(2/3) for SDIRK3's 2nd-order estimate, ∝ tol^(4/5)
+            // for DOPRI5.
+            assert!(tight < 1e-3, "tight {tight}");
+            assert!(tight < loose / 30.0, "loose {loose} tight {tight}");
+        }
+    }
+
+    /// Source: third order of the fixed-step method — halving h divides the error by 8
+    /// (observed order 3 ± 0.3).
+    #[test]
+    fn fixed_sdirk3_is_third_order() {
+        let exact = |t: f64| (2.0 * std::f64::consts::PI * t).cos();
+        let e1 = max_error(
+            &Oscillator,
+            &mut Sdirk3::fixed(1e-3),
+            &[1.0, 0.0],
+            2.0,
+            exact,
+        );
+        let e2 = max_error(
+            &Oscillator,
+            &mut Sdirk3::fixed(5e-4),
+            &[1.0, 0.0],
+            2.0,
+            exact,
+        );
+        let order = (e1 / e2).log2();
+        assert!(
+            (order - 3.0).abs() < 0.3,
+            "observed order {order} ({e1} → {e2})"
+        );
+    }
+}

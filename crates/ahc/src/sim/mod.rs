@@ -1,0 +1,109 @@
+//! Integrators behind one small interface, and the loop that drives them with decimated output.
+//!
+//! The plant only implements [`OdeSystem`]; it never knows which method integrates it.
+
+mod dopri5;
+mod driver;
+mod norm;
+mod sdirk3;
+
+pub use dopri5::Dopri5;
+pub use driver::{RunStats, run};
+pub use sdirk3::Sdirk3;
+
+use crate::Result;
+use crate::params::{Method, Solver};
+
+/// A first-order system `ẏ = f(t, y)`.
+pub trait OdeSystem {
+    /// Length of the state vector.
+    fn dim(&self) -> usize;
+    /// Write `f(t, y)` into `dy`.
+    fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]);
+}
+
+/// Counters every method reports (the same names as in `summary.json`).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
+pub struct SolverStats {
+    pub steps: u64,
+    pub rejected_steps: u64,
+    pub rhs_evaluations: u64,
+    pub jacobian_evaluations: u64,
+    pub lu_decompositions: u64,
+    pub newton_iterations: u64,
+}
+
+/// One integration method. The caller owns the loop: it asks for one step at a time and may
+/// change the system's inputs between steps (then it calls [`Stepper::restart`]).
+pub trait Stepper {
+    /// Start at `(t0, y0)`.
+    fn init(&mut self, sys: &dyn OdeSystem, t0: f64, y0: &[f64]);
+    /// Take one accepted step that does not pass `t_stop`.
+    fn step(&mut self, sys: &dyn OdeSystem, t_stop: f64) -> Result<()>;
+    /// Time reached.
+    fn t(&self) -> f64;
+    /// State reached.
+    fn y(&self) -> &[f64];
+    /// State at `t` within the last step (dense output).
+    fn interpolate(&self, t: f64, out: &mut [f64]);
+    /// The system's inputs jumped at the current time: re-evaluate `f` but keep step size and
+    /// Jacobian (a warm restart, not a cold one).
+    fn restart(&mut self, sys: &dyn OdeSystem);
+    /// Work counters so far.
+    fn stats(&self) -> SolverStats;
+}
+
+/// The stepper the settings ask for.
+pub fn stepper(settings: &Solver) -> Box<dyn Stepper> {
+    match settings.method {
+        Method::Sdirk3 => Box::new(Sdirk3::adaptive(
+            settings.rel_tol,
+            settings.abs_tol,
+            settings.max_step_s,
+        )),
+        Method::Sdirk3Fixed => Box::new(Sdirk3::fixed(settings.fixed_step_s)),
+        Method::Dopri5 => Box::new(Dopri5::new(
+            settings.rel_tol,
+            settings.abs_tol,
+            settings.max_step_s,
+        )),
+    }
+}
+
+/// Cubic Hermite interpolation between two accepted points, `θ = (t − t0)/h` (third order,
+/// enough for output sampling of a method whose local error is controlled).
+pub(crate) fn hermite(
+    t0: f64,
+    y0: &[f64],
+    f0: &[f64],
+    t1: f64,
+    y1: &[f64],
+    f1: &[f64],
+    t: f64,
+    out: &mut [f64],
+) {
+    let h = t1 - t0;
+    if h <= 0.0 {
+        out.copy_from_slice(y1);
+        return;
+    }
+    let s = ((t - t0) / h).clamp(0.0, 1.0);
+    let h00 = (1.0 + 2.0 * s) * (1.0 - s) * (1.0 - s);
+    let h10 = s * (1.0 - s) * (1.0 - s);
+    let h01 = s * s * (3.0 - 2.0 * s);
+    let h11 = s * s * (s - 1.0);
+    for i in 0..out.len() {
+        out[i] = h00 * y0[i] + h * h10 * f0[i] + h01 * y1[i] + h * h11 * f1[i];
+    }
+}
+
+/// Stop with the time and the reason when the state is no longer a number.
+pub(crate) fn check_finite(t: f64, y: &[f64]) -> Result<()> {
+    match y.iter().position(|v| !v.is_finite()) {
+        Some(i) => Err(crate::Error::SolverFailed {
+            t,
+            reason: format!("state component {i} became {}", y[i]),
+        }),
+        None => Ok(()),
+    }
+}

@@ -1,0 +1,388 @@
+//! Three-stage, third-order, L-stable, stiffly accurate SDIRK (Alexander 1977; Hairer & Wanner,
+//! *Solving ODEs II*, §IV.6, Table 6.5's order-3 entry), `γ = 0.4358665…` the root of
+//! `x³ − 3x² + 3x/2 − 1/6` in (1/6, 1/2):
+//!
+//! ```text
+//! c = (γ, (1+γ)/2, 1),  a21 = (1−γ)/2,  a31 = b1 = −(6γ² − 16γ + 1)/4,
+//! a32 = b2 = (6γ² − 20γ + 5)/4,  a33 = b3 = γ
+//! ```
+//!
+//! Every stage is implicit with the same diagonal `γ`, so one LU of `I − γhJ` serves the step and
+//! each stage damps stiff components (an explicit first stage, as in TR-BDF2, lets the friction
+//! law's steep zone ring; measured in the README). The error estimate is the difference to the
+//! second-order solution that stages 1 and 2 give at `t + h`, `e = γh (F1 − 2F2 + F3)`, filtered
+//! through `(I − γhJ)⁻¹` so stiff components do not inflate it. The Jacobian (finite
+//! differences) is kept across steps until Newton says it no longer fits.
+
+use super::norm::{next_step, wrms};
+use super::{OdeSystem, SolverStats, Stepper, check_finite, hermite};
+use crate::{Error, Result};
+use nalgebra::{DMatrix, DVector, Dyn, LU};
+
+const GAMMA: f64 = 0.435_866_521_508_459;
+const C2: f64 = (1.0 + GAMMA) / 2.0;
+const A21: f64 = (1.0 - GAMMA) / 2.0;
+const B1: f64 = -(6.0 * GAMMA * GAMMA - 16.0 * GAMMA + 1.0) / 4.0;
+const B2: f64 = (6.0 * GAMMA * GAMMA - 20.0 * GAMMA + 5.0) / 4.0;
+/// Newton stops when the scaled update, extrapolated by the contraction rate, is below this.
+const NEWTON_TOL: f64 = 0.03;
+const NEWTON_MAX_ITER: usize = 7;
+/// Largest Newton contraction rate at which the Jacobian still counts as current.
+const MAX_TRUSTED_RATE: f64 = 0.25;
+
+/// Adaptive or fixed-step SDIRK3 with a finite-difference Jacobian.
+pub struct Sdirk3 {
+    adaptive: bool,
+    rtol: f64,
+    atol: f64,
+    max_step: f64,
+    h: f64,
+    t: f64,
+    y: Vec<f64>,
+    f: Vec<f64>,
+    t_prev: f64,
+    y_prev: Vec<f64>,
+    f_prev: Vec<f64>,
+    jac: DMatrix<f64>,
+    jac_fresh: bool,
+    jac_valid: bool,
+    lu: Option<LU<f64, Dyn, Dyn>>,
+    lu_h: f64,
+    /// Largest Newton contraction rate of the step's stage solves.
+    step_rate: f64,
+    /// Contraction rate of the last stage solve (1 = unknown).
+    last_rate: f64,
+    stats: SolverStats,
+    ys: [Vec<f64>; 3],
+    fs: [Vec<f64>; 3],
+    a: Vec<f64>,
+    delta: Vec<f64>,
+    rhs: DVector<f64>,
+}
+
+impl Sdirk3 {
+    /// Error-controlled steps with relative/absolute tolerances, never longer than `max_step`.
+    pub fn adaptive(rtol: f64, atol: f64, max_step: f64) -> Self {
+        Self::new(true, rtol, atol, max_step, 1e-4)
+    }
+
+    /// Steps of exactly `h` (the last one may be shorter to hit a stop time).
+    pub fn fixed(h: f64) -> Self {
+        // Tolerances only scale the Newton convergence test here.
+        Self::new(false, 1e-6, 1e-6, h, h)
+    }
+
+    fn new(adaptive: bool, rtol: f64, atol: f64, max_step: f64, h: f64) -> Self {
+        Sdirk3 {
+            adaptive,
+            rtol,
+            atol,
+            max_step,
+            h,
+            t: 0.0,
+            y: Vec::new(),
+            f: Vec::new(),
+            t_prev: 0.0,
+            y_prev: Vec::new(),
+            f_prev: Vec::new(),
+            jac: DMatrix::zeros(0, 0),
+            jac_fresh: false,
+            jac_valid: false,
+            lu: None,
+            lu_h: f64::NAN,
+            step_rate: 0.0,
+            last_rate: 1.0,
+            stats: SolverStats::default(),
+            ys: Default::default(),
+            fs: Default::default(),
+            a: Vec::new(),
+            delta: Vec::new(),
+            rhs: DVector::zeros(0),
+        }
+    }
+
+    fn eval(&mut self, sys: &dyn OdeSystem, t: f64, y: &[f64], dy: &mut [f64]) {
+        self.stats.rhs_evaluations += 1;
+        sys.rhs(t, y, dy);
+    }
+
+    /// Forward-difference Jacobian at the current point. The base value is evaluated afresh:
+    /// the stored `f` is the stage relation's derivative, which differs from `f(t, y)` by the
+    /// Newton residual, and that difference divided by a tiny increment would wreck J.
+    fn update_jacobian(&mut self, sys: &dyn OdeSystem) {
+        let n = self.y.len();
+        let mut yp = self.y.clone();
+        let mut f0 = vec![0.0; n];
+        let mut fp = vec![0.0; n];
+        sys.rhs(self.t, &self.y, &mut f0);
+        self.stats.rhs_evaluations += 1;
+        for j in 0..n {
+            let dy = f64::EPSILON.sqrt() * self.y[j].abs().max(1e-3);
+            yp[j] = self.y[j] + dy;
+            sys.rhs(self.t, &yp, &mut fp);
+            for i in 0..n {
+                self.jac[(i, j)] = (fp[i] - f0[i]) / dy;
+            }
+            yp[j] = self.y[j];
+        }
+        self.stats.rhs_evaluations += n as u64;
+        self.stats.jacobian_evaluations += 1;
+        self.jac_fresh = true;
+        self.jac_valid = true;
+        self.last_rate = 1.0;
+        self.lu = None;
+    }
+
+    fn factor(&mut self, h: f64) {
+        let n = self.y.len();
+        let m = DMatrix::identity(n, n) - &self.jac * (GAMMA * h);
+        self.lu = Some(m.lu());
+        self.lu_h = h;
+        self.stats.lu_decompositions += 1;
+    }
+
+    fn solve_in_place(&mut self, v: &mut [f64]) -> bool {
+        let Some(lu) = &self.lu else { return false };
+        self.rhs.as_mut_slice().copy_from_slice(v);
+        if !lu.solve_mut(&mut self.rhs) {
+            return false;
+        }
+        v.copy_from_slice(self.rhs.as_slice());
+        true
+    }
+
+    /// Solve `Y = a + γ h f(ts, Y)` for stage `k` by simplified Newton from the guess in
+    /// `ys[k]`; on success `fs[k]` holds the stage derivative `(Y − a)/(γ h)`.
+    fn newton(&mut self, sys: &dyn OdeSystem, ts: f64, h: f64, k: usize) -> bool {
+        let n = self.y.len();
+        let mut ys = std::mem::take(&mut self.ys[k]);
+        let mut fs = std::mem::take(&mut self.fs[k]);
+        let mut delta = std::mem::take(&mut self.delta);
+        // The first update may only pass with the contraction rate of the previous solve when
+        // that one contracted fast (a current J); otherwise a second iteration measures it, so
+        // an update that is small only because a stale, too-stiff matrix shrank it cannot pass.
+        let (mut prev, mut ok) = (f64::INFINITY, false);
+        let mut rate = if self.last_rate <= 0.1 {
+            self.last_rate.max(0.01)
+        } else {
+            1.0
+        };
+        for it in 0..NEWTON_MAX_ITER {
+            self.stats.newton_iterations += 1;
+            self.eval(sys, ts, &ys, &mut fs);
+            for i in 0..n {
+                delta[i] = self.a[i] + GAMMA * h * fs[i] - ys[i];
+            }
+            if !self.solve_in_place(&mut delta) {
+                break;
+            }
+            for i in 0..n {
+                ys[i] += delta[i];
+            }
+            let norm = wrms(&delta, &ys, &self.y, self.rtol, self.atol);
+            if !norm.is_finite() {
+                break;
+            }
+            if norm <= 1e-12 {
+                rate = if it == 0 { 0.0 } else { rate };
+                ok = true;
+                break;
+            }
+            if it > 0 {
+                rate = norm / prev;
+                if rate >= 0.9 {
+                    break;
+                }
+            }
+            if rate < 1.0 && norm * rate / (1.0 - rate) <= NEWTON_TOL {
+                ok = true;
+                break;
+            }
+            prev = norm;
+        }
+        self.step_rate = self.step_rate.max(if ok { rate } else { 1.0 });
+        self.last_rate = if ok { rate } else { 1.0 };
+        if ok {
+            for i in 0..n {
+                fs[i] = (ys[i] - self.a[i]) / (GAMMA * h);
+            }
+        }
+        self.ys[k] = ys;
+        self.fs[k] = fs;
+        self.delta = delta;
+        ok
+    }
+
+    /// The three implicit stages at step `h`; false when Newton failed.
+    fn stages(&mut self, sys: &dyn OdeSystem, h: f64) -> bool {
+        let n = self.y.len();
+        self.step_rate = 0.0;
+        for i in 0..n {
+            self.a[i] = self.y[i];
+            self.ys[0][i] = self.y[i] + GAMMA * h * self.f[i];
+        }
+        if !self.newton(sys, self.t + GAMMA * h, h, 0) {
+            return false;
+        }
+        for i in 0..n {
+            self.a[i] = self.y[i] + A21 * h * self.fs[0][i];
+            self.ys[1][i] = self.y[i] + C2 * h * self.fs[0][i];
+        }
+        if !self.newton(sys, self.t + C2 * h, h, 1) {
+            return false;
+        }
+        for i in 0..n {
+            self.a[i] = self.y[i] + h * (B1 * self.fs[0][i] + B2 * self.fs[1][i]);
+            self.ys[2][i] = self.a[i] + GAMMA * h * self.fs[1][i];
+        }
+        self.newton(sys, self.t + h, h, 2)
+    }
+
+    /// Filtered local error estimate `(I − γhJ)⁻¹ γh (F1 − 2F2 + F3)` in the WRMS norm.
+    fn error(&mut self, h: f64) -> f64 {
+        let n = self.y.len();
+        let mut e = std::mem::take(&mut self.delta);
+        for i in 0..n {
+            e[i] = GAMMA * h * (self.fs[0][i] - 2.0 * self.fs[1][i] + self.fs[2][i]);
+        }
+        let err = if self.solve_in_place(&mut e) {
+            wrms(&e, &self.y, &self.ys[2], self.rtol, self.atol)
+        } else {
+            f64::INFINITY
+        };
+        self.delta = e;
+        err
+    }
+}
+
+impl Stepper for Sdirk3 {
+    fn init(&mut self, sys: &dyn OdeSystem, t0: f64, y0: &[f64]) {
+        let n = y0.len();
+        self.t = t0;
+        self.y = y0.to_vec();
+        let mut f = vec![0.0; n];
+        self.eval(sys, t0, y0, &mut f);
+        self.f = f;
+        self.t_prev = t0;
+        self.y_prev = self.y.clone();
+        self.f_prev = self.f.clone();
+        self.jac = DMatrix::zeros(n, n);
+        self.jac_valid = false;
+        self.lu = None;
+        self.ys = std::array::from_fn(|_| vec![0.0; n]);
+        self.fs = std::array::from_fn(|_| vec![0.0; n]);
+        self.a = vec![0.0; n];
+        self.delta = vec![0.0; n];
+        self.rhs = DVector::zeros(n);
+    }
+
+    fn step(&mut self, sys: &dyn OdeSystem, t_stop: f64) -> Result<()> {
+        let mut failures = 0;
+        loop {
+            let remaining = t_stop - self.t;
+            if remaining <= 0.0 {
+                return Err(Error::SolverFailed {
+                    t: self.t,
+                    reason: "step requested past the stop time".into(),
+                });
+            }
+            let planned = self.h.min(self.max_step);
+            let h = if planned >= remaining * (1.0 - 1e-9) {
+                remaining
+            } else {
+                planned
+            };
+            if h <= 1e-14 * self.t.abs().max(1.0) {
+                return Err(Error::SolverFailed {
+                    t: self.t,
+                    reason: format!("step size underflow (h = {h:.3e} s)"),
+                });
+            }
+            if !self.jac_valid {
+                self.update_jacobian(sys);
+            }
+            if self.lu.is_none() || self.lu_h != h {
+                self.factor(h);
+            }
+            let converged = self.stages(sys, h);
+            // The error filter and Newton both lean on J: if Newton contracted slowly, J does not
+            // describe this step (a sheave left the steep zone of its friction law, a wire went
+            // slack), and a filter built from it could hide the error. Refresh J, then shrink.
+            if !converged || self.step_rate > MAX_TRUSTED_RATE {
+                if !self.jac_fresh {
+                    self.jac_valid = false;
+                    continue;
+                }
+                if !converged || (self.adaptive && self.step_rate > 2.0 * MAX_TRUSTED_RATE) {
+                    failures += 1;
+                    if failures > 40 || !self.adaptive {
+                        return Err(Error::SolverFailed {
+                            t: self.t,
+                            reason: format!("Newton iteration does not converge (h = {h:.3e} s)"),
+                        });
+                    }
+                    self.stats.rejected_steps += 1;
+                    self.h = h * 0.25;
+                    continue;
+                }
+            }
+            let err = if self.adaptive { self.error(h) } else { 0.0 };
+            if err > 1.0 {
+                self.stats.rejected_steps += 1;
+                self.h = next_step(h, err, 2.0);
+                continue;
+            }
+            check_finite(self.t + h, &self.ys[2])?;
+            self.t_prev = self.t;
+            std::mem::swap(&mut self.y_prev, &mut self.y);
+            std::mem::swap(&mut self.f_prev, &mut self.f);
+            self.y.copy_from_slice(&self.ys[2]);
+            self.f.copy_from_slice(&self.fs[2]);
+            self.t += h;
+            self.stats.steps += 1;
+            self.jac_fresh = false;
+            if self.adaptive && h >= planned {
+                // Keep the step (and so the LU) when it would grow only a little.
+                let proposed = next_step(h, err, 2.0);
+                self.h = if (0.9..1.5).contains(&(proposed / h)) {
+                    h
+                } else {
+                    proposed
+                };
+            }
+            return Ok(());
+        }
+    }
+
+    fn t(&self) -> f64 {
+        self.t
+    }
+
+    fn y(&self) -> &[f64] {
+        &self.y
+    }
+
+    fn interpolate(&self, t: f64, out: &mut [f64]) {
+        hermite(
+            self.t_prev,
+            &self.y_prev,
+            &self.f_prev,
+            self.t,
+            &self.y,
+            &self.f,
+            t,
+            out,
+        );
+    }
+
+    fn restart(&mut self, sys: &dyn OdeSystem) {
+        let (t, y) = (self.t, self.y.clone());
+        let mut f = vec![0.0; y.len()];
+        self.eval(sys, t, &y, &mut f);
+        self.f = f;
+    }
+
+    fn stats(&self) -> SolverStats {
+        self.stats
+    }
+}
