@@ -56,6 +56,16 @@ impl Plant {
         vec![0.0; 2 * self.dof()]
     }
 
+    /// Where runs start: the static equilibrium, with the hanging payload already moving at the
+    /// rig's initial heave velocity so that no wire is jerked at `t = 0` (every `δ̇_j = 0`; a
+    /// sinusoid `z = A sin ωt` starts at full speed).
+    pub fn initial_state(&self) -> Vec<f64> {
+        let mut y = self.equilibrium();
+        let (_, zd, _) = self.heave.at(0.0);
+        y[self.dof() + self.payload_index()] = zd;
+        y
+    }
+
     /// Drum torque that holds the equilibrium: `r_drum · T_0(at drum)`.
     pub fn holding_torque(&self) -> Result<f64> {
         let w0 = self.rig.static_spring_forces()?[0];

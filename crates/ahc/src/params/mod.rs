@@ -258,7 +258,7 @@ impl Default for Solver {
         Solver {
             method: Method::Sdirk3,
             rel_tol: 1e-6,
-            abs_tol: 1e-8,
+            abs_tol: 1e-6,
             max_step_s: 0.1,
             fixed_step_s: 1e-3,
             output_interval_s: 0.01,

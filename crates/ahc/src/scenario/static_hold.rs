@@ -37,7 +37,7 @@ pub struct Summary {
 /// Run `static-hold` for `sheaves` over `duration_s`.
 pub fn run(p: &Params, sheaves: u32, duration_s: f64) -> Result<(Recording, Summary)> {
     let plant = Plant::new(p, sheaves, DrumDrive::Held)?;
-    let rec = simulate(&plant, &plant.equilibrium(), &p.solver, duration_s)?;
+    let rec = simulate(&plant, &plant.initial_state(), &p.solver, duration_s)?;
     let summary = summarize(&plant, &rec, duration_s);
     Ok((rec, summary))
 }

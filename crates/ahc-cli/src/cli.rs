@@ -1,0 +1,74 @@
+//! Command-line surface (DESIGN.md "CLI contract").
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use std::path::PathBuf;
+
+#[derive(Debug, Parser)]
+#[command(
+    name = "ahc",
+    version,
+    about = "Model, simulate and dimension active heave compensation for offshore draw-works"
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// Options every command shares.
+#[derive(Debug, Args, Clone)]
+pub struct Common {
+    /// TOML config; keys it names override the embedded default (the paper's rig).
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
+    /// Sheave count(s): one (`7`), a list (`3,5,7`) or an odd range (`3..13`).
+    #[arg(long, value_name = "N")]
+    pub sheaves: Option<String>,
+    /// Print exactly one JSON document on stdout.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Write the full default config, every key commented (unit, meaning, source).
+    Init {
+        /// Target file (stdout when omitted).
+        file: Option<PathBuf>,
+        /// Overwrite an existing file.
+        #[arg(long)]
+        force: bool,
+    },
+    /// Static dimensioning, slip and bending checks (paper §3.1, Table 3).
+    Static {
+        #[command(flatten)]
+        common: Common,
+    },
+    /// Simulate a scenario; writes DIR/timeseries.csv and DIR/summary.json.
+    Simulate {
+        #[command(flatten)]
+        common: Common,
+        /// Scenario to run.
+        #[arg(long, value_enum)]
+        scenario: Scenario,
+        /// Simulated time [s] (default: 100 s).
+        #[arg(long, value_name = "S")]
+        duration: Option<f64>,
+        /// Output directory.
+        #[arg(long, value_name = "DIR", default_value = "out")]
+        out: PathBuf,
+    },
+    /// The whole study on the config: static table, reference runs, DIR/report.html.
+    Study {
+        #[command(flatten)]
+        common: Common,
+        /// Output directory.
+        #[arg(long, value_name = "DIR", default_value = "out/study")]
+        out: PathBuf,
+    },
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Scenario {
+    /// Drum held, rig heaving: the uncompensated reference.
+    StaticHold,
+}

@@ -1,0 +1,26 @@
+//! `ahc init [FILE]`: the full default config, every key commented.
+
+use crate::BadInput;
+use crate::output::write_atomic;
+use ahc::params::{Params, to_commented_toml};
+use anyhow::Result;
+use std::path::Path;
+
+pub fn run(file: Option<&Path>, force: bool) -> Result<()> {
+    let text = to_commented_toml(&Params::default());
+    match file {
+        None => print!("{text}"),
+        Some(path) => {
+            if path.exists() && !force {
+                return Err(BadInput(format!(
+                    "{} exists (use --force to overwrite)",
+                    path.display()
+                ))
+                .into());
+            }
+            write_atomic(path, text.as_bytes())?;
+            eprintln!("wrote {}", path.display());
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,219 @@
+//! Physics checks of the mechanical model (SPEC §3), each against an analytic result.
+
+use ahc::design::statics::static_design;
+use ahc::mechanics::DrumDrive;
+use ahc::params::{Method, Params};
+use ahc::plant::Plant;
+use ahc::scenario::simulate;
+use std::f64::consts::PI;
+
+fn still_water() -> Params {
+    let mut p = Params::default();
+    p.heave.amplitude_m = 0.0;
+    p
+}
+
+/// Model without losses: wire damping, bearing friction and drag off.
+fn lossless() -> Params {
+    let mut p = still_water();
+    p.wire.damping_time_s = 0.0;
+    p.sheave.bearing_friction = 0.0;
+    p.payload.drag_coefficient = 0.0;
+    p
+}
+
+fn offset_start(plant: &Plant, dx: f64) -> Vec<f64> {
+    let mut y = plant.equilibrium();
+    y[plant.payload_index()] += dx;
+    y
+}
+
+/// Frequency [Hz] from the mean spacing of upward zero crossings of `x − mean(x)`.
+fn frequency(t: &[f64], x: &[f64]) -> f64 {
+    let mean = x.iter().sum::<f64>() / x.len() as f64;
+    let ups: Vec<f64> = (1..x.len())
+        .filter(|&i| x[i - 1] - mean < 0.0 && x[i] - mean >= 0.0)
+        .map(|i| {
+            let (a, b) = (x[i - 1] - mean, x[i] - mean);
+            t[i - 1] + (t[i] - t[i - 1]) * (-a) / (b - a)
+        })
+        .collect();
+    assert!(ups.len() > 5, "too few oscillations");
+    (ups.len() - 1) as f64 / (ups[ups.len() - 1] - ups[0])
+}
+
+/// Source: static equilibrium (paper §3.1). Started 5 cm off equilibrium in still water, the
+/// run settles; its mean fall force over the last 10 s equals the static table's within 0.5 %,
+/// and at the end the payload and every sheave are in force balance (residual < 0.1 % of the
+/// fall force).
+#[test]
+fn settled_run_matches_static_table() {
+    for n in [3, 7] {
+        let p = still_water();
+        let plant = Plant::new(&p, n, DrumDrive::Held).unwrap();
+        let rec = simulate(&plant, &offset_start(&plant, 0.05), &p.solver, 40.0).unwrap();
+        let table = static_design(&p, n).unwrap();
+        let falls = 1..n as usize;
+        let window: Vec<_> = rec.samples.iter().filter(|s| s.t >= 30.0).collect();
+        let mean = window
+            .iter()
+            .map(|s| falls.clone().map(|j| s.wire_force[j]).sum::<f64>() / falls.len() as f64)
+            .sum::<f64>()
+            / window.len() as f64;
+        let dev = mean / table.fall_tension_n - 1.0;
+        assert!(
+            dev.abs() < 5e-3,
+            "n = {n}: mean fall {mean} vs static {} ({dev:+.2e})",
+            table.fall_tension_n
+        );
+
+        let last = rec.samples.last().unwrap();
+        let rig = &plant.rig;
+        let pull: f64 = falls.clone().map(|j| last.wire_force[j]).sum();
+        let payload_residual = pull - rig.submerged_weight();
+        assert!(
+            payload_residual.abs() < 1e-3 * table.fall_tension_n,
+            "n = {n}: payload residual {payload_residual} N"
+        );
+        for j in 1..=n as usize {
+            let (l, r) = if rig.reeving.is_crown(j) {
+                (
+                    rig.upper_tension(j - 1, last.wire_force[j - 1]),
+                    rig.upper_tension(j, last.wire_force[j]),
+                )
+            } else {
+                (last.wire_force[j - 1], last.wire_force[j])
+            };
+            assert!(
+                (l - r).abs() < 1e-3 * table.fall_tension_n,
+                "n = {n}, sheave {j}: {l} vs {r}"
+            );
+        }
+    }
+}
+
+/// Source: linear vibration theory. Lossless, drum held, 1 cm offset:
+/// - sheaves locked: each fall is its own spring, `f = √(n_f k_fall / m_c)/2π`;
+/// - sheaves free: the reeved wire is one spring of length `L = 2 L_o + n_f L_i` that the
+///   payload stretches `n_f` times, `f = √(n_f² E A / (L m_c))/2π` (the sheaves' inertia is
+///   0.1 % of the payload's, inside the 1 % tolerance).
+#[test]
+fn free_oscillation_matches_analytic_frequency() {
+    for (n, locked) in [(3, true), (7, true), (3, false), (7, false)] {
+        let mut p = lossless();
+        p.sheave.locked = locked;
+        let plant = Plant::new(&p, n, DrumDrive::Held).unwrap();
+        let rec = simulate(&plant, &offset_start(&plant, 0.01), &p.solver, 20.0).unwrap();
+        let t: Vec<f64> = rec.samples.iter().map(|s| s.t).collect();
+        let x: Vec<f64> = rec.samples.iter().map(|s| s.payload).collect();
+        let f = frequency(&t, &x);
+        let n_f = (n - 1) as f64;
+        let ea = p.wire.modulus_pa * p.wire.metallic_area_m2;
+        let stiffness = if locked {
+            n_f * ea / p.wire.fall_length_m
+        } else {
+            n_f * n_f * ea / (2.0 * p.wire.lead_length_m + n_f * p.wire.fall_length_m)
+        };
+        let expected = (stiffness / plant.rig.payload_mass).sqrt() / (2.0 * PI);
+        let dev = f / expected - 1.0;
+        assert!(
+            dev.abs() < 0.01,
+            "n = {n}, locked = {locked}: {f:.4} Hz vs {expected:.4} Hz ({dev:+.2e})"
+        );
+    }
+}
+
+/// Source: energy conservation. Lossless and without heave the model is conservative; over
+/// 100 s the total mechanical energy (kinetic + wire strain + gravity/buoyancy and wire weight
+/// potential) drifts by less than 1e-6 of the excitation energy `E(0) − E(equilibrium)`
+/// (a test of the integrator: DOPRI5 at 1e-10).
+#[test]
+fn lossless_model_conserves_energy() {
+    let mut p = lossless();
+    p.solver.method = Method::Dopri5;
+    p.solver.rel_tol = 1e-11;
+    p.solver.abs_tol = 1e-13;
+    for n in [3, 7] {
+        let plant = Plant::new(&p, n, DrumDrive::Held).unwrap();
+        let y0 = offset_start(&plant, 0.02);
+        let e_eq = plant.mechanical_energy(&plant.equilibrium());
+        let e0 = plant.mechanical_energy(&y0);
+        let excitation = e0 - e_eq;
+        assert!(excitation > 1.0, "excitation {excitation} J");
+        let mut worst: f64 = 0.0;
+        ahc::sim::run(
+            &plant,
+            ahc::sim::stepper(&p.solver).as_mut(),
+            0.0,
+            &y0,
+            100.0,
+            0.05,
+            |_, y| {
+                worst = worst.max((plant.mechanical_energy(y) - e0).abs());
+                Ok(())
+            },
+        )
+        .unwrap();
+        assert!(
+            worst / excitation < 1e-6,
+            "n = {n}: drift {:.2e} of {excitation:.1} J",
+            worst / excitation
+        );
+    }
+}
+
+/// Source: one-sided wire law (SPEC §3). Lifted 1.5 m above equilibrium (three times the falls'
+/// static stretch), the payload falls freely: the falls go slack with exactly zero force, never
+/// negative, and carry load again once it is caught.
+#[test]
+fn slack_falls_carry_nothing_and_recover() {
+    let p = still_water();
+    let plant = Plant::new(&p, 3, DrumDrive::Held).unwrap();
+    let rec = simulate(&plant, &offset_start(&plant, 1.5), &p.solver, 10.0).unwrap();
+    let fall = |s: &ahc::plant::Sample| s.wire_force[1];
+    assert!(
+        rec.samples
+            .iter()
+            .all(|s| s.wire_force.iter().all(|w| *w >= 0.0))
+    );
+    let first_slack = rec
+        .samples
+        .iter()
+        .position(|s| fall(s) == 0.0)
+        .expect("fall never went slack");
+    let recovered = rec.samples[first_slack..]
+        .iter()
+        .position(|s| fall(s) > 1e4);
+    assert!(recovered.is_some(), "fall never took load again");
+    let slack_time =
+        rec.samples.iter().filter(|s| fall(s) == 0.0).count() as f64 * p.solver.output_interval_s;
+    assert!(slack_time > 0.1, "slack for only {slack_time} s");
+}
+
+/// Source: forced vibration of a spring-mass system, `X/Z = 1/(1 − (f/f_n)²)` with the free-sheave
+/// `f_n` above. Drum held, 1 m / 0.1 Hz heave, full model with losses: payload peak-to-peak over
+/// the last 3 periods ≈ heave peak-to-peak × amplification, within 2 %.
+#[test]
+fn uncompensated_heave_is_quasi_static_amplification() {
+    for n in [3, 7, 13] {
+        let p = Params::default();
+        let (_, summary) = ahc::scenario::static_hold::run(&p, n, 100.0).unwrap();
+        let plant = Plant::new(&p, n, DrumDrive::Held).unwrap();
+        let n_f = (n - 1) as f64;
+        let ea = p.wire.modulus_pa * p.wire.metallic_area_m2;
+        let k = n_f * n_f * ea / (2.0 * p.wire.lead_length_m + n_f * p.wire.fall_length_m);
+        let f_n = (k / plant.rig.payload_mass).sqrt() / (2.0 * PI);
+        let amplification = 1.0 / (1.0 - (p.heave.frequency_hz / f_n).powi(2));
+        let ratio = summary.payload_peak_to_peak_m / summary.heave_peak_to_peak_m;
+        assert!(
+            (ratio / amplification - 1.0).abs() < 0.02,
+            "n = {n}: {ratio:.4} vs {amplification:.4}"
+        );
+        assert!(
+            summary.compensation_efficiency < 0.0,
+            "uncompensated: η = {}",
+            summary.compensation_efficiency
+        );
+        assert!((summary.heave_peak_to_peak_m - 2.0).abs() < 1e-3);
+    }
+}
