@@ -1,6 +1,10 @@
 //! `ahc`: hydro-mechanical model, simulation and design of an active heave compensated
 //! draw-works (SPEC.md; the paper in `shared/seed`). No printing, no files: front-ends do that.
 
+// Index loops mirror the equations (section j between sheaves j and j+1) and touch several
+// arrays at once; iterator chains would hide the physics.
+#![allow(clippy::needless_range_loop)]
+
 pub mod design;
 pub mod environment;
 mod error;

@@ -217,3 +217,37 @@ fn uncompensated_heave_is_quasi_static_amplification() {
         assert!((summary.heave_peak_to_peak_m - 2.0).abs() < 1e-3);
     }
 }
+
+/// Source: a tight-tolerance reference run (SDIRK3 at 1e-10, 10 ms max step). At the shipped
+/// default tolerances the payload stays within 2e-6 m of it (1e-6 of the 2 m stroke) and every
+/// wire force within 2e-5 of the static fall force (the damper term c·δ̇ amplifies velocity errors).
+#[test]
+fn default_tolerance_matches_tight_reference() {
+    for n in [3, 13] {
+        let p = Params::default();
+        let mut tight = p.clone();
+        tight.solver.rel_tol = 1e-10;
+        tight.solver.abs_tol = 1e-12;
+        tight.solver.max_step_s = 0.01;
+        let (run, _) = ahc::scenario::static_hold::run(&p, n, 100.0).unwrap();
+        let (reference, _) = ahc::scenario::static_hold::run(&tight, n, 100.0).unwrap();
+        let w = static_design(&p, n).unwrap().fall_tension_n;
+        let (mut ex, mut ew): (f64, f64) = (0.0, 0.0);
+        for (a, b) in run.samples.iter().zip(&reference.samples) {
+            ex = ex.max((a.payload - b.payload).abs());
+            for (fa, fb) in a.wire_force.iter().zip(&b.wire_force) {
+                ew = ew.max((fa - fb).abs());
+            }
+        }
+        eprintln!(
+            "n = {n}: payload error {ex:.2e} m, wire force error {:.2e} of W",
+            ew / w
+        );
+        assert!(ex < 2e-6, "n = {n}: payload error {ex:.2e} m");
+        assert!(
+            ew / w < 2e-5,
+            "n = {n}: wire force error {:.2e} of W",
+            ew / w
+        );
+    }
+}

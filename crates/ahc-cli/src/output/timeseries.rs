@@ -31,5 +31,5 @@ pub fn timeseries_csv(samples: &[Sample], payload_ref: impl Fn(f64) -> f64) -> R
         row.extend([s.drum_torque, s.seabed_force, s.slip_margin]);
         w.write_record(row.iter().map(|v| v.to_string()))?;
     }
-    Ok(w.into_inner().map_err(|e| anyhow::anyhow!("csv: {e}"))?)
+    w.into_inner().map_err(|e| anyhow::anyhow!("csv: {e}"))
 }

@@ -139,6 +139,17 @@ impl Rig {
             gravity: g,
             slip_ratio: (p.slip.wire_sheave_friction * p.slip.wrap_angle_rad).exp(),
         };
+        if rig.submerged_weight() <= 0.0 {
+            return Err(Error::invalid(
+                "payload.volume_m3",
+                p.payload.volume_m3,
+                format!(
+                    "small enough for the payload to sink (buoyancy {:.0} N must stay below the weight {:.0} N)",
+                    rig.buoyancy,
+                    rig.payload_mass * g
+                ),
+            ));
+        }
         let springs = rig.static_spring_forces()?;
         rig.prestretch = springs
             .iter()

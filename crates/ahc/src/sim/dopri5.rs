@@ -3,7 +3,7 @@
 //! its step is bounded by stability, which is why it is not the default (see README).
 
 use super::norm::{next_step, wrms};
-use super::{OdeSystem, SolverStats, Stepper, check_finite, hermite};
+use super::{Knot, OdeSystem, SolverStats, Stepper, check_finite, hermite};
 use crate::{Error, Result};
 
 const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
@@ -166,16 +166,17 @@ impl Stepper for Dopri5 {
     }
 
     fn interpolate(&self, t: f64, out: &mut [f64]) {
-        hermite(
-            self.t_prev,
-            &self.y_prev,
-            &self.f_prev,
-            self.t,
-            &self.y,
-            &self.k[0],
-            t,
-            out,
-        );
+        let a = Knot {
+            t: self.t_prev,
+            y: &self.y_prev,
+            f: &self.f_prev,
+        };
+        let b = Knot {
+            t: self.t,
+            y: &self.y,
+            f: &self.k[0],
+        };
+        hermite(a, b, t, out);
     }
 
     fn restart(&mut self, sys: &dyn OdeSystem) {

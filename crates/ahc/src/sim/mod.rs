@@ -70,30 +70,28 @@ pub fn stepper(settings: &Solver) -> Box<dyn Stepper> {
     }
 }
 
+/// An accepted point of a run: time, state and derivative.
+pub(crate) struct Knot<'a> {
+    pub t: f64,
+    pub y: &'a [f64],
+    pub f: &'a [f64],
+}
+
 /// Cubic Hermite interpolation between two accepted points, `θ = (t − t0)/h` (third order,
 /// enough for output sampling of a method whose local error is controlled).
-pub(crate) fn hermite(
-    t0: f64,
-    y0: &[f64],
-    f0: &[f64],
-    t1: f64,
-    y1: &[f64],
-    f1: &[f64],
-    t: f64,
-    out: &mut [f64],
-) {
-    let h = t1 - t0;
+pub(crate) fn hermite(a: Knot, b: Knot, t: f64, out: &mut [f64]) {
+    let h = b.t - a.t;
     if h <= 0.0 {
-        out.copy_from_slice(y1);
+        out.copy_from_slice(b.y);
         return;
     }
-    let s = ((t - t0) / h).clamp(0.0, 1.0);
+    let s = ((t - a.t) / h).clamp(0.0, 1.0);
     let h00 = (1.0 + 2.0 * s) * (1.0 - s) * (1.0 - s);
     let h10 = s * (1.0 - s) * (1.0 - s);
     let h01 = s * s * (3.0 - 2.0 * s);
     let h11 = s * s * (s - 1.0);
-    for i in 0..out.len() {
-        out[i] = h00 * y0[i] + h * h10 * f0[i] + h01 * y1[i] + h * h11 * f1[i];
+    for (i, o) in out.iter_mut().enumerate() {
+        *o = h00 * a.y[i] + h * h10 * a.f[i] + h01 * b.y[i] + h * h11 * b.f[i];
     }
 }
 

@@ -8,14 +8,14 @@
 //! ```
 //!
 //! Every stage is implicit with the same diagonal `γ`, so one LU of `I − γhJ` serves the step and
-//! each stage damps stiff components (an explicit first stage, as in TR-BDF2, lets the friction
-//! law's steep zone ring; measured in the README). The error estimate is the difference to the
+//! each stage damps stiff components; third order takes fewer steps than TR-BDF2's second at the
+//! same tolerance (README "Integrator"). The error estimate is the difference to the
 //! second-order solution that stages 1 and 2 give at `t + h`, `e = γh (F1 − 2F2 + F3)`, filtered
 //! through `(I − γhJ)⁻¹` so stiff components do not inflate it. The Jacobian (finite
 //! differences) is kept across steps until Newton says it no longer fits.
 
 use super::norm::{next_step, wrms};
-use super::{OdeSystem, SolverStats, Stepper, check_finite, hermite};
+use super::{Knot, OdeSystem, SolverStats, Stepper, check_finite, hermite};
 use crate::{Error, Result};
 use nalgebra::{DMatrix, DVector, Dyn, LU};
 
@@ -363,16 +363,17 @@ impl Stepper for Sdirk3 {
     }
 
     fn interpolate(&self, t: f64, out: &mut [f64]) {
-        hermite(
-            self.t_prev,
-            &self.y_prev,
-            &self.f_prev,
-            self.t,
-            &self.y,
-            &self.f,
-            t,
-            out,
-        );
+        let a = Knot {
+            t: self.t_prev,
+            y: &self.y_prev,
+            f: &self.f_prev,
+        };
+        let b = Knot {
+            t: self.t,
+            y: &self.y,
+            f: &self.f,
+        };
+        hermite(a, b, t, out);
     }
 
     fn restart(&mut self, sys: &dyn OdeSystem) {

@@ -1,0 +1,231 @@
+//! The `ahc` binary as a user drives it: exit codes, messages, files (DESIGN.md CLI contract).
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn ahc(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_ahc"))
+        .args(args)
+        .output()
+        .expect("run ahc")
+}
+
+fn temp_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("ahc-cli-test-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Each invalid config is a different mistake; each must exit 2, name the key (and, for
+/// ranges, the allowed values) and never panic.
+#[test]
+fn invalid_configs_exit_2_and_name_the_key() {
+    let cases: &[(&str, &str, &[&str])] = &[
+        (
+            "negative mass",
+            "[payload]\nmass_kg = -5.0\n",
+            &["payload.mass_kg", "-5", "0 < value"],
+        ),
+        (
+            "even sheaves",
+            "[rig]\nsheaves = 4\n",
+            &["rig.sheaves", "4", "odd integer"],
+        ),
+        (
+            "zero modulus",
+            "[wire]\nmodulus_pa = 0.0\n",
+            &["wire.modulus_pa", "0 < value"],
+        ),
+        (
+            "misspelled key",
+            "[payload]\nmas_kg = 1.0\n",
+            &["payload.mas_kg", "did you mean `payload.mass_kg`"],
+        ),
+        (
+            "unknown section",
+            "[payloud]\nmass_kg = 1.0\n",
+            &["payloud", "did you mean `payload`"],
+        ),
+        (
+            "wrong type",
+            "[payload]\nmass_kg = \"heavy\"\n",
+            &["payload.mass_kg", "expected float", "found string"],
+        ),
+        (
+            "bool as number",
+            "[sheave]\nlocked = 1\n",
+            &["sheave.locked", "expected boolean"],
+        ),
+        (
+            "bad method",
+            "[solver]\nmethod = \"euler\"\n",
+            &["solver.method", "sdirk3"],
+        ),
+        (
+            "bore wider than sheave",
+            "[sheave]\nbore_diameter_m = 0.6\n",
+            &["sheave.bore_diameter_m", "outer_diameter_m"],
+        ),
+        (
+            "floating payload",
+            "[payload]\nvolume_m3 = 20.0\n",
+            &["payload.volume_m3", "sink"],
+        ),
+        (
+            "friction above 1",
+            "[sheave]\nbearing_friction = 1.5\n",
+            &["sheave.bearing_friction", "1.5"],
+        ),
+        (
+            "positive seabed",
+            "[seabed]\nposition_m = 3.0\n",
+            &["seabed.position_m", "<= 0"],
+        ),
+        ("syntax", "[payload\nmass_kg = 1\n", &["not valid TOML"]),
+        (
+            "sheaves too many",
+            "[rig]\nsheaves = 101\n",
+            &["rig.sheaves", "3..=41"],
+        ),
+    ];
+    let dir = temp_dir("bad");
+    for (name, text, needles) in cases {
+        let path = dir.join(format!("{}.toml", name.replace(' ', "_")));
+        std::fs::write(&path, text).unwrap();
+        for cmd in [
+            &["static"][..],
+            &["simulate", "--scenario", "static-hold", "--duration", "1"][..],
+        ] {
+            let mut args = cmd.to_vec();
+            args.extend([
+                "--config",
+                path.to_str().unwrap(),
+                "--out",
+                dir.to_str().unwrap(),
+            ]);
+            if cmd[0] == "static" {
+                args.truncate(args.len() - 2);
+            }
+            let o = ahc(&args);
+            let err = stderr(&o);
+            assert_eq!(o.status.code(), Some(2), "{name}: {err}");
+            assert!(!err.contains("panicked"), "{name}: {err}");
+            for n in *needles {
+                assert!(err.contains(n), "{name}: `{n}` missing in: {err}");
+            }
+        }
+    }
+}
+
+#[test]
+fn bad_flags_exit_2() {
+    for args in [
+        &["static", "--sheaves", "4"][..],
+        &["static", "--sheaves", "3..12"],
+        &["simulate", "--scenario", "static-hold", "--sheaves", "3,5"],
+        &["simulate", "--scenario", "static-hold", "--duration", "-1"],
+        &["simulate", "--scenario", "nonsense"],
+        &["static", "--config", "/nonexistent/ahc.toml"],
+    ] {
+        let o = ahc(args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        assert!(!stderr(&o).contains("panicked"));
+    }
+}
+
+/// `--json` prints exactly one JSON document with the keys for every configuration.
+#[test]
+fn static_json_has_every_configuration() {
+    let o = ahc(&["static", "--sheaves", "3..13", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let doc: serde_json::Value = serde_json::from_slice(&o.stdout).expect("one JSON document");
+    let configs = doc["configurations"].as_array().unwrap();
+    assert_eq!(configs.len(), 6);
+    for (c, n) in configs.iter().zip([3, 5, 7, 9, 11, 13]) {
+        assert_eq!(c["sheaves"], n);
+        assert_eq!(c["falls"], n - 1);
+        for key in [
+            "fall_tension_n",
+            "lead_tension_n",
+            "drum_torque_nm",
+            "slip_limit_n",
+            "slip_margin",
+            "d_over_d",
+            "wire_safety_factor",
+        ] {
+            assert!(c[key].as_f64().is_some_and(f64::is_finite), "{key} of {n}");
+        }
+    }
+}
+
+/// `init` writes a config that loads back to the same results as no config at all.
+#[test]
+fn init_round_trips_through_static() {
+    let dir = temp_dir("init");
+    let file = dir.join("ahc.toml");
+    assert!(ahc(&["init", file.to_str().unwrap()]).status.success());
+    let text = std::fs::read_to_string(&file).unwrap();
+    assert!(text.contains("# payload mass m_pl [kg]"));
+    assert_eq!(
+        ahc(&["init", file.to_str().unwrap()]).status.code(),
+        Some(2),
+        "refuses to overwrite"
+    );
+    let with = ahc(&["static", "--json", "--config", file.to_str().unwrap()]);
+    let without = ahc(&["static", "--json"]);
+    assert_eq!(with.stdout, without.stdout);
+}
+
+/// static-hold writes the CSV (DESIGN.md columns, `t_s` first, no NaN) and the summary.
+#[test]
+fn static_hold_writes_csv_and_summary() {
+    let dir = temp_dir("hold");
+    let o = ahc(&[
+        "simulate",
+        "--scenario",
+        "static-hold",
+        "--sheaves",
+        "3",
+        "--duration",
+        "20",
+        "--out",
+        dir.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let summary: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let csv = std::fs::read_to_string(dir.join("timeseries.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    assert_eq!(header[0], "t_s");
+    for col in [
+        "heave_m",
+        "payload_m",
+        "payload_ref_m",
+        "wire_force_0_n",
+        "wire_force_3_n",
+        "drum_torque_nm",
+        "seabed_force_n",
+    ] {
+        assert!(header.contains(&col), "{col}");
+    }
+    assert_eq!(csv.lines().count(), 1 + 2001, "header + 20 s at 10 ms");
+    assert!(!csv.to_lowercase().contains("nan") && !csv.contains("inf"));
+    let file: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(file, summary);
+    for key in [
+        "steps",
+        "rhs_evaluations",
+        "wall_time_s",
+        "real_time_factor",
+    ] {
+        assert!(summary["solver"][key].is_number(), "{key}");
+    }
+    assert_eq!(summary["wire_force_n"].as_array().unwrap().len(), 4);
+    assert_eq!(summary["requirements"]["min_wire_force_n"]["pass"], true);
+}
