@@ -7,6 +7,7 @@
 
 pub mod design;
 pub mod environment;
+pub mod hydraulics;
 mod error;
 pub mod mechanics;
 pub mod params;

@@ -1,20 +1,56 @@
 //! The assembled system: the one place that knows the state layout.
 //!
-//! State `y = [s_0 … s_n, x, ṡ_0 … ṡ_n, ẋ]`: wire-transport coordinates of drum (`s_0 = r φ`)
-//! and sheaves (SPEC §2), payload position, then their rates.
+//! State `y = [s_0 … s_n, x, ṡ_0 … ṡ_n, ẋ, (p_A, p_B, y_v, ẏ_v, p_s)]`: wire-transport coordinates
+//! of drum (`s_0 = r φ`) and sheaves (SPEC §2), payload position, their rates, and — with the
+//! hydraulic drive — the motor chamber pressures, the valve spool and the supply pressure.
 
-use crate::Result;
 use crate::environment::heave::Sinusoid;
-use crate::mechanics::{DrumDrive, Rig};
+use crate::hydraulics::Drive;
+use crate::mechanics::Rig;
 use crate::params::Params;
 use crate::sim::OdeSystem;
+use crate::Result;
+use std::cell::Cell;
 
-/// Mechanical plant of one design driven by rig heave and a drum drive.
+/// How the drum moves.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum DrumDrive {
+    /// Held still (brake on): the uncompensated reference.
+    Held,
+    /// Driven by a torque at the drum shaft [N m].
+    Torque(f64),
+    /// Driven through the gearbox by the valve-controlled motor; the valve command is the
+    /// plant's held input [`Plant::set_command`].
+    Hydraulic(Drive),
+}
+
+/// Hydro-mechanical plant of one design driven by rig heave and a drum drive.
 #[derive(Debug, Clone)]
 pub struct Plant {
     pub rig: Rig,
     pub heave: Sinusoid,
     pub drive: DrumDrive,
+    /// Valve command u ∈ [−1, 1], held between controller samples.
+    command: Cell<f64>,
+}
+
+/// Hydraulic quantities of one instant (SI).
+#[derive(Debug, Clone, PartialEq)]
+pub struct HydraulicSample {
+    pub pressure_a: f64,
+    pub pressure_b: f64,
+    pub supply_pressure: f64,
+    pub valve_command: f64,
+    pub valve_stroke: f64,
+    pub flow_a: f64,
+    pub flow_b: f64,
+    pub hpu_flow: f64,
+    pub hpu_power: f64,
+    pub relief_flow: f64,
+    pub motor_speed: f64,
+    pub motor_torque: f64,
+    /// A chamber is inside the cavitation zone (its bulk modulus is fading).
+    pub cavitating: bool,
 }
 
 /// Recorded quantities of one instant (SI).
@@ -30,6 +66,14 @@ pub struct Sample {
     pub seabed_force: f64,
     /// Smallest Eytelwein margin `T_low e^{μβ} / T_high` over all sheaves (≥ 1: no slip).
     pub slip_margin: f64,
+    pub hydraulic: Option<HydraulicSample>,
+}
+
+/// Everything the equations of one instant produce.
+struct Evaluation {
+    forces: crate::mechanics::rig::Forces,
+    drum_torque: f64,
+    hydraulic: Option<(HydraulicSample, [f64; 5])>,
 }
 
 impl Plant {
@@ -38,7 +82,18 @@ impl Plant {
             rig: Rig::new(p, sheaves)?,
             heave: Sinusoid::new(&p.heave),
             drive,
+            command: Cell::new(0.0),
         })
+    }
+
+    /// Plant with the hydraulic drive of `p`.
+    pub fn hydraulic(p: &Params, sheaves: u32) -> Result<Plant> {
+        Plant::new(p, sheaves, DrumDrive::Hydraulic(Drive::new(p)))
+    }
+
+    /// Set the held valve command (clamped to ±1 by the valve).
+    pub fn set_command(&self, u: f64) {
+        self.command.set(u);
     }
 
     /// Number of position coordinates: drum, n sheaves, payload.
@@ -51,9 +106,26 @@ impl Plant {
         self.rig.reeving.sheaves + 1
     }
 
-    /// The static equilibrium (SPEC §3: no slack transient at the start).
+    /// Index of the first hydraulic state (p_A), if the drive is hydraulic.
+    pub fn hydraulic_index(&self) -> Option<usize> {
+        matches!(self.drive, DrumDrive::Hydraulic(_)).then(|| 2 * self.dof())
+    }
+
+    /// Drum wire speed `ṡ_0` [m/s] in state `y`.
+    pub fn drum_speed(&self, y: &[f64]) -> f64 {
+        y[self.dof()]
+    }
+
+    /// The static equilibrium at rest (SPEC §3: no slack transient at the start). With the
+    /// hydraulic drive the chambers hold the drum torque around mid-pressure, spool centred.
     pub fn equilibrium(&self) -> Vec<f64> {
-        vec![0.0; 2 * self.dof()]
+        let mut y = vec![0.0; 2 * self.dof()];
+        if let DrumDrive::Hydraulic(d) = &self.drive {
+            let dp = d.holding_pressure_difference(self.holding_torque());
+            let mid = 0.5 * (d.hpu.set_pressure + d.hpu.tank_pressure);
+            y.extend([mid + 0.5 * dp, mid - 0.5 * dp, 0.0, 0.0, d.hpu.set_pressure]);
+        }
+        y
     }
 
     /// Where runs start: the static equilibrium, with the hanging payload already moving at the
@@ -67,9 +139,17 @@ impl Plant {
     }
 
     /// Drum torque that holds the equilibrium: `r_drum · T_0(at drum)`.
-    pub fn holding_torque(&self) -> Result<f64> {
-        let w0 = self.rig.static_spring_forces()?[0];
-        Ok(self.rig.drum_radius * self.rig.lower_tension(0, w0))
+    pub fn holding_torque(&self) -> f64 {
+        let w0 = self.rig.prestretch[0] * self.rig.stiffness[0];
+        self.rig.drum_radius * self.rig.lower_tension(0, w0)
+    }
+
+    /// Drum inertia including the reflected motor and gearbox, `I_drum + i_g² (J_m + J_gi)`.
+    pub fn drum_inertia(&self) -> f64 {
+        match &self.drive {
+            DrumDrive::Hydraulic(d) => self.rig.drum_inertia + d.gearbox.reflected_inertia(d.motor.inertia),
+            _ => self.rig.drum_inertia,
+        }
     }
 
     fn split<'a>(&self, y: &'a [f64]) -> (&'a [f64], f64, &'a [f64], f64) {
@@ -77,31 +157,80 @@ impl Plant {
         (&y[..m - 1], y[m - 1], &y[m..2 * m - 1], y[2 * m - 1])
     }
 
-    /// What a recorder stores at `(t, y)`.
-    pub fn sample(&self, t: f64, y: &[f64]) -> Sample {
+    fn evaluate(&self, t: f64, y: &[f64]) -> Evaluation {
         let (s, x, v, xd) = self.split(y);
         let (z, zd, _) = self.heave.at(t);
-        let f = self.rig.forces(s, v, x, xd, z, zd);
+        let forces = self.rig.forces(s, v, x, xd, z, zd);
+        let (drum_torque, hydraulic) = match &self.drive {
+            DrumDrive::Held => (0.0, None),
+            DrumDrive::Torque(tau) => (*tau, None),
+            DrumDrive::Hydraulic(d) => {
+                let h = 2 * self.dof();
+                let (p_a, p_b, spool, spool_rate, p_s) = (y[h], y[h + 1], y[h + 2], y[h + 3], y[h + 4]);
+                let omega = d.gearbox.ratio * v[0] / self.rig.drum_radius;
+                let u = self.command.get();
+                let q = d.valve.flows(spool, p_s, d.hpu.tank_pressure, p_a, p_b);
+                let chambers = d.motor.chamber_rates(q.a, q.b, p_a, p_b, omega);
+                let beta_supply = d.motor.bulk_modulus_at(p_s);
+                let rates = [
+                    chambers.p_a,
+                    chambers.p_b,
+                    spool_rate,
+                    d.valve.spool_accel(u, spool, spool_rate),
+                    d.hpu.supply_rate(p_s, q.supply, beta_supply),
+                ];
+                let motor_torque = d.motor.torque(p_a, p_b, omega);
+                let zone = d.motor.vapour_pressure + d.motor.cavitation_zone;
+                let sample = HydraulicSample {
+                    pressure_a: p_a,
+                    pressure_b: p_b,
+                    supply_pressure: p_s,
+                    valve_command: u,
+                    valve_stroke: spool,
+                    flow_a: q.a,
+                    flow_b: q.b,
+                    hpu_flow: d.hpu.pump_flow(p_s),
+                    hpu_power: d.hpu.power(p_s),
+                    relief_flow: chambers.relief_flow,
+                    motor_speed: omega,
+                    motor_torque,
+                    cavitating: p_a < zone || p_b < zone,
+                };
+                (d.gearbox.output_torque(motor_torque), Some((sample, rates)))
+            }
+        };
+        Evaluation {
+            forces,
+            drum_torque,
+            hydraulic,
+        }
+    }
+
+    /// What a recorder stores at `(t, y)`.
+    pub fn sample(&self, t: f64, y: &[f64]) -> Sample {
+        let (_, x, _, xd) = self.split(y);
+        let e = self.evaluate(t, y);
+        let f = &e.forces;
         let n = self.rig.reeving.sheaves;
         let slip_margin = (1..=n)
             .map(|j| {
                 let (lo, hi) = (f.left[j].min(f.right[j]), f.left[j].max(f.right[j]));
-                if hi > 0.0 {
-                    lo * self.rig.slip_ratio / hi
-                } else {
-                    self.rig.slip_ratio
-                }
+                if hi > 0.0 { lo * self.rig.slip_ratio / hi } else { self.rig.slip_ratio }
             })
             .fold(f64::INFINITY, f64::min);
         Sample {
             t,
-            heave: z,
+            heave: self.heave.at(t).0,
             payload: x,
             payload_velocity: xd,
             wire_force: f.spring[..=n].to_vec(),
-            drum_torque: self.rig.drum_radius * f.drum_tension,
+            drum_torque: match self.drive {
+                DrumDrive::Held => self.rig.drum_radius * f.drum_tension,
+                _ => e.drum_torque,
+            },
             seabed_force: f.seabed,
             slip_margin,
+            hydraulic: e.hydraulic.map(|(h, _)| h),
         }
     }
 
@@ -113,17 +242,13 @@ impl Plant {
         let n = rig.reeving.sheaves;
         let kinetic = 0.5 * rig.payload_mass * xd * xd
             + 0.5 * rig.sheave_mass_equiv * v[1..=n].iter().map(|u| u * u).sum::<f64>()
-            + 0.5 * rig.drum_inertia / rig.drum_radius.powi(2) * v[0] * v[0];
+            + 0.5 * self.drum_inertia() / rig.drum_radius.powi(2) * v[0] * v[0];
         let strain: f64 = (0..=n)
             .map(|j| {
                 let s_next = if j < n { s[j + 1] } else { 0.0 };
                 let g = if rig.reeving.is_fall(j) { 1.0 } else { 0.0 };
                 let d = rig.prestretch[j] + s[j] - s_next - g * x;
-                if d > 0.0 {
-                    0.5 * rig.stiffness[j] * d * d
-                } else {
-                    0.0
-                }
+                if d > 0.0 { 0.5 * rig.stiffness[j] * d * d } else { 0.0 }
             })
             .sum();
         // Crown sheaves carry the constant half-weights of their two sections.
@@ -137,22 +262,22 @@ impl Plant {
 
 impl OdeSystem for Plant {
     fn dim(&self) -> usize {
-        2 * self.dof()
+        2 * self.dof() + if self.hydraulic_index().is_some() { 5 } else { 0 }
     }
 
-    /// Equations of motion (SPEC §3): payload eq 1, sheaves `(I/r²) s̈ = T_l − T_r − F_f`,
-    /// drum `(J/r²) s̈_0 = τ/r − T_0(at drum)` (eq 31).
+    /// Equations of motion (SPEC §3, §4): payload eq 1, sheaves `(I/r²) s̈ = T_l − T_r − F_f`,
+    /// drum `(J_tot/r²) s̈_0 = τ/r − T_0(at drum)` (eq 31) with `τ = i_g η_g τ_m` under the
+    /// hydraulic drive, whose chamber, spool and supply equations follow the mechanics.
     fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
         let m = self.dof();
-        let (s, x, v, xd) = self.split(y);
-        let (z, zd, _) = self.heave.at(t);
+        let e = self.evaluate(t, y);
+        let f = &e.forces;
         let rig = &self.rig;
-        let f = rig.forces(s, v, x, xd, z, zd);
-        dy[..m].copy_from_slice(&y[m..]);
+        dy[..m].copy_from_slice(&y[m..2 * m]);
         let r = rig.drum_radius;
         dy[m] = match self.drive {
             DrumDrive::Held => 0.0,
-            DrumDrive::Torque(tau) => (tau / r - f.drum_tension) / (rig.drum_inertia / (r * r)),
+            _ => (e.drum_torque / r - f.drum_tension) / (self.drum_inertia() / (r * r)),
         };
         for j in 1..=rig.reeving.sheaves {
             dy[m + j] = if rig.sheaves_locked {
@@ -162,5 +287,8 @@ impl OdeSystem for Plant {
             };
         }
         dy[2 * m - 1] = f.payload_accel;
+        if let Some((_, rates)) = e.hydraulic {
+            dy[2 * m..2 * m + 5].copy_from_slice(&rates);
+        }
     }
 }

@@ -1,9 +1,8 @@
 //! Physics checks of the mechanical model (SPEC §3), each against an analytic result.
 
 use ahc::design::statics::static_design;
-use ahc::mechanics::DrumDrive;
 use ahc::params::{Method, Params};
-use ahc::plant::Plant;
+use ahc::plant::{DrumDrive, Plant};
 use ahc::scenario::simulate;
 use std::f64::consts::PI;
 
@@ -144,6 +143,7 @@ fn lossless_model_conserves_energy() {
         ahc::sim::run(
             &plant,
             ahc::sim::stepper(&p.solver).as_mut(),
+            &mut ahc::sim::NoEvents,
             0.0,
             &y0,
             100.0,

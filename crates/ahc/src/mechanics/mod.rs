@@ -4,9 +4,9 @@
 pub mod drum;
 pub mod payload;
 pub mod reeving;
-mod rig;
+pub mod rig;
 pub mod sheave;
 pub mod wire;
 
 pub use reeving::Reeving;
-pub use rig::{DrumDrive, Rig};
+pub use rig::Rig;

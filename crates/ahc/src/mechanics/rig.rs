@@ -8,15 +8,6 @@ use crate::{Error, Result};
 /// Largest sheave count the fixed-size work arrays hold (the config allows up to 41).
 pub const MAX_SECTIONS: usize = 42;
 
-/// How the drum moves.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum DrumDrive {
-    /// Held still (brake on): the uncompensated reference.
-    Held,
-    /// Driven by a torque at the drum shaft [N m] (the hydraulic drive plugs in here).
-    Torque(f64),
-}
-
 /// Constants of the mechanical model of one design, SI.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Rig {

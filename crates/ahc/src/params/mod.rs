@@ -23,7 +23,86 @@ pub struct Params {
     pub environment: Environment,
     pub heave: Heave,
     pub slip: Slip,
+    pub hpu: Hpu,
+    pub valve: Valve,
+    pub motor: Motor,
+    pub gearbox: Gearbox,
+    pub lowering: Lowering,
+    pub sizing: Sizing,
     pub solver: Solver,
+}
+
+/// Hydraulic power units (paper Table 2, SPEC §4): pressure-compensated pumps on a supply line.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Hpu {
+    pub count: u32,
+    pub supply_pressure_bar: f64,
+    pub tank_pressure_bar: f64,
+    /// Largest flow of one unit; 0 = unlimited.
+    pub max_flow_l_min: f64,
+    pub compensator_droop_bar: f64,
+    pub line_volume_l: f64,
+}
+
+/// Servo valves: `count` identical critically lapped 4/3 valves in parallel (SPEC §4).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Valve {
+    pub count: u32,
+    pub nominal_flow_l_min: f64,
+    pub nominal_pressure_drop_bar: f64,
+    pub natural_frequency_hz: f64,
+    pub damping_ratio: f64,
+    pub regularization_bar: f64,
+}
+
+/// Hydraulic motor with its two chambers and hoses (SPEC §4).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Motor {
+    pub displacement_cm3: f64,
+    pub hydromechanical_efficiency: f64,
+    pub volumetric_efficiency: f64,
+    pub max_speed_rpm: f64,
+    pub external_leakage_share: f64,
+    pub viscous_friction_nm_s_rad: f64,
+    pub inertia_kg_m2: f64,
+    pub chamber_volume_l: f64,
+    pub bulk_modulus_bar: f64,
+    pub relief_pressure_bar: f64,
+    pub relief_gain_l_min_bar: f64,
+    pub vapour_pressure_bar: f64,
+    pub cavitation_zone_bar: f64,
+}
+
+/// Gearbox between motor and drum (paper Table 2).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Gearbox {
+    pub ratio: f64,
+    pub efficiency: f64,
+    pub input_inertia_kg_m2: f64,
+}
+
+/// Load case 2 lowering profile limits (used for sizing now, for the controller later).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Lowering {
+    pub max_speed_m_s: f64,
+    pub max_accel_m_s2: f64,
+}
+
+/// Hydraulic sizing rules (paper §4.1).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Sizing {
+    pub motor_pressure_drop_bar: f64,
+    pub valve_pressure_drop_bar: f64,
+    pub pressure_margin_bar: f64,
+    pub life_h: f64,
+    pub displacement_tolerance: f64,
+    pub max_valves: u32,
 }
 
 /// Reeving choice.
@@ -253,6 +332,84 @@ impl Default for Slip {
     }
 }
 
+impl Default for Hpu {
+    fn default() -> Self {
+        Hpu {
+            count: 2,
+            supply_pressure_bar: 260.0,
+            tank_pressure_bar: 1.0,
+            max_flow_l_min: 0.0,
+            compensator_droop_bar: 5.0,
+            line_volume_l: 10.0,
+        }
+    }
+}
+
+impl Default for Valve {
+    fn default() -> Self {
+        Valve {
+            count: 2,
+            nominal_flow_l_min: 200.0,
+            nominal_pressure_drop_bar: 70.0,
+            natural_frequency_hz: 40.0,
+            damping_ratio: 0.7,
+            regularization_bar: 1.0,
+        }
+    }
+}
+
+impl Default for Motor {
+    fn default() -> Self {
+        Motor {
+            displacement_cm3: 250.0,
+            hydromechanical_efficiency: 0.92,
+            volumetric_efficiency: 0.95,
+            max_speed_rpm: 2500.0,
+            external_leakage_share: 0.0,
+            viscous_friction_nm_s_rad: 0.0,
+            inertia_kg_m2: 0.061,
+            chamber_volume_l: 1.5,
+            bulk_modulus_bar: 10_000.0,
+            relief_pressure_bar: 280.0,
+            relief_gain_l_min_bar: 40.0,
+            vapour_pressure_bar: 0.1,
+            cavitation_zone_bar: 0.5,
+        }
+    }
+}
+
+impl Default for Gearbox {
+    fn default() -> Self {
+        Gearbox {
+            ratio: 23.2,
+            efficiency: 0.95,
+            input_inertia_kg_m2: 0.0,
+        }
+    }
+}
+
+impl Default for Lowering {
+    fn default() -> Self {
+        Lowering {
+            max_speed_m_s: 0.75,
+            max_accel_m_s2: 0.5,
+        }
+    }
+}
+
+impl Default for Sizing {
+    fn default() -> Self {
+        Sizing {
+            motor_pressure_drop_bar: 150.0,
+            valve_pressure_drop_bar: 70.0,
+            pressure_margin_bar: 40.0,
+            life_h: 500.0,
+            displacement_tolerance: 0.02,
+            max_valves: 4,
+        }
+    }
+}
+
 impl Default for Solver {
     fn default() -> Self {
         Solver {
@@ -292,6 +449,27 @@ impl Params {
                 "drum.end_disk_diameter_m",
                 self.drum.end_disk_diameter_m,
                 format!(">= drum.diameter_m = {}", self.drum.diameter_m),
+            ));
+        }
+        if self.motor.relief_pressure_bar <= self.hpu.tank_pressure_bar {
+            return Err(Error::invalid(
+                "motor.relief_pressure_bar",
+                self.motor.relief_pressure_bar,
+                format!("> hpu.tank_pressure_bar = {}", self.hpu.tank_pressure_bar),
+            ));
+        }
+        if self.hpu.supply_pressure_bar <= self.hpu.tank_pressure_bar {
+            return Err(Error::invalid(
+                "hpu.supply_pressure_bar",
+                self.hpu.supply_pressure_bar,
+                format!("> hpu.tank_pressure_bar = {}", self.hpu.tank_pressure_bar),
+            ));
+        }
+        if self.motor.vapour_pressure_bar >= self.hpu.tank_pressure_bar {
+            return Err(Error::invalid(
+                "motor.vapour_pressure_bar",
+                self.motor.vapour_pressure_bar,
+                format!("< hpu.tank_pressure_bar = {}", self.hpu.tank_pressure_bar),
             ));
         }
         if self.solver.output_interval_s < self.solver.fixed_step_s

@@ -11,6 +11,8 @@ pub enum Rule {
     Real { min: f64, max: f64, open_min: bool },
     /// An odd integer in `[min, max]`.
     OddInt { min: i64, max: i64 },
+    /// An integer in `[min, max]`.
+    Int { min: i64, max: i64 },
     /// `true` or `false`.
     Bool,
     /// One of the listed strings.
@@ -44,6 +46,7 @@ impl Rule {
             } => format!("{min} < value <= {max}"),
             Rule::Real { min, max, .. } => format!("{min} <= value <= {max}"),
             Rule::OddInt { min, max } => format!("odd integer {min}..={max}"),
+            Rule::Int { min, max } => format!("integer {min}..={max}"),
             Rule::Bool => "true or false".into(),
             Rule::Choice(c) => format!("one of {}", c.join(", ")),
         }
@@ -61,6 +64,7 @@ impl Rule {
             (Rule::OddInt { min, max }, Value::Integer(i)) => {
                 i % 2 != 0 && (*min..=*max).contains(i)
             }
+            (Rule::Int { min, max }, Value::Integer(i)) => (*min..=*max).contains(i),
             (Rule::Bool, Value::Boolean(_)) => true,
             (Rule::Choice(c), Value::String(s)) => c.contains(&s.as_str()),
             _ => false,
@@ -110,7 +114,8 @@ const fn doc(key: &'static str, meaning: &'static str, source: &'static str, rul
     }
 }
 
-/// Every config key, in file order.
+/// Every config key, in file order (one line per key: a table, not code).
+#[rustfmt::skip]
 pub const SCHEMA: &[KeyDoc] = &[
     doc(
         "rig.sheaves",
@@ -340,6 +345,42 @@ pub const SCHEMA: &[KeyDoc] = &[
         "paper §3.1",
         closed(0.0, 200.0),
     ),
+    doc("hpu.count", "number of hydraulic power units in parallel", "paper Table 2", Rule::Int { min: 1, max: 20 }),
+    doc("hpu.supply_pressure_bar", "supply pressure setting p_s [bar]", "paper §4.1.5: 150 + 70 + 40", positive(1000.0)),
+    doc("hpu.tank_pressure_bar", "tank (return) pressure p_T, absolute [bar]", "SPEC §4 (assumed)", positive(50.0)),
+    doc("hpu.max_flow_l_min", "largest flow of one unit [l/min]; 0 = unlimited", "catalogue; 0 = ideal source", closed(0.0, 1e5)),
+    doc("hpu.compensator_droop_bar", "pressure-compensator droop at full flow [bar]", "assumed: a stiff compensator", positive(100.0)),
+    doc("hpu.line_volume_l", "supply line and accumulator oil volume [l]", "assumed", positive(1e4)),
+    doc("valve.count", "servo valves in parallel, all driven by the same command n_sv", "paper Table 2", Rule::Int { min: 1, max: 20 }),
+    doc("valve.nominal_flow_l_min", "catalogue flow of one valve at the nominal drop, full stroke [l/min]", "paper Table 2", positive(1e5)),
+    doc("valve.nominal_pressure_drop_bar", "catalogue total valve drop of the nominal flow (both edges) [bar]", "paper §4.1.5", positive(1000.0)),
+    doc("valve.natural_frequency_hz", "spool natural frequency ω_v/2π [Hz]", "SPEC §4 (assumed)", positive(1e4)),
+    doc("valve.damping_ratio", "spool damping ratio ζ_v [-]", "SPEC §4 (assumed)", positive(10.0)),
+    doc("valve.regularization_bar", "width of the regularized square root near Δp = 0 [bar]", "SPEC §4 (Modelica regRoot); < 1 % error above 5× this", positive(100.0)),
+    doc("motor.displacement_cm3", "displacement D_m [cm³/rev]", "paper Table 2", positive(1e5)),
+    doc("motor.hydromechanical_efficiency", "hydromechanical efficiency η_hm [-]", "paper Table 2", Rule::Real { min: 0.0, max: 1.0, open_min: true }),
+    doc("motor.volumetric_efficiency", "volumetric efficiency η_vm at the sizing pressure drop and max speed [-]", "SPEC §4 (assumed)", Rule::Real { min: 0.0, max: 1.0, open_min: true }),
+    doc("motor.max_speed_rpm", "largest permitted speed [rpm]; also where η_vm is rated", "catalogue (bent-axis 250 cm³)", positive(1e5)),
+    doc("motor.external_leakage_share", "share of the leakage that goes to the case drain (external) [-]", "assumed: all internal", closed(0.0, 1.0)),
+    doc("motor.viscous_friction_nm_s_rad", "viscous loss b_m beyond η_hm [N m s/rad]", "assumed: in η_hm", closed(0.0, 1e5)),
+    doc("motor.inertia_kg_m2", "rotor inertia J_motor [kg m²]", "SPEC §9 catalogue hint (0.061 at 250 cm³)", closed(0.0, 1e3)),
+    doc("motor.chamber_volume_l", "oil volume of each side V_0 (motor half + hose) [l]", "SPEC §4 (assumed)", positive(1e3)),
+    doc("motor.bulk_modulus_bar", "effective bulk modulus β [bar]", "SPEC §4 (assumed 1.0e9 Pa)", positive(1e6)),
+    doc("motor.relief_pressure_bar", "cross-port relief cracking pressure difference [bar]", "SPEC §4 (assumed)", positive(2000.0)),
+    doc("motor.relief_gain_l_min_bar", "relief flow per bar above cracking [l/min/bar]", "assumed: 400 l/min at 10 bar override", positive(1e5)),
+    doc("motor.vapour_pressure_bar", "absolute pressure where the oil cavitates [bar]", "assumed (air release and vapour)", positive(10.0)),
+    doc("motor.cavitation_zone_bar", "pressure band above the vapour pressure where the bulk modulus fades [bar]", "assumed; keeps pressures above vapour", positive(50.0)),
+    doc("gearbox.ratio", "reduction ratio i_g (motor speed / drum speed) [-]", "paper Table 2", positive(1e4)),
+    doc("gearbox.efficiency", "gearbox efficiency η_g [-]", "SPEC §4 (assumed)", Rule::Real { min: 0.0, max: 1.0, open_min: true }),
+    doc("gearbox.input_inertia_kg_m2", "gearbox inertia at its input shaft J_gear_in [kg m²]", "assumed: small", closed(0.0, 1e3)),
+    doc("lowering.max_speed_m_s", "largest payload lowering speed in load case 2 [m/s]", "assumed: 5 m in about 8 s", positive(20.0)),
+    doc("lowering.max_accel_m_s2", "largest payload lowering acceleration [m/s²]", "assumed", positive(20.0)),
+    doc("sizing.motor_pressure_drop_bar", "working pressure drop across the motor Δp_m [bar]", "paper §4.1.5", positive(1000.0)),
+    doc("sizing.valve_pressure_drop_bar", "pressure drop across the servo valves at full flow [bar]", "paper §4.1.5", positive(1000.0)),
+    doc("sizing.pressure_margin_bar", "reserve on top of motor and valve drops [bar]", "paper §4.1.5: 260 − 150 − 70", closed(0.0, 1000.0)),
+    doc("sizing.life_h", "gearbox life duration h_r [h]", "paper Table 2", positive(1e6)),
+    doc("sizing.displacement_tolerance", "a catalogue motor may fall this share below D_min (its pressure then rises within the margin) [-]", "paper picks 250 cm³ for D_min = 253 cm³", closed(0.0, 0.2)),
+    doc("sizing.max_valves", "most servo valves in parallel the sizing may choose", "assumed", Rule::Int { min: 1, max: 20 }),
     doc(
         "solver.method",
         "integrator: sdirk3 (adaptive implicit), dopri5 (adaptive explicit, non-stiff only), sdirk3-fixed (fixed step)",

@@ -4,4 +4,4 @@ pub mod metrics;
 mod run;
 pub mod static_hold;
 
-pub use run::{Recording, simulate};
+pub use run::{Recording, simulate, simulate_with};

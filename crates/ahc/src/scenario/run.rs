@@ -2,7 +2,7 @@
 
 use crate::params::Solver;
 use crate::plant::{Plant, Sample};
-use crate::sim::{self, RunStats};
+use crate::sim::{self, NoEvents, RunStats, Schedule};
 use crate::{Error, Result};
 
 /// Payload excursion beyond which a run is declared diverging [m].
@@ -17,11 +17,17 @@ pub struct Recording {
 
 /// Integrate `plant` from `y0` for `duration_s` with the configured solver, recording at the
 /// configured output interval. Stops with the time and reason if the payload runs away.
-pub fn simulate(
+pub fn simulate(plant: &Plant, y0: &[f64], settings: &Solver, duration_s: f64) -> Result<Recording> {
+    simulate_with(plant, y0, settings, duration_s, &mut NoEvents)
+}
+
+/// [`simulate`] with discrete inputs (command breakpoints, a sampled controller).
+pub fn simulate_with(
     plant: &Plant,
     y0: &[f64],
     settings: &Solver,
     duration_s: f64,
+    schedule: &mut dyn Schedule,
 ) -> Result<Recording> {
     if !(duration_s.is_finite() && duration_s > 0.0) {
         return Err(Error::invalid("duration", duration_s, "> 0 s"));
@@ -31,6 +37,7 @@ pub fn simulate(
     let stats = sim::run(
         plant,
         stepper.as_mut(),
+        schedule,
         0.0,
         y0,
         duration_s,

@@ -3,9 +3,8 @@
 use super::metrics::{Range, compensation_efficiency, peak_to_peak, window_start};
 use super::{Recording, simulate};
 use crate::Result;
-use crate::mechanics::DrumDrive;
 use crate::params::Params;
-use crate::plant::Plant;
+use crate::plant::{DrumDrive, Plant};
 use crate::sim::RunStats;
 use serde::Serialize;
 

@@ -15,11 +15,33 @@ pub struct RunStats {
     pub real_time_factor: f64,
 }
 
+/// Discrete inputs of a run: command breakpoints or a sampled controller. Between events the
+/// inputs are held (zero-order hold); at each event the stepper restarts warm.
+pub trait Schedule {
+    /// Time of the first event strictly after `t` (`f64::INFINITY` when there is none).
+    fn next_event(&self, t: f64) -> f64;
+    /// Update the held inputs at event time `t` from the state `y`.
+    fn apply(&mut self, t: f64, y: &[f64]);
+}
+
+/// A run without discrete inputs.
+pub struct NoEvents;
+
+impl Schedule for NoEvents {
+    fn next_event(&self, _t: f64) -> f64 {
+        f64::INFINITY
+    }
+    fn apply(&mut self, _t: f64, _y: &[f64]) {}
+}
+
 /// Integrate from `(t0, y0)` to `t_end`, calling `observe(t, y)` at `t0 + k·dt_out` (and at
-/// `t_end`). `observe` may stop the run with an error (e.g. a divergence check).
+/// `t_end`). Steps end exactly on the schedule's events, where it updates the inputs.
+/// `observe` may stop the run with an error (e.g. a divergence check).
+#[allow(clippy::too_many_arguments)]
 pub fn run(
     sys: &dyn OdeSystem,
     stepper: &mut dyn Stepper,
+    schedule: &mut dyn Schedule,
     t0: f64,
     y0: &[f64],
     t_end: f64,
@@ -27,17 +49,24 @@ pub fn run(
     mut observe: impl FnMut(f64, &[f64]) -> Result<()>,
 ) -> Result<RunStats> {
     let start = Instant::now();
+    schedule.apply(t0, y0);
     stepper.init(sys, t0, y0);
     observe(t0, y0)?;
     let mut buf = vec![0.0; y0.len()];
     let mut k = 1u64;
     let next = |k: u64| (t0 + k as f64 * dt_out).min(t_end);
+    let mut event = schedule.next_event(t0);
     while stepper.t() < t_end {
-        stepper.step(sys, t_end)?;
+        stepper.step(sys, t_end.min(event))?;
         while k as f64 * dt_out <= (t_end - t0) * (1.0 + 1e-12) && next(k) <= stepper.t() + 1e-12 {
             stepper.interpolate(next(k), &mut buf);
             observe(next(k), &buf)?;
             k += 1;
+        }
+        if stepper.t() >= event {
+            schedule.apply(stepper.t(), stepper.y());
+            stepper.restart(sys);
+            event = schedule.next_event(stepper.t());
         }
     }
     let wall = start.elapsed().as_secs_f64();
@@ -92,7 +121,7 @@ mod tests {
         exact: impl Fn(f64) -> f64,
     ) -> f64 {
         let mut worst: f64 = 0.0;
-        run(sys, st, 0.0, y0, t_end, 0.01, |t, y| {
+        run(sys, st, &mut NoEvents, 0.0, y0, t_end, 0.01, |t, y| {
             worst = worst.max((y[0] - exact(t)).abs());
             Ok(())
         })

@@ -1,0 +1,144 @@
+//! Hydraulic motor with chamber pressure dynamics, leakage, relief and cavitation (SPEC §4).
+
+use crate::params;
+use std::f64::consts::PI;
+
+/// Motor constants, SI.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Motor {
+    /// Displacement per radian `D_m / 2π` [m³/rad].
+    pub d_rad: f64,
+    pub eta_hm: f64,
+    /// Internal (A↔B) and external (to case drain) leakage coefficients [m³/s/Pa].
+    pub c_internal: f64,
+    pub c_external: f64,
+    pub viscous: f64,
+    pub inertia: f64,
+    pub volume: f64,
+    pub bulk_modulus: f64,
+    pub relief_pressure: f64,
+    pub relief_gain: f64,
+    pub vapour_pressure: f64,
+    pub cavitation_zone: f64,
+    pub max_speed: f64,
+}
+
+/// Chamber pressure rates and the relief flow A→B [m³/s].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ChamberRates {
+    pub p_a: f64,
+    pub p_b: f64,
+    pub relief_flow: f64,
+    pub leakage: f64,
+}
+
+impl Motor {
+    /// Leakage from the volumetric efficiency: at the sizing pressure drop and the rated (max)
+    /// speed, `Q_leak = (1/η_v − 1) · D ω`, so `C = Q_leak / Δp` (Merritt §6.3).
+    pub fn new(m: &params::Motor, rated_drop_pa: f64) -> Self {
+        let d_rad = m.displacement_cm3 * 1e-6 / (2.0 * PI);
+        let omega_max = m.max_speed_rpm * PI / 30.0;
+        let c_total = (1.0 / m.volumetric_efficiency - 1.0) * d_rad * omega_max / rated_drop_pa;
+        Motor {
+            d_rad,
+            eta_hm: m.hydromechanical_efficiency,
+            c_internal: c_total * (1.0 - m.external_leakage_share),
+            c_external: c_total * m.external_leakage_share,
+            viscous: m.viscous_friction_nm_s_rad,
+            inertia: m.inertia_kg_m2,
+            volume: m.chamber_volume_l * 1e-3,
+            bulk_modulus: m.bulk_modulus_bar * 1e5,
+            relief_pressure: m.relief_pressure_bar * 1e5,
+            relief_gain: m.relief_gain_l_min_bar / 60_000.0 / 1e5,
+            vapour_pressure: m.vapour_pressure_bar * 1e5,
+            cavitation_zone: m.cavitation_zone_bar * 1e5,
+            max_speed: omega_max,
+        }
+    }
+
+    /// Shaft torque `τ_m = η_hm D (p_A − p_B)/2π − b_m ω` (SPEC §4).
+    pub fn torque(&self, p_a: f64, p_b: f64, omega: f64) -> f64 {
+        self.eta_hm * self.d_rad * (p_a - p_b) - self.viscous * omega
+    }
+
+    /// Flow the motor takes at speed `ω` and drop `Δp`: `D ω + C_i Δp + C_e p_A` (steady state).
+    pub fn consumed_flow(&self, omega: f64, p_a: f64, p_b: f64) -> f64 {
+        self.d_rad * omega + self.c_internal * (p_a - p_b) + self.c_external * p_a
+    }
+
+    /// Effective bulk modulus, fading to 0 as the pressure approaches the vapour pressure
+    /// (`β (1 − e^{−(p − p_v)/Δ})`, floored at 1e-4 β): released air and vapour make the oil
+    /// soft, so a chamber that is being emptied stops losing pressure before `p_v`.
+    pub fn bulk_modulus_at(&self, p: f64) -> f64 {
+        let x = (p - self.vapour_pressure) / self.cavitation_zone;
+        self.bulk_modulus * (-(-x).exp_m1()).max(1e-4)
+    }
+
+    /// Cross-port relief flow A→B: `K_r (|Δp| − p_cr)` beyond cracking, signed with Δp.
+    pub fn relief_flow(&self, p_a: f64, p_b: f64) -> f64 {
+        let dp = p_a - p_b;
+        self.relief_gain * (dp.abs() - self.relief_pressure).max(0.0) * dp.signum()
+    }
+
+    /// Chamber continuity (SPEC §4): `(V_0/β(p)) ṗ_A = Q_A − D ω − C_i (p_A − p_B) − C_e p_A − Q_relief`,
+    /// and symmetrically for B (its volume shrinks when `ω > 0`).
+    pub fn chamber_rates(&self, q_a: f64, q_b: f64, p_a: f64, p_b: f64, omega: f64) -> ChamberRates {
+        let relief = self.relief_flow(p_a, p_b);
+        let internal = self.c_internal * (p_a - p_b);
+        let net_a = q_a - self.d_rad * omega - internal - self.c_external * p_a - relief;
+        let net_b = q_b + self.d_rad * omega + internal - self.c_external * p_b + relief;
+        ChamberRates {
+            p_a: self.bulk_modulus_at(p_a) / self.volume * net_a,
+            p_b: self.bulk_modulus_at(p_b) / self.volume * net_b,
+            relief_flow: relief,
+            leakage: internal + self.c_external * (p_a + p_b),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn paper_motor() -> Motor {
+        Motor::new(&params::Motor::default(), 150e5)
+    }
+
+    /// Source: the efficiency definitions at the rated point (150 bar, max speed): delivered
+    /// torque `η_hm D Δp / 2π` and consumed flow `D n / η_v` (within 0.5 %).
+    #[test]
+    fn steady_torque_and_flow_match_the_efficiencies() {
+        let m = paper_motor();
+        let (dp, omega) = (150e5, m.max_speed);
+        let torque = m.torque(dp + 1e5, 1e5, omega);
+        let ideal_torque = 250e-6 * dp / (2.0 * PI);
+        assert!((torque / (0.92 * ideal_torque) - 1.0).abs() < 5e-3);
+        let flow = m.consumed_flow(omega, dp + 1e5, 1e5);
+        let ideal_flow = 250e-6 * 2500.0 / 60.0;
+        assert!((flow / (ideal_flow / 0.95) - 1.0).abs() < 5e-3, "{flow} vs {}", ideal_flow / 0.95);
+    }
+
+    /// Source: continuity of a blocked chamber, `ṗ = β Q / V` (within 1 %, away from
+    /// cavitation and relief, leakage off).
+    #[test]
+    fn blocked_motor_pressurizes_at_beta_q_over_v() {
+        let mut p = params::Motor::default();
+        p.volumetric_efficiency = 1.0;
+        let m = Motor::new(&p, 150e5);
+        let q = 100.0 / 60_000.0;
+        let r = m.chamber_rates(q, 0.0, 100e5, 100e5, 0.0);
+        let expect = 1e9 * q / 1.5e-3;
+        assert!((r.p_a / expect - 1.0).abs() < 0.01, "{} vs {expect}", r.p_a);
+        assert_eq!(r.p_b, 0.0);
+    }
+
+    /// Relief opens only beyond cracking; the bulk modulus vanishes at the vapour pressure.
+    #[test]
+    fn relief_and_cavitation_limits() {
+        let m = paper_motor();
+        assert_eq!(m.relief_flow(279e5, 0.0), 0.0);
+        assert!(m.relief_flow(290e5, 0.0) > 0.0 && m.relief_flow(0.0, 290e5) < 0.0);
+        assert!(m.bulk_modulus_at(m.vapour_pressure) <= 1e-4 * m.bulk_modulus * 1.0001);
+        assert!(m.bulk_modulus_at(50e5) > 0.999 * m.bulk_modulus);
+    }
+}
