@@ -50,9 +50,12 @@ pub enum Command {
         /// Scenario to run.
         #[arg(long, value_enum)]
         scenario: Scenario,
-        /// Simulated time [s] (default: 100 s).
+        /// Simulated time [s] (default: 100 s; drive-step 8 s).
         #[arg(long, value_name = "S")]
         duration: Option<f64>,
+        /// drive-step: valve command of the steps, −1..1 (default 0.5).
+        #[arg(long, value_name = "U", allow_hyphen_values = true)]
+        command: Option<f64>,
         /// Output directory.
         #[arg(long, value_name = "DIR", default_value = "out")]
         out: PathBuf,
@@ -71,4 +74,6 @@ pub enum Command {
 pub enum Scenario {
     /// Drum held, rig heaving: the uncompensated reference.
     StaticHold,
+    /// Open-loop valve steps on the hydraulic drive in still water.
+    DriveStep,
 }

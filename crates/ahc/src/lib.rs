@@ -7,8 +7,8 @@
 
 pub mod design;
 pub mod environment;
-pub mod hydraulics;
 mod error;
+pub mod hydraulics;
 pub mod mechanics;
 pub mod params;
 pub mod plant;

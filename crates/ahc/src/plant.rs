@@ -4,12 +4,12 @@
 //! of drum (`s_0 = r φ`) and sheaves (SPEC §2), payload position, their rates, and — with the
 //! hydraulic drive — the motor chamber pressures, the valve spool and the supply pressure.
 
+use crate::Result;
 use crate::environment::heave::Sinusoid;
 use crate::hydraulics::Drive;
 use crate::mechanics::Rig;
 use crate::params::Params;
 use crate::sim::OdeSystem;
-use crate::Result;
 use std::cell::Cell;
 
 /// How the drum moves.
@@ -41,6 +41,7 @@ pub struct HydraulicSample {
     pub pressure_b: f64,
     pub supply_pressure: f64,
     pub valve_command: f64,
+    /// Effective spool stroke: the spool state clamped at its end stops (±1).
     pub valve_stroke: f64,
     pub flow_a: f64,
     pub flow_b: f64,
@@ -147,7 +148,9 @@ impl Plant {
     /// Drum inertia including the reflected motor and gearbox, `I_drum + i_g² (J_m + J_gi)`.
     pub fn drum_inertia(&self) -> f64 {
         match &self.drive {
-            DrumDrive::Hydraulic(d) => self.rig.drum_inertia + d.gearbox.reflected_inertia(d.motor.inertia),
+            DrumDrive::Hydraulic(d) => {
+                self.rig.drum_inertia + d.gearbox.reflected_inertia(d.motor.inertia)
+            }
             _ => self.rig.drum_inertia,
         }
     }
@@ -166,7 +169,8 @@ impl Plant {
             DrumDrive::Torque(tau) => (*tau, None),
             DrumDrive::Hydraulic(d) => {
                 let h = 2 * self.dof();
-                let (p_a, p_b, spool, spool_rate, p_s) = (y[h], y[h + 1], y[h + 2], y[h + 3], y[h + 4]);
+                let (p_a, p_b, spool, spool_rate, p_s) =
+                    (y[h], y[h + 1], y[h + 2], y[h + 3], y[h + 4]);
                 let omega = d.gearbox.ratio * v[0] / self.rig.drum_radius;
                 let u = self.command.get();
                 let q = d.valve.flows(spool, p_s, d.hpu.tank_pressure, p_a, p_b);
@@ -186,7 +190,7 @@ impl Plant {
                     pressure_b: p_b,
                     supply_pressure: p_s,
                     valve_command: u,
-                    valve_stroke: spool,
+                    valve_stroke: spool.clamp(-1.0, 1.0),
                     flow_a: q.a,
                     flow_b: q.b,
                     hpu_flow: d.hpu.pump_flow(p_s),
@@ -215,7 +219,11 @@ impl Plant {
         let slip_margin = (1..=n)
             .map(|j| {
                 let (lo, hi) = (f.left[j].min(f.right[j]), f.left[j].max(f.right[j]));
-                if hi > 0.0 { lo * self.rig.slip_ratio / hi } else { self.rig.slip_ratio }
+                if hi > 0.0 {
+                    lo * self.rig.slip_ratio / hi
+                } else {
+                    self.rig.slip_ratio
+                }
             })
             .fold(f64::INFINITY, f64::min);
         Sample {
@@ -248,7 +256,11 @@ impl Plant {
                 let s_next = if j < n { s[j + 1] } else { 0.0 };
                 let g = if rig.reeving.is_fall(j) { 1.0 } else { 0.0 };
                 let d = rig.prestretch[j] + s[j] - s_next - g * x;
-                if d > 0.0 { 0.5 * rig.stiffness[j] * d * d } else { 0.0 }
+                if d > 0.0 {
+                    0.5 * rig.stiffness[j] * d * d
+                } else {
+                    0.0
+                }
             })
             .sum();
         // Crown sheaves carry the constant half-weights of their two sections.
@@ -262,7 +274,12 @@ impl Plant {
 
 impl OdeSystem for Plant {
     fn dim(&self) -> usize {
-        2 * self.dof() + if self.hydraulic_index().is_some() { 5 } else { 0 }
+        2 * self.dof()
+            + if self.hydraulic_index().is_some() {
+                5
+            } else {
+                0
+            }
     }
 
     /// Equations of motion (SPEC §3, §4): payload eq 1, sheaves `(I/r²) s̈ = T_l − T_r − F_f`,

@@ -16,8 +16,9 @@ pub fn run(cli: Cli) -> Result<()> {
             common,
             scenario,
             duration,
+            command,
             out,
-        } => simulate::run(&common, scenario, duration, &out),
+        } => simulate::run(&common, scenario, duration, command, &out),
         Command::Study { common, out } => study::run(&common, &out),
     }
 }

@@ -5,6 +5,7 @@ use crate::cli::{Common, Scenario};
 use crate::config;
 use crate::output::{timeseries_csv, write_atomic, write_json};
 use ahc::params::Params;
+use ahc::scenario::drive_step::{self, CommandProfile};
 use ahc::scenario::static_hold;
 use anyhow::Result;
 use serde::Serialize;
@@ -109,10 +110,21 @@ pub fn static_hold_files(
     Ok((summary, requirements))
 }
 
-pub fn run(common: &Common, scenario: Scenario, duration: Option<f64>, out: &Path) -> Result<()> {
+pub fn run(
+    common: &Common,
+    scenario: Scenario,
+    duration: Option<f64>,
+    command: Option<f64>,
+    out: &Path,
+) -> Result<()> {
     let params = config::load(common.config.as_deref())?;
     let sheaves = config::single_sheave(common.sheaves.as_deref(), &params)?;
-    let duration_s = duration.unwrap_or(DEFAULT_DURATION_S);
+    let default_duration = if scenario == Scenario::DriveStep {
+        8.0
+    } else {
+        DEFAULT_DURATION_S
+    };
+    let duration_s = duration.unwrap_or(default_duration);
     if !(duration_s.is_finite() && duration_s > 0.0 && duration_s <= 1e6) {
         return Err(crate::BadInput(format!(
             "invalid value for `--duration`: {duration_s} (allowed: 0 < S <= 1e6 s)"
@@ -143,8 +155,95 @@ pub fn run(common: &Common, scenario: Scenario, duration: Option<f64>, out: &Pat
                 return Err(RequirementFailed(failed.join(", ")).into());
             }
         }
+        Scenario::DriveStep => {
+            let u = command.unwrap_or(0.5);
+            if !(-1.0..=1.0).contains(&u) {
+                return Err(crate::BadInput(format!(
+                    "invalid value for `--command`: {u} (allowed: -1 <= U <= 1)"
+                ))
+                .into());
+            }
+            let (rec, summary) =
+                drive_step::run(&params, sheaves, duration_s, &CommandProfile::step(u))?;
+            write_atomic(
+                &out.join("timeseries.csv"),
+                &timeseries_csv(&rec.samples, |_| 0.0)?,
+            )?;
+            write_json(&out.join("summary.json"), &summary)?;
+            if common.json {
+                println!("{}", serde_json::to_string_pretty(&summary)?);
+            } else {
+                print_drive_summary(&summary);
+            }
+            eprintln!(
+                "wrote {}/timeseries.csv and {}/summary.json",
+                out.display(),
+                out.display()
+            );
+        }
     }
     Ok(())
+}
+
+fn print_drive_summary(s: &drive_step::Summary) {
+    let bar = |p: f64| p / 1e5;
+    let lpm = |q: f64| q * 60_000.0;
+    println!(
+        "{} — {} sheaves, {:.1} s, valve steps {:?}",
+        s.scenario, s.sheaves, s.duration_s, s.profile.0
+    );
+    println!(
+        "  payload                   {:.3} .. {:.3} m",
+        s.payload_m.min, s.payload_m.max
+    );
+    println!(
+        "  pressure A / B            {:.1} .. {:.1} / {:.1} .. {:.1} bar",
+        bar(s.pressure_a_pa.min),
+        bar(s.pressure_a_pa.max),
+        bar(s.pressure_b_pa.min),
+        bar(s.pressure_b_pa.max)
+    );
+    println!(
+        "  supply pressure           {:.1} .. {:.1} bar",
+        bar(s.supply_pressure_pa.min),
+        bar(s.supply_pressure_pa.max)
+    );
+    println!(
+        "  max |p_A − p_B|           {:.1} bar (relief cracks at {:.0} bar; max relief flow {:.0} l/min)",
+        bar(s.max_pressure_difference_pa),
+        bar(s.relief_pressure_pa),
+        lpm(s.max_relief_flow_m3_s)
+    );
+    println!(
+        "  min chamber pressure      {:.2} bar (vapour {:.2} bar; {:.2} s in the cavitation zone)",
+        bar(s.min_pressure_pa),
+        bar(s.vapour_pressure_pa),
+        s.cavitation_time_s
+    );
+    println!(
+        "  max motor speed           {:.0} rpm",
+        s.max_motor_speed_rad_s * 30.0 / std::f64::consts::PI
+    );
+    println!(
+        "  max HPU flow / power      {:.0} l/min / {:.0} kW",
+        lpm(s.max_hpu_flow_m3_s),
+        s.max_hpu_power_w / 1e3
+    );
+    println!(
+        "  wire force min / max      {:.0} / {:.0} N",
+        s.min_wire_force_n, s.max_wire_force_n
+    );
+    let st = &s.solver;
+    println!(
+        "  solver: {} steps ({} rejected), {} rhs, {} Jacobians, {} LU; {:.3} s wall, {:.0}x real time",
+        st.solver.steps,
+        st.solver.rejected_steps,
+        st.solver.rhs_evaluations,
+        st.solver.jacobian_evaluations,
+        st.solver.lu_decompositions,
+        st.wall_time_s,
+        st.real_time_factor
+    );
 }
 
 fn print_summary(s: &static_hold::Summary, req: &WireRequirements) {

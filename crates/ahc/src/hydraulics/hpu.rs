@@ -18,8 +18,16 @@ impl Hpu {
     /// `reference_flow` scales the compensator when the units have no flow limit.
     pub fn new(h: &params::Hpu, reference_flow: f64) -> Self {
         let per_unit = h.max_flow_l_min / 60_000.0;
-        let max_flow = if per_unit > 0.0 { per_unit * f64::from(h.count) } else { f64::INFINITY };
-        let full = if max_flow.is_finite() { max_flow } else { reference_flow };
+        let max_flow = if per_unit > 0.0 {
+            per_unit * f64::from(h.count)
+        } else {
+            f64::INFINITY
+        };
+        let full = if max_flow.is_finite() {
+            max_flow
+        } else {
+            reference_flow
+        };
         Hpu {
             set_pressure: h.supply_pressure_bar * 1e5,
             tank_pressure: h.tank_pressure_bar * 1e5,
@@ -55,8 +63,14 @@ mod tests {
         p.max_flow_l_min = 200.0;
         let h = Hpu::new(&p, 0.0);
         assert_eq!(h.pump_flow(h.set_pressure), 0.0);
-        assert!((h.pump_flow(0.0) - 400.0 / 60_000.0).abs() < 1e-12, "two units of 200 l/min");
+        assert!(
+            (h.pump_flow(0.0) - 400.0 / 60_000.0).abs() < 1e-12,
+            "two units of 200 l/min"
+        );
         let half = h.pump_flow(h.set_pressure - 2.5e5);
-        assert!((half - 200.0 / 60_000.0).abs() < 1e-9, "half the droop, half the flow");
+        assert!(
+            (half - 200.0 / 60_000.0).abs() < 1e-9,
+            "half the droop, half the flow"
+        );
     }
 }

@@ -33,6 +33,8 @@ impl Drive {
     /// Pressure difference that holds a drum torque at rest (SPEC §4, issue 3):
     /// `Δp = τ_drum / (i_g η_g) · 2π / (η_hm D)`.
     pub fn holding_pressure_difference(&self, drum_torque: f64) -> f64 {
-        drum_torque / (self.gearbox.ratio * self.gearbox.efficiency) / (self.motor.eta_hm * self.motor.d_rad)
+        drum_torque
+            / (self.gearbox.ratio * self.gearbox.efficiency)
+            / (self.motor.eta_hm * self.motor.d_rad)
     }
 }

@@ -66,12 +66,24 @@ impl Motor {
         self.d_rad * omega + self.c_internal * (p_a - p_b) + self.c_external * p_a
     }
 
-    /// Effective bulk modulus, fading to 0 as the pressure approaches the vapour pressure
-    /// (`β (1 − e^{−(p − p_v)/Δ})`, floored at 1e-4 β): released air and vapour make the oil
-    /// soft, so a chamber that is being emptied stops losing pressure before `p_v`.
+    /// Effective bulk modulus `β (1 − e^{−(p − p_v)/Δ})`: released air and vapour make the oil
+    /// soft near the vapour pressure `p_v`, and at `p_v` it no longer resists emptying, so a
+    /// chamber that is drained stops losing pressure there instead of crossing it.
     pub fn bulk_modulus_at(&self, p: f64) -> f64 {
         let x = (p - self.vapour_pressure) / self.cavitation_zone;
-        self.bulk_modulus * (-(-x).exp_m1()).max(1e-4)
+        self.bulk_modulus * (-(-x).exp_m1()).max(0.0)
+    }
+
+    /// `ṗ = β(p)/V · Q_net`. While the chamber is refilled (`Q_net > 0`) the bulk modulus is
+    /// floored at 1e-3 β (the vapour volume fills first), so a cavitated chamber recovers; the
+    /// rate is continuous in `Q_net` either way.
+    pub fn pressure_rate(&self, p: f64, net_flow: f64) -> f64 {
+        let beta = if net_flow > 0.0 {
+            self.bulk_modulus_at(p).max(1e-3 * self.bulk_modulus)
+        } else {
+            self.bulk_modulus_at(p)
+        };
+        beta / self.volume * net_flow
     }
 
     /// Cross-port relief flow A→B: `K_r (|Δp| − p_cr)` beyond cracking, signed with Δp.
@@ -82,14 +94,21 @@ impl Motor {
 
     /// Chamber continuity (SPEC §4): `(V_0/β(p)) ṗ_A = Q_A − D ω − C_i (p_A − p_B) − C_e p_A − Q_relief`,
     /// and symmetrically for B (its volume shrinks when `ω > 0`).
-    pub fn chamber_rates(&self, q_a: f64, q_b: f64, p_a: f64, p_b: f64, omega: f64) -> ChamberRates {
+    pub fn chamber_rates(
+        &self,
+        q_a: f64,
+        q_b: f64,
+        p_a: f64,
+        p_b: f64,
+        omega: f64,
+    ) -> ChamberRates {
         let relief = self.relief_flow(p_a, p_b);
         let internal = self.c_internal * (p_a - p_b);
         let net_a = q_a - self.d_rad * omega - internal - self.c_external * p_a - relief;
         let net_b = q_b + self.d_rad * omega + internal - self.c_external * p_b + relief;
         ChamberRates {
-            p_a: self.bulk_modulus_at(p_a) / self.volume * net_a,
-            p_b: self.bulk_modulus_at(p_b) / self.volume * net_b,
+            p_a: self.pressure_rate(p_a, net_a),
+            p_b: self.pressure_rate(p_b, net_b),
             relief_flow: relief,
             leakage: internal + self.c_external * (p_a + p_b),
         }
@@ -115,7 +134,11 @@ mod tests {
         assert!((torque / (0.92 * ideal_torque) - 1.0).abs() < 5e-3);
         let flow = m.consumed_flow(omega, dp + 1e5, 1e5);
         let ideal_flow = 250e-6 * 2500.0 / 60.0;
-        assert!((flow / (ideal_flow / 0.95) - 1.0).abs() < 5e-3, "{flow} vs {}", ideal_flow / 0.95);
+        assert!(
+            (flow / (ideal_flow / 0.95) - 1.0).abs() < 5e-3,
+            "{flow} vs {}",
+            ideal_flow / 0.95
+        );
     }
 
     /// Source: continuity of a blocked chamber, `ṗ = β Q / V` (within 1 %, away from
@@ -138,7 +161,16 @@ mod tests {
         let m = paper_motor();
         assert_eq!(m.relief_flow(279e5, 0.0), 0.0);
         assert!(m.relief_flow(290e5, 0.0) > 0.0 && m.relief_flow(0.0, 290e5) < 0.0);
-        assert!(m.bulk_modulus_at(m.vapour_pressure) <= 1e-4 * m.bulk_modulus * 1.0001);
+        assert_eq!(m.bulk_modulus_at(m.vapour_pressure), 0.0);
+        assert_eq!(
+            m.pressure_rate(m.vapour_pressure, -1e-3),
+            0.0,
+            "cannot drain below p_v"
+        );
+        assert!(
+            m.pressure_rate(m.vapour_pressure, 1e-3) > 0.0,
+            "recovers when refilled"
+        );
         assert!(m.bulk_modulus_at(50e5) > 0.999 * m.bulk_modulus);
     }
 }

@@ -44,14 +44,16 @@ impl ServoValve {
     }
 
     /// Port flows for spool `y` (clamped to its stroke ±1): `y > 0` opens P→A and B→T, `y < 0`
-    /// opens P→B and A→T; each edge `Q = K y √Δp` (regularized), times the valve count.
+    /// opens P→B and A→T; each edge `Q = K y √Δp` (regularized), times the valve count. A check
+    /// valve in the P line (as in the paper's circuit, Fig 12) stops an overrunning motor from
+    /// pumping back into the supply.
     pub fn flows(&self, y: f64, p_s: f64, p_t: f64, p_a: f64, p_b: f64) -> ValveFlows {
         let y = y.clamp(-1.0, 1.0);
         let (open_pa, open_pb) = (y.max(0.0), (-y).max(0.0));
         let e = |opening, dp| self.count * edge_flow(self.k, opening, dp, self.delta);
-        let p_to_a = e(open_pa, p_s - p_a);
+        let p_to_a = e(open_pa, (p_s - p_a).max(0.0));
         let a_to_t = e(open_pb, p_a - p_t);
-        let p_to_b = e(open_pb, p_s - p_b);
+        let p_to_b = e(open_pb, (p_s - p_b).max(0.0));
         let b_to_t = e(open_pa, p_b - p_t);
         ValveFlows {
             a: p_to_a - a_to_t,
@@ -78,7 +80,11 @@ mod tests {
         let bar = 1e5;
         // Load port at 35 bar below supply, return port 35 bar above tank.
         let f = v.flows(1.0, 100.0 * bar, 0.0, 65.0 * bar, 35.0 * bar);
-        assert!((f.a * 60_000.0 / 400.0 - 1.0).abs() < 1e-3, "{}", f.a * 60_000.0);
+        assert!(
+            (f.a * 60_000.0 / 400.0 - 1.0).abs() < 1e-3,
+            "{}",
+            f.a * 60_000.0
+        );
         assert!((f.b + f.a).abs() < 1e-9);
     }
 
@@ -95,7 +101,10 @@ mod tests {
         }
         for dp in [5.0, 10.0, 50.0, 200.0] {
             let expect = q_ref * (dp / 100.0_f64).sqrt();
-            assert!((q(1.0, dp * bar) / expect - 1.0).abs() < 0.01, "Δp = {dp} bar");
+            assert!(
+                (q(1.0, dp * bar) / expect - 1.0).abs() < 0.01,
+                "Δp = {dp} bar"
+            );
         }
     }
 
@@ -105,8 +114,14 @@ mod tests {
         let v = paper_valve();
         let p = 100e5;
         let q = |y: f64, pa: f64| v.flows(y, p, 1e5, pa, 50e5).a;
-        for (a, b) in [(q(1.0, p - 1.0), q(1.0, p + 1.0)), (q(-1e-9, 50e5), q(1e-9, 50e5))] {
-            assert!(a.is_finite() && b.is_finite() && (a - b).abs() < 1e-6, "{a} vs {b}");
+        for (a, b) in [
+            (q(1.0, p - 1.0), q(1.0, p + 1.0)),
+            (q(-1e-9, 50e5), q(1e-9, 50e5)),
+        ] {
+            assert!(
+                a.is_finite() && b.is_finite() && (a - b).abs() < 1e-6,
+                "{a} vs {b}"
+            );
         }
     }
 }

@@ -1,5 +1,6 @@
 //! Reference experiments (SPEC §6): what to run, for how long, and the metrics to judge it.
 
+pub mod drive_step;
 pub mod metrics;
 mod run;
 pub mod static_hold;

@@ -17,7 +17,12 @@ pub struct Recording {
 
 /// Integrate `plant` from `y0` for `duration_s` with the configured solver, recording at the
 /// configured output interval. Stops with the time and reason if the payload runs away.
-pub fn simulate(plant: &Plant, y0: &[f64], settings: &Solver, duration_s: f64) -> Result<Recording> {
+pub fn simulate(
+    plant: &Plant,
+    y0: &[f64],
+    settings: &Solver,
+    duration_s: f64,
+) -> Result<Recording> {
     simulate_with(plant, y0, settings, duration_s, &mut NoEvents)
 }
 

@@ -1,0 +1,165 @@
+//! `drive-step`: open-loop check of the hydraulic drive. In still water, the valves get a
+//! command profile (hold, haul in, pay out, hold) so pressures, flows, speeds and the relief and
+//! cavitation limits can be looked at before a controller exists.
+
+use super::metrics::Range;
+use super::{Recording, simulate_with};
+use crate::Result;
+use crate::params::Params;
+use crate::plant::Plant;
+use crate::sim::{RunStats, Schedule};
+use serde::Serialize;
+
+/// Piecewise-constant valve command: `(from time [s], command)`, sorted by time.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CommandProfile(pub Vec<(f64, f64)>);
+
+impl CommandProfile {
+    /// Hold 1 s, `+amplitude` (haul in) for 2 s, `−amplitude` (pay out) for 2 s, then hold.
+    pub fn step(amplitude: f64) -> Self {
+        CommandProfile(vec![
+            (0.0, 0.0),
+            (1.0, amplitude),
+            (3.0, -amplitude),
+            (5.0, 0.0),
+        ])
+    }
+
+    /// Command in force at `t`.
+    pub fn at(&self, t: f64) -> f64 {
+        self.0
+            .iter()
+            .take_while(|(t0, _)| *t0 <= t)
+            .last()
+            .map_or(0.0, |(_, u)| *u)
+    }
+}
+
+/// The profile as a schedule that sets the plant's held command at each breakpoint.
+struct Breakpoints<'a> {
+    plant: &'a Plant,
+    profile: &'a CommandProfile,
+}
+
+impl Schedule for Breakpoints<'_> {
+    fn next_event(&self, t: f64) -> f64 {
+        self.profile
+            .0
+            .iter()
+            .map(|(t0, _)| *t0)
+            .find(|t0| *t0 > t)
+            .unwrap_or(f64::INFINITY)
+    }
+    fn apply(&mut self, t: f64, _y: &[f64]) {
+        self.plant.set_command(self.profile.at(t));
+    }
+}
+
+/// Metrics of an open-loop drive run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Summary {
+    pub scenario: &'static str,
+    pub sheaves: u32,
+    pub duration_s: f64,
+    pub profile: CommandProfile,
+    pub payload_m: Range,
+    pub pressure_a_pa: Range,
+    pub pressure_b_pa: Range,
+    pub supply_pressure_pa: Range,
+    /// Largest |p_A − p_B| and the relief cracking pressure it is bounded by.
+    pub max_pressure_difference_pa: f64,
+    pub relief_pressure_pa: f64,
+    pub max_relief_flow_m3_s: f64,
+    /// Lowest chamber pressure and the vapour pressure it must stay above.
+    pub min_pressure_pa: f64,
+    pub vapour_pressure_pa: f64,
+    /// Time with a chamber inside the cavitation zone.
+    pub cavitation_time_s: f64,
+    pub max_motor_speed_rad_s: f64,
+    pub max_valve_stroke: f64,
+    pub max_hpu_flow_m3_s: f64,
+    pub max_hpu_power_w: f64,
+    pub max_wire_force_n: f64,
+    pub min_wire_force_n: f64,
+    pub max_drum_torque_nm: f64,
+    pub solver: RunStats,
+}
+
+/// Run the profile on `sheaves` sheaves for `duration_s`, heave switched off.
+pub fn run(
+    p: &Params,
+    sheaves: u32,
+    duration_s: f64,
+    profile: &CommandProfile,
+) -> Result<(Recording, Summary)> {
+    let mut still = p.clone();
+    still.heave.amplitude_m = 0.0;
+    let plant = Plant::hydraulic(&still, sheaves)?;
+    let mut schedule = Breakpoints {
+        plant: &plant,
+        profile,
+    };
+    let rec = simulate_with(
+        &plant,
+        &plant.initial_state(),
+        &p.solver,
+        duration_s,
+        &mut schedule,
+    )?;
+    let summary = summarize(
+        &plant,
+        &rec,
+        duration_s,
+        profile,
+        p.solver.output_interval_s,
+    );
+    Ok((rec, summary))
+}
+
+fn summarize(
+    plant: &Plant,
+    rec: &Recording,
+    duration_s: f64,
+    profile: &CommandProfile,
+    dt: f64,
+) -> Summary {
+    let h = || rec.samples.iter().filter_map(|s| s.hydraulic.as_ref());
+    let max = |it: &mut dyn Iterator<Item = f64>| it.fold(f64::NEG_INFINITY, f64::max);
+    let motor = match &plant.drive {
+        crate::plant::DrumDrive::Hydraulic(d) => d.motor,
+        _ => unreachable!("drive-step always builds the hydraulic plant"),
+    };
+    Summary {
+        scenario: "drive-step",
+        sheaves: plant.rig.reeving.sheaves as u32,
+        duration_s,
+        profile: profile.clone(),
+        payload_m: Range::of(rec.samples.iter().map(|s| s.payload)),
+        pressure_a_pa: Range::of(h().map(|s| s.pressure_a)),
+        pressure_b_pa: Range::of(h().map(|s| s.pressure_b)),
+        supply_pressure_pa: Range::of(h().map(|s| s.supply_pressure)),
+        max_pressure_difference_pa: max(&mut h().map(|s| (s.pressure_a - s.pressure_b).abs())),
+        relief_pressure_pa: motor.relief_pressure,
+        max_relief_flow_m3_s: max(&mut h().map(|s| s.relief_flow.abs())),
+        min_pressure_pa: h()
+            .map(|s| s.pressure_a.min(s.pressure_b))
+            .fold(f64::INFINITY, f64::min),
+        vapour_pressure_pa: motor.vapour_pressure,
+        cavitation_time_s: h().filter(|s| s.cavitating).count() as f64 * dt,
+        max_motor_speed_rad_s: max(&mut h().map(|s| s.motor_speed.abs())),
+        max_valve_stroke: max(&mut h().map(|s| s.valve_stroke.abs())),
+        max_hpu_flow_m3_s: max(&mut h().map(|s| s.hpu_flow)),
+        max_hpu_power_w: max(&mut h().map(|s| s.hpu_power)),
+        max_wire_force_n: max(&mut rec
+            .samples
+            .iter()
+            .flat_map(|s| s.wire_force.iter().copied())),
+        min_wire_force_n: rec
+            .samples
+            .iter()
+            .flat_map(|s| s.wire_force.iter().copied())
+            .fold(f64::INFINITY, f64::min),
+        max_drum_torque_nm: max(&mut rec.samples.iter().map(|s| s.drum_torque.abs())),
+        solver: rec.stats,
+    }
+}
