@@ -59,8 +59,10 @@ mod tests {
 
     #[test]
     fn compensator_holds_the_setting_and_limits_flow() {
-        let mut p = params::Hpu::default();
-        p.max_flow_l_min = 200.0;
+        let p = params::Hpu {
+            max_flow_l_min: 200.0,
+            ..Default::default()
+        };
         let h = Hpu::new(&p, 0.0);
         assert_eq!(h.pump_flow(h.set_pressure), 0.0);
         assert!(

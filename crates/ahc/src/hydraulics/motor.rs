@@ -145,8 +145,10 @@ mod tests {
     /// cavitation and relief, leakage off).
     #[test]
     fn blocked_motor_pressurizes_at_beta_q_over_v() {
-        let mut p = params::Motor::default();
-        p.volumetric_efficiency = 1.0;
+        let p = params::Motor {
+            volumetric_efficiency: 1.0,
+            ..Default::default()
+        };
         let m = Motor::new(&p, 150e5);
         let q = 100.0 / 60_000.0;
         let r = m.chamber_rates(q, 0.0, 100e5, 100e5, 0.0);
