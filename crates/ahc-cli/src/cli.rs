@@ -23,6 +23,10 @@ pub struct Common {
     /// Sheave count(s): one (`7`), a list (`3,5,7`) or an odd range (`3..13`).
     #[arg(long, value_name = "N")]
     pub sheaves: Option<String>,
+    /// Component catalogue (TOML with `[[gearbox]]`, `[[motor]]`, … lists); each list it has
+    /// replaces the embedded one.
+    #[arg(long, value_name = "FILE")]
+    pub catalog: Option<PathBuf>,
     /// Print exactly one JSON document on stdout.
     #[arg(long)]
     pub json: bool,
@@ -40,6 +44,11 @@ pub enum Command {
     },
     /// Static dimensioning, slip and bending checks (paper §3.1, Table 3).
     Static {
+        #[command(flatten)]
+        common: Common,
+    },
+    /// Hydraulic sizing: gearbox, motor, servo valves, HPUs (paper §4.1, Table 2).
+    Size {
         #[command(flatten)]
         common: Common,
     },

@@ -1,6 +1,7 @@
 //! Config files and the `--sheaves` flag, turned into validated library inputs.
 
 use crate::BadInput;
+use ahc::design::catalog::Catalog;
 use ahc::params::Params;
 use anyhow::{Context, Result};
 use std::path::Path;
@@ -13,6 +14,16 @@ pub fn load(path: Option<&Path>) -> Result<Params> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| BadInput(format!("cannot read config {}: {e}", path.display())))?;
     ahc::params::from_toml_str(&text).with_context(|| format!("in config {}", path.display()))
+}
+
+/// The embedded catalogue, or it with the lists of `path` replacing its own.
+pub fn load_catalog(path: Option<&Path>) -> Result<Catalog> {
+    let Some(path) = path else {
+        return Ok(Catalog::embedded());
+    };
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| BadInput(format!("cannot read catalogue {}: {e}", path.display())))?;
+    Catalog::with_overrides(&text).with_context(|| format!("in catalogue {}", path.display()))
 }
 
 /// Parse `7`, `3,5,7` or `3..13` (odd counts only), each checked like `rig.sheaves`.

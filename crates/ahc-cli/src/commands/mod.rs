@@ -2,6 +2,7 @@
 
 mod init;
 mod simulate;
+mod size;
 mod statics;
 mod study;
 
@@ -12,6 +13,7 @@ pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Init { file, force } => init::run(file.as_deref(), force),
         Command::Static { common } => statics::run(&common),
+        Command::Size { common } => size::run(&common),
         Command::Simulate {
             common,
             scenario,

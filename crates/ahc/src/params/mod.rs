@@ -103,6 +103,8 @@ pub struct Sizing {
     pub life_h: f64,
     pub displacement_tolerance: f64,
     pub max_valves: u32,
+    pub include_lowering: bool,
+    pub include_acceleration: bool,
 }
 
 /// Reeving choice.
@@ -406,6 +408,8 @@ impl Default for Sizing {
             life_h: 500.0,
             displacement_tolerance: 0.02,
             max_valves: 4,
+            include_lowering: true,
+            include_acceleration: true,
         }
     }
 }

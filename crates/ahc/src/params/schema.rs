@@ -381,6 +381,8 @@ pub const SCHEMA: &[KeyDoc] = &[
     doc("sizing.life_h", "gearbox life duration h_r [h]", "paper Table 2", positive(1e6)),
     doc("sizing.displacement_tolerance", "a catalogue motor may fall this share below D_min (its pressure then rises within the margin) [-]", "paper picks 250 cm³ for D_min = 253 cm³", closed(0.0, 0.2)),
     doc("sizing.max_valves", "most servo valves in parallel the sizing may choose", "assumed", Rule::Int { min: 1, max: 20 }),
+    doc("sizing.include_lowering", "size for heave + LC2 lowering speed (false: heave only, as the paper)", "SPEC §4: the real duty", Rule::Bool),
+    doc("sizing.include_acceleration", "add payload and drum acceleration torque (false: static torque, as the paper's eq 38)", "SPEC §4", Rule::Bool),
     doc(
         "solver.method",
         "integrator: sdirk3 (adaptive implicit), dopri5 (adaptive explicit, non-stiff only), sdirk3-fixed (fixed step)",

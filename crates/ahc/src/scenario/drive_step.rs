@@ -25,6 +25,20 @@ impl CommandProfile {
         ])
     }
 
+    /// Alternating `±amplitude` every `half_period_s` from 1 s until `duration_s` (a long
+    /// open-loop exercise of the drive, used by the benchmark).
+    pub fn square(amplitude: f64, half_period_s: f64, duration_s: f64) -> Self {
+        let mut points = vec![(0.0, 0.0)];
+        let mut t = 1.0;
+        let mut sign = 1.0;
+        while t < duration_s {
+            points.push((t, sign * amplitude));
+            sign = -sign;
+            t += half_period_s;
+        }
+        CommandProfile(points)
+    }
+
     /// Command in force at `t`.
     pub fn at(&self, t: f64) -> f64 {
         self.0

@@ -1,0 +1,419 @@
+//! Hydraulic sizing chain (paper §4.1, eqs 34–41; SPEC §4) from the catalogues: duty cycle →
+//! gearbox → motor → servo valves → HPU, choosing the cheapest combination that meets it.
+
+use super::catalog::{Catalog, GearboxEntry, HpuEntry, MotorEntry, ValveEntry};
+use super::statics::static_design;
+use crate::environment::heave::Sinusoid;
+use crate::mechanics::Rig;
+use crate::params::Params;
+use crate::{Error, Result};
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// Speeds and accelerations the drive must deliver (paper §4.1.1, SPEC §4).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DutyCycle {
+    /// Largest heave speed `2π f A` (eq 34) and the LC2 lowering speed on top of it.
+    pub heave_speed_m_s: f64,
+    pub lowering_speed_m_s: f64,
+    /// Payload speed relative to the rig the drive must reach: heave + lowering.
+    pub duty_speed_m_s: f64,
+    pub duty_accel_m_s2: f64,
+    /// Drum speed `30 n_f v / (π r)` (eq 35), for the paper's heave-only duty and ours.
+    pub drum_speed_heave_rpm: f64,
+    pub drum_speed_rpm: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GearboxChoice {
+    pub name: String,
+    pub ratio: f64,
+    pub nominal_torque_nm: f64,
+    /// `f_h = n_2 h_r` required (eq 39) and rated.
+    pub duration_factor_required_rpm_h: f64,
+    pub duration_factor_rpm_h: f64,
+    pub cost: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MotorChoice {
+    pub name: String,
+    /// Motor torque `τ_drum / i_g` (eq 38) plus the acceleration of its own inertia.
+    pub torque_nm: f64,
+    /// `D_min = 2π τ_m / (Δp_m η_hm)` (eq 40) and the catalogue size chosen.
+    pub displacement_min_cm3: f64,
+    pub displacement_cm3: f64,
+    /// Pressure drop the chosen size needs for `τ_m`.
+    pub working_pressure_bar: f64,
+    pub speed_rpm: f64,
+    pub speed_heave_rpm: f64,
+    pub max_speed_rpm: f64,
+    pub cost: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ValveChoice {
+    pub name: String,
+    pub count: u32,
+    pub nominal_flow_l_min: f64,
+    /// `Q_M = D n_M / (1000 η_vm)` (eq 41), for our duty and for the paper's heave-only duty.
+    pub required_flow_l_min: f64,
+    pub required_flow_heave_l_min: f64,
+    /// Flow of all valves at full stroke and the sizing valve drop.
+    pub capacity_l_min: f64,
+    pub cost: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct HpuChoice {
+    pub name: String,
+    pub count: u32,
+    /// `p_s ≥ Δp_motor + Δp_valve + margin` (paper §4.1.5).
+    pub required_pressure_bar: f64,
+    pub pressure_bar: f64,
+    pub required_flow_l_min: f64,
+    pub flow_l_min: f64,
+    pub cost: f64,
+}
+
+/// The sized drive of one configuration.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct HydraulicSizing {
+    pub sheaves: u32,
+    pub falls: usize,
+    /// Largest drum speed of the duty (eq 35).
+    pub drum_speed_rpm: f64,
+    /// Static drum torque (paper §3.1) and the design torque with the duty's accelerations.
+    pub drum_torque_static_nm: f64,
+    pub drum_torque_nm: f64,
+    pub duty: DutyCycle,
+    pub gearbox: GearboxChoice,
+    pub motor: MotorChoice,
+    pub valves: ValveChoice,
+    pub hpu: HpuChoice,
+    /// `p_s · Q` of the installed HPUs [kW].
+    pub installed_power_kw: f64,
+    pub hydraulic_cost: f64,
+}
+
+/// Minimum motor displacement (eq 40): `D_min = 2π τ_m / (Δp η_hm)` [m³/rev].
+pub fn min_displacement(motor_torque_nm: f64, pressure_drop_pa: f64, eta_hm: f64) -> f64 {
+    2.0 * PI * motor_torque_nm / (pressure_drop_pa * eta_hm)
+}
+
+/// Required motor flow (eq 41): `Q = D n / (1000 η_vm)` [l/min] for D in cm³ and n in rpm.
+pub fn required_flow_l_min(displacement_cm3: f64, speed_rpm: f64, eta_vm: f64) -> f64 {
+    displacement_cm3 * speed_rpm / (1000.0 * eta_vm)
+}
+
+/// Smallest catalogue motor not more than `tolerance` below `d_min_cm3` that reaches `speed_rpm`.
+pub fn choose_motor<'a>(
+    motors: &'a [MotorEntry],
+    d_min_cm3: f64,
+    speed_rpm: f64,
+    tolerance: f64,
+) -> Option<&'a MotorEntry> {
+    motors
+        .iter()
+        .filter(|m| {
+            m.displacement_cm3 >= d_min_cm3 * (1.0 - tolerance) && m.max_speed_rpm >= speed_rpm
+        })
+        .min_by(|a, b| a.displacement_cm3.total_cmp(&b.displacement_cm3))
+}
+
+/// Cheapest count × size whose capacity meets `flow`; fewer units win ties.
+fn cheapest_bank<'a, T>(
+    entries: &'a [T],
+    max_count: u32,
+    flow: f64,
+    capacity: impl Fn(&T) -> f64,
+    cost: impl Fn(&T) -> f64,
+) -> Option<(&'a T, u32)> {
+    let mut best: Option<(&T, u32, f64)> = None;
+    for e in entries {
+        for k in 1..=max_count {
+            if f64::from(k) * capacity(e) >= flow {
+                let c = f64::from(k) * cost(e);
+                if best.is_none_or(|(_, bk, bc)| c < bc - 1e-12 || (c <= bc + 1e-12 && k < bk)) {
+                    best = Some((e, k, c));
+                }
+                break;
+            }
+        }
+    }
+    best.map(|(e, k, _)| (e, k))
+}
+
+/// Size the drive of `sheaves` sheaves from the catalogue: every feasible gearbox with its
+/// motor, valves and HPUs is priced and the cheapest wins.
+pub fn size(p: &Params, catalog: &Catalog, sheaves: u32) -> Result<HydraulicSizing> {
+    let statics = static_design(p, sheaves)?;
+    let rig = Rig::new(p, sheaves)?;
+    let n_f = rig.reeving.falls() as f64;
+    let r = rig.drum_radius;
+    let heave = Sinusoid::new(&p.heave);
+    let w = 2.0 * PI * p.heave.frequency_hz;
+    let v_heave = heave.max_speed();
+    let s = &p.sizing;
+    let lowering = if s.include_lowering {
+        p.lowering.max_speed_m_s
+    } else {
+        0.0
+    };
+    let v_duty = v_heave + lowering;
+    let a_duty = w * w * p.heave.amplitude_m
+        + if s.include_lowering {
+            p.lowering.max_accel_m_s2
+        } else {
+            0.0
+        };
+    let rpm = |v: f64| 30.0 * n_f * v / (PI * r);
+    let duty = DutyCycle {
+        heave_speed_m_s: v_heave,
+        lowering_speed_m_s: lowering,
+        duty_speed_m_s: v_duty,
+        duty_accel_m_s2: a_duty,
+        drum_speed_heave_rpm: rpm(v_heave),
+        drum_speed_rpm: rpm(v_duty),
+    };
+    // Accelerating the payload (its share per line) and the drum adds to the static torque.
+    let drum_alpha = if s.include_acceleration {
+        n_f * a_duty / r
+    } else {
+        0.0
+    };
+    let drum_torque = statics.drum_torque_nm
+        + if s.include_acceleration {
+            r * rig.payload_mass * a_duty / n_f + rig.drum_inertia * drum_alpha
+        } else {
+            0.0
+        };
+    let dp_motor = s.motor_pressure_drop_bar * 1e5;
+    let required_pressure =
+        s.motor_pressure_drop_bar + s.valve_pressure_drop_bar + s.pressure_margin_bar;
+    let mut best: Option<HydraulicSizing> = None;
+    for g in &catalog.gearbox {
+        let f_h_required = duty.drum_speed_rpm * s.life_h;
+        if g.nominal_torque_nm < drum_torque || g.duration_factor_rpm_h < f_h_required {
+            continue;
+        }
+        let motor_speed = g.ratio * duty.drum_speed_rpm;
+        if motor_speed > g.max_input_speed_rpm {
+            continue;
+        }
+        let Some(candidate) = price(
+            p,
+            catalog,
+            g,
+            &duty,
+            drum_torque,
+            drum_alpha,
+            motor_speed,
+            dp_motor,
+            required_pressure,
+            f_h_required,
+        ) else {
+            continue;
+        };
+        if best
+            .as_ref()
+            .is_none_or(|b| candidate.hydraulic_cost < b.hydraulic_cost - 1e-12)
+        {
+            best = Some(candidate);
+        }
+    }
+    let mut sized = best.ok_or_else(|| {
+        Error::invalid(
+            "catalogue",
+            format!("{sheaves} sheaves"),
+            format!("a gearbox ≥ {drum_torque:.0} N m with a motor, valves and HPUs for {:.2} m/s wire duty", v_duty * n_f),
+        )
+    })?;
+    sized.sheaves = sheaves;
+    sized.falls = rig.reeving.falls();
+    sized.drum_torque_static_nm = statics.drum_torque_nm;
+    sized.drum_torque_nm = drum_torque;
+    Ok(sized)
+}
+
+/// Motor, valves and HPUs behind gearbox `g`, priced; `None` if the catalogue has none that fit.
+#[allow(clippy::too_many_arguments)]
+fn price(
+    p: &Params,
+    catalog: &Catalog,
+    g: &GearboxEntry,
+    duty: &DutyCycle,
+    drum_torque: f64,
+    drum_alpha: f64,
+    motor_speed: f64,
+    dp_motor: f64,
+    required_pressure: f64,
+    f_h_required: f64,
+) -> Option<HydraulicSizing> {
+    let s = &p.sizing;
+    let motor_alpha = g.ratio * drum_alpha;
+    // Motor inertia is part of the torque: size against the catalogue entry it would be.
+    let base_torque = drum_torque / g.ratio;
+    let mut chosen: Option<(&MotorEntry, f64, f64)> = None;
+    for _ in 0..3 {
+        let inertia = chosen.map_or(0.0, |(m, _, _)| m.inertia_kg_m2) + g.input_inertia_kg_m2;
+        let torque = base_torque + inertia * motor_alpha;
+        let eta = chosen.map_or(p.motor.hydromechanical_efficiency, |(m, _, _)| {
+            m.hydromechanical_efficiency
+        });
+        let d_min = min_displacement(torque, dp_motor, eta) * 1e6;
+        chosen = Some((
+            choose_motor(&catalog.motor, d_min, motor_speed, s.displacement_tolerance)?,
+            torque,
+            d_min,
+        ));
+    }
+    let (m, motor_torque, d_min) = chosen?;
+    let q = required_flow_l_min(m.displacement_cm3, motor_speed, m.volumetric_efficiency);
+    let q_heave = required_flow_l_min(
+        m.displacement_cm3,
+        g.ratio * duty.drum_speed_heave_rpm,
+        m.volumetric_efficiency,
+    );
+    let valve_capacity = |v: &ValveEntry| {
+        v.nominal_flow_l_min * (s.valve_pressure_drop_bar / v.nominal_pressure_drop_bar).sqrt()
+    };
+    let (v, nv) = cheapest_bank(&catalog.valve, s.max_valves, q, valve_capacity, |v| v.cost)?;
+    let hpus: Vec<HpuEntry> = catalog
+        .hpu
+        .iter()
+        .filter(|h| h.pressure_bar >= required_pressure)
+        .cloned()
+        .collect();
+    let (h, nh) = cheapest_bank(&hpus, 8, q, |h| h.flow_l_min, |h| h.cost)?;
+    let valve_cost = f64::from(nv) * v.cost;
+    let hpu_cost = f64::from(nh) * h.cost;
+    Some(HydraulicSizing {
+        sheaves: 0,
+        falls: 0,
+        drum_speed_rpm: duty.drum_speed_rpm,
+        drum_torque_static_nm: 0.0,
+        drum_torque_nm: drum_torque,
+        duty: duty.clone(),
+        gearbox: GearboxChoice {
+            name: g.name.clone(),
+            ratio: g.ratio,
+            nominal_torque_nm: g.nominal_torque_nm,
+            duration_factor_required_rpm_h: f_h_required,
+            duration_factor_rpm_h: g.duration_factor_rpm_h,
+            cost: g.cost,
+        },
+        motor: MotorChoice {
+            name: m.name.clone(),
+            torque_nm: motor_torque,
+            displacement_min_cm3: d_min,
+            displacement_cm3: m.displacement_cm3,
+            working_pressure_bar: 2.0 * PI * motor_torque
+                / (m.displacement_cm3 * 1e-6 * m.hydromechanical_efficiency)
+                / 1e5,
+            speed_rpm: motor_speed,
+            speed_heave_rpm: g.ratio * duty.drum_speed_heave_rpm,
+            max_speed_rpm: m.max_speed_rpm,
+            cost: m.cost,
+        },
+        valves: ValveChoice {
+            name: v.name.clone(),
+            count: nv,
+            nominal_flow_l_min: v.nominal_flow_l_min,
+            required_flow_l_min: q,
+            required_flow_heave_l_min: q_heave,
+            capacity_l_min: f64::from(nv) * valve_capacity(v),
+            cost: valve_cost,
+        },
+        hpu: HpuChoice {
+            name: h.name.clone(),
+            count: nh,
+            required_pressure_bar: required_pressure,
+            pressure_bar: h.pressure_bar,
+            required_flow_l_min: q,
+            flow_l_min: f64::from(nh) * h.flow_l_min,
+            cost: hpu_cost,
+        },
+        installed_power_kw: h.pressure_bar * 1e5 * f64::from(nh) * h.flow_l_min / 60_000.0 / 1e3,
+        hydraulic_cost: g.cost + m.cost + valve_cost + hpu_cost,
+    })
+}
+
+impl HydraulicSizing {
+    /// `p` with this drive's components put in (for simulating the sized design).
+    pub fn apply(&self, p: &Params, catalog: &Catalog) -> Params {
+        let mut q = p.clone();
+        q.rig.sheaves = self.sheaves;
+        if let Some(g) = catalog.gearbox.iter().find(|g| g.name == self.gearbox.name) {
+            q.gearbox.ratio = g.ratio;
+            q.gearbox.efficiency = g.efficiency;
+            q.gearbox.input_inertia_kg_m2 = g.input_inertia_kg_m2;
+        }
+        if let Some(m) = catalog.motor.iter().find(|m| m.name == self.motor.name) {
+            q.motor.displacement_cm3 = m.displacement_cm3;
+            q.motor.max_speed_rpm = m.max_speed_rpm;
+            q.motor.inertia_kg_m2 = m.inertia_kg_m2;
+            q.motor.hydromechanical_efficiency = m.hydromechanical_efficiency;
+            q.motor.volumetric_efficiency = m.volumetric_efficiency;
+        }
+        if let Some(v) = catalog.valve.iter().find(|v| v.name == self.valves.name) {
+            q.valve.count = self.valves.count;
+            q.valve.nominal_flow_l_min = v.nominal_flow_l_min;
+            q.valve.nominal_pressure_drop_bar = v.nominal_pressure_drop_bar;
+            q.valve.natural_frequency_hz = v.natural_frequency_hz;
+            q.valve.damping_ratio = v.damping_ratio;
+        }
+        if let Some(h) = catalog.hpu.iter().find(|h| h.name == self.hpu.name) {
+            q.hpu.count = self.hpu.count;
+            q.hpu.supply_pressure_bar = h.pressure_bar;
+            q.hpu.max_flow_l_min = h.flow_l_min;
+        }
+        q
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Source: paper §4.1 and Table 2. With the paper's drum torque 12,880 N m, i_g = 23.2,
+    /// 150 bar and η_hm = 0.92, eq 40 gives D_min ≈ 253 cm³ (±1 cm³) and the 250 cm³ class is
+    /// chosen; 2 falls at 0.628 m/s need ≈ 333 l/min (eq 41), which two 200 l/min valves carry.
+    #[test]
+    fn papers_three_sheave_sizing() {
+        let d_min = min_displacement(12_880.0 / 23.2, 150e5, 0.92) * 1e6;
+        assert!((d_min - 253.0).abs() < 1.0, "{d_min}");
+        let catalog = Catalog::embedded();
+        let drum_rpm = 30.0 * 2.0 * 0.628 / (PI * 0.22);
+        let motor_rpm = 23.2 * drum_rpm;
+        let m = choose_motor(
+            &catalog.motor,
+            d_min,
+            motor_rpm,
+            Params::default().sizing.displacement_tolerance,
+        )
+        .unwrap();
+        assert_eq!(m.displacement_cm3, 250.0);
+        let q = required_flow_l_min(250.0, motor_rpm, 0.95);
+        assert!((q - 333.0).abs() < 3.0, "{q}");
+        assert!(q <= 2.0 * 200.0);
+    }
+
+    /// Every paper configuration can be sized from the embedded catalogue, and the choice meets
+    /// its own constraints.
+    #[test]
+    fn every_paper_configuration_is_sized_consistently() {
+        let p = Params::default();
+        let c = Catalog::embedded();
+        for n in crate::design::paper::SHEAVES {
+            let s = size(&p, &c, n).unwrap();
+            assert!(s.gearbox.nominal_torque_nm >= s.drum_torque_nm);
+            assert!(s.gearbox.duration_factor_rpm_h >= s.gearbox.duration_factor_required_rpm_h);
+            assert!(s.motor.displacement_cm3 >= s.motor.displacement_min_cm3 * 0.98);
+            assert!(s.motor.speed_rpm <= s.motor.max_speed_rpm);
+            assert!(s.valves.capacity_l_min >= s.valves.required_flow_l_min);
+            assert!(s.hpu.flow_l_min >= s.hpu.required_flow_l_min && s.hpu.pressure_bar >= 260.0);
+            assert!(s.duty.drum_speed_rpm > s.duty.drum_speed_heave_rpm);
+        }
+    }
+}
