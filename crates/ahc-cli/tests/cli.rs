@@ -229,3 +229,148 @@ fn static_hold_writes_csv_and_summary() {
     assert_eq!(summary["wire_force_n"].as_array().unwrap().len(), 4);
     assert_eq!(summary["requirements"]["min_wire_force_n"]["pass"], true);
 }
+
+/// `size --json`: one document with the keys; the 3-sheave drive is sized for the real
+/// duty (heave + lowering), so it needs more flow than the paper's heave-only 333 l/min.
+#[test]
+fn size_json_has_the_sizing_chain() {
+    let o = ahc(&["size", "--sheaves", "3,7", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let c = &doc["configurations"][0];
+    assert_eq!(c["sheaves"], 3);
+    for path in [
+        &["drum_speed_rpm"][..],
+        &["gearbox", "ratio"],
+        &["motor", "displacement_min_cm3"],
+        &["motor", "displacement_cm3"],
+        &["valves", "count"],
+        &["valves", "nominal_flow_l_min"],
+        &["valves", "required_flow_l_min"],
+        &["hpu", "pressure_bar"],
+        &["hpu", "flow_l_min"],
+    ] {
+        let v = path.iter().fold(c, |v, k| &v[*k]);
+        assert!(v.as_f64().is_some_and(f64::is_finite), "{path:?}");
+    }
+    assert!(c["valves"]["required_flow_heave_l_min"].as_f64().unwrap() > 300.0);
+    assert!(
+        c["valves"]["required_flow_l_min"].as_f64().unwrap()
+            > c["valves"]["required_flow_heave_l_min"].as_f64().unwrap()
+    );
+}
+
+/// Bad catalogue files and bad hydraulic parameters exit 2 and name the key.
+#[test]
+fn bad_catalogue_and_hydraulics_exit_2() {
+    let dir = temp_dir("catalog");
+    let cases: &[(&str, &str, &str, &str)] = &[
+        (
+            "--catalog",
+            "negative flow",
+            "[[valve]]\nname = \"v\"\nnominal_flow_l_min = -1.0\nnominal_pressure_drop_bar = 70.0\nnatural_frequency_hz = 40.0\ndamping_ratio = 0.7\ncost = 1.0\n",
+            "valve[0].nominal_flow_l_min",
+        ),
+        (
+            "--catalog",
+            "efficiency above one",
+            "[[motor]]\nname = \"m\"\ndisplacement_cm3 = 100.0\nmax_pressure_bar = 400.0\nmax_speed_rpm = 3000.0\nhydromechanical_efficiency = 1.2\nvolumetric_efficiency = 0.95\ninertia_kg_m2 = 0.01\ncost = 1.0\n",
+            "motor[0].hydromechanical_efficiency",
+        ),
+        (
+            "--catalog",
+            "unknown list",
+            "[[motors]]\nname = \"m\"\n",
+            "motors",
+        ),
+        ("--catalog", "empty list", "hpu = []\n", "hpu"),
+        (
+            "--config",
+            "zero displacement",
+            "[motor]\ndisplacement_cm3 = 0.0\n",
+            "motor.displacement_cm3",
+        ),
+        (
+            "--config",
+            "supply below tank",
+            "[hpu]\nsupply_pressure_bar = 0.5\n",
+            "hpu.supply_pressure_bar",
+        ),
+        (
+            "--config",
+            "no valves",
+            "[valve]\ncount = 0\n",
+            "valve.count",
+        ),
+        (
+            "--config",
+            "volumetric efficiency",
+            "[motor]\nvolumetric_efficiency = 1.5\n",
+            "motor.volumetric_efficiency",
+        ),
+        (
+            "--config",
+            "bulk modulus unit slip",
+            "[motor]\nbulk_modulus_bar = -1e9\n",
+            "motor.bulk_modulus_bar",
+        ),
+    ];
+    for (flag, name, text, key) in cases {
+        let path = dir.join(format!("{}.toml", name.replace(' ', "_")));
+        std::fs::write(&path, text).unwrap();
+        let o = ahc(&["size", "--sheaves", "3", flag, path.to_str().unwrap()]);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{name}: {err}");
+        assert!(err.contains(key), "{name}: `{key}` missing in: {err}");
+        assert!(!err.contains("panicked"));
+    }
+}
+
+/// drive-step writes the hydraulic columns; the hard step shows relief and cavitation acting.
+#[test]
+fn drive_step_csv_shows_pressures_relief_and_cavitation() {
+    let dir = temp_dir("drive");
+    let o = ahc(&[
+        "simulate",
+        "--scenario",
+        "drive-step",
+        "--sheaves",
+        "3",
+        "--command",
+        "1",
+        "--out",
+        dir.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = std::fs::read_to_string(dir.join("timeseries.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| {
+        header
+            .iter()
+            .position(|h| *h == name)
+            .unwrap_or_else(|| panic!("{name}"))
+    };
+    let (relief, cav, pa) = (
+        col("relief_flow_m3_s"),
+        col("cavitating"),
+        col("pressure_a_pa"),
+    );
+    for c in [
+        "motor_speed_rad_s",
+        "pressure_b_pa",
+        "valve_command",
+        "valve_stroke",
+        "hpu_flow_m3_s",
+        "flow_a_m3_s",
+    ] {
+        col(c);
+    }
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    assert!(rows.iter().any(|r| r[relief] != 0.0), "relief never acts");
+    assert!(rows.iter().any(|r| r[cav] == 1.0), "cavitation never acts");
+    assert!(rows.iter().all(|r| r[pa] > 0.0 && r[pa].is_finite()));
+}

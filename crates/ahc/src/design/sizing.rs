@@ -107,12 +107,12 @@ pub fn required_flow_l_min(displacement_cm3: f64, speed_rpm: f64, eta_vm: f64) -
 }
 
 /// Smallest catalogue motor not more than `tolerance` below `d_min_cm3` that reaches `speed_rpm`.
-pub fn choose_motor<'a>(
-    motors: &'a [MotorEntry],
+pub fn choose_motor(
+    motors: &[MotorEntry],
     d_min_cm3: f64,
     speed_rpm: f64,
     tolerance: f64,
-) -> Option<&'a MotorEntry> {
+) -> Option<&MotorEntry> {
     motors
         .iter()
         .filter(|m| {
@@ -122,13 +122,13 @@ pub fn choose_motor<'a>(
 }
 
 /// Cheapest count × size whose capacity meets `flow`; fewer units win ties.
-fn cheapest_bank<'a, T>(
-    entries: &'a [T],
+fn cheapest_bank<T>(
+    entries: &[T],
     max_count: u32,
     flow: f64,
     capacity: impl Fn(&T) -> f64,
     cost: impl Fn(&T) -> f64,
-) -> Option<(&'a T, u32)> {
+) -> Option<(&T, u32)> {
     let mut best: Option<(&T, u32, f64)> = None;
     for e in entries {
         for k in 1..=max_count {
@@ -399,21 +399,35 @@ mod tests {
         assert!(q <= 2.0 * 200.0);
     }
 
-    /// Every paper configuration can be sized from the embedded catalogue, and the choice meets
-    /// its own constraints.
+    /// Every paper configuration can be sized from the embedded catalogue for the paper's
+    /// heave-only duty, and 3…11 sheaves for the real duty (13 sheaves would spin the 440 mm drum
+    /// at 717 rpm: no gearbox/motor pair of the catalogue reaches that with the torque, and the
+    /// error says so); every choice meets its own constraints.
     #[test]
-    fn every_paper_configuration_is_sized_consistently() {
-        let p = Params::default();
+    fn paper_configurations_are_sized_consistently() {
         let c = Catalog::embedded();
-        for n in crate::design::paper::SHEAVES {
-            let s = size(&p, &c, n).unwrap();
-            assert!(s.gearbox.nominal_torque_nm >= s.drum_torque_nm);
-            assert!(s.gearbox.duration_factor_rpm_h >= s.gearbox.duration_factor_required_rpm_h);
-            assert!(s.motor.displacement_cm3 >= s.motor.displacement_min_cm3 * 0.98);
-            assert!(s.motor.speed_rpm <= s.motor.max_speed_rpm);
-            assert!(s.valves.capacity_l_min >= s.valves.required_flow_l_min);
-            assert!(s.hpu.flow_l_min >= s.hpu.required_flow_l_min && s.hpu.pressure_bar >= 260.0);
-            assert!(s.duty.drum_speed_rpm > s.duty.drum_speed_heave_rpm);
+        let mut paper_duty = Params::default();
+        paper_duty.sizing.include_lowering = false;
+        paper_duty.sizing.include_acceleration = false;
+        for (p, counts) in [
+            (Params::default(), &[3, 5, 7, 9, 11][..]),
+            (paper_duty, &crate::design::paper::SHEAVES[..]),
+        ] {
+            for &n in counts {
+                let s = size(&p, &c, n).unwrap();
+                assert!(s.gearbox.nominal_torque_nm >= s.drum_torque_nm);
+                assert!(
+                    s.gearbox.duration_factor_rpm_h >= s.gearbox.duration_factor_required_rpm_h
+                );
+                assert!(s.motor.displacement_cm3 >= s.motor.displacement_min_cm3 * 0.98);
+                assert!(s.motor.speed_rpm <= s.motor.max_speed_rpm);
+                assert!(s.valves.capacity_l_min >= s.valves.required_flow_l_min);
+                assert!(
+                    s.hpu.flow_l_min >= s.hpu.required_flow_l_min && s.hpu.pressure_bar >= 260.0
+                );
+            }
         }
+        let e = size(&Params::default(), &c, 13).unwrap_err();
+        assert!(e.to_string().contains("catalogue"), "{e}");
     }
 }
