@@ -230,8 +230,8 @@ fn static_hold_writes_csv_and_summary() {
     assert_eq!(summary["requirements"]["min_wire_force_n"]["pass"], true);
 }
 
-/// `size --json`: one document with the keys; the 3-sheave drive is sized for the real
-/// duty (heave + lowering), so it needs more flow than the paper's heave-only 333 l/min.
+/// `size --json`: one document with the keys; the drive is sized for the real duty
+/// (heave + lowering) and reports the paper's heave-only flow next to it.
 #[test]
 fn size_json_has_the_sizing_chain() {
     let o = ahc(&["size", "--sheaves", "3,7", "--json"]);
@@ -253,11 +253,9 @@ fn size_json_has_the_sizing_chain() {
         let v = path.iter().fold(c, |v, k| &v[*k]);
         assert!(v.as_f64().is_some_and(f64::is_finite), "{path:?}");
     }
-    assert!(c["valves"]["required_flow_heave_l_min"].as_f64().unwrap() > 300.0);
-    assert!(
-        c["valves"]["required_flow_l_min"].as_f64().unwrap()
-            > c["valves"]["required_flow_heave_l_min"].as_f64().unwrap()
-    );
+    // Flow ∝ speed (eq 41): heave + lowering 0.628 + 1.0 m/s against the paper's 0.628 m/s.
+    let ratio = c["valves"]["required_flow_l_min"].as_f64().unwrap() / c["valves"]["required_flow_heave_l_min"].as_f64().unwrap();
+    assert!((ratio / (1.628_f64 / 0.628) - 1.0).abs() < 0.01, "{ratio}");
 }
 
 /// Bad catalogue files and bad hydraulic parameters exit 2 and name the key.

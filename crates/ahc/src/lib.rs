@@ -5,6 +5,7 @@
 // arrays at once; iterator chains would hide the physics.
 #![allow(clippy::needless_range_loop)]
 
+pub mod control;
 pub mod design;
 pub mod environment;
 mod error;

@@ -68,6 +68,17 @@ pub struct Sample {
     /// Smallest Eytelwein margin `T_low e^{μβ} / T_high` over all sheaves (≥ 1: no slip).
     pub slip_margin: f64,
     pub hydraulic: Option<HydraulicSample>,
+    /// Controller signals, when a controller runs the drive.
+    pub control: Option<ControlSample>,
+}
+
+/// Controller signals of one instant (SI).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ControlSample {
+    pub payload_ref: f64,
+    pub motor_angle: f64,
+    pub motor_angle_ref: f64,
+    pub motor_speed_ref: f64,
 }
 
 /// Everything the equations of one instant produce.
@@ -95,6 +106,11 @@ impl Plant {
     /// Set the held valve command (clamped to ±1 by the valve).
     pub fn set_command(&self, u: f64) {
         self.command.set(u);
+    }
+
+    /// The held valve command.
+    pub fn command(&self) -> f64 {
+        self.command.get()
     }
 
     /// Number of position coordinates: drum, n sheaves, payload.
@@ -139,6 +155,36 @@ impl Plant {
         y
     }
 
+    /// The static equilibrium with the payload moving at `payload_velocity` while every wire
+    /// section keeps its length rate zero (`δ̇_j = 0`): the drum and sheaves move with it. For the
+    /// compensated load cases the payload starts still and the drum already pays out at the
+    /// rig's initial heave speed, `ṡ_0 = −n_f (ż(0) − ẋ)`.
+    pub fn steady_state(&self, payload_velocity: f64) -> Vec<f64> {
+        let mut y = self.equilibrium();
+        let (_, zd, _) = self.heave.at(0.0);
+        let m = self.dof();
+        let n = self.rig.reeving.sheaves;
+        let mut v = -(self.rig.reeving.falls() as f64) * (zd - payload_velocity);
+        for j in 0..=n {
+            y[m + j] = v;
+            if self.rig.reeving.is_fall(j) {
+                v += zd - payload_velocity;
+            }
+        }
+        y[m + self.payload_index()] = payload_velocity;
+        y
+    }
+
+    /// Motor angle and speed from the drum coordinate, `θ_m = i_g s_0 / r` (zero at the start).
+    pub fn motor_angle_speed(&self, y: &[f64]) -> (f64, f64) {
+        let i_g = match &self.drive {
+            DrumDrive::Hydraulic(d) => d.gearbox.ratio,
+            _ => 1.0,
+        };
+        let k = i_g / self.rig.drum_radius;
+        (k * y[0], k * y[self.dof()])
+    }
+
     /// Drum torque that holds the equilibrium: `r_drum · T_0(at drum)`.
     pub fn holding_torque(&self) -> f64 {
         let w0 = self.rig.prestretch[0] * self.rig.stiffness[0];
@@ -160,7 +206,7 @@ impl Plant {
         (&y[..m - 1], y[m - 1], &y[m..2 * m - 1], y[2 * m - 1])
     }
 
-    fn evaluate(&self, t: f64, y: &[f64]) -> Evaluation {
+    fn evaluate(&self, t: f64, y: &[f64], u: f64) -> Evaluation {
         let (s, x, v, xd) = self.split(y);
         let (z, zd, _) = self.heave.at(t);
         let forces = self.rig.forces(s, v, x, xd, z, zd);
@@ -172,7 +218,6 @@ impl Plant {
                 let (p_a, p_b, spool, spool_rate, p_s) =
                     (y[h], y[h + 1], y[h + 2], y[h + 3], y[h + 4]);
                 let omega = d.gearbox.ratio * v[0] / self.rig.drum_radius;
-                let u = self.command.get();
                 let q = d.valve.flows(spool, p_s, d.hpu.tank_pressure, p_a, p_b);
                 let chambers = d.motor.chamber_rates(q.a, q.b, p_a, p_b, omega);
                 let beta_supply = d.motor.bulk_modulus_at(p_s);
@@ -213,7 +258,7 @@ impl Plant {
     /// What a recorder stores at `(t, y)`.
     pub fn sample(&self, t: f64, y: &[f64]) -> Sample {
         let (_, x, _, xd) = self.split(y);
-        let e = self.evaluate(t, y);
+        let e = self.evaluate(t, y, self.command.get());
         let f = &e.forces;
         let n = self.rig.reeving.sheaves;
         let slip_margin = (1..=n)
@@ -239,6 +284,7 @@ impl Plant {
             seabed_force: f.seabed,
             slip_margin,
             hydraulic: e.hydraulic.map(|(h, _)| h),
+            control: None,
         }
     }
 
@@ -272,6 +318,11 @@ impl Plant {
     }
 }
 
+/// Chamber and supply pressures are held to 100× the configured tolerances (1e-4 relative at
+/// the default 1e-6, ≈ 0.02 bar at 190 bar): an error of that size moves the motor torque by
+/// 0.01 % and the payload by far less than 1e-6 m (README "Integrator").
+pub const PRESSURE_TOLERANCE_SCALE: f64 = 100.0;
+
 impl OdeSystem for Plant {
     fn dim(&self) -> usize {
         2 * self.dof()
@@ -282,12 +333,32 @@ impl OdeSystem for Plant {
             }
     }
 
+    /// Pressures: [`PRESSURE_TOLERANCE_SCALE`]. Spool velocity: measured in strokes per
+    /// `1/ω_v`, so its tolerance is `ω_v` times the stroke's (an absolute 1e-6 /s on a 40 Hz
+    /// spool's speed held the step below 1 ms for nothing).
+    fn tolerance_scale(&self, i: usize) -> f64 {
+        match (&self.drive, self.hydraulic_index()) {
+            (DrumDrive::Hydraulic(_), Some(h)) if i == h || i == h + 1 || i == h + 4 => {
+                PRESSURE_TOLERANCE_SCALE
+            }
+            (DrumDrive::Hydraulic(d), Some(h)) if i == h + 3 => d.valve.omega,
+            _ => 1.0,
+        }
+    }
+
     /// Equations of motion (SPEC §3, §4): payload eq 1, sheaves `(I/r²) s̈ = T_l − T_r − F_f`,
     /// drum `(J_tot/r²) s̈_0 = τ/r − T_0(at drum)` (eq 31) with `τ = i_g η_g τ_m` under the
     /// hydraulic drive, whose chamber, spool and supply equations follow the mechanics.
     fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
+        self.rhs_with(t, y, self.command.get(), dy);
+    }
+}
+
+impl Plant {
+    /// The equations of motion with valve command `u` (the continuous controller calls this).
+    pub fn rhs_with(&self, t: f64, y: &[f64], u: f64, dy: &mut [f64]) {
         let m = self.dof();
-        let e = self.evaluate(t, y);
+        let e = self.evaluate(t, y, u);
         let f = &e.forces;
         let rig = &self.rig;
         dy[..m].copy_from_slice(&y[m..2 * m]);

@@ -85,8 +85,8 @@ fn render(results: &[(u32, Result<HydraulicSizing, ahc::Error>)]) -> String {
         col(&|s| format!("{:.0}", s.motor.displacement_min_cm3)),
     );
     t.row(
-        "  chosen [cm³]",
-        col(&|s| format!("{:.0}", s.motor.displacement_cm3)),
+        "  motors × chosen [cm³]",
+        col(&|s| format!("{} × {:.0}", s.motor.count, s.motor.displacement_cm3)),
     );
     t.row(
         "  speed / max [rpm]",

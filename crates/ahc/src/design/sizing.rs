@@ -38,7 +38,9 @@ pub struct GearboxChoice {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MotorChoice {
     pub name: String,
-    /// Motor torque `τ_drum / i_g` (eq 38) plus the acceleration of its own inertia.
+    /// Motors on the gearbox input (each with the displacement below).
+    pub count: u32,
+    /// Torque of one motor, `τ_drum / (i_g count)` (eq 38), plus the acceleration of its inertia.
     pub torque_nm: f64,
     /// `D_min = 2π τ_m / (Δp_m η_hm)` (eq 40) and the catalogue size chosen.
     pub displacement_min_cm3: f64,
@@ -201,25 +203,28 @@ pub fn size(p: &Params, catalog: &Catalog, sheaves: u32) -> Result<HydraulicSizi
         if motor_speed > g.max_input_speed_rpm {
             continue;
         }
-        let Some(candidate) = price(
-            p,
-            catalog,
-            g,
-            &duty,
-            drum_torque,
-            drum_alpha,
-            motor_speed,
-            dp_motor,
-            required_pressure,
-            f_h_required,
-        ) else {
-            continue;
-        };
-        if best
-            .as_ref()
-            .is_none_or(|b| candidate.hydraulic_cost < b.hydraulic_cost - 1e-12)
-        {
-            best = Some(candidate);
+        for motors in 1..=s.max_motors {
+            let Some(candidate) = price(
+                p,
+                catalog,
+                g,
+                &duty,
+                drum_torque,
+                drum_alpha,
+                motor_speed,
+                dp_motor,
+                required_pressure,
+                f_h_required,
+                motors,
+            ) else {
+                continue;
+            };
+            if best
+                .as_ref()
+                .is_none_or(|b| candidate.hydraulic_cost < b.hydraulic_cost - 1e-12)
+            {
+                best = Some(candidate);
+            }
         }
     }
     let mut sized = best.ok_or_else(|| {
@@ -249,14 +254,16 @@ fn price(
     dp_motor: f64,
     required_pressure: f64,
     f_h_required: f64,
+    motors: u32,
 ) -> Option<HydraulicSizing> {
     let s = &p.sizing;
+    let k = f64::from(motors);
     let motor_alpha = g.ratio * drum_alpha;
     // Motor inertia is part of the torque: size against the catalogue entry it would be.
-    let base_torque = drum_torque / g.ratio;
+    let base_torque = drum_torque / (g.ratio * k);
     let mut chosen: Option<(&MotorEntry, f64, f64)> = None;
     for _ in 0..3 {
-        let inertia = chosen.map_or(0.0, |(m, _, _)| m.inertia_kg_m2) + g.input_inertia_kg_m2;
+        let inertia = chosen.map_or(0.0, |(m, _, _)| m.inertia_kg_m2) + g.input_inertia_kg_m2 / k;
         let torque = base_torque + inertia * motor_alpha;
         let eta = chosen.map_or(p.motor.hydromechanical_efficiency, |(m, _, _)| {
             m.hydromechanical_efficiency
@@ -269,8 +276,8 @@ fn price(
         ));
     }
     let (m, motor_torque, d_min) = chosen?;
-    let q = required_flow_l_min(m.displacement_cm3, motor_speed, m.volumetric_efficiency);
-    let q_heave = required_flow_l_min(
+    let q = k * required_flow_l_min(m.displacement_cm3, motor_speed, m.volumetric_efficiency);
+    let q_heave = k * required_flow_l_min(
         m.displacement_cm3,
         g.ratio * duty.drum_speed_heave_rpm,
         m.volumetric_efficiency,
@@ -305,6 +312,7 @@ fn price(
         },
         motor: MotorChoice {
             name: m.name.clone(),
+            count: motors,
             torque_nm: motor_torque,
             displacement_min_cm3: d_min,
             displacement_cm3: m.displacement_cm3,
@@ -314,7 +322,7 @@ fn price(
             speed_rpm: motor_speed,
             speed_heave_rpm: g.ratio * duty.drum_speed_heave_rpm,
             max_speed_rpm: m.max_speed_rpm,
-            cost: m.cost,
+            cost: k * m.cost,
         },
         valves: ValveChoice {
             name: v.name.clone(),
@@ -335,8 +343,19 @@ fn price(
             cost: hpu_cost,
         },
         installed_power_kw: h.pressure_bar * 1e5 * f64::from(nh) * h.flow_l_min / 60_000.0 / 1e3,
-        hydraulic_cost: g.cost + m.cost + valve_cost + hpu_cost,
+        hydraulic_cost: g.cost + k * m.cost + valve_cost + hpu_cost,
     })
+}
+
+/// `p` with the drive a simulation of `sheaves` sheaves uses (`rig.drive`): the catalogue sizing
+/// put in, or `p` as it is.
+pub fn drive_params(p: &Params, catalog: &Catalog, sheaves: u32) -> Result<Params> {
+    let mut q = match p.rig.drive {
+        crate::params::DriveSource::Sized => size(p, catalog, sheaves)?.apply(p, catalog),
+        crate::params::DriveSource::Config => p.clone(),
+    };
+    q.rig.sheaves = sheaves;
+    Ok(q)
 }
 
 impl HydraulicSizing {
@@ -350,6 +369,7 @@ impl HydraulicSizing {
             q.gearbox.input_inertia_kg_m2 = g.input_inertia_kg_m2;
         }
         if let Some(m) = catalog.motor.iter().find(|m| m.name == self.motor.name) {
+            q.motor.count = self.motor.count;
             q.motor.displacement_cm3 = m.displacement_cm3;
             q.motor.max_speed_rpm = m.max_speed_rpm;
             q.motor.inertia_kg_m2 = m.inertia_kg_m2;
@@ -399,10 +419,10 @@ mod tests {
         assert!(q <= 2.0 * 200.0);
     }
 
-    /// Every paper configuration can be sized from the embedded catalogue for the paper's
-    /// heave-only duty, and 3…11 sheaves for the real duty (13 sheaves would spin the 440 mm drum
-    /// at 717 rpm: no gearbox/motor pair of the catalogue reaches that with the torque, and the
-    /// error says so); every choice meets its own constraints.
+    /// Every paper configuration can be sized from the embedded catalogue, for the paper's
+    /// heave-only duty and for the real one (13 sheaves spin the 440 mm drum at 830 rpm: that
+    /// takes several motors on the gearbox; with one allowed, the error says no catalogue
+    /// combination fits); every choice meets its own constraints.
     #[test]
     fn paper_configurations_are_sized_consistently() {
         let c = Catalog::embedded();
@@ -410,7 +430,7 @@ mod tests {
         paper_duty.sizing.include_lowering = false;
         paper_duty.sizing.include_acceleration = false;
         for (p, counts) in [
-            (Params::default(), &[3, 5, 7, 9, 11][..]),
+            (Params::default(), &crate::design::paper::SHEAVES[..]),
             (paper_duty, &crate::design::paper::SHEAVES[..]),
         ] {
             for &n in counts {
@@ -427,7 +447,9 @@ mod tests {
                 );
             }
         }
-        let e = size(&Params::default(), &c, 13).unwrap_err();
+        let mut one_motor = Params::default();
+        one_motor.sizing.max_motors = 1;
+        let e = size(&one_motor, &c, 13).unwrap_err();
         assert!(e.to_string().contains("catalogue"), "{e}");
     }
 }

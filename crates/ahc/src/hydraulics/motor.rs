@@ -35,8 +35,11 @@ pub struct ChamberRates {
 impl Motor {
     /// Leakage from the volumetric efficiency: at the sizing pressure drop and the rated (max)
     /// speed, `Q_leak = (1/η_v − 1) · D ω`, so `C = Q_leak / Δp` (Merritt §6.3).
+    /// `m.count` identical motors on one shaft act as one with `count ×` displacement, inertia,
+    /// chamber volume and leakage.
     pub fn new(m: &params::Motor, rated_drop_pa: f64) -> Self {
-        let d_rad = m.displacement_cm3 * 1e-6 / (2.0 * PI);
+        let count = f64::from(m.count);
+        let d_rad = count * m.displacement_cm3 * 1e-6 / (2.0 * PI);
         let omega_max = m.max_speed_rpm * PI / 30.0;
         let c_total = (1.0 / m.volumetric_efficiency - 1.0) * d_rad * omega_max / rated_drop_pa;
         Motor {
@@ -45,8 +48,8 @@ impl Motor {
             c_internal: c_total * (1.0 - m.external_leakage_share),
             c_external: c_total * m.external_leakage_share,
             viscous: m.viscous_friction_nm_s_rad,
-            inertia: m.inertia_kg_m2,
-            volume: m.chamber_volume_l * 1e-3,
+            inertia: count * m.inertia_kg_m2,
+            volume: count * m.chamber_volume_l * 1e-3,
             bulk_modulus: m.bulk_modulus_bar * 1e5,
             relief_pressure: m.relief_pressure_bar * 1e5,
             relief_gain: m.relief_gain_l_min_bar / 60_000.0 / 1e5,

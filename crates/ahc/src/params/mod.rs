@@ -29,7 +29,69 @@ pub struct Params {
     pub gearbox: Gearbox,
     pub lowering: Lowering,
     pub sizing: Sizing,
+    pub controller: Controller,
+    pub sensors: Sensors,
+    pub load_cases: LoadCases,
     pub solver: Solver,
+}
+
+/// How the controller runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ControlMode {
+    /// Sampled at `sample_period_s` with zero-order hold, as a PLC runs it.
+    Sampled,
+    /// The same law in continuous time (no sampling, noise or delay): for fast design sweeps,
+    /// checked against the sampled mode by a test.
+    Continuous,
+}
+
+/// Where the controller gains come from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum GainSource {
+    /// From the plant: hydraulic natural frequency, valve flow gain, inertias (README).
+    Derived,
+    /// The `*_gain` keys below.
+    Manual,
+}
+
+/// Cascade P-PI controller (paper §5, SPEC §5).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Controller {
+    pub mode: ControlMode,
+    pub sample_period_s: f64,
+    pub gains: GainSource,
+    pub position_gain_1_s: f64,
+    pub speed_loop_gain: f64,
+    pub speed_integral_time_s: f64,
+    pub flow_feedforward: bool,
+    pub anti_windup_time_s: f64,
+}
+
+/// Sensor imperfections (SPEC §5), all off by default.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Sensors {
+    pub delay_s: f64,
+    pub mru_noise_m: f64,
+    pub mru_velocity_noise_m_s: f64,
+    pub mru_bias_m: f64,
+    pub encoder_noise_rad: f64,
+    pub pressure_noise_bar: f64,
+    pub seed: u64,
+}
+
+/// Load cases and their requirements (paper §2, §6.3; SPEC §6).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LoadCases {
+    pub heave_duration_s: f64,
+    pub landing_duration_s: f64,
+    pub min_compensation_efficiency: f64,
+    pub max_lowering_time_s: f64,
+    pub max_landing_speed_m_s: f64,
 }
 
 /// Hydraulic power units (paper Table 2, SPEC §4): pressure-compensated pumps on a supply line.
@@ -61,6 +123,7 @@ pub struct Valve {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Motor {
+    pub count: u32,
     pub displacement_cm3: f64,
     pub hydromechanical_efficiency: f64,
     pub volumetric_efficiency: f64,
@@ -85,12 +148,16 @@ pub struct Gearbox {
     pub input_inertia_kg_m2: f64,
 }
 
-/// Load case 2 lowering profile limits (used for sizing now, for the controller later).
+/// Load case 2 lowering profile (SPEC §5) and the duty the sizing assumes.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Lowering {
+    pub start_s: f64,
     pub max_speed_m_s: f64,
     pub max_accel_m_s2: f64,
+    pub landing_speed_m_s: f64,
+    pub approach_gap_m: f64,
+    pub set_down_m: f64,
 }
 
 /// Hydraulic sizing rules (paper §4.1).
@@ -103,6 +170,7 @@ pub struct Sizing {
     pub life_h: f64,
     pub displacement_tolerance: f64,
     pub max_valves: u32,
+    pub max_motors: u32,
     pub include_lowering: bool,
     pub include_acceleration: bool,
 }
@@ -113,6 +181,20 @@ pub struct Sizing {
 pub struct Rig {
     /// Total sheave count n (odd, ≥ 3); the paper's chosen design has 7.
     pub sheaves: u32,
+    /// Where the hydraulic drive of a simulation comes from.
+    pub drive: DriveSource,
+}
+
+/// Which hydraulic drive a closed-loop simulation uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum DriveSource {
+    /// The cheapest catalogue drive for the sheave count (`ahc size`), replacing the
+    /// `[gearbox]`, `[motor]`, `[valve]` and `[hpu]` ratings.
+    Sized,
+    /// The `[gearbox]`, `[motor]`, `[valve]` and `[hpu]` keys as written (defaults: the paper's
+    /// Table 2, sized for 3 sheaves).
+    Config,
 }
 
 /// Submerged payload (paper Table 1; volume SPEC §9).
@@ -232,7 +314,10 @@ pub struct Solver {
 
 impl Default for Rig {
     fn default() -> Self {
-        Rig { sheaves: 7 }
+        Rig {
+            sheaves: 7,
+            drive: DriveSource::Sized,
+        }
     }
 }
 
@@ -363,6 +448,7 @@ impl Default for Valve {
 impl Default for Motor {
     fn default() -> Self {
         Motor {
+            count: 1,
             displacement_cm3: 250.0,
             hydromechanical_efficiency: 0.92,
             volumetric_efficiency: 0.95,
@@ -393,8 +479,12 @@ impl Default for Gearbox {
 impl Default for Lowering {
     fn default() -> Self {
         Lowering {
-            max_speed_m_s: 0.75,
-            max_accel_m_s2: 0.5,
+            start_s: 5.0,
+            max_speed_m_s: 1.0,
+            max_accel_m_s2: 0.6,
+            landing_speed_m_s: 0.05,
+            approach_gap_m: 0.05,
+            set_down_m: 0.03,
         }
     }
 }
@@ -408,8 +498,50 @@ impl Default for Sizing {
             life_h: 500.0,
             displacement_tolerance: 0.02,
             max_valves: 4,
+            max_motors: 4,
             include_lowering: true,
             include_acceleration: true,
+        }
+    }
+}
+
+impl Default for Controller {
+    fn default() -> Self {
+        Controller {
+            mode: ControlMode::Sampled,
+            sample_period_s: 1e-3,
+            gains: GainSource::Derived,
+            position_gain_1_s: 10.0,
+            speed_loop_gain: 1.0,
+            speed_integral_time_s: 0.05,
+            flow_feedforward: true,
+            anti_windup_time_s: 0.05,
+        }
+    }
+}
+
+impl Default for Sensors {
+    fn default() -> Self {
+        Sensors {
+            delay_s: 0.0,
+            mru_noise_m: 0.0,
+            mru_velocity_noise_m_s: 0.0,
+            mru_bias_m: 0.0,
+            encoder_noise_rad: 0.0,
+            pressure_noise_bar: 0.0,
+            seed: 1,
+        }
+    }
+}
+
+impl Default for LoadCases {
+    fn default() -> Self {
+        LoadCases {
+            heave_duration_s: 100.0,
+            landing_duration_s: 40.0,
+            min_compensation_efficiency: 0.95,
+            max_lowering_time_s: 10.0,
+            max_landing_speed_m_s: 0.1,
         }
     }
 }
@@ -474,6 +606,26 @@ impl Params {
                 "motor.vapour_pressure_bar",
                 self.motor.vapour_pressure_bar,
                 format!("< hpu.tank_pressure_bar = {}", self.hpu.tank_pressure_bar),
+            ));
+        }
+        if self.load_cases.heave_duration_s < 6.0 / self.heave.frequency_hz {
+            return Err(Error::invalid(
+                "load_cases.heave_duration_s",
+                self.load_cases.heave_duration_s,
+                format!(
+                    ">= 6 heave periods = {} s (3 to settle, 3 evaluated)",
+                    6.0 / self.heave.frequency_hz
+                ),
+            ));
+        }
+        if self.lowering.landing_speed_m_s > self.lowering.max_speed_m_s {
+            return Err(Error::invalid(
+                "lowering.landing_speed_m_s",
+                self.lowering.landing_speed_m_s,
+                format!(
+                    "<= lowering.max_speed_m_s = {}",
+                    self.lowering.max_speed_m_s
+                ),
             ));
         }
         if self.solver.output_interval_s < self.solver.fixed_step_s

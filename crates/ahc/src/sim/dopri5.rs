@@ -2,7 +2,7 @@
 //! FSAL, local extrapolation. Accurate and cheap on non-stiff problems; on the damped wire model
 //! its step is bounded by stability, which is why it is not the default (see README).
 
-use super::norm::{next_step, wrms};
+use super::norm::{Tolerance, next_step};
 use super::{Knot, OdeSystem, SolverStats, Stepper, check_finite, hermite};
 use crate::{Error, Result};
 
@@ -50,8 +50,7 @@ const E: [f64; 7] = [
 
 /// Adaptive explicit Dormand–Prince 5(4).
 pub struct Dopri5 {
-    rtol: f64,
-    atol: f64,
+    tol: Tolerance,
     max_step: f64,
     h: f64,
     t: f64,
@@ -68,8 +67,7 @@ pub struct Dopri5 {
 impl Dopri5 {
     pub fn new(rtol: f64, atol: f64, max_step: f64) -> Self {
         Dopri5 {
-            rtol,
-            atol,
+            tol: Tolerance::new(rtol, atol),
             max_step,
             h: 1e-4,
             t: 0.0,
@@ -88,6 +86,7 @@ impl Dopri5 {
 impl Stepper for Dopri5 {
     fn init(&mut self, sys: &dyn OdeSystem, t0: f64, y0: &[f64]) {
         let n = y0.len();
+        self.tol.bind(sys);
         self.t = t0;
         self.y = y0.to_vec();
         self.k = std::array::from_fn(|_| vec![0.0; n]);
@@ -131,7 +130,7 @@ impl Stepper for Dopri5 {
             for i in 0..n {
                 self.err[i] = h * (0..7).map(|s| E[s] * self.k[s][i]).sum::<f64>();
             }
-            let err = wrms(&self.err, &self.y, &self.ytmp, self.rtol, self.atol);
+            let err = self.tol.wrms(&self.err, &self.y, &self.ytmp);
             if !err.is_finite() || err > 1.0 {
                 self.stats.rejected_steps += 1;
                 self.h = if err.is_finite() {

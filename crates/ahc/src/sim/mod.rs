@@ -20,6 +20,10 @@ pub trait OdeSystem {
     fn dim(&self) -> usize;
     /// Write `f(t, y)` into `dy`.
     fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]);
+    /// Tolerance multiplier of component `i` (1 = the configured tolerances).
+    fn tolerance_scale(&self, _i: usize) -> f64 {
+        1.0
+    }
 }
 
 /// Counters every method reports (the same names as in `summary.json`).

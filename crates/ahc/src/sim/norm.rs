@@ -1,16 +1,40 @@
 //! Error norm and step-size control shared by the adaptive methods.
 
-/// Weighted RMS norm `√(mean((e_i / (atol + rtol·max(|a_i|, |b_i|)))²))` (Hairer–Wanner II, IV.8).
-pub(crate) fn wrms(e: &[f64], a: &[f64], b: &[f64], rtol: f64, atol: f64) -> f64 {
-    let sum: f64 = e
-        .iter()
-        .zip(a.iter().zip(b))
-        .map(|(ei, (ai, bi))| {
-            let w = atol + rtol * ai.abs().max(bi.abs());
-            (ei / w) * (ei / w)
-        })
-        .sum();
-    (sum / e.len().max(1) as f64).sqrt()
+/// Error tolerances with a per-component scale (as CVODE's vector tolerances): component i is
+/// held to `s_i (atol + rtol·|y_i|)`.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Tolerance {
+    pub rtol: f64,
+    pub atol: f64,
+    pub scale: Vec<f64>,
+}
+
+impl Tolerance {
+    pub fn new(rtol: f64, atol: f64) -> Self {
+        Tolerance {
+            rtol,
+            atol,
+            scale: Vec::new(),
+        }
+    }
+
+    /// Take the system's component scales.
+    pub fn bind(&mut self, sys: &dyn super::OdeSystem) {
+        self.scale = (0..sys.dim()).map(|i| sys.tolerance_scale(i)).collect();
+    }
+
+    /// Weighted RMS norm `√(mean((e_i / (s_i (atol + rtol·max(|a_i|, |b_i|))))²))`
+    /// (Hairer–Wanner II, IV.8).
+    pub fn wrms(&self, e: &[f64], a: &[f64], b: &[f64]) -> f64 {
+        let sum: f64 = (0..e.len())
+            .map(|i| {
+                let s = self.scale.get(i).copied().unwrap_or(1.0);
+                let w = s * self.atol + self.rtol * s * a[i].abs().max(b[i].abs());
+                (e[i] / w) * (e[i] / w)
+            })
+            .sum();
+        (sum / e.len().max(1) as f64).sqrt()
+    }
 }
 
 /// Next step size from the error ratio `err` (≤ 1 accepted) of an estimate of order `q`

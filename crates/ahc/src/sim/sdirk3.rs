@@ -14,7 +14,7 @@
 //! through `(I − γhJ)⁻¹` so stiff components do not inflate it. The Jacobian (finite
 //! differences) is kept across steps until Newton says it no longer fits.
 
-use super::norm::{next_step, wrms};
+use super::norm::{Tolerance, next_step};
 use super::{Knot, OdeSystem, SolverStats, Stepper, check_finite, hermite};
 use crate::{Error, Result};
 use nalgebra::{DMatrix, DVector, Dyn, LU};
@@ -28,13 +28,12 @@ const B2: f64 = (6.0 * GAMMA * GAMMA - 20.0 * GAMMA + 5.0) / 4.0;
 const NEWTON_TOL: f64 = 0.03;
 const NEWTON_MAX_ITER: usize = 7;
 /// Largest Newton contraction rate at which the Jacobian still counts as current.
-const MAX_TRUSTED_RATE: f64 = 0.25;
+const MAX_TRUSTED_RATE: f64 = 0.5;
 
 /// Adaptive or fixed-step SDIRK3 with a finite-difference Jacobian.
 pub struct Sdirk3 {
     adaptive: bool,
-    rtol: f64,
-    atol: f64,
+    tol: Tolerance,
     max_step: f64,
     h: f64,
     t: f64,
@@ -75,8 +74,7 @@ impl Sdirk3 {
     fn new(adaptive: bool, rtol: f64, atol: f64, max_step: f64, h: f64) -> Self {
         Sdirk3 {
             adaptive,
-            rtol,
-            atol,
+            tol: Tolerance::new(rtol, atol),
             max_step,
             h,
             t: 0.0,
@@ -179,7 +177,7 @@ impl Sdirk3 {
             for i in 0..n {
                 ys[i] += delta[i];
             }
-            let norm = wrms(&delta, &ys, &self.y, self.rtol, self.atol);
+            let norm = self.tol.wrms(&delta, &ys, &self.y);
             if !norm.is_finite() {
                 break;
             }
@@ -246,7 +244,7 @@ impl Sdirk3 {
             e[i] = GAMMA * h * (self.fs[0][i] - 2.0 * self.fs[1][i] + self.fs[2][i]);
         }
         let err = if self.solve_in_place(&mut e) {
-            wrms(&e, &self.y, &self.ys[2], self.rtol, self.atol)
+            self.tol.wrms(&e, &self.y, &self.ys[2])
         } else {
             f64::INFINITY
         };
@@ -258,6 +256,7 @@ impl Sdirk3 {
 impl Stepper for Sdirk3 {
     fn init(&mut self, sys: &dyn OdeSystem, t0: f64, y0: &[f64]) {
         let n = y0.len();
+        self.tol.bind(sys);
         self.t = t0;
         self.y = y0.to_vec();
         let mut f = vec![0.0; n];

@@ -1,0 +1,158 @@
+//! LC2 lowering reference (SPEC §5): smooth from 0 to the seabed, arriving at a creep speed.
+//!
+//! The velocity is a chain of raised-cosine blends, `v = v_s + (v_e − v_s)(1 − cos(πτ/T))/2`,
+//! so velocity, acceleration and jerk are bounded (peak acceleration `π |Δv| / 2T` = the
+//! configured maximum): accelerate to the lowering speed, cruise, slow to the landing speed
+//! `approach_gap` above the seabed, creep through contact, stop `set_down` below the seabed level.
+
+use crate::params::{Lowering, Seabed};
+use crate::{Error, Result};
+use std::f64::consts::PI;
+
+/// One blend segment starting at `t0` at position `x0`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Segment {
+    t0: f64,
+    duration: f64,
+    x0: f64,
+    v_start: f64,
+    v_end: f64,
+}
+
+impl Segment {
+    fn at(&self, t: f64) -> (f64, f64, f64) {
+        let tau = (t - self.t0).clamp(0.0, self.duration);
+        let dv = self.v_end - self.v_start;
+        if self.duration <= 0.0 {
+            return (self.x0, self.v_end, 0.0);
+        }
+        let w = PI / self.duration;
+        let x = self.x0 + self.v_start * tau + dv * (tau / 2.0 - (w * tau).sin() / (2.0 * w));
+        let v = self.v_start + dv * (1.0 - (w * tau).cos()) / 2.0;
+        let a = if (self.t0..=self.t0 + self.duration).contains(&t) {
+            dv * w * (w * tau).sin() / 2.0
+        } else {
+            0.0
+        };
+        (x, v, a)
+    }
+
+    fn end(&self) -> (f64, f64) {
+        (self.t0 + self.duration, self.at(self.t0 + self.duration).0)
+    }
+}
+
+/// Reference payload position `x_ref(t)` (SPEC §5): 0 for LC1, the lowering profile for LC2.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Reference {
+    segments: Vec<Segment>,
+}
+
+impl Reference {
+    /// Hold `x_ref = 0` (LC1).
+    pub fn hold() -> Self {
+        Reference {
+            segments: Vec::new(),
+        }
+    }
+
+    /// The LC2 lowering profile for the seabed at `seabed.position_m`.
+    pub fn lowering(l: &Lowering, seabed: &Seabed) -> Result<Self> {
+        let depth = -seabed.position_m;
+        let (v, vl, a) = (l.max_speed_m_s, l.landing_speed_m_s, l.max_accel_m_s2);
+        let blend = |dv: f64| PI * dv.abs() / (2.0 * a);
+        let (ta, td, ts) = (blend(v), blend(v - vl), blend(vl));
+        let (da, dd, ds) = (v * ta / 2.0, (v + vl) * td / 2.0, vl * ts / 2.0);
+        let cruise = depth - l.approach_gap_m - da - dd;
+        let creep = l.approach_gap_m + l.set_down_m - ds;
+        if cruise < 0.0 || creep < 0.0 {
+            return Err(Error::invalid(
+                "lowering.max_speed_m_s",
+                v,
+                format!(
+                    "a profile that fits {depth} m: speeding up and slowing down alone take {:.2} m",
+                    da + dd + ds
+                ),
+            ));
+        }
+        let mut segments = Vec::new();
+        let mut push = |duration: f64, v_start: f64, v_end: f64| {
+            let (t0, x0) = segments
+                .last()
+                .map_or((l.start_s, 0.0), |s: &Segment| s.end());
+            segments.push(Segment {
+                t0,
+                duration,
+                x0,
+                v_start,
+                v_end,
+            });
+        };
+        push(ta, 0.0, -v);
+        push(cruise / v, -v, -v);
+        push(td, -v, -vl);
+        push(creep / vl, -vl, -vl);
+        push(ts, -vl, 0.0);
+        Ok(Reference { segments })
+    }
+
+    /// `(x_ref, ẋ_ref, ẍ_ref)` at `t`.
+    pub fn at(&self, t: f64) -> (f64, f64, f64) {
+        match self.segments.iter().rev().find(|s| t >= s.t0) {
+            Some(s) => s.at(t),
+            None => (0.0, 0.0, 0.0),
+        }
+    }
+
+    /// Time the profile reaches its end, if it moves at all.
+    pub fn end_time(&self) -> Option<f64> {
+        self.segments.last().map(|s| s.end().0)
+    }
+
+    /// Start of the lowering, if any.
+    pub fn start_time(&self) -> Option<f64> {
+        self.segments.first().map(|s| s.t0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The profile ends `set_down` below the seabed at rest, never exceeds its speed and
+    /// acceleration limits, is continuous, and reaches the seabed at the landing speed.
+    #[test]
+    fn lowering_profile_is_smooth_and_bounded() {
+        let (l, sb) = (Lowering::default(), Seabed::default());
+        let r = Reference::lowering(&l, &sb).unwrap();
+        let end = r.end_time().unwrap();
+        let (x, v, _) = r.at(end + 1.0);
+        assert!((x - (sb.position_m - l.set_down_m)).abs() < 1e-9 && v == 0.0);
+        let mut prev = r.at(0.0);
+        let dt = 1e-3;
+        let mut contact_speed = None;
+        for k in 1..((end + 1.0) / dt) as usize {
+            let now = r.at(k as f64 * dt);
+            assert!(now.1.abs() <= l.max_speed_m_s + 1e-9);
+            assert!(now.2.abs() <= l.max_accel_m_s2 + 1e-9);
+            assert!(
+                (now.0 - prev.0).abs() < l.max_speed_m_s * dt * 1.01,
+                "position jumps at {k}"
+            );
+            if contact_speed.is_none() && now.0 <= sb.position_m {
+                contact_speed = Some(now.1.abs());
+            }
+            prev = now;
+        }
+        assert!((contact_speed.unwrap() - l.landing_speed_m_s).abs() < 1e-6);
+    }
+
+    #[test]
+    fn too_fast_a_profile_for_the_depth_is_refused() {
+        let l = Lowering {
+            max_speed_m_s: 5.0,
+            ..Lowering::default()
+        };
+        assert!(Reference::lowering(&l, &Seabed::default()).is_err());
+    }
+}

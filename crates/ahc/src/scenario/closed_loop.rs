@@ -1,0 +1,177 @@
+//! The controller in the loop: sampled (a [`Schedule`] that reads the sensors and holds the
+//! command for one period) or continuous (the law inside the equations, integrator as a state).
+
+use super::Recording;
+use crate::control::cascade::{Cascade, Output};
+use crate::control::sensors::{Measurement, Sensors};
+use crate::control::trajectory::Reference;
+use crate::params::{ControlMode, Params};
+use crate::plant::{ControlSample, Plant};
+use crate::sim::{self, NoEvents, OdeSystem, Schedule};
+use crate::{Error, Result};
+use std::cell::Cell;
+use std::rc::Rc;
+
+/// True sensor values of state `y` at `t`.
+pub fn truth(plant: &Plant, t: f64, y: &[f64]) -> Measurement {
+    let (angle, speed) = plant.motor_angle_speed(y);
+    let (z, zd, _) = plant.heave.at(t);
+    let (pa, pb) = plant
+        .hydraulic_index()
+        .map_or((0.0, 0.0), |h| (y[h], y[h + 1]));
+    Measurement {
+        motor_angle: angle,
+        motor_speed: speed,
+        heave: z,
+        heave_velocity: zd,
+        pressure_a: pa,
+        pressure_b: pb,
+    }
+}
+
+/// The sampled controller: at every period it reads the sensors and sets the held command.
+struct Sampled<'a> {
+    plant: &'a Plant,
+    cascade: Cascade,
+    sensors: Sensors,
+    reference: &'a Reference,
+    period: f64,
+    last: Rc<Cell<Output>>,
+}
+
+impl Schedule for Sampled<'_> {
+    fn next_event(&self, t: f64) -> f64 {
+        ((t / self.period + 1e-9).floor() + 1.0) * self.period
+    }
+    fn apply(&mut self, t: f64, y: &[f64]) {
+        let m = self.sensors.read(truth(self.plant, t, y));
+        let (x_ref, x_ref_rate, _) = self.reference.at(t);
+        let out = self.cascade.step(x_ref, x_ref_rate, &m, self.period);
+        self.plant.set_command(out.command);
+        self.last.set(out);
+    }
+}
+
+/// The continuous controller: plant state plus the PI integrator.
+struct Continuous<'a> {
+    plant: &'a Plant,
+    cascade: Cascade,
+    reference: &'a Reference,
+}
+
+impl Continuous<'_> {
+    fn output(&self, t: f64, y: &[f64]) -> Output {
+        let n = self.plant.dim();
+        let (x_ref, x_ref_rate, _) = self.reference.at(t);
+        self.cascade
+            .law(x_ref, x_ref_rate, &truth(self.plant, t, &y[..n]), y[n])
+    }
+}
+
+impl OdeSystem for Continuous<'_> {
+    fn dim(&self) -> usize {
+        self.plant.dim() + 1
+    }
+    fn tolerance_scale(&self, i: usize) -> f64 {
+        self.plant.tolerance_scale(i)
+    }
+    fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
+        let n = self.plant.dim();
+        let out = self.output(t, y);
+        self.plant.rhs_with(t, &y[..n], out.command, &mut dy[..n]);
+        dy[n] = out.integral_rate;
+    }
+}
+
+/// Run `plant` under the cascade from `y0` for `duration_s`, recording every output sample
+/// with the controller's signals. Stops with the time and reason if the payload runs away.
+pub fn run(
+    p: &Params,
+    plant: &Plant,
+    reference: &Reference,
+    y0: &[f64],
+    duration_s: f64,
+) -> Result<Recording> {
+    let cascade = Cascade::new(plant, &p.controller)
+        .ok_or_else(|| Error::invalid("drive", "not hydraulic", "the hydraulic drive"))?;
+    // Start with the spool where the controller puts it, so the valve already passes the flow
+    // of the initial drum speed (no start-up pressure spike).
+    let mut y0 = y0.to_vec();
+    if let Some(h) = plant.hydraulic_index() {
+        let (x_ref, x_ref_rate, _) = reference.at(0.0);
+        y0[h + 2] = cascade
+            .law(x_ref, x_ref_rate, &truth(plant, 0.0, &y0), 0.0)
+            .command;
+    }
+    let y0 = y0.as_slice();
+    let mut stepper = sim::stepper(&p.solver);
+    let mut samples = Vec::with_capacity((duration_s / p.solver.output_interval_s) as usize + 2);
+    let record =
+        |t: f64, y: &[f64], out: Output, samples: &mut Vec<crate::plant::Sample>| -> Result<()> {
+            let mut s = plant.sample(t, y);
+            if s.payload.abs() > 1e3 || !s.payload.is_finite() {
+                return Err(Error::SolverFailed {
+                    t,
+                    reason: format!("payload at {:.1} m: the loop diverges", s.payload),
+                });
+            }
+            if let Some(h) = s.hydraulic.as_mut() {
+                h.valve_command = out.command;
+            }
+            s.control = Some(ControlSample {
+                payload_ref: reference.at(t).0,
+                motor_angle: plant.motor_angle_speed(y).0,
+                motor_angle_ref: out.angle_ref,
+                motor_speed_ref: out.speed_ref,
+            });
+            samples.push(s);
+            Ok(())
+        };
+    let stats = match p.controller.mode {
+        ControlMode::Sampled => {
+            let last = Rc::new(Cell::new(Output::default()));
+            let mut schedule = Sampled {
+                plant,
+                cascade,
+                sensors: Sensors::new(&p.sensors, p.controller.sample_period_s),
+                reference,
+                period: p.controller.sample_period_s,
+                last: last.clone(),
+            };
+            sim::run(
+                plant,
+                stepper.as_mut(),
+                &mut schedule,
+                0.0,
+                y0,
+                duration_s,
+                p.solver.output_interval_s,
+                |t, y| record(t, y, last.get(), &mut samples),
+            )?
+        }
+        ControlMode::Continuous => {
+            let sys = Continuous {
+                plant,
+                cascade,
+                reference,
+            };
+            let mut y = y0.to_vec();
+            y.push(0.0);
+            let n = plant.dim();
+            sim::run(
+                &sys,
+                stepper.as_mut(),
+                &mut NoEvents,
+                0.0,
+                &y,
+                duration_s,
+                p.solver.output_interval_s,
+                |t, y| {
+                    let out = sys.output(t, y);
+                    record(t, &y[..n], out, &mut samples)
+                },
+            )?
+        }
+    };
+    Ok(Recording { samples, stats })
+}
