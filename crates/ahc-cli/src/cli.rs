@@ -85,4 +85,8 @@ pub enum Scenario {
     StaticHold,
     /// Open-loop valve steps on the hydraulic drive in still water.
     DriveStep,
+    /// Load case 1: hold the submerged payload still under heave (AHC on).
+    Heave,
+    /// Load case 2: lower the payload 5 m onto the seabed and keep compensating.
+    Landing,
 }

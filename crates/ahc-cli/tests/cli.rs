@@ -254,7 +254,8 @@ fn size_json_has_the_sizing_chain() {
         assert!(v.as_f64().is_some_and(f64::is_finite), "{path:?}");
     }
     // Flow ∝ speed (eq 41): heave + lowering 0.628 + 1.0 m/s against the paper's 0.628 m/s.
-    let ratio = c["valves"]["required_flow_l_min"].as_f64().unwrap() / c["valves"]["required_flow_heave_l_min"].as_f64().unwrap();
+    let ratio = c["valves"]["required_flow_l_min"].as_f64().unwrap()
+        / c["valves"]["required_flow_heave_l_min"].as_f64().unwrap();
     assert!((ratio / (1.628_f64 / 0.628) - 1.0).abs() < 0.01, "{ratio}");
 }
 

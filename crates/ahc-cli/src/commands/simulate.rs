@@ -1,43 +1,22 @@
-//! `ahc simulate --scenario …`: one run, its time series and its summary.
+//! `ahc simulate --scenario …`: one run, its time series, summary and figures.
 
-use crate::RequirementFailed;
 use crate::cli::{Common, Scenario};
 use crate::config;
+use crate::output::figures::write_figures;
 use crate::output::{timeseries_csv, write_atomic, write_json};
+use crate::{BadInput, RequirementFailed};
+use ahc::design::sizing::drive_params;
 use ahc::params::Params;
 use ahc::scenario::drive_step::{self, CommandProfile};
-use ahc::scenario::static_hold;
+use ahc::scenario::load_case::{self, LoadCase};
+use ahc::scenario::requirement::Requirement;
+use ahc::scenario::{Recording, static_hold};
 use anyhow::Result;
 use serde::Serialize;
 use std::path::Path;
 
-/// Default simulated time [s]: 3 heave periods to settle + 3 evaluated, with margin.
+/// Default simulated time of static-hold [s]: 3 heave periods to settle + 3 evaluated, margin.
 pub const DEFAULT_DURATION_S: f64 = 100.0;
-
-/// A requirement as DESIGN.md writes it: `{"limit", "value", "pass"}`.
-#[derive(Debug, Clone, Serialize)]
-pub struct Requirement {
-    pub limit: f64,
-    pub value: f64,
-    pub pass: bool,
-}
-
-impl Requirement {
-    pub fn at_most(value: f64, limit: f64) -> Self {
-        Requirement {
-            limit,
-            value,
-            pass: value <= limit,
-        }
-    }
-    pub fn at_least(value: f64, limit: f64) -> Self {
-        Requirement {
-            limit,
-            value,
-            pass: value >= limit,
-        }
-    }
-}
 
 /// Wire requirements of SPEC §6 for a static-hold run.
 #[derive(Debug, Clone, Serialize)]
@@ -53,11 +32,7 @@ pub struct WireRequirements {
 impl WireRequirements {
     pub fn check(p: &Params, s: &static_hold::Summary) -> Self {
         WireRequirements {
-            min_wire_force_n: Requirement {
-                limit: 0.0,
-                value: s.min_wire_force_n,
-                pass: s.min_wire_force_n > 0.0,
-            },
+            min_wire_force_n: Requirement::above(s.min_wire_force_n, 0.0),
             max_wire_force_n: Requirement::at_most(
                 s.max_wire_force_n,
                 p.wire.min_breaking_load_n / p.wire.design_safety_factor,
@@ -67,7 +42,7 @@ impl WireRequirements {
     }
 
     /// Names of the failed requirements.
-    pub fn failures(&self) -> Vec<&'static str> {
+    pub fn failures(&self) -> Vec<String> {
         [
             ("min_wire_force_n", &self.min_wire_force_n),
             ("max_wire_force_n", &self.max_wire_force_n),
@@ -75,13 +50,13 @@ impl WireRequirements {
         ]
         .into_iter()
         .filter(|(_, r)| !r.pass)
-        .map(|(n, _)| n)
+        .map(|(n, r)| format!("{n} = {:.4} (limit {:.4})", r.value, r.limit))
         .collect()
     }
 }
 
 #[derive(Serialize)]
-struct SummaryFile<'a> {
+struct StaticHoldFile<'a> {
     #[serde(flatten)]
     summary: &'a static_hold::Summary,
     requirements: &'a WireRequirements,
@@ -93,21 +68,48 @@ pub fn static_hold_files(
     sheaves: u32,
     duration_s: f64,
     out: &Path,
-) -> Result<(static_hold::Summary, WireRequirements)> {
+) -> Result<(static_hold::Summary, WireRequirements, Recording)> {
     let (rec, summary) = static_hold::run(params, sheaves, duration_s)?;
     let requirements = WireRequirements::check(params, &summary);
-    write_atomic(
-        &out.join("timeseries.csv"),
-        &timeseries_csv(&rec.samples, |_| 0.0)?,
-    )?;
+    write_atomic(&out.join("timeseries.csv"), &timeseries_csv(&rec.samples)?)?;
     write_json(
         &out.join("summary.json"),
-        &SummaryFile {
+        &StaticHoldFile {
             summary: &summary,
             requirements: &requirements,
         },
     )?;
-    Ok((summary, requirements))
+    Ok((summary, requirements, rec))
+}
+
+/// Run a load case on the drive `rig.drive` gives and write its files and figures into `out`.
+pub fn load_case_files(
+    params: &Params,
+    sheaves: u32,
+    case: LoadCase,
+    duration_s: Option<f64>,
+    out: &Path,
+) -> Result<(load_case::Summary, Recording)> {
+    let (rec, summary) = load_case::run(params, sheaves, case, duration_s)?;
+    write_atomic(&out.join("timeseries.csv"), &timeseries_csv(&rec.samples)?)?;
+    write_json(&out.join("summary.json"), &summary)?;
+    let reference = match case {
+        LoadCase::Heave => Some(static_hold::run(params, sheaves, summary.duration_s)?.0),
+        LoadCase::Landing => None,
+    };
+    let seabed = (case == LoadCase::Landing).then(|| {
+        (
+            params.seabed.position_m,
+            summary.touchdown_time_s.unwrap_or(summary.duration_s / 2.0),
+        )
+    });
+    write_figures(
+        &out.join("plots"),
+        &rec.samples,
+        reference.as_ref().map(|r| r.samples.as_slice()),
+        seabed,
+    )?;
+    Ok((summary, rec))
 }
 
 pub fn run(
@@ -119,73 +121,153 @@ pub fn run(
 ) -> Result<()> {
     let params = config::load(common.config.as_deref())?;
     let sheaves = config::single_sheave(common.sheaves.as_deref(), &params)?;
-    let default_duration = if scenario == Scenario::DriveStep {
-        8.0
-    } else {
-        DEFAULT_DURATION_S
-    };
-    let duration_s = duration.unwrap_or(default_duration);
-    if !(duration_s.is_finite() && duration_s > 0.0 && duration_s <= 1e6) {
-        return Err(crate::BadInput(format!(
-            "invalid value for `--duration`: {duration_s} (allowed: 0 < S <= 1e6 s)"
-        ))
-        .into());
+    if let Some(d) = duration {
+        if !(d.is_finite() && d > 0.0 && d <= 1e6) {
+            return Err(BadInput(format!(
+                "invalid value for `--duration`: {d} (allowed: 0 < S <= 1e6 s)"
+            ))
+            .into());
+        }
     }
-    match scenario {
+    let failed = match scenario {
         Scenario::StaticHold => {
-            let (summary, req) = static_hold_files(&params, sheaves, duration_s, out)?;
+            let (summary, req, _) = static_hold_files(
+                &params,
+                sheaves,
+                duration.unwrap_or(DEFAULT_DURATION_S),
+                out,
+            )?;
             if common.json {
                 println!(
                     "{}",
-                    serde_json::to_string_pretty(&SummaryFile {
+                    serde_json::to_string_pretty(&StaticHoldFile {
                         summary: &summary,
                         requirements: &req
                     })?
                 );
             } else {
-                print_summary(&summary, &req);
+                print_static_hold(&summary, &req);
             }
-            eprintln!(
-                "wrote {}/timeseries.csv and {}/summary.json",
-                out.display(),
-                out.display()
-            );
-            let failed = req.failures();
-            if !failed.is_empty() {
-                return Err(RequirementFailed(failed.join(", ")).into());
-            }
+            req.failures()
         }
         Scenario::DriveStep => {
             let u = command.unwrap_or(0.5);
             if !(-1.0..=1.0).contains(&u) {
-                return Err(crate::BadInput(format!(
+                return Err(BadInput(format!(
                     "invalid value for `--command`: {u} (allowed: -1 <= U <= 1)"
                 ))
                 .into());
             }
-            let (rec, summary) =
-                drive_step::run(&params, sheaves, duration_s, &CommandProfile::step(u))?;
-            write_atomic(
-                &out.join("timeseries.csv"),
-                &timeseries_csv(&rec.samples, |_| 0.0)?,
+            let drive = drive_params(
+                &params,
+                &config::load_catalog(common.catalog.as_deref())?,
+                sheaves,
             )?;
+            let (rec, summary) = drive_step::run(
+                &drive,
+                sheaves,
+                duration.unwrap_or(8.0),
+                &CommandProfile::step(u),
+            )?;
+            write_atomic(&out.join("timeseries.csv"), &timeseries_csv(&rec.samples)?)?;
             write_json(&out.join("summary.json"), &summary)?;
+            write_figures(&out.join("plots"), &rec.samples, None, None)?;
             if common.json {
                 println!("{}", serde_json::to_string_pretty(&summary)?);
             } else {
-                print_drive_summary(&summary);
+                print_drive_step(&summary);
             }
-            eprintln!(
-                "wrote {}/timeseries.csv and {}/summary.json",
-                out.display(),
-                out.display()
-            );
+            vec![]
         }
+        Scenario::Heave | Scenario::Landing => {
+            let case = if scenario == Scenario::Heave {
+                LoadCase::Heave
+            } else {
+                LoadCase::Landing
+            };
+            let drive = drive_params(
+                &params,
+                &config::load_catalog(common.catalog.as_deref())?,
+                sheaves,
+            )?;
+            let (summary, _) = load_case_files(&drive, sheaves, case, duration, out)?;
+            if common.json {
+                println!("{}", serde_json::to_string_pretty(&summary)?);
+            } else {
+                print_load_case(&summary);
+            }
+            summary.requirements.failures()
+        }
+    };
+    eprintln!(
+        "wrote {}/timeseries.csv and {}/summary.json",
+        out.display(),
+        out.display()
+    );
+    if failed.is_empty() {
+        Ok(())
+    } else {
+        Err(RequirementFailed(failed.join("; ")).into())
     }
-    Ok(())
 }
 
-fn print_drive_summary(s: &drive_step::Summary) {
+fn print_solver(st: &ahc::sim::RunStats) {
+    let s = &st.solver;
+    println!(
+        "  solver: {} steps ({} rejected), {} rhs, {} Jacobians, {} LU; {:.3} s wall, {:.0}x real time",
+        s.steps,
+        s.rejected_steps,
+        s.rhs_evaluations,
+        s.jacobian_evaluations,
+        s.lu_decompositions,
+        st.wall_time_s,
+        st.real_time_factor
+    );
+}
+
+fn print_requirement(name: &str, r: &Requirement) {
+    println!(
+        "  {:<34}{} (value {:.4}, limit {:.4})",
+        name,
+        if r.pass { "pass" } else { "FAIL" },
+        r.value,
+        r.limit
+    );
+}
+
+fn print_static_hold(s: &static_hold::Summary, req: &WireRequirements) {
+    println!(
+        "{} — {} sheaves, {:.0} s (drum held: the uncompensated reference)",
+        s.scenario, s.sheaves, s.duration_s
+    );
+    println!(
+        "  heave peak-to-peak        {:.4} m",
+        s.heave_peak_to_peak_m
+    );
+    println!(
+        "  payload peak-to-peak      {:.4} m (last 3 periods from {:.0} s)",
+        s.payload_peak_to_peak_m, s.window_start_s
+    );
+    println!(
+        "  compensation efficiency   {:.4}",
+        s.compensation_efficiency
+    );
+    println!(
+        "  wire force min / max      {:.0} / {:.0} N",
+        s.min_wire_force_n, s.max_wire_force_n
+    );
+    println!(
+        "  max drum torque           {:.0} N m",
+        s.max_drum_torque_nm
+    );
+    println!("  min slip margin           {:.3}", s.min_slip_margin);
+    print_requirement("never slack", &req.min_wire_force_n);
+    print_requirement("wire within MBL/SF", &req.max_wire_force_n);
+    print_requirement("no slip", &req.min_slip_margin);
+    print_solver(&s.solver);
+}
+
+fn print_drive_step(s: &drive_step::Summary) {
     let bar = |p: f64| p / 1e5;
     let lpm = |q: f64| q * 60_000.0;
     println!(
@@ -233,67 +315,72 @@ fn print_drive_summary(s: &drive_step::Summary) {
         "  wire force min / max      {:.0} / {:.0} N",
         s.min_wire_force_n, s.max_wire_force_n
     );
-    let st = &s.solver;
-    println!(
-        "  solver: {} steps ({} rejected), {} rhs, {} Jacobians, {} LU; {:.3} s wall, {:.0}x real time",
-        st.solver.steps,
-        st.solver.rejected_steps,
-        st.solver.rhs_evaluations,
-        st.solver.jacobian_evaluations,
-        st.solver.lu_decompositions,
-        st.wall_time_s,
-        st.real_time_factor
-    );
+    print_solver(&s.solver);
 }
 
-fn print_summary(s: &static_hold::Summary, req: &WireRequirements) {
-    let st = &s.solver;
+fn print_load_case(s: &load_case::Summary) {
+    let name = match s.scenario {
+        LoadCase::Heave => "heave (LC1)",
+        LoadCase::Landing => "landing (LC2)",
+    };
     println!(
-        "{} — {} sheaves, {:.0} s (drum held: the uncompensated reference)",
-        s.scenario, s.sheaves, s.duration_s
+        "{name} — {} sheaves, {:.0} s, {}",
+        s.sheaves, s.duration_s, s.controller
+    );
+    let g = &s.gains;
+    println!(
+        "  gains: K_θ {:.3} 1/s, K_ω {:.3}, T_i {:.4} s",
+        g.position_gain_1_s, g.speed_loop_gain, g.speed_integral_time_s
     );
     println!(
-        "  heave peak-to-peak        {:.4} m",
-        s.heave_peak_to_peak_m
+        "  payload peak-to-peak      {:.4} m over the last 3 periods (heave {:.3} m)",
+        s.payload_peak_to_peak_m, s.heave_peak_to_peak_m
     );
-    println!(
-        "  payload peak-to-peak      {:.4} m (last 3 periods from {:.0} s)",
-        s.payload_peak_to_peak_m, s.window_start_s
-    );
+    if let Some(u) = &s.uncompensated {
+        println!(
+            "  drum held (reference)     {:.4} m, η = {:.4}",
+            u.payload_peak_to_peak_m, u.compensation_efficiency
+        );
+    }
     println!(
         "  compensation efficiency   {:.4}",
         s.compensation_efficiency
     );
-    println!(
-        "  wire force min / max      {:.0} / {:.0} N",
-        s.min_wire_force_n, s.max_wire_force_n
-    );
-    println!(
-        "  max drum torque           {:.0} N m",
-        s.max_drum_torque_nm
-    );
-    println!("  min slip margin           {:.3}", s.min_slip_margin);
-    for (name, r) in [
-        ("never slack", &req.min_wire_force_n),
-        ("within MBL/SF", &req.max_wire_force_n),
-        ("no slip", &req.min_slip_margin),
-    ] {
+    if let (Some(t), Some(v)) = (s.lowering_time_s, s.landing_speed_m_s) {
         println!(
-            "  requirement {:<14}{} (value {:.3}, limit {:.3})",
-            name,
-            if r.pass { "pass" } else { "FAIL" },
-            r.value,
-            r.limit
+            "  lowering time             {t:.2} s, landing speed {v:.3} m/s, peak seabed force {:.0} N",
+            s.peak_seabed_force_n
         );
     }
     println!(
-        "  solver: {} steps ({} rejected), {} rhs, {} Jacobians, {} LU; {:.3} s wall, {:.0}x real time",
-        st.solver.steps,
-        st.solver.rejected_steps,
-        st.solver.rhs_evaluations,
-        st.solver.jacobian_evaluations,
-        st.solver.lu_decompositions,
-        st.wall_time_s,
-        st.real_time_factor
+        "  wire force min / max      {:.0} / {:.0} N, min slip margin {:.3}",
+        s.min_wire_force_n, s.max_wire_force_n, s.min_slip_margin
     );
+    println!(
+        "  max drum torque           {:.0} N m, max |Δp| {:.1} bar, max stroke {:.1} %",
+        s.max_drum_torque_nm,
+        s.max_pressure_difference_pa / 1e5,
+        100.0 * s.max_valve_stroke
+    );
+    let r = &s.requirements;
+    for (n, req) in [
+        ("compensation efficiency", r.compensation_efficiency),
+        ("lowering time [s]", r.lowering_time_s),
+        ("landing speed [m/s]", r.landing_speed_m_s),
+        ("peak seabed force [N]", r.peak_seabed_force_n),
+        ("never slack [N]", Some(r.min_wire_force_n)),
+        ("wire within MBL/SF [N]", Some(r.max_wire_force_n)),
+        ("no slip", Some(r.min_slip_margin)),
+        ("valve stroke", Some(r.max_valve_stroke)),
+        (
+            "load pressure below relief [Pa]",
+            Some(r.max_pressure_difference_pa),
+        ),
+        ("no cavitation [s]", Some(r.cavitation_time_s)),
+    ] {
+        if let Some(req) = req {
+            print_requirement(n, &req);
+        }
+    }
+    print_solver(&s.solver);
 }

@@ -24,7 +24,7 @@ pub fn run(common: &Common, out: &Path) -> Result<()> {
     let mut runs = Vec::new();
     for n in &sheaves {
         eprintln!("static-hold, {n} sheaves …");
-        let (summary, req) = static_hold_files(
+        let (summary, req, _) = static_hold_files(
             &params,
             *n,
             DEFAULT_DURATION_S,

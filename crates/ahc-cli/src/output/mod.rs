@@ -1,6 +1,8 @@
 //! Files and tables: atomic writes, the time-series CSV, aligned text tables.
 
 mod atomic;
+pub mod figures;
+pub mod plots;
 mod table;
 mod timeseries;
 

@@ -1,51 +1,40 @@
 //! `timeseries.csv` (DESIGN.md "Outputs"): one row per output sample, SI units in the header.
 
-use ahc::plant::{HydraulicSample, Sample};
+use ahc::plant::{ControlSample, HydraulicSample, Sample};
 use anyhow::Result;
 
-type Column<'a> = (String, Box<dyn Fn(&Sample) -> f64 + 'a>);
+type Column = (String, Box<dyn Fn(&Sample) -> f64>);
 
-fn hydraulic(name: &str, f: fn(&HydraulicSample) -> f64) -> Column<'static> {
-    (
-        name.to_string(),
-        Box::new(move |s: &Sample| s.hydraulic.as_ref().map_or(0.0, f)),
-    )
+fn column(name: &str, f: impl Fn(&Sample) -> f64 + 'static) -> Column {
+    (name.to_string(), Box::new(f))
 }
 
-/// CSV text of `samples`; `payload_ref` gives the reference position at each time.
-pub fn timeseries_csv<'a>(
-    samples: &[Sample],
-    payload_ref: impl Fn(f64) -> f64 + 'a,
-) -> Result<Vec<u8>> {
+fn hydraulic(name: &str, f: fn(&HydraulicSample) -> f64) -> Column {
+    column(name, move |s| s.hydraulic.as_ref().map_or(0.0, f))
+}
+
+fn control(name: &str, f: fn(&ControlSample) -> f64) -> Column {
+    column(name, move |s| s.control.as_ref().map_or(0.0, f))
+}
+
+/// CSV text of `samples`: mechanics always, hydraulics and controller signals when present.
+pub fn timeseries_csv(samples: &[Sample]) -> Result<Vec<u8>> {
     let sections = samples.first().map_or(0, |s| s.wire_force.len());
-    let mut columns: Vec<Column<'a>> = vec![
-        ("t_s".into(), Box::new(|s: &Sample| s.t)),
-        ("heave_m".into(), Box::new(|s: &Sample| s.heave)),
-        ("payload_m".into(), Box::new(|s: &Sample| s.payload)),
-        (
-            "payload_ref_m".into(),
-            Box::new(move |s: &Sample| payload_ref(s.t)),
-        ),
-        (
-            "payload_velocity_m_s".into(),
-            Box::new(|s: &Sample| s.payload_velocity),
-        ),
+    let mut columns = vec![
+        column("t_s", |s| s.t),
+        column("heave_m", |s| s.heave),
+        column("payload_m", |s| s.payload),
+        control("payload_ref_m", |c| c.payload_ref),
+        column("payload_velocity_m_s", |s| s.payload_velocity),
     ];
     for j in 0..sections {
-        columns.push((
-            format!("wire_force_{j}_n"),
-            Box::new(move |s: &Sample| s.wire_force[j]),
-        ));
+        columns.push(column(&format!("wire_force_{j}_n"), move |s| {
+            s.wire_force[j]
+        }));
     }
-    columns.push((
-        "drum_torque_nm".into(),
-        Box::new(|s: &Sample| s.drum_torque),
-    ));
-    columns.push((
-        "seabed_force_n".into(),
-        Box::new(|s: &Sample| s.seabed_force),
-    ));
-    columns.push(("slip_margin".into(), Box::new(|s: &Sample| s.slip_margin)));
+    columns.push(column("drum_torque_nm", |s| s.drum_torque));
+    columns.push(column("seabed_force_n", |s| s.seabed_force));
+    columns.push(column("slip_margin", |s| s.slip_margin));
     if samples.first().is_some_and(|s| s.hydraulic.is_some()) {
         columns.extend([
             hydraulic("motor_speed_rad_s", |h| h.motor_speed),
@@ -61,6 +50,13 @@ pub fn timeseries_csv<'a>(
             hydraulic("hpu_power_w", |h| h.hpu_power),
             hydraulic("relief_flow_m3_s", |h| h.relief_flow),
             hydraulic("cavitating", |h| f64::from(u8::from(h.cavitating))),
+        ]);
+    }
+    if samples.first().is_some_and(|s| s.control.is_some()) {
+        columns.extend([
+            control("motor_angle_rad", |c| c.motor_angle),
+            control("motor_angle_ref_rad", |c| c.motor_angle_ref),
+            control("motor_speed_ref_rad_s", |c| c.motor_speed_ref),
         ]);
     }
     let mut w = csv::Writer::from_writer(Vec::new());

@@ -300,7 +300,9 @@ impl Stepper for Sdirk3 {
             if !self.jac_valid {
                 self.update_jacobian(sys);
             }
-            if self.lu.is_none() || self.lu_h != h {
+            // The iteration matrix only steers Newton and filters the error estimate: one
+            // within 0.1 % of the step serves (steps clipped to sample times differ by round-off).
+            if self.lu.is_none() || (h - self.lu_h).abs() > 1e-3 * h {
                 self.factor(h);
             }
             let converged = self.stages(sys, h);
