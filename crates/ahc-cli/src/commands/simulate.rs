@@ -121,13 +121,11 @@ pub fn run(
 ) -> Result<()> {
     let params = config::load(common.config.as_deref())?;
     let sheaves = config::single_sheave(common.sheaves.as_deref(), &params)?;
-    if let Some(d) = duration {
-        if !(d.is_finite() && d > 0.0 && d <= 1e6) {
-            return Err(BadInput(format!(
-                "invalid value for `--duration`: {d} (allowed: 0 < S <= 1e6 s)"
-            ))
-            .into());
-        }
+    if let Some(d) = duration.filter(|d| !(d.is_finite() && *d > 0.0 && *d <= 1e6)) {
+        return Err(BadInput(format!(
+            "invalid value for `--duration`: {d} (allowed: 0 < S <= 1e6 s)"
+        ))
+        .into());
     }
     let failed = match scenario {
         Scenario::StaticHold => {
