@@ -52,6 +52,15 @@ pub enum Command {
         #[command(flatten)]
         common: Common,
     },
+    /// Tune the cascade gains for LC1 (Nelder–Mead; requirements and a 6 dB gain margin kept);
+    /// prints them ready to paste into a config.
+    Tune {
+        #[command(flatten)]
+        common: Common,
+        /// Simplex iterations.
+        #[arg(long, default_value_t = 40)]
+        iterations: u64,
+    },
     /// Simulate a scenario; writes DIR/timeseries.csv and DIR/summary.json.
     Simulate {
         #[command(flatten)]

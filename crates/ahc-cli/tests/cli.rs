@@ -373,3 +373,159 @@ fn drive_step_csv_shows_pressures_relief_and_cavitation() {
     assert!(rows.iter().any(|r| r[cav] == 1.0), "cavitation never acts");
     assert!(rows.iter().all(|r| r[pa] > 0.0 && r[pa].is_finite()));
 }
+
+/// Column `name` of a CSV file as numbers.
+fn csv_columns(path: &std::path::Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().split(',').map(String::from).collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    (header, rows)
+}
+
+/// The SPEC §6 metrics in `summary.json` are recomputed from `timeseries.csv` alone (LC1 and
+/// LC2, 7 sheaves) and agree to round-off.
+#[test]
+fn load_case_metrics_are_recomputable_from_the_csv() {
+    for scenario in ["heave", "landing"] {
+        let dir = temp_dir(scenario);
+        let o = ahc(&[
+            "simulate",
+            "--scenario",
+            scenario,
+            "--sheaves",
+            "7",
+            "--out",
+            dir.to_str().unwrap(),
+            "--json",
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let s: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        let (header, rows) = csv_columns(&dir.join("timeseries.csv"));
+        let col = |name: &str| {
+            header
+                .iter()
+                .position(|h| h == name)
+                .unwrap_or_else(|| panic!("{name}"))
+        };
+        let get = |name: &str| -> Vec<f64> { rows.iter().map(|r| r[col(name)]).collect() };
+        let (t, x, z) = (get("t_s"), get("payload_m"), get("heave_m"));
+        let t0 = s["window_start_s"].as_f64().unwrap();
+        let pp = |v: &[f64]| {
+            let w: Vec<f64> = v
+                .iter()
+                .zip(&t)
+                .filter(|(_, t)| **t >= t0 - 1e-9)
+                .map(|(v, _)| *v)
+                .collect();
+            w.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
+                - w.iter().cloned().fold(f64::INFINITY, f64::min)
+        };
+        let eta = 1.0 - pp(&x) / pp(&z);
+        let close = |a: f64, b: &serde_json::Value, what: &str| {
+            let b = b.as_f64().unwrap_or_else(|| panic!("{what} missing"));
+            assert!(
+                (a - b).abs() <= 1e-9 * b.abs().max(1.0),
+                "{scenario} {what}: csv {a} vs summary {b}"
+            );
+        };
+        close(
+            eta,
+            &s["compensation_efficiency"],
+            "compensation_efficiency",
+        );
+        close(
+            pp(&x),
+            &s["payload_peak_to_peak_m"],
+            "payload_peak_to_peak_m",
+        );
+        let wire_cols: Vec<usize> = header
+            .iter()
+            .enumerate()
+            .filter(|(_, h)| h.starts_with("wire_force_"))
+            .map(|(i, _)| i)
+            .collect();
+        let max_wire = rows
+            .iter()
+            .flat_map(|r| wire_cols.iter().map(move |&i| r[i]))
+            .fold(0.0, f64::max);
+        let min_wire = rows
+            .iter()
+            .flat_map(|r| wire_cols.iter().map(move |&i| r[i]))
+            .fold(f64::INFINITY, f64::min);
+        close(max_wire, &s["max_wire_force_n"], "max_wire_force_n");
+        close(min_wire, &s["min_wire_force_n"], "min_wire_force_n");
+        close(
+            get("valve_stroke")
+                .iter()
+                .map(|v| v.abs())
+                .fold(0.0, f64::max),
+            &s["max_valve_stroke"],
+            "max_valve_stroke",
+        );
+        let (pa, pb) = (get("pressure_a_pa"), get("pressure_b_pa"));
+        close(
+            pa.iter()
+                .zip(&pb)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max),
+            &s["max_pressure_difference_pa"],
+            "max_pressure_difference_pa",
+        );
+        close(
+            get("drum_torque_nm")
+                .iter()
+                .map(|v| v.abs())
+                .fold(0.0, f64::max),
+            &s["max_drum_torque_nm"],
+            "max_drum_torque_nm",
+        );
+        let seabed = get("seabed_force_n");
+        close(
+            seabed.iter().cloned().fold(0.0, f64::max),
+            &s["peak_seabed_force_n"],
+            "peak_seabed_force_n",
+        );
+        if scenario == "landing" {
+            let first = seabed.iter().position(|f| *f > 0.0).expect("touches down");
+            close(t[first] - 5.0, &s["lowering_time_s"], "lowering_time_s");
+            close(
+                get("payload_velocity_m_s")[first].abs(),
+                &s["landing_speed_m_s"],
+                "landing_speed_m_s",
+            );
+        }
+        assert!(
+            s["requirements"]["min_wire_force_n"]["pass"]
+                .as_bool()
+                .unwrap()
+        );
+        assert!(
+            dir.join("plots/payload_position.png").exists()
+                && dir.join("plots/pressures.svg").exists()
+        );
+    }
+}
+
+/// A requirement that fails exits 1 (the run itself worked): LC2 with a 3 s lowering limit.
+#[test]
+fn failed_requirement_exits_1() {
+    let dir = temp_dir("fail");
+    let cfg = dir.join("strict.toml");
+    std::fs::write(&cfg, "[load_cases]\nmax_lowering_time_s = 3.0\n").unwrap();
+    let o = ahc(&[
+        "simulate",
+        "--scenario",
+        "landing",
+        "--sheaves",
+        "7",
+        "--config",
+        cfg.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("lowering_time_s"));
+}

@@ -1,11 +1,16 @@
-//! Benchmarks at the shipped tolerances: 100 s of `static-hold` (drum held, 1 m / 0.1 Hz heave)
-//! and 100 s of the coupled hydro-mechanical plant under an open-loop valve command (±0.2 every
-//! 5 s), for 3 and 13 sheaves. Run: `cargo bench -p ahc`. Before timing, each case prints its
-//! real-time factor and solver counters, and the coupled plant is also run with explicit DOPRI5
-//! to show why the implicit method is the default.
+//! Benchmarks at the shipped tolerances (run: `cargo bench -p ahc`). Before timing, each case
+//! prints its real-time factor and solver counters.
+//! - 100 s `static-hold` (drum held, 1 m / 0.1 Hz heave), 3 and 13 sheaves;
+//! - 100 s of the coupled plant under an open-loop valve command (±0.2 every 5 s), 3 and 13
+//!   sheaves, also with explicit DOPRI5 to show why the implicit method is the default;
+//! - LC1 (100 s) and LC2 (40 s) for 7 sheaves with the sampled 1 ms controller, and LC1 in the
+//!   continuous mode used for sweeps.
 
-use ahc::params::{Method, Params};
+use ahc::design::catalog::Catalog;
+use ahc::design::sizing::drive_params;
+use ahc::params::{ControlMode, Method, Params};
 use ahc::scenario::drive_step::{self, CommandProfile};
+use ahc::scenario::load_case::{self, LoadCase};
 use ahc::scenario::static_hold;
 use ahc::sim::RunStats;
 
@@ -28,6 +33,12 @@ fn coupled(p: &Params, n: u32) -> drive_step::Summary {
         .1
 }
 
+fn load_case_7(mode: ControlMode, case: LoadCase) -> load_case::Summary {
+    let mut p = drive_params(&Params::default(), &Catalog::embedded(), 7).expect("7 sheaves size");
+    p.controller.mode = mode;
+    load_case::run(&p, 7, case, None).expect("load case runs").1
+}
+
 fn main() {
     let p = Params::default();
     for n in [3, 13] {
@@ -46,6 +57,18 @@ fn main() {
             &coupled(&explicit, n).solver,
         );
     }
+    report(
+        "LC1 n=7 sampled",
+        &load_case_7(ControlMode::Sampled, LoadCase::Heave).solver,
+    );
+    report(
+        "LC2 n=7 sampled",
+        &load_case_7(ControlMode::Sampled, LoadCase::Landing).solver,
+    );
+    report(
+        "LC1 n=7 continuous",
+        &load_case_7(ControlMode::Continuous, LoadCase::Heave).solver,
+    );
     divan::main();
 }
 
@@ -59,4 +82,19 @@ fn static_hold_100s(n: u32) -> f64 {
 #[divan::bench(args = [3, 13], sample_count = 10)]
 fn coupled_plant_100s(n: u32) -> f64 {
     coupled(&Params::default(), divan::black_box(n)).max_pressure_difference_pa
+}
+
+#[divan::bench(sample_count = 10)]
+fn lc1_7_sheaves_sampled() -> f64 {
+    load_case_7(ControlMode::Sampled, LoadCase::Heave).compensation_efficiency
+}
+
+#[divan::bench(sample_count = 10)]
+fn lc2_7_sheaves_sampled() -> f64 {
+    load_case_7(ControlMode::Sampled, LoadCase::Landing).peak_seabed_force_n
+}
+
+#[divan::bench(sample_count = 10)]
+fn lc1_7_sheaves_continuous() -> f64 {
+    load_case_7(ControlMode::Continuous, LoadCase::Heave).compensation_efficiency
 }

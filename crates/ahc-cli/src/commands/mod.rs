@@ -5,6 +5,7 @@ mod simulate;
 mod size;
 mod statics;
 mod study;
+mod tune;
 
 use crate::cli::{Cli, Command};
 use anyhow::Result;
@@ -22,6 +23,7 @@ pub fn run(cli: Cli) -> Result<()> {
             out,
         } => simulate::run(&common, scenario, duration, command, &out),
         Command::Study { common, out } => study::run(&common, &out),
+        Command::Tune { common, iterations } => tune::run(&common, iterations),
     }
 }
 

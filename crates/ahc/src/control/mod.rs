@@ -3,3 +3,4 @@
 pub mod cascade;
 pub mod sensors;
 pub mod trajectory;
+pub mod tune;

@@ -1,0 +1,46 @@
+//! `ahc tune`: search the cascade gains for one configuration and print them as config keys.
+
+use crate::cli::Common;
+use crate::config;
+use ahc::control::tune::tune;
+use ahc::design::sizing::drive_params;
+use anyhow::Result;
+
+pub fn run(common: &Common, iterations: u64) -> Result<()> {
+    let params = config::load(common.config.as_deref())?;
+    let sheaves = config::single_sheave(common.sheaves.as_deref(), &params)?;
+    let drive = drive_params(
+        &params,
+        &config::load_catalog(common.catalog.as_deref())?,
+        sheaves,
+    )?;
+    eprintln!(
+        "tuning {sheaves} sheaves: up to {iterations} simplex steps of LC1 runs (continuous mode) …"
+    );
+    let t = tune(
+        &drive,
+        sheaves,
+        iterations,
+        params.load_cases.heave_duration_s,
+    )?;
+    if common.json {
+        println!("{}", serde_json::to_string_pretty(&t)?);
+        return Ok(());
+    }
+    println!(
+        "# {} sheaves: η {:.4} with the derived gains, {:.4} tuned ({:.4} with the tuned gains doubled); {} LC1 runs",
+        t.sheaves,
+        t.derived_efficiency,
+        t.tuned_efficiency,
+        t.doubled_gain_efficiency,
+        t.evaluations
+    );
+    println!("[controller]\ngains = \"manual\"");
+    println!("position_gain_1_s = {:.4}", t.tuned.position_gain_1_s);
+    println!("speed_loop_gain = {:.4}", t.tuned.speed_loop_gain);
+    println!(
+        "speed_integral_time_s = {:.4}",
+        t.tuned.speed_integral_time_s
+    );
+    Ok(())
+}

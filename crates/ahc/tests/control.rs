@@ -1,0 +1,139 @@
+//! Closed-loop load cases (SPEC §5, §6; paper §6.3) on the drive `ahc size` picks per sheave count.
+
+use ahc::design::catalog::Catalog;
+use ahc::design::sizing::drive_params;
+use ahc::params::{ControlMode, Params};
+use ahc::scenario::load_case::{self, LoadCase, Summary};
+
+fn run(p: &Params, n: u32, case: LoadCase) -> Summary {
+    let q = drive_params(p, &Catalog::embedded(), n).unwrap();
+    load_case::run(&q, n, case, None).unwrap().1
+}
+
+/// Source: paper §2 (η ≥ 0.95) and Fig 16 (≈ ±1 cm, η ≈ 0.99). LC1 with the sampled controller
+/// at default gains reaches η ≥ 0.99 for 3 and 7 sheaves, and every other requirement holds.
+#[test]
+fn lc1_compensates_for_3_and_7_sheaves() {
+    for n in [3, 7] {
+        let s = run(&Params::default(), n, LoadCase::Heave);
+        eprintln!(
+            "LC1 n = {n}: η = {:.4}, payload p-p {:.4} m",
+            s.compensation_efficiency, s.payload_peak_to_peak_m
+        );
+        assert!(
+            s.compensation_efficiency >= 0.99,
+            "n = {n}: η = {}",
+            s.compensation_efficiency
+        );
+        assert!(s.passed(), "n = {n}: {:?}", s.requirements.failures());
+        let reference = s.uncompensated.as_ref().unwrap();
+        assert!(
+            reference.compensation_efficiency < 0.0,
+            "drum held: the payload follows the heave"
+        );
+    }
+}
+
+/// Source: paper §2 / SPEC §6. LC2 for 7 sheaves: lowering < 10 s, landing ≤ 0.1 m/s, no slack,
+/// no impact spike, wire within MBL/SF, valves inside their stroke.
+#[test]
+fn lc2_lands_softly_for_7_sheaves() {
+    let s = run(&Params::default(), 7, LoadCase::Landing);
+    eprintln!(
+        "LC2 n = 7: lowering {:.2} s, landing {:.3} m/s, peak seabed {:.0} N, wire {:.0}..{:.0} N",
+        s.lowering_time_s.unwrap(),
+        s.landing_speed_m_s.unwrap(),
+        s.peak_seabed_force_n,
+        s.min_wire_force_n,
+        s.max_wire_force_n
+    );
+    assert!(s.lowering_time_s.unwrap() < 10.0);
+    assert!(s.landing_speed_m_s.unwrap() <= 0.1);
+    assert!(s.min_wire_force_n > 0.0);
+    assert!(s.max_valve_stroke < 1.0);
+    assert!(s.peak_seabed_force_n > 0.0, "it landed");
+    assert!(s.passed(), "{:?}", s.requirements.failures());
+}
+
+/// A 50 ms sensor delay (all sensors) measurably lowers the compensation efficiency.
+#[test]
+fn sensor_delay_lowers_efficiency() {
+    let base = run(&Params::default(), 7, LoadCase::Heave).compensation_efficiency;
+    let mut delayed = Params::default();
+    delayed.sensors.delay_s = 0.05;
+    let late = run(&delayed, 7, LoadCase::Heave).compensation_efficiency;
+    eprintln!("η without delay {base:.4}, with 50 ms {late:.4}");
+    assert!(late < base - 0.005, "{late} vs {base}");
+}
+
+/// The default (derived) gains keep every sheave count 3…13 stable and inside every LC1
+/// requirement (continuous mode, the sweep mode).
+#[test]
+fn default_gains_are_stable_for_every_sheave_count() {
+    let mut p = Params::default();
+    p.controller.mode = ControlMode::Continuous;
+    for n in ahc::design::paper::SHEAVES {
+        let s = run(&p, n, LoadCase::Heave);
+        eprintln!(
+            "n = {n}: η = {:.4}, max stroke {:.2}",
+            s.compensation_efficiency, s.max_valve_stroke
+        );
+        assert!(s.passed(), "n = {n}: {:?}", s.requirements.failures());
+        assert!(
+            s.compensation_efficiency > 0.97,
+            "n = {n}: {}",
+            s.compensation_efficiency
+        );
+    }
+}
+
+/// The continuous mode (for sweeps) agrees with the sampled controller it stands in for: η within
+/// 0.002 and payload peak-to-peak within 1 mm.
+#[test]
+fn continuous_mode_matches_sampled() {
+    let sampled = run(&Params::default(), 7, LoadCase::Heave);
+    let mut p = Params::default();
+    p.controller.mode = ControlMode::Continuous;
+    let continuous = run(&p, 7, LoadCase::Heave);
+    assert!((sampled.compensation_efficiency - continuous.compensation_efficiency).abs() < 0.002);
+    assert!((sampled.payload_peak_to_peak_m - continuous.payload_peak_to_peak_m).abs() < 1e-3);
+}
+
+/// The paper's plain cascade (no valve-flow feed-forward) is kept as the reference; with the
+/// same derived gains it compensates worse than the default.
+#[test]
+fn flow_feedforward_beats_the_plain_cascade() {
+    let mut plain = Params::default();
+    plain.controller.flow_feedforward = false;
+    plain.controller.mode = ControlMode::Continuous;
+    let mut ff = plain.clone();
+    ff.controller.flow_feedforward = true;
+    let (a, b) = (
+        run(&plain, 7, LoadCase::Heave),
+        run(&ff, 7, LoadCase::Heave),
+    );
+    eprintln!(
+        "plain η = {:.4}, with feed-forward η = {:.4}",
+        a.compensation_efficiency, b.compensation_efficiency
+    );
+    assert!(b.compensation_efficiency > a.compensation_efficiency);
+}
+
+/// `ahc tune` improves on (never loses to) the derived gains and its result keeps the 6 dB
+/// margin: doubled gains still pass LC1.
+#[test]
+fn tuning_keeps_requirements_and_margin() {
+    let p = drive_params(&Params::default(), &Catalog::embedded(), 3).unwrap();
+    let t = ahc::control::tune::tune(&p, 3, 8, 60.0).unwrap();
+    eprintln!(
+        "derived η {:.4} → tuned {:.4} ({} runs)",
+        t.derived_efficiency, t.tuned_efficiency, t.evaluations
+    );
+    assert!(t.tuned_efficiency >= t.derived_efficiency - 1e-9);
+    assert!(
+        t.doubled_gain_efficiency >= 0.95,
+        "{}",
+        t.doubled_gain_efficiency
+    );
+    assert!(t.evaluations > 8);
+}
