@@ -78,6 +78,21 @@ pub enum Command {
         #[arg(long, value_name = "DIR", default_value = "out")]
         out: PathBuf,
     },
+    /// Design optimization: size, tune and simulate every candidate, pick the cheapest that
+    /// passes (paper §6.2, Table 4); writes DIR/optimize.json.
+    Optimize {
+        #[command(flatten)]
+        common: Common,
+        /// Output directory.
+        #[arg(long, value_name = "DIR", default_value = "out/optimize")]
+        out: PathBuf,
+        /// Search sheave count × catalogue drum × gear ratio, not only the sheave counts.
+        #[arg(long)]
+        space: bool,
+        /// Simulate candidates with the sampled controller (default: the continuous mode).
+        #[arg(long)]
+        sampled: bool,
+    },
     /// The whole study on the config: static table, reference runs, DIR/report.html.
     Study {
         #[command(flatten)]

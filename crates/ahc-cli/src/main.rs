@@ -2,7 +2,7 @@
 //! Exit codes (DESIGN.md): 0 ok, 1 a requirement failed, 2 bad input, 3 the solver failed.
 
 mod cli;
-mod commands;
+pub mod commands;
 mod config;
 mod output;
 

@@ -529,3 +529,158 @@ fn failed_requirement_exits_1() {
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(stderr(&o).contains("lowering_time_s"));
 }
+
+fn ahc_env(args: &[&str], env: &[(&str, &str)]) -> Output {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_ahc"));
+    c.args(args);
+    for (k, v) in env {
+        c.env(k, v);
+    }
+    c.output().expect("run ahc")
+}
+
+/// Remove timing fields (the only ones allowed to differ between runs).
+fn strip_timing(v: &mut serde_json::Value) {
+    match v {
+        serde_json::Value::Object(m) => {
+            m.retain(|k, _| k != "wall_time_s" && k != "real_time_factor");
+            m.values_mut().for_each(strip_timing);
+        }
+        serde_json::Value::Array(a) => a.iter_mut().for_each(strip_timing),
+        _ => {}
+    }
+}
+
+/// `best` is the cheapest feasible candidate, recomputed from the JSON, and every other
+/// candidate says why it lost.
+#[test]
+fn optimize_best_is_the_cheapest_feasible_candidate() {
+    let dir = temp_dir("opt");
+    let o = ahc(&["optimize", "--json", "--out", dir.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let cands = doc["candidates"].as_array().unwrap();
+    assert_eq!(cands.len(), 6);
+    let cheapest = cands
+        .iter()
+        .filter(|c| c["feasible"].as_bool().unwrap())
+        .min_by(|a, b| {
+            a["cost"]["total"]
+                .as_f64()
+                .unwrap()
+                .total_cmp(&b["cost"]["total"].as_f64().unwrap())
+        })
+        .expect("a feasible candidate");
+    assert_eq!(&doc["best"], cheapest);
+    for c in cands {
+        let (m, h, t) = (
+            c["cost"]["mechanical"].as_f64().unwrap(),
+            c["cost"]["hydraulic"].as_f64().unwrap(),
+            c["cost"]["total"].as_f64().unwrap(),
+        );
+        assert!((m + h - t).abs() < 1e-9);
+        assert!(!c["verdict"].as_str().unwrap().is_empty());
+        assert!(c["requirements"]["lc1.compensation_efficiency"]["pass"].is_boolean());
+        assert!(c["requirements"]["lc2.landing_speed_m_s"]["pass"].is_boolean());
+    }
+}
+
+/// Drives sized like the paper (heave only, no lowering speed) cannot lower the payload in
+/// time: the optimizer rejects them and says which LC2 requirement failed by how much.
+#[test]
+fn undersized_valves_are_rejected_with_the_reason() {
+    let dir = temp_dir("undersized");
+    let cfg = dir.join("heave_only.toml");
+    std::fs::write(&cfg, "[sizing]\ninclude_lowering = false\n").unwrap();
+    let o = ahc(&[
+        "optimize",
+        "--json",
+        "--sheaves",
+        "7",
+        "--config",
+        cfg.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let c = &doc["candidates"][0];
+    assert_eq!(c["feasible"], false);
+    assert!(doc["best"].is_null());
+    let verdict = c["verdict"].as_str().unwrap();
+    assert!(
+        verdict.starts_with("fails") && verdict.contains("lc2.") && verdict.contains("limit"),
+        "{verdict}"
+    );
+}
+
+/// Two runs, and runs on 1 and 2 threads, give byte-identical JSON apart from timing fields.
+#[test]
+fn optimize_is_deterministic_across_runs_and_threads() {
+    let dir = temp_dir("det");
+    let run = |threads: &str| {
+        let o = ahc_env(
+            &[
+                "optimize",
+                "--json",
+                "--sheaves",
+                "3,5,7",
+                "--out",
+                dir.to_str().unwrap(),
+            ],
+            &[("RAYON_NUM_THREADS", threads)],
+        );
+        assert!(o.status.success(), "{}", stderr(&o));
+        let mut v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        strip_timing(&mut v);
+        serde_json::to_string(&v).unwrap()
+    };
+    let a = run("2");
+    assert_eq!(a, run("2"));
+    assert_eq!(a, run("1"));
+}
+
+/// The study writes a well-formed, self-contained report with every section and no NaN.
+#[test]
+fn study_report_is_complete() {
+    let dir = temp_dir("study");
+    let o = ahc(&["study", "--out", dir.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
+    assert!(html.starts_with("<!doctype html>") && html.trim_end().ends_with("</html>"));
+    for id in [
+        "summary",
+        "static",
+        "sizing",
+        "optimization",
+        "lc1",
+        "lc2",
+        "reference",
+        "model",
+        "solver",
+    ] {
+        assert!(
+            html.contains(&format!("<section id=\"{id}\">")),
+            "section {id}"
+        );
+    }
+    for tag in ["section", "table", "figure", "svg", "tr"] {
+        assert_eq!(
+            html.matches(&format!("<{tag}")).count(),
+            html.matches(&format!("</{tag}>")).count(),
+            "<{tag}> balanced"
+        );
+    }
+    assert!(html.matches("<svg").count() >= 10, "figures inline");
+    assert!(!html.contains("NaN"), "no NaN in the report");
+    assert!(!html.contains("src=\"http") && !html.contains("href=\"http"));
+    for f in [
+        "static.json",
+        "optimize.json",
+        "heave/timeseries.csv",
+        "landing/summary.json",
+        "heave/plots/payload_position.png",
+    ] {
+        assert!(dir.join(f).exists(), "{f}");
+    }
+}

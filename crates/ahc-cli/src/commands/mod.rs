@@ -1,6 +1,7 @@
 //! One module per command; each turns parsed flags into library calls and output.
 
 mod init;
+mod optimize;
 mod simulate;
 mod size;
 mod statics;
@@ -23,6 +24,12 @@ pub fn run(cli: Cli) -> Result<()> {
             out,
         } => simulate::run(&common, scenario, duration, command, &out),
         Command::Study { common, out } => study::run(&common, &out),
+        Command::Optimize {
+            common,
+            out,
+            space,
+            sampled,
+        } => optimize::run(&common, &out, space, sampled),
         Command::Tune { common, iterations } => tune::run(&common, iterations),
     }
 }

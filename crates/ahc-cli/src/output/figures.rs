@@ -9,16 +9,21 @@ use std::path::Path;
 const GREY: RGBColor = RGBColor(150, 150, 150);
 const BROWN: RGBColor = RGBColor(120, 80, 40);
 
+/// Most points a curve keeps: a 960-pixel-wide chart shows no more, and the report stays small.
+const MAX_POINTS: usize = 2400;
+
 fn series<'a>(
     name: &'a str,
     samples: &[Sample],
     color: RGBColor,
     f: impl Fn(&Sample) -> Option<f64>,
 ) -> Series<'a> {
+    let step = samples.len().div_ceil(MAX_POINTS).max(1);
     Series {
         name,
         points: samples
             .iter()
+            .step_by(step)
             .filter_map(|s| f(s).map(|v| (s.t, v)))
             .collect(),
         color,

@@ -3,6 +3,7 @@
 mod atomic;
 pub mod figures;
 pub mod plots;
+pub mod report;
 mod table;
 mod timeseries;
 

@@ -81,6 +81,15 @@ pub struct DrumEntry {
     pub cost: f64,
 }
 
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BlockEntry {
+    pub name: String,
+    pub sheaves: u32,
+    pub mass_kg: f64,
+    pub cost: f64,
+}
+
 /// Every list the sizing and the cost model choose from.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -92,6 +101,7 @@ pub struct Catalog {
     pub rope: Vec<RopeEntry>,
     pub sheave: Vec<SheaveEntry>,
     pub drum: Vec<DrumEntry>,
+    pub block: Vec<BlockEntry>,
 }
 
 /// A user file: any subset of the lists; the ones it has replace the embedded ones.
@@ -105,9 +115,11 @@ struct Partial {
     rope: Option<Vec<RopeEntry>>,
     sheave: Option<Vec<SheaveEntry>>,
     drum: Option<Vec<DrumEntry>>,
+    block: Option<Vec<BlockEntry>>,
 }
 
-const EMBEDDED: [&str; 7] = [
+const EMBEDDED: [&str; 8] = [
+    include_str!("../../../../data/catalog/blocks.toml"),
     include_str!("../../../../data/catalog/gearboxes.toml"),
     include_str!("../../../../data/catalog/motors.toml"),
     include_str!("../../../../data/catalog/valves.toml"),
@@ -132,6 +144,7 @@ impl Catalog {
             rope: vec![],
             sheave: vec![],
             drum: vec![],
+            block: vec![],
         };
         for text in EMBEDDED {
             let part = parse(text).expect("embedded catalogue parses (tested)");
@@ -161,6 +174,7 @@ impl Catalog {
         put(&mut self.rope, p.rope);
         put(&mut self.sheave, p.sheave);
         put(&mut self.drum, p.drum);
+        put(&mut self.block, p.block);
     }
 
     /// Every rating positive and finite, efficiencies in (0, 1], every list non-empty; errors
@@ -192,6 +206,7 @@ impl Catalog {
             ("rope", self.rope.len()),
             ("sheave", self.sheave.len()),
             ("drum", self.drum.len()),
+            ("block", self.block.len()),
         ];
         for (name, len) in lists {
             if len == 0 {
@@ -285,6 +300,10 @@ impl Catalog {
             ] {
                 positive("drum", i, f, x)?;
             }
+        }
+        for (i, b) in self.block.iter().enumerate() {
+            positive("block", i, "cost", b.cost)?;
+            positive("block", i, "mass_kg", b.mass_kg)?;
         }
         Ok(())
     }

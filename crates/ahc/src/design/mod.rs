@@ -2,6 +2,8 @@
 //! paper's reference numbers to compare with.
 
 pub mod catalog;
+pub mod cost;
+pub mod optimize;
 pub mod paper;
 pub mod sizing;
 pub mod statics;

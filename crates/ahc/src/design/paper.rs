@@ -33,3 +33,33 @@ pub fn table3(sheaves: u32) -> Option<Table3> {
         simulated_drum_torque_nm: r[4],
     })
 }
+
+/// One column of the paper's Table 4 (dimensionless cost units).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Table4 {
+    pub mechanical: f64,
+    pub hydraulic: f64,
+    pub total: f64,
+}
+
+/// Table 4 for `sheaves`, if the paper studied that count.
+pub fn table4(sheaves: u32) -> Option<Table4> {
+    const ROWS: [[f64; 3]; 6] = [
+        [4.52, 30.27, 34.79],
+        [4.49, 28.86, 33.35],
+        [4.72, 27.52, 32.24],
+        [5.05, 27.42, 32.47],
+        [5.44, 27.07, 32.51],
+        [5.73, 27.07, 32.80],
+    ];
+    let i = SHEAVES.iter().position(|n| *n == sheaves)?;
+    let r = ROWS[i];
+    Some(Table4 {
+        mechanical: r[0],
+        hydraulic: r[1],
+        total: r[2],
+    })
+}
+
+/// The paper's Fig 16: LC1 payload motion of about ±1 cm for 1 m heave (η ≈ 0.99).
+pub const LC1_PAYLOAD_AMPLITUDE_M: f64 = 0.01;

@@ -48,9 +48,9 @@ pub struct Requirements {
 }
 
 impl Requirements {
-    /// Names of the failed requirements with value and limit.
-    pub fn failures(&self) -> Vec<String> {
-        let all = [
+    /// Every requirement that applies, by name.
+    pub fn entries(&self) -> Vec<(&'static str, Requirement)> {
+        [
             ("compensation_efficiency", self.compensation_efficiency),
             ("lowering_time_s", self.lowering_time_s),
             ("landing_speed_m_s", self.landing_speed_m_s),
@@ -64,12 +64,18 @@ impl Requirements {
                 Some(self.max_pressure_difference_pa),
             ),
             ("cavitation_time_s", Some(self.cavitation_time_s)),
-        ];
-        all.into_iter()
-            .filter_map(|(n, r)| {
-                r.filter(|r| !r.pass)
-                    .map(|r| format!("{n} = {:.4} (limit {:.4})", r.value, r.limit))
-            })
+        ]
+        .into_iter()
+        .filter_map(|(n, r)| r.map(|r| (n, r)))
+        .collect()
+    }
+
+    /// Names of the failed requirements with value and limit.
+    pub fn failures(&self) -> Vec<String> {
+        self.entries()
+            .into_iter()
+            .filter(|(_, r)| !r.pass)
+            .map(|(n, r)| format!("{n} = {:.4} (limit {:.4})", r.value, r.limit))
             .collect()
     }
 }

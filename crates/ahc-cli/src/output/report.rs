@@ -1,0 +1,536 @@
+//! `report.html`: one self-contained page (inline SVG, tables, no network) that puts the study's
+//! numbers next to the paper's and says where and why they differ.
+
+use crate::commands::grouped;
+use ahc::design::optimize::{Candidate, Optimization};
+use ahc::design::paper;
+use ahc::design::sizing::HydraulicSizing;
+use ahc::design::statics::StaticDesign;
+use ahc::params::Params;
+use ahc::scenario::load_case::Summary;
+use ahc::scenario::static_hold;
+use anyhow::Result;
+use std::fmt::Write;
+use std::path::Path;
+
+/// Everything the report shows.
+pub struct Study<'a> {
+    pub params: &'a Params,
+    pub statics: &'a [StaticDesign],
+    pub sizings: &'a [(u32, Result<HydraulicSizing, ahc::Error>)],
+    pub optimization: &'a Optimization,
+    pub best: &'a Candidate,
+    pub lc1: &'a Summary,
+    pub lc2: &'a Summary,
+    pub reference: &'a static_hold::Summary,
+    /// Directory holding `heave/plots` and `landing/plots`.
+    pub plots: &'a Path,
+    pub wall_time_s: f64,
+}
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+fn opt(v: Option<f64>, digits: usize) -> String {
+    v.filter(|v| v.is_finite())
+        .map_or("–".into(), |v| format!("{v:.digits$}"))
+}
+
+/// A table: header cells, then rows of (class, cells).
+fn table(h: &mut String, header: &[String], rows: &[(&str, Vec<String>)]) {
+    h.push_str("<table><tr>");
+    for c in header {
+        let _ = write!(h, "<th>{}</th>", esc(c));
+    }
+    h.push_str("</tr>");
+    for (class, cells) in rows {
+        let _ = write!(h, "<tr class=\"{class}\">");
+        for c in cells {
+            let _ = write!(h, "<td>{}</td>", esc(c));
+        }
+        h.push_str("</tr>");
+    }
+    h.push_str("</table>");
+}
+
+fn figure(h: &mut String, dir: &Path, name: &str, caption: &str) {
+    let Ok(svg) = std::fs::read_to_string(dir.join(format!("{name}.svg"))) else {
+        return;
+    };
+    let body = svg.find("<svg").map_or(svg.as_str(), |i| &svg[i..]);
+    let _ = write!(
+        h,
+        "<figure>{body}<figcaption>{}</figcaption></figure>",
+        esc(caption)
+    );
+}
+
+fn requirement_rows(s: &Summary) -> Vec<(&'static str, Vec<String>)> {
+    s.requirements
+        .entries()
+        .into_iter()
+        .map(|(n, r)| {
+            (
+                if r.pass { "" } else { "fail" },
+                vec![
+                    n.to_string(),
+                    format!("{:.4}", r.value),
+                    format!("{:.4}", r.limit),
+                    if r.pass { "pass" } else { "FAIL" }.to_string(),
+                ],
+            )
+        })
+        .collect()
+}
+
+pub fn report(s: &Study) -> Result<String> {
+    let mut h = String::from(concat!(
+        "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>ahc study report</title><style>",
+        "body{font-family:system-ui,-apple-system,'Segoe UI',sans-serif;max-width:75rem;margin:2rem auto;padding:0 1.2rem;color:#1d1d1f;line-height:1.45}",
+        "h1{margin-bottom:.2rem}h2{margin-top:2.4rem;border-bottom:2px solid #e5e5e5;padding-bottom:.3rem}",
+        "table{border-collapse:collapse;margin:.8rem 0 1.2rem;font-size:.92rem}td,th{border:1px solid #d5d5d5;padding:.28rem .6rem;text-align:right}",
+        "th{background:#f4f4f6}td:first-child,th:first-child{text-align:left}tr.paper td{color:#777;font-style:italic}",
+        "tr.best td{background:#eaf6ea;font-weight:600}tr.fail td{background:#fdecec}",
+        "figure{margin:1rem 0}figure svg{width:100%;height:auto;border:1px solid #eee}figcaption{color:#555;font-size:.9rem}",
+        ".grid{display:grid;grid-template-columns:1fr 1fr;gap:1rem}.note{color:#555}.kpi{font-size:1.15rem}",
+        "</style></head><body>\n<h1>Active heave compensation — study report</h1>\n",
+    ));
+    let b = s.best;
+    let cost = b.cost.as_ref().map_or(0.0, |c| c.total);
+    let _ = write!(
+        h,
+        "<p class=\"note\">Hoisting-rig draw-works of <em>Modeling, simulation and design optimization of a hoisting rig active heave compensation system</em>, \
+         modelled per SPEC.md and simulated by ahc in {:.1} s wall. Italic rows are the paper's numbers.</p>\
+         <section id=\"summary\"><h2>Summary</h2><p class=\"kpi\">Chosen design: <b>{} sheaves</b> ({} falls), total cost {:.2}. \
+         LC1: compensation efficiency <b>{:.4}</b> (payload ±{:.1} mm for ±1 m heave; paper Fig 16 ≈ ±{:.0} mm; drum held: {:.4}). \
+         LC2: lowering {} s, landing speed {} m/s, peak seabed force {} N.</p>\
+         <p>The paper picks 7 sheaves from its Table 4. Here every candidate is sized for the real duty — the heave speed <em>plus</em> the LC2 lowering speed \
+         (SPEC §4) — and simulated before its cost counts. More falls gear the payload down, so the drum turns faster and the drive needs more flow; \
+         with the catalogues' costs the hydraulic side grows faster than the mechanical side shrinks, and fewer sheaves win. \
+         Set <code>sizing.include_lowering = false</code> to size for heave only as the paper did.</p></section>",
+        s.wall_time_s,
+        b.point.sheaves,
+        b.point.sheaves - 1,
+        cost,
+        s.lc1.compensation_efficiency,
+        500.0 * s.lc1.payload_peak_to_peak_m,
+        1e3 * paper::LC1_PAYLOAD_AMPLITUDE_M,
+        s.reference.compensation_efficiency,
+        opt(s.lc2.lowering_time_s, 2),
+        opt(s.lc2.landing_speed_m_s, 3),
+        grouped(s.lc2.peak_seabed_force_n),
+    );
+
+    h.push_str("<section id=\"static\"><h2>Static dimensioning and slip check (paper §3.1, §3.4, Table 3)</h2>");
+    let mut header = vec!["sheaves".to_string()];
+    header.extend(s.statics.iter().map(|d| d.sheaves.to_string()));
+    let row = |f: &dyn Fn(&StaticDesign) -> String| s.statics.iter().map(f).collect::<Vec<_>>();
+    let prow = |f: &dyn Fn(&paper::Table3) -> f64| {
+        s.statics
+            .iter()
+            .map(|d| paper::table3(d.sheaves).map_or("–".into(), |p| grouped(f(&p))))
+            .collect::<Vec<_>>()
+    };
+    let with = |label: &str, cells: Vec<String>| {
+        let mut v = vec![label.to_string()];
+        v.extend(cells);
+        v
+    };
+    table(
+        &mut h,
+        &header,
+        &[
+            (
+                "",
+                with("fall force W [N]", row(&|d| grouped(d.fall_tension_n))),
+            ),
+            (
+                "paper",
+                with("paper static [N]", prow(&|p| p.static_wire_force_n)),
+            ),
+            (
+                "paper",
+                with("paper simulated [N]", prow(&|p| p.simulated_wire_force_n)),
+            ),
+            (
+                "",
+                with("drum torque [N m]", row(&|d| grouped(d.drum_torque_nm))),
+            ),
+            (
+                "paper",
+                with("paper static [N m]", prow(&|p| p.static_drum_torque_nm)),
+            ),
+            (
+                "paper",
+                with(
+                    "paper simulated [N m]",
+                    prow(&|p| p.simulated_drum_torque_nm),
+                ),
+            ),
+            (
+                "",
+                with(
+                    "slip limit, worst sheave [N]",
+                    row(&|d| grouped(d.slip_limit_n)),
+                ),
+            ),
+            (
+                "paper",
+                with(
+                    "paper slippage force [N]",
+                    prow(&|p| p.slippage_wire_force_n),
+                ),
+            ),
+            (
+                "",
+                with(
+                    "slip margin (≥ 1)",
+                    row(&|d| format!("{:.3}", d.slip_margin)),
+                ),
+            ),
+            (
+                "",
+                with(
+                    "D_sh/D_w (≥ 24)",
+                    row(&|d| format!("{:.1}{}", d.d_over_d, if d.d_over_d_ok { "" } else { " ✗" })),
+                ),
+            ),
+            (
+                "",
+                with(
+                    "wire safety factor (≥ 5)",
+                    row(&|d| format!("{:.2}", d.wire_safety_factor)),
+                ),
+            ),
+        ],
+    );
+    h.push_str(
+        "<p>Why ours differ: the paper's static calculation treats the wire as massless and applies a factor; ours carries the lower half of every fall with \
+         the payload and counts wire weight and buoyancy (SPEC §3), which lands between the paper's static and simulated wire forces (within 10 % of the latter \
+         for every count). The paper's drum torques do not follow from its own wire forces (12,880 N m / 0.22 m = 58.5 kN); ours are the drum radius times \
+         the lead-line tension. Its 525 mm sheave on a 22 mm rope gives D/d = 23.9, just under the 24 it asks for.</p></section>",
+    );
+
+    h.push_str("<section id=\"sizing\"><h2>Hydraulic sizing (paper §4.1, Table 2)</h2>");
+    let sized: Vec<&HydraulicSizing> = s
+        .sizings
+        .iter()
+        .filter_map(|(_, r)| r.as_ref().ok())
+        .collect();
+    let mut header = vec!["sheaves".to_string()];
+    header.extend(sized.iter().map(|z| z.sheaves.to_string()));
+    let srow = |label: &str, f: &dyn Fn(&HydraulicSizing) -> String| {
+        with(label, sized.iter().map(|z| f(z)).collect())
+    };
+    table(
+        &mut h,
+        &header,
+        &[
+            (
+                "",
+                srow("drum speed heave+lowering [rpm]", &|z| {
+                    format!("{:.0}", z.duty.drum_speed_rpm)
+                }),
+            ),
+            (
+                "",
+                srow("  heave only (paper eq 35) [rpm]", &|z| {
+                    format!("{:.0}", z.duty.drum_speed_heave_rpm)
+                }),
+            ),
+            (
+                "",
+                srow("design drum torque [N m]", &|z| grouped(z.drum_torque_nm)),
+            ),
+            (
+                "",
+                srow("gearbox ratio", &|z| format!("{}", z.gearbox.ratio)),
+            ),
+            (
+                "",
+                srow("motors × displacement [cm³]", &|z| {
+                    format!("{} × {:.0}", z.motor.count, z.motor.displacement_cm3)
+                }),
+            ),
+            (
+                "",
+                srow("D_min (eq 40) [cm³]", &|z| {
+                    format!("{:.0}", z.motor.displacement_min_cm3)
+                }),
+            ),
+            (
+                "",
+                srow("required flow (eq 41) [l/min]", &|z| {
+                    format!("{:.0}", z.valves.required_flow_l_min)
+                }),
+            ),
+            (
+                "",
+                srow("  heave only [l/min]", &|z| {
+                    format!("{:.0}", z.valves.required_flow_heave_l_min)
+                }),
+            ),
+            (
+                "",
+                srow("servo valves", &|z| {
+                    format!(
+                        "{} × {:.0} l/min",
+                        z.valves.count, z.valves.nominal_flow_l_min
+                    )
+                }),
+            ),
+            (
+                "",
+                srow("HPUs", &|z| {
+                    format!(
+                        "{} × {:.0} bar / {:.0} l/min",
+                        z.hpu.count,
+                        z.hpu.pressure_bar,
+                        z.hpu.flow_l_min / f64::from(z.hpu.count)
+                    )
+                }),
+            ),
+            (
+                "",
+                srow("installed power [kW]", &|z| {
+                    format!("{:.0}", z.installed_power_kw)
+                }),
+            ),
+        ],
+    );
+    h.push_str(
+        "<p>Paper Table 2 (3 sheaves): gear ratio 23.2, one 250 cm³ motor, 2 × 200 l/min valves, 2 × 260 bar HPUs — sized for the heave speed 0.628 m/s \
+         and its static drum torque 12,880 N m, for which eq 40 gives D_min = 253 cm³ (reproduced by our tests). The paper's duty leaves out the LC2 lowering \
+         speed; ours adds it and the payload's acceleration, which is why the flows are larger.</p></section>",
+    );
+
+    h.push_str("<section id=\"optimization\"><h2>Cost and performance optimization (paper §6.2, Table 4)</h2>");
+    let cands = &s.optimization.candidates;
+    let mut header = vec![
+        "sheaves".to_string(),
+        "mechanical".into(),
+        "hydraulic".into(),
+        "total".into(),
+        "paper total".into(),
+        "LC1 η".into(),
+        "LC2 lowering [s]".into(),
+        "verdict".into(),
+    ];
+    header.truncate(8);
+    let rows: Vec<(&str, Vec<String>)> = cands
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            let class = if Some(i) == s.optimization.best {
+                "best"
+            } else if c.feasible {
+                ""
+            } else {
+                "fail"
+            };
+            (
+                class,
+                vec![
+                    c.point.sheaves.to_string(),
+                    opt(c.cost.as_ref().map(|k| k.mechanical), 2),
+                    opt(c.cost.as_ref().map(|k| k.hydraulic), 2),
+                    opt(c.cost.as_ref().map(|k| k.total), 2),
+                    opt(paper::table4(c.point.sheaves).map(|p| p.total), 2),
+                    opt(c.lc1.as_ref().map(|r| r.compensation_efficiency), 4),
+                    opt(c.lc2.as_ref().and_then(|r| r.lowering_time_s), 2),
+                    c.verdict.clone(),
+                ],
+            )
+        })
+        .collect();
+    table(&mut h, &header, &rows);
+    if let Some(cost) = &b.cost {
+        h.push_str("<p>Bill of materials of the chosen design (counts explicit: the paper's Table 4 counts one valve and one HPU although Table 2 lists two):</p>");
+        let rows: Vec<(&str, Vec<String>)> = cost
+            .items
+            .iter()
+            .map(|i| {
+                (
+                    "",
+                    vec![
+                        i.component.clone(),
+                        i.name.clone(),
+                        format!("{:.1}", i.count),
+                        format!("{:.4}", i.unit_cost),
+                        format!("{:.2}", i.cost),
+                    ],
+                )
+            })
+            .collect();
+        table(
+            &mut h,
+            &[
+                "component".into(),
+                "catalogue entry".into(),
+                "count".into(),
+                "unit cost".into(),
+                "cost".into(),
+            ],
+            &rows,
+        );
+    }
+    h.push_str("<p class=\"note\">Costs are the paper's dimensionless units; other sizes are scaled smoothly from its Table 1/2 values (rules in data/catalog). Candidates are simulated with the continuous controller mode, which a test checks against the sampled one; the chosen design is then run with the sampled 1 ms controller below.</p></section>");
+
+    let heave_dir = s.plots.join("heave/plots");
+    let landing_dir = s.plots.join("landing/plots");
+    let _ = write!(
+        h,
+        "<section id=\"lc1\"><h2>Load case 1: position stabilization under heave</h2><p>{}, gains K_θ = {:.3} 1/s, K_ω = {:.3}, T_i = {:.3} s. \
+         Efficiency η = 1 − pp(x)/pp(z) over the last three heave periods.</p>",
+        esc(s.lc1.controller),
+        s.lc1.gains.position_gain_1_s,
+        s.lc1.gains.speed_loop_gain,
+        s.lc1.gains.speed_integral_time_s
+    );
+    table(
+        &mut h,
+        &[
+            "requirement".into(),
+            "value".into(),
+            "limit".into(),
+            "".into(),
+        ],
+        &requirement_rows(s.lc1),
+    );
+    h.push_str("<div class=\"grid\">");
+    figure(
+        &mut h,
+        &heave_dir,
+        "payload_position",
+        "Payload with AHC and with the drum held (the uncompensated reference), rig heave (paper Fig 16).",
+    );
+    figure(
+        &mut h,
+        &heave_dir,
+        "payload_residual",
+        "Remaining payload motion with AHC; the paper shows about ±10 mm.",
+    );
+    figure(
+        &mut h,
+        &heave_dir,
+        "wire_forces",
+        "Wire force of every section (paper Fig 14).",
+    );
+    figure(
+        &mut h,
+        &heave_dir,
+        "drum_torque",
+        "Drum torque (paper Fig 15).",
+    );
+    figure(
+        &mut h,
+        &heave_dir,
+        "motor_speed",
+        "Motor speed and its reference.",
+    );
+    figure(
+        &mut h,
+        &heave_dir,
+        "pressures",
+        "Motor chamber and supply pressures.",
+    );
+    h.push_str("</div></section>");
+
+    h.push_str("<section id=\"lc2\"><h2>Load case 2: lowering 5 m onto the seabed</h2>");
+    table(
+        &mut h,
+        &[
+            "requirement".into(),
+            "value".into(),
+            "limit".into(),
+            "".into(),
+        ],
+        &requirement_rows(s.lc2),
+    );
+    h.push_str("<div class=\"grid\">");
+    figure(
+        &mut h,
+        &landing_dir,
+        "payload_position",
+        "Lowering onto the seabed (paper Fig 17).",
+    );
+    figure(
+        &mut h,
+        &landing_dir,
+        "touchdown_zoom",
+        "Touchdown, zoomed (paper Fig 18).",
+    );
+    figure(
+        &mut h,
+        &landing_dir,
+        "wire_forces",
+        "Wire forces during LC2 (paper Fig 19).",
+    );
+    figure(
+        &mut h,
+        &landing_dir,
+        "drum_torque",
+        "Drum torque during LC2 (paper Fig 20).",
+    );
+    figure(
+        &mut h,
+        &landing_dir,
+        "motor_speed",
+        "Motor speed and reference (paper Fig 21).",
+    );
+    figure(
+        &mut h,
+        &landing_dir,
+        "valve_stroke",
+        "Relative valve stroke (paper Fig 22).",
+    );
+    figure(
+        &mut h,
+        &landing_dir,
+        "seabed_force",
+        "Seabed contact force.",
+    );
+    figure(
+        &mut h,
+        &landing_dir,
+        "pressures",
+        "Chamber pressures during LC2.",
+    );
+    h.push_str("</div></section>");
+
+    let r = s.reference;
+    let _ = write!(
+        h,
+        "<section id=\"reference\"><h2>Uncompensated reference</h2><p>Drum held, same heave: payload peak-to-peak {:.3} m, η = {:.4} — the payload \
+         follows the rig, slightly amplified by the wire spring (1/(1 − (f/f_n)²)); wire force {}…{} N.</p></section>",
+        r.payload_peak_to_peak_m,
+        r.compensation_efficiency,
+        grouped(r.min_wire_force_n),
+        grouped(r.max_wire_force_n)
+    );
+    let st = &s.lc1.solver;
+    let _ = write!(
+        h,
+        "<section id=\"model\"><h2>Model and assumptions</h2><ul>\
+         <li>Runs start in static equilibrium (the paper's 0–2 s slack transient is not copied); the payload starts still, the drum already paying out.</li>\
+         <li>Buoyancy with ρ, quadratic drag, one-sided wire and seabed laws, tanh bearing friction (v_ε = {} m/s) — the paper's typos fixed per SPEC §10.</li>\
+         <li>Critically lapped servo valves with a regularized square root, motor chambers with leakage, cross-port relief at {:.0} bar and a fading bulk modulus near the vapour pressure.</li>\
+         <li>The cascade adds a valve-flow feed-forward that inverts the orifice law at the measured load pressure; the paper's plain cascade is available (<code>controller.flow_feedforward = false</code>).</li>\
+         </ul></section>\
+         <section id=\"solver\"><h2>Solver statistics</h2><p>LC1 with the sampled controller: {} steps, {} right-hand-side evaluations, {} Jacobians, {:.2} s wall, {:.0}× real time \
+         (SDIRK3, rtol {}).</p></section></body></html>",
+        s.params.sheave.friction_velocity_m_s,
+        s.params.motor.relief_pressure_bar,
+        st.solver.steps,
+        st.solver.rhs_evaluations,
+        st.solver.jacobian_evaluations,
+        st.wall_time_s,
+        st.real_time_factor,
+        s.params.solver.rel_tol
+    );
+    h.push('\n');
+    Ok(h)
+}

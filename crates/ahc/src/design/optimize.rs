@@ -1,0 +1,313 @@
+//! Design optimization (paper §6.1–6.2, Table 4; SPEC §7): every candidate is dimensioned, sized
+//! from the catalogues, given its derived controller gains and *simulated* in LC1 and LC2 before
+//! its cost counts; the cheapest candidate that passes every requirement wins. Candidates run in
+//! parallel (rayon); results keep the candidates' order, so they do not depend on thread count.
+
+use super::catalog::Catalog;
+use super::cost::{Cost, cost};
+use super::sizing::{HydraulicSizing, size};
+use super::statics::static_design;
+use crate::params::{ControlMode, Params};
+use crate::scenario::load_case::{self, LoadCase};
+use crate::scenario::requirement::Requirement;
+use rayon::prelude::*;
+use serde::Serialize;
+use std::collections::BTreeMap;
+
+/// One point of the design space: sheave count, and optionally a catalogue drum and a gear
+/// ratio the sizing must use (otherwise the config's drum and the cheapest ratio).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DesignPoint {
+    pub sheaves: u32,
+    pub drum: Option<String>,
+    pub gear_ratio: Option<f64>,
+}
+
+/// What a load-case run says about a candidate (deterministic fields only: no wall times).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CaseResult {
+    pub compensation_efficiency: f64,
+    pub payload_peak_to_peak_m: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lowering_time_s: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub landing_speed_m_s: Option<f64>,
+    pub peak_seabed_force_n: f64,
+    pub max_wire_force_n: f64,
+    pub min_wire_force_n: f64,
+    /// Mean fall force and mean drum torque over the evaluation window (paper Table 3,
+    /// "simulated").
+    pub mean_fall_force_n: f64,
+    pub mean_drum_torque_nm: f64,
+    pub max_valve_stroke: f64,
+    pub max_pressure_difference_pa: f64,
+    pub steps: u64,
+}
+
+/// A candidate after the whole chain.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Candidate {
+    #[serde(flatten)]
+    pub point: DesignPoint,
+    pub drum_diameter_m: f64,
+    pub static_fall_force_n: f64,
+    pub static_drum_torque_nm: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sizing: Option<HydraulicSizing>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cost: Option<Cost>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lc1: Option<CaseResult>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lc2: Option<CaseResult>,
+    /// Every requirement, keyed `lc1.…` / `lc2.…`.
+    pub requirements: BTreeMap<String, Requirement>,
+    pub feasible: bool,
+    /// Why the chain stopped (not sizable, solver failure), if it did.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub failure: Option<String>,
+    /// Why this candidate won or lost.
+    pub verdict: String,
+}
+
+/// The result of a sweep.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Optimization {
+    pub candidates: Vec<Candidate>,
+    /// Index of the cheapest feasible candidate.
+    pub best: Option<usize>,
+    /// Indices of the feasible candidates no other beats in both cost and LC1 efficiency,
+    /// by ascending cost.
+    pub pareto: Vec<usize>,
+}
+
+/// The design `p` adapted to `point`: its drum (with the end disks scaled) and `rig.sheaves`.
+fn design_params(p: &Params, catalog: &Catalog, point: &DesignPoint) -> Params {
+    let mut q = p.clone();
+    q.rig.sheaves = point.sheaves;
+    if let Some(d) = point
+        .drum
+        .as_ref()
+        .and_then(|name| catalog.drum.iter().find(|d| &d.name == name))
+    {
+        q.drum.diameter_m = d.diameter_mm / 1e3;
+        q.drum.width_m = d.width_mm / 1e3;
+        q.drum.end_disk_diameter_m = d.end_disk_diameter_mm / 1e3;
+    }
+    q
+}
+
+fn case_result(
+    s: &load_case::Summary,
+    rec: &crate::scenario::Recording,
+    falls: usize,
+) -> CaseResult {
+    let window: Vec<_> = rec
+        .samples
+        .iter()
+        .filter(|x| x.t >= s.window_start_s - 1e-9)
+        .collect();
+    let n = window.len().max(1) as f64;
+    CaseResult {
+        compensation_efficiency: s.compensation_efficiency,
+        payload_peak_to_peak_m: s.payload_peak_to_peak_m,
+        lowering_time_s: s.lowering_time_s,
+        landing_speed_m_s: s.landing_speed_m_s,
+        peak_seabed_force_n: s.peak_seabed_force_n,
+        max_wire_force_n: s.max_wire_force_n,
+        min_wire_force_n: s.min_wire_force_n,
+        mean_fall_force_n: window
+            .iter()
+            .map(|x| x.wire_force[1..=falls].iter().sum::<f64>() / falls as f64)
+            .sum::<f64>()
+            / n,
+        mean_drum_torque_nm: window.iter().map(|x| x.drum_torque).sum::<f64>() / n,
+        max_valve_stroke: s.max_valve_stroke,
+        max_pressure_difference_pa: s.max_pressure_difference_pa,
+        steps: s.solver.solver.steps,
+    }
+}
+
+/// Run the whole chain for one design point (the config's controller mode is replaced by
+/// `mode`: continuous for sweeps, checked against sampled by the test suite).
+pub fn evaluate(
+    p: &Params,
+    catalog: &Catalog,
+    point: &DesignPoint,
+    mode: ControlMode,
+) -> Candidate {
+    let q = design_params(p, catalog, point);
+    let mut c = Candidate {
+        point: point.clone(),
+        drum_diameter_m: q.drum.diameter_m,
+        static_fall_force_n: 0.0,
+        static_drum_torque_nm: 0.0,
+        sizing: None,
+        cost: None,
+        lc1: None,
+        lc2: None,
+        requirements: BTreeMap::new(),
+        feasible: false,
+        failure: None,
+        verdict: String::new(),
+    };
+    match static_design(&q, point.sheaves) {
+        Ok(s) => {
+            c.static_fall_force_n = s.fall_tension_n;
+            c.static_drum_torque_nm = s.drum_torque_nm;
+        }
+        Err(e) => {
+            c.failure = Some(format!("static design: {e}"));
+            return c;
+        }
+    }
+    let mut cat = catalog.clone();
+    if let Some(ratio) = point.gear_ratio {
+        cat.gearbox.retain(|g| g.ratio == ratio);
+    }
+    let sized = match size(&q, &cat, point.sheaves) {
+        Ok(s) => s,
+        Err(e) => {
+            c.failure = Some(format!("not sizable: {e}"));
+            return c;
+        }
+    };
+    c.cost = Some(cost(&q, catalog, point.sheaves, &sized));
+    let mut sim = sized.apply(&q, &cat);
+    sim.controller.mode = mode;
+    c.sizing = Some(sized);
+    let falls = point.sheaves as usize - 1;
+    for (case, prefix) in [(LoadCase::Heave, "lc1"), (LoadCase::Landing, "lc2")] {
+        match load_case::run(&sim, point.sheaves, case, None) {
+            Ok((rec, s)) => {
+                for (name, r) in s.requirements.entries() {
+                    c.requirements.insert(format!("{prefix}.{name}"), r);
+                }
+                let r = Some(case_result(&s, &rec, falls));
+                if case == LoadCase::Heave {
+                    c.lc1 = r
+                } else {
+                    c.lc2 = r
+                }
+            }
+            Err(e) => {
+                c.failure = Some(format!("{prefix} simulation: {e}"));
+                return c;
+            }
+        }
+    }
+    c.feasible = c.requirements.values().all(|r| r.pass);
+    c
+}
+
+/// Evaluate every point in parallel (`progress` is called once per finished candidate), pick the
+/// cheapest feasible one, say why each other lost, and find the cost/efficiency Pareto front.
+pub fn optimize(
+    p: &Params,
+    catalog: &Catalog,
+    points: &[DesignPoint],
+    mode: ControlMode,
+    progress: &(dyn Fn() + Sync),
+) -> Optimization {
+    let mut candidates: Vec<Candidate> = points
+        .par_iter()
+        .map(|pt| {
+            let c = evaluate(p, catalog, pt, mode);
+            progress();
+            c
+        })
+        .collect();
+    let total = |c: &Candidate| c.cost.as_ref().map_or(f64::INFINITY, |k| k.total);
+    let best = (0..candidates.len())
+        .filter(|&i| candidates[i].feasible)
+        .min_by(|&a, &b| {
+            total(&candidates[a])
+                .total_cmp(&total(&candidates[b]))
+                .then(a.cmp(&b))
+        });
+    let best_cost = best.map(|i| total(&candidates[i]));
+    for (i, c) in candidates.iter_mut().enumerate() {
+        c.verdict = if Some(i) == best {
+            "best: the cheapest design that passes every requirement".into()
+        } else if let Some(f) = &c.failure {
+            f.clone()
+        } else if !c.feasible {
+            let failed: Vec<String> = c
+                .requirements
+                .iter()
+                .filter(|(_, r)| !r.pass)
+                .map(|(k, r)| format!("{k} = {:.4} (limit {:.4})", r.value, r.limit))
+                .collect();
+            format!("fails {}", failed.join(", "))
+        } else {
+            format!(
+                "passes, but costs {:+.2} more than the best",
+                total(c) - best_cost.unwrap_or(0.0)
+            )
+        };
+    }
+    let eff = |c: &Candidate| {
+        c.lc1
+            .as_ref()
+            .map_or(f64::NEG_INFINITY, |r| r.compensation_efficiency)
+    };
+    let feasible: Vec<usize> = (0..candidates.len())
+        .filter(|&i| candidates[i].feasible)
+        .collect();
+    let mut pareto: Vec<usize> = feasible
+        .iter()
+        .copied()
+        .filter(|&i| {
+            !feasible.iter().any(|&j| {
+                let (ci, cj) = (&candidates[i], &candidates[j]);
+                j != i
+                    && total(cj) <= total(ci)
+                    && eff(cj) >= eff(ci)
+                    && (total(cj) < total(ci) || eff(cj) > eff(ci))
+            })
+        })
+        .collect();
+    pareto.sort_by(|&a, &b| {
+        total(&candidates[a])
+            .total_cmp(&total(&candidates[b]))
+            .then(a.cmp(&b))
+    });
+    Optimization {
+        candidates,
+        best,
+        pareto,
+    }
+}
+
+/// The paper's six configurations with the config's drum and the cheapest ratio each.
+pub fn sheave_points(sheaves: &[u32]) -> Vec<DesignPoint> {
+    sheaves
+        .iter()
+        .map(|&n| DesignPoint {
+            sheaves: n,
+            drum: None,
+            gear_ratio: None,
+        })
+        .collect()
+}
+
+/// The larger space: sheave count × every catalogue drum × every catalogue gear ratio (the
+/// sizing chooses motors, valves and HPUs for each; unsizable points are reported and skipped).
+pub fn grid_points(sheaves: &[u32], catalog: &Catalog) -> Vec<DesignPoint> {
+    let mut ratios: Vec<f64> = catalog.gearbox.iter().map(|g| g.ratio).collect();
+    ratios.sort_by(f64::total_cmp);
+    ratios.dedup();
+    let mut points = Vec::new();
+    for &n in sheaves {
+        for d in &catalog.drum {
+            for &r in &ratios {
+                points.push(DesignPoint {
+                    sheaves: n,
+                    drum: Some(d.name.clone()),
+                    gear_ratio: Some(r),
+                });
+            }
+        }
+    }
+    points
+}
