@@ -68,37 +68,27 @@ pub fn cost(p: &Params, catalog: &Catalog, sheaves: u32, drive: &HydraulicSizing
         add(&mut items, "active drum", &d.name, 1.0, d.cost);
     }
     let mechanical: f64 = items.iter().map(|i| i.cost).sum();
-    add(
-        &mut items,
-        "gearbox",
-        &drive.gearbox.name,
-        1.0,
-        drive.gearbox.cost,
-    );
-    let m = &drive.motor;
-    add(
-        &mut items,
-        "hydraulic motor",
-        &m.name,
-        f64::from(m.count),
-        m.cost / f64::from(m.count),
-    );
-    let v = &drive.valves;
-    add(
-        &mut items,
-        "servo valve",
-        &v.name,
-        f64::from(v.count),
-        v.cost / f64::from(v.count),
-    );
-    let h = &drive.hpu;
-    add(
-        &mut items,
-        "HPU",
-        &h.name,
-        f64::from(h.count),
-        h.cost / f64::from(h.count),
-    );
+    // The sizing prices each bank as count × unit; the bill shows both.
+    let banks = [
+        ("gearbox", &drive.gearbox.name, 1, drive.gearbox.cost),
+        (
+            "hydraulic motor",
+            &drive.motor.name,
+            drive.motor.count,
+            drive.motor.cost,
+        ),
+        (
+            "servo valve",
+            &drive.valves.name,
+            drive.valves.count,
+            drive.valves.cost,
+        ),
+        ("HPU", &drive.hpu.name, drive.hpu.count, drive.hpu.cost),
+    ];
+    for (component, name, count, bank_cost) in banks {
+        let count = f64::from(count);
+        add(&mut items, component, name, count, bank_cost / count);
+    }
     let total: f64 = items.iter().map(|i| i.cost).sum();
     Cost {
         mechanical,
