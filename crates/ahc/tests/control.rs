@@ -137,3 +137,36 @@ fn tuning_keeps_requirements_and_margin() {
     );
     assert!(t.evaluations > 8);
 }
+
+/// SPEC §9a: the smoothing widths trade accuracy for stiffness; results converge as they shrink.
+/// LC1 efficiency (continuous mode, 7 sheaves) with the friction width v_ε and the orifice root's
+/// width halved twice: η moves by less than 1e-4 (the default widths are converged; the changes
+/// seen, ~1e-5, are at the integrator's tolerance).
+#[test]
+fn results_converge_as_smoothing_widths_shrink() {
+    let eta = |v_eps: f64, dp_bar: f64| {
+        let mut p = Params::default();
+        p.controller.mode = ControlMode::Continuous;
+        p.sheave.friction_velocity_m_s = v_eps;
+        p.valve.regularization_bar = dp_bar;
+        run(&p, 7, LoadCase::Heave).compensation_efficiency
+    };
+    for (name, values) in [
+        (
+            "friction v_ε",
+            [eta(1e-3, 1.0), eta(5e-4, 1.0), eta(2.5e-4, 1.0)],
+        ),
+        (
+            "orifice width",
+            [eta(1e-3, 1.0), eta(1e-3, 0.5), eta(1e-3, 0.25)],
+        ),
+    ] {
+        eprintln!("{name}: η {values:?}");
+        for v in &values[1..] {
+            assert!(
+                (values[0] - v).abs() < 1e-4,
+                "{name}: η {values:?} not converged at the default"
+            );
+        }
+    }
+}
