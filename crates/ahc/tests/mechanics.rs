@@ -60,6 +60,10 @@ fn settled_run_matches_static_table() {
             .sum::<f64>()
             / window.len() as f64;
         let dev = mean / table.fall_tension_n - 1.0;
+        eprintln!(
+            "n = {n}: settled mean fall force {mean:.1} N vs static {:.1} N ({dev:+.2e})",
+            table.fall_tension_n
+        );
         assert!(
             dev.abs() < 5e-3,
             "n = {n}: mean fall {mean} vs static {} ({dev:+.2e})",
@@ -115,6 +119,9 @@ fn free_oscillation_matches_analytic_frequency() {
         };
         let expected = (stiffness / plant.rig.payload_mass).sqrt() / (2.0 * PI);
         let dev = f / expected - 1.0;
+        eprintln!(
+            "n = {n}, locked = {locked}: {f:.5} Hz vs analytic {expected:.5} Hz ({dev:+.2e})"
+        );
         assert!(
             dev.abs() < 0.01,
             "n = {n}, locked = {locked}: {f:.4} Hz vs {expected:.4} Hz ({dev:+.2e})"
@@ -154,6 +161,10 @@ fn lossless_model_conserves_energy() {
             },
         )
         .unwrap();
+        eprintln!(
+            "n = {n}: energy drift {:.2e} of the {excitation:.1} J excitation",
+            worst / excitation
+        );
         assert!(
             worst / excitation < 1e-6,
             "n = {n}: drift {:.2e} of {excitation:.1} J",
@@ -205,6 +216,7 @@ fn uncompensated_heave_is_quasi_static_amplification() {
         let f_n = (k / plant.rig.payload_mass).sqrt() / (2.0 * PI);
         let amplification = 1.0 / (1.0 - (p.heave.frequency_hz / f_n).powi(2));
         let ratio = summary.payload_peak_to_peak_m / summary.heave_peak_to_peak_m;
+        eprintln!("n = {n}: amplification {ratio:.4} vs 1/(1 − (f/f_n)²) = {amplification:.4}");
         assert!(
             (ratio / amplification - 1.0).abs() < 0.02,
             "n = {n}: {ratio:.4} vs {amplification:.4}"
