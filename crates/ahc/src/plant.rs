@@ -336,6 +336,10 @@ impl OdeSystem for Plant {
     /// Pressures: [`PRESSURE_TOLERANCE_SCALE`]. Spool velocity: measured in strokes per
     /// `1/ω_v`, so its tolerance is `ω_v` times the stroke's (an absolute 1e-6 /s on a 40 Hz
     /// spool's speed held the step below 1 ms for nothing).
+    fn second_order(&self) -> usize {
+        self.dof()
+    }
+
     fn tolerance_scale(&self, i: usize) -> f64 {
         match (&self.drive, self.hydraulic_index()) {
             (DrumDrive::Hydraulic(_), Some(h)) if i == h || i == h + 1 || i == h + 4 => {

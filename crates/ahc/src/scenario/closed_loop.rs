@@ -75,6 +75,9 @@ impl OdeSystem for Continuous<'_> {
     fn tolerance_scale(&self, i: usize) -> f64 {
         self.plant.tolerance_scale(i)
     }
+    fn second_order(&self) -> usize {
+        self.plant.second_order()
+    }
     fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
         let n = self.plant.dim();
         let out = self.output(t, y);

@@ -113,6 +113,20 @@ mod tests {
         }
     }
 
+    /// The oscillator declaring its second-order structure (`ẋ = v`).
+    struct ReducedOscillator;
+    impl OdeSystem for ReducedOscillator {
+        fn dim(&self) -> usize {
+            2
+        }
+        fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
+            Oscillator.rhs(t, y, dy);
+        }
+        fn second_order(&self) -> usize {
+            1
+        }
+    }
+
     fn max_error(
         sys: &dyn OdeSystem,
         st: &mut dyn Stepper,
@@ -184,6 +198,15 @@ mod tests {
             assert!(tight < 1e-3, "tight {tight}");
             assert!(tight < loose / 30.0, "loose {loose} tight {tight}");
         }
+    }
+
+    /// The reduced (Schur-complement) Newton solve gives the same solution as the full one.
+    #[test]
+    fn second_order_reduction_changes_nothing() {
+        let exact = |t: f64| (2.0 * std::f64::consts::PI * t).cos();
+        let full = max_error(&Oscillator, &mut Sdirk3::adaptive(1e-7, 1e-10, 0.1), &[1.0, 0.0], 5.0, exact);
+        let reduced = max_error(&ReducedOscillator, &mut Sdirk3::adaptive(1e-7, 1e-10, 0.1), &[1.0, 0.0], 5.0, exact);
+        assert!((full - reduced).abs() < 1e-9 * full.max(1e-12) + 1e-13, "{full} vs {reduced}");
     }
 
     /// Source: third order of the fixed-step method — halving h divides the error by 8

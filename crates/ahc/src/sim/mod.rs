@@ -24,6 +24,11 @@ pub trait OdeSystem {
     fn tolerance_scale(&self, _i: usize) -> f64 {
         1.0
     }
+    /// `m` if the first `m` states are positions whose derivatives are exactly the next `m`
+    /// states (`ẏ_i = y_{m+i}`): implicit methods then factor a matrix of `N − m` rows only.
+    fn second_order(&self) -> usize {
+        0
+    }
 }
 
 /// Counters every method reports (the same names as in `summary.json`).

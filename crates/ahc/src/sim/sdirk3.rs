@@ -57,6 +57,8 @@ pub struct Sdirk3 {
     a: Vec<f64>,
     delta: Vec<f64>,
     rhs: DVector<f64>,
+    /// Leading position states whose derivatives are the next ones (`OdeSystem::second_order`).
+    second_order: usize,
 }
 
 impl Sdirk3 {
@@ -96,6 +98,7 @@ impl Sdirk3 {
             a: Vec::new(),
             delta: Vec::new(),
             rhs: DVector::zeros(0),
+            second_order: 0,
         }
     }
 
@@ -131,21 +134,39 @@ impl Sdirk3 {
         self.lu = None;
     }
 
+    /// Factor the iteration matrix `I − γhJ`. With `m` second-order pairs (`q̇ = v` exactly for
+    /// the first `m` states) the position rows are eliminated (`Δq = r_q + γh Δv`) and only the
+    /// Schur complement over the other `N − m` states is factored:
+    /// `R = I − γh J_rr − (γh)² J_rq` on the velocity columns (Hairer & Wanner II, IV.8).
     fn factor(&mut self, h: f64) {
-        let n = self.y.len();
-        let m = DMatrix::identity(n, n) - &self.jac * (GAMMA * h);
-        self.lu = Some(m.lu());
+        let (n, m, g) = (self.y.len(), self.second_order, GAMMA * h);
+        let r = n - m;
+        let reduced = DMatrix::from_fn(r, r, |i, j| {
+            let (gi, gj) = (m + i, m + j);
+            let q_term = if j < m { g * g * self.jac[(gi, j)] } else { 0.0 };
+            f64::from(u8::from(i == j)) - g * self.jac[(gi, gj)] - q_term
+        });
+        self.lu = Some(reduced.lu());
         self.lu_h = h;
         self.stats.lu_decompositions += 1;
     }
 
+    /// Overwrite `v` with `(I − γhJ)⁻¹ v` through the reduced factorization.
     fn solve_in_place(&mut self, v: &mut [f64]) -> bool {
         let Some(lu) = &self.lu else { return false };
-        self.rhs.as_mut_slice().copy_from_slice(v);
+        let (n, m, g) = (self.y.len(), self.second_order, GAMMA * self.lu_h);
+        for i in 0..n - m {
+            let row = m + i;
+            let coupling: f64 = (0..m).map(|k| self.jac[(row, k)] * v[k]).sum();
+            self.rhs[i] = v[row] + g * coupling;
+        }
         if !lu.solve_mut(&mut self.rhs) {
             return false;
         }
-        v.copy_from_slice(self.rhs.as_slice());
+        for k in 0..m {
+            v[k] += g * self.rhs[k];
+        }
+        v[m..].copy_from_slice(self.rhs.as_slice());
         true
     }
 
@@ -272,7 +293,8 @@ impl Stepper for Sdirk3 {
         self.fs = std::array::from_fn(|_| vec![0.0; n]);
         self.a = vec![0.0; n];
         self.delta = vec![0.0; n];
-        self.rhs = DVector::zeros(n);
+        self.second_order = sys.second_order().min(n / 2);
+        self.rhs = DVector::zeros(n - self.second_order);
     }
 
     fn step(&mut self, sys: &dyn OdeSystem, t_stop: f64) -> Result<()> {
