@@ -204,9 +204,24 @@ mod tests {
     #[test]
     fn second_order_reduction_changes_nothing() {
         let exact = |t: f64| (2.0 * std::f64::consts::PI * t).cos();
-        let full = max_error(&Oscillator, &mut Sdirk3::adaptive(1e-7, 1e-10, 0.1), &[1.0, 0.0], 5.0, exact);
-        let reduced = max_error(&ReducedOscillator, &mut Sdirk3::adaptive(1e-7, 1e-10, 0.1), &[1.0, 0.0], 5.0, exact);
-        assert!((full - reduced).abs() < 1e-9 * full.max(1e-12) + 1e-13, "{full} vs {reduced}");
+        let full = max_error(
+            &Oscillator,
+            &mut Sdirk3::adaptive(1e-7, 1e-10, 0.1),
+            &[1.0, 0.0],
+            5.0,
+            exact,
+        );
+        let reduced = max_error(
+            &ReducedOscillator,
+            &mut Sdirk3::adaptive(1e-7, 1e-10, 0.1),
+            &[1.0, 0.0],
+            5.0,
+            exact,
+        );
+        assert!(
+            (full - reduced).abs() < 1e-9 * full.max(1e-12) + 1e-13,
+            "{full} vs {reduced}"
+        );
     }
 
     /// Source: third order of the fixed-step method — halving h divides the error by 8

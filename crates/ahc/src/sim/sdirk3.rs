@@ -143,7 +143,11 @@ impl Sdirk3 {
         let r = n - m;
         let reduced = DMatrix::from_fn(r, r, |i, j| {
             let (gi, gj) = (m + i, m + j);
-            let q_term = if j < m { g * g * self.jac[(gi, j)] } else { 0.0 };
+            let q_term = if j < m {
+                g * g * self.jac[(gi, j)]
+            } else {
+                0.0
+            };
             f64::from(u8::from(i == j)) - g * self.jac[(gi, gj)] - q_term
         });
         self.lu = Some(reduced.lu());
