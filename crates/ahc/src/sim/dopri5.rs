@@ -179,8 +179,7 @@ impl Stepper for Dopri5 {
     }
 
     fn restart(&mut self, sys: &dyn OdeSystem) {
-        let y = self.y.clone();
-        sys.rhs(self.t, &y, &mut self.k[0]);
+        sys.rhs(self.t, &self.y, &mut self.k[0]);
         self.stats.rhs_evaluations += 1;
     }
 

@@ -404,10 +404,8 @@ impl Stepper for Sdirk3 {
     }
 
     fn restart(&mut self, sys: &dyn OdeSystem) {
-        let (t, y) = (self.t, self.y.clone());
-        let mut f = vec![0.0; y.len()];
-        self.eval(sys, t, &y, &mut f);
-        self.f = f;
+        sys.rhs(self.t, &self.y, &mut self.f);
+        self.stats.rhs_evaluations += 1;
     }
 
     fn stats(&self) -> SolverStats {
