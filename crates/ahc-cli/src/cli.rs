@@ -68,7 +68,8 @@ pub enum Command {
         /// Scenario to run.
         #[arg(long, value_enum)]
         scenario: Scenario,
-        /// Simulated time [s] (default: 100 s; drive-step 8 s).
+        /// Simulated time [s] (default: static-hold and heave 100 s, landing 40 s, drive-step 8 s;
+        /// the load-case lengths are config keys).
         #[arg(long, value_name = "S")]
         duration: Option<f64>,
         /// drive-step: valve command of the steps, −1..1 (default 0.5).
@@ -93,7 +94,8 @@ pub enum Command {
         #[arg(long)]
         sampled: bool,
     },
-    /// The whole study on the config: static table, reference runs, DIR/report.html.
+    /// The paper's whole study in one run: static table, slip check, sizing, optimization, LC1
+    /// and LC2 of the chosen design with the uncompensated reference, figures, DIR/report.html.
     Study {
         #[command(flatten)]
         common: Common,
