@@ -98,10 +98,15 @@ where
         .map_err(|e| anyhow!("{e:?}"))?;
     for (name, y, color) in &chart.hlines {
         let color = *color;
-        c.draw_series(LineSeries::new([(x0, *y), (x1, *y)], color.stroke_width(2)))
-            .map_err(|e| anyhow!("{e:?}"))?
-            .label(*name)
-            .legend(move |(x, y)| PathElement::new([(x, y), (x + 18, y)], color.stroke_width(1)));
+        let line = c
+            .draw_series(LineSeries::new([(x0, *y), (x1, *y)], color.stroke_width(2)))
+            .map_err(|e| anyhow!("{e:?}"))?;
+        // A second line of a pair (the −100 % of ±100 %) gets no legend entry of its own.
+        if !name.is_empty() {
+            line.label(*name).legend(move |(x, y)| {
+                PathElement::new([(x, y), (x + 18, y)], color.stroke_width(2))
+            });
+        }
     }
     for s in &chart.series {
         let color = s.color;
