@@ -92,7 +92,7 @@ pub fn report(s: &Study) -> Result<String> {
         "body{font-family:system-ui,-apple-system,'Segoe UI',sans-serif;max-width:75rem;margin:2rem auto;padding:0 1.2rem;color:#1d1d1f;line-height:1.45}",
         "h1{margin-bottom:.2rem}h2{margin-top:2.4rem;border-bottom:2px solid #e5e5e5;padding-bottom:.3rem}",
         "table{border-collapse:collapse;margin:.8rem 0 1.2rem;font-size:.92rem}td,th{border:1px solid #d5d5d5;padding:.28rem .6rem;text-align:right}",
-        "th{background:#f4f4f6}td:first-child,th:first-child{text-align:left}tr.paper td{color:#777;font-style:italic}",
+        "th{background:#f4f4f6}td:first-child,th:first-child{text-align:left}#optimization table:first-of-type td:last-child,#optimization table:first-of-type th:last-child{text-align:left}tr.paper td{color:#777;font-style:italic}",
         "tr.best td{background:#eaf6ea;font-weight:600}tr.fail td{background:#fdecec}",
         "figure{margin:1rem 0}figure svg{width:100%;height:auto;border:1px solid #eee}figcaption{color:#555;font-size:.9rem}",
         ".grid{display:grid;grid-template-columns:1fr 1fr;gap:1rem}.note{color:#555}.kpi{font-size:1.15rem}",
