@@ -108,11 +108,6 @@ impl Plant {
         self.command.set(u);
     }
 
-    /// The held valve command.
-    pub fn command(&self) -> f64 {
-        self.command.get()
-    }
-
     /// Number of position coordinates: drum, n sheaves, payload.
     fn dof(&self) -> usize {
         self.rig.reeving.sheaves + 2
@@ -126,11 +121,6 @@ impl Plant {
     /// Index of the first hydraulic state (p_A), if the drive is hydraulic.
     pub fn hydraulic_index(&self) -> Option<usize> {
         matches!(self.drive, DrumDrive::Hydraulic(_)).then(|| 2 * self.dof())
-    }
-
-    /// Drum wire speed `ṡ_0` [m/s] in state `y`.
-    pub fn drum_speed(&self, y: &[f64]) -> f64 {
-        y[self.dof()]
     }
 
     /// The static equilibrium at rest (SPEC §3: no slack transient at the start). With the
