@@ -17,6 +17,21 @@ fn temp_dir(name: &str) -> PathBuf {
     d
 }
 
+/// Run `args` with a config file holding `toml` and `--out` in a fresh directory `name`.
+fn ahc_with_config(name: &str, toml: &str, args: &[&str]) -> Output {
+    let dir = temp_dir(name);
+    let cfg = dir.join("config.toml");
+    std::fs::write(&cfg, toml).unwrap();
+    let mut all = args.to_vec();
+    all.extend([
+        "--config",
+        cfg.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    ahc(&all)
+}
+
 fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
@@ -512,20 +527,11 @@ fn load_case_metrics_are_recomputable_from_the_csv() {
 /// A requirement that fails exits 1 (the run itself worked): LC2 with a 3 s lowering limit.
 #[test]
 fn failed_requirement_exits_1() {
-    let dir = temp_dir("fail");
-    let cfg = dir.join("strict.toml");
-    std::fs::write(&cfg, "[load_cases]\nmax_lowering_time_s = 3.0\n").unwrap();
-    let o = ahc(&[
-        "simulate",
-        "--scenario",
-        "landing",
-        "--sheaves",
-        "7",
-        "--config",
-        cfg.to_str().unwrap(),
-        "--out",
-        dir.to_str().unwrap(),
-    ]);
+    let o = ahc_with_config(
+        "fail",
+        "[load_cases]\nmax_lowering_time_s = 3.0\n",
+        &["simulate", "--scenario", "landing", "--sheaves", "7"],
+    );
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(stderr(&o).contains("lowering_time_s"));
 }
@@ -589,19 +595,11 @@ fn optimize_best_is_the_cheapest_feasible_candidate() {
 /// time: the optimizer rejects them and says which LC2 requirement failed by how much.
 #[test]
 fn undersized_valves_are_rejected_with_the_reason() {
-    let dir = temp_dir("undersized");
-    let cfg = dir.join("heave_only.toml");
-    std::fs::write(&cfg, "[sizing]\ninclude_lowering = false\n").unwrap();
-    let o = ahc(&[
-        "optimize",
-        "--json",
-        "--sheaves",
-        "7",
-        "--config",
-        cfg.to_str().unwrap(),
-        "--out",
-        dir.to_str().unwrap(),
-    ]);
+    let o = ahc_with_config(
+        "undersized",
+        "[sizing]\ninclude_lowering = false\n",
+        &["optimize", "--json", "--sheaves", "7"],
+    );
     assert!(o.status.success(), "{}", stderr(&o));
     let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let c = &doc["candidates"][0];

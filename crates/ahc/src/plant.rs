@@ -85,7 +85,23 @@ pub struct ControlSample {
 struct Evaluation {
     forces: crate::mechanics::rig::Forces,
     drum_torque: f64,
-    hydraulic: Option<(HydraulicSample, [f64; 5])>,
+    hydraulic: Option<DriveState>,
+}
+
+/// What the equations of the hydraulic drive compute at one instant; the recorder derives its
+/// extra quantities (HPU power, cavitation flag) from it only when it samples.
+struct DriveState {
+    pressure_a: f64,
+    pressure_b: f64,
+    supply_pressure: f64,
+    command: f64,
+    spool: f64,
+    flows: crate::hydraulics::servo_valve::ValveFlows,
+    relief_flow: f64,
+    motor_speed: f64,
+    motor_torque: f64,
+    /// `[ṗ_A, ṗ_B, ẏ, ÿ, ṗ_s]`.
+    rates: [f64; 5],
 }
 
 impl Plant {
@@ -219,23 +235,19 @@ impl Plant {
                     d.hpu.supply_rate(p_s, q.supply, beta_supply),
                 ];
                 let motor_torque = d.motor.torque(p_a, p_b, omega);
-                let zone = d.motor.vapour_pressure + d.motor.cavitation_zone;
-                let sample = HydraulicSample {
+                let state = DriveState {
                     pressure_a: p_a,
                     pressure_b: p_b,
                     supply_pressure: p_s,
-                    valve_command: u,
-                    valve_stroke: spool.clamp(-1.0, 1.0),
-                    flow_a: q.a,
-                    flow_b: q.b,
-                    hpu_flow: d.hpu.pump_flow(p_s),
-                    hpu_power: d.hpu.power(p_s),
+                    command: u,
+                    spool,
+                    flows: q,
                     relief_flow: chambers.relief_flow,
                     motor_speed: omega,
                     motor_torque,
-                    cavitating: p_a < zone || p_b < zone,
+                    rates,
                 };
-                (d.gearbox.output_torque(motor_torque), Some((sample, rates)))
+                (d.gearbox.output_torque(motor_torque), Some(state))
             }
         };
         Evaluation {
@@ -273,9 +285,31 @@ impl Plant {
             },
             seabed_force: f.seabed,
             slip_margin,
-            hydraulic: e.hydraulic.map(|(h, _)| h),
+            hydraulic: e.hydraulic.as_ref().and_then(|h| self.hydraulic_sample(h)),
             control: None,
         }
+    }
+
+    fn hydraulic_sample(&self, h: &DriveState) -> Option<HydraulicSample> {
+        let DrumDrive::Hydraulic(d) = &self.drive else {
+            return None;
+        };
+        let zone = d.motor.vapour_pressure + d.motor.cavitation_zone;
+        Some(HydraulicSample {
+            pressure_a: h.pressure_a,
+            pressure_b: h.pressure_b,
+            supply_pressure: h.supply_pressure,
+            valve_command: h.command,
+            valve_stroke: h.spool.clamp(-1.0, 1.0),
+            flow_a: h.flows.a,
+            flow_b: h.flows.b,
+            hpu_flow: d.hpu.pump_flow(h.supply_pressure),
+            hpu_power: d.hpu.power(h.supply_pressure),
+            relief_flow: h.relief_flow,
+            motor_speed: h.motor_speed,
+            motor_torque: h.motor_torque,
+            cavitating: h.pressure_a < zone || h.pressure_b < zone,
+        })
     }
 
     /// Kinetic + strain + gravity/buoyancy potential energy [J], for a held drum and no heave
@@ -369,7 +403,7 @@ impl Plant {
             };
         }
         dy[2 * m - 1] = f.payload_accel;
-        if let Some((_, rates)) = e.hydraulic {
+        if let Some(DriveState { rates, .. }) = e.hydraulic {
             dy[2 * m..2 * m + 5].copy_from_slice(&rates);
         }
     }

@@ -10,17 +10,17 @@ use ahc::params::Params;
 use ahc::scenario::drive_step::{self, CommandProfile};
 use ahc::scenario::load_case::{self, LoadCase};
 use ahc::scenario::requirement::Requirement;
-use ahc::scenario::{Recording, static_hold};
+use ahc::scenario::static_hold;
 use anyhow::Result;
 use serde::Serialize;
 use std::path::Path;
 
 /// Default simulated time of static-hold [s]: 3 heave periods to settle + 3 evaluated, margin.
-pub const DEFAULT_DURATION_S: f64 = 100.0;
+const DEFAULT_DURATION_S: f64 = 100.0;
 
 /// Wire requirements of SPEC §6 for a static-hold run.
 #[derive(Debug, Clone, Serialize)]
-pub struct WireRequirements {
+struct WireRequirements {
     /// Smallest wire force [N] must stay above 0 (never slack).
     pub min_wire_force_n: Requirement,
     /// Largest wire force [N] within MBL / safety factor.
@@ -63,12 +63,12 @@ struct StaticHoldFile<'a> {
 }
 
 /// Run static-hold and write its files into `out`.
-pub fn static_hold_files(
+fn static_hold_files(
     params: &Params,
     sheaves: u32,
     duration_s: f64,
     out: &Path,
-) -> Result<(static_hold::Summary, WireRequirements, Recording)> {
+) -> Result<(static_hold::Summary, WireRequirements)> {
     let (rec, summary) = static_hold::run(params, sheaves, duration_s)?;
     let requirements = WireRequirements::check(params, &summary);
     write_atomic(&out.join("timeseries.csv"), &timeseries_csv(&rec.samples)?)?;
@@ -79,7 +79,7 @@ pub fn static_hold_files(
             requirements: &requirements,
         },
     )?;
-    Ok((summary, requirements, rec))
+    Ok((summary, requirements))
 }
 
 /// Run a load case on the drive `rig.drive` gives and write its files and figures into `out`.
@@ -89,14 +89,11 @@ pub fn load_case_files(
     case: LoadCase,
     duration_s: Option<f64>,
     out: &Path,
-) -> Result<(load_case::Summary, Recording)> {
-    let (rec, summary) = load_case::run(params, sheaves, case, duration_s)?;
+) -> Result<(load_case::Summary, Option<static_hold::Summary>)> {
+    let (rec, summary, reference) =
+        load_case::run_with_reference(params, sheaves, case, duration_s)?;
     write_atomic(&out.join("timeseries.csv"), &timeseries_csv(&rec.samples)?)?;
     write_json(&out.join("summary.json"), &summary)?;
-    let reference = match case {
-        LoadCase::Heave => Some(static_hold::run(params, sheaves, summary.duration_s)?.0),
-        LoadCase::Landing => None,
-    };
     let seabed = (case == LoadCase::Landing).then(|| {
         (
             params.seabed.position_m,
@@ -106,10 +103,10 @@ pub fn load_case_files(
     write_figures(
         &out.join("plots"),
         &rec.samples,
-        reference.as_ref().map(|r| r.samples.as_slice()),
+        reference.as_ref().map(|(r, _)| r.samples.as_slice()),
         seabed,
     )?;
-    Ok((summary, rec))
+    Ok((summary, reference.map(|(_, s)| s)))
 }
 
 pub fn run(
@@ -129,7 +126,7 @@ pub fn run(
     }
     let failed = match scenario {
         Scenario::StaticHold => {
-            let (summary, req, _) = static_hold_files(
+            let (summary, req) = static_hold_files(
                 &params,
                 sheaves,
                 duration.unwrap_or(DEFAULT_DURATION_S),

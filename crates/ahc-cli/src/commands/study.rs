@@ -12,7 +12,6 @@ use crate::output::{write_atomic, write_json};
 use ahc::design::sizing::size;
 use ahc::params::ControlMode;
 use ahc::scenario::load_case::LoadCase;
-use ahc::scenario::static_hold;
 use anyhow::{Result, anyhow};
 use std::path::Path;
 use std::time::Instant;
@@ -48,7 +47,7 @@ pub fn run(common: &Common, out: &Path) -> Result<()> {
         "chosen: {} sheaves; running LC1 and LC2 with the sampled controller …",
         best.point.sheaves
     );
-    let (lc1, _) = load_case_files(
+    let (lc1, reference) = load_case_files(
         &chosen,
         best.point.sheaves,
         LoadCase::Heave,
@@ -62,7 +61,8 @@ pub fn run(common: &Common, out: &Path) -> Result<()> {
         None,
         &out.join("landing"),
     )?;
-    let (_, reference) = static_hold::run(&params, best.point.sheaves, lc1.duration_s)?;
+    let reference =
+        reference.ok_or_else(|| anyhow!("LC1 ran without its uncompensated reference"))?;
     let study = Study {
         params: &params,
         statics: &statics,

@@ -112,12 +112,7 @@ pub fn run(
     let record =
         |t: f64, y: &[f64], out: Output, samples: &mut Vec<crate::plant::Sample>| -> Result<()> {
             let mut s = plant.sample(t, y);
-            if s.payload.abs() > 1e3 || !s.payload.is_finite() {
-                return Err(Error::SolverFailed {
-                    t,
-                    reason: format!("payload at {:.1} m: the loop diverges", s.payload),
-                });
-            }
+            super::run::check_divergence(&s)?;
             if let Some(h) = s.hydraulic.as_mut() {
                 h.valve_command = out.command;
             }

@@ -3,13 +3,13 @@
 
 use super::Recording;
 use super::closed_loop;
-use super::metrics::{Range, compensation_efficiency, peak_to_peak, window_start};
+use super::metrics::{Range, RunMetrics};
 use super::requirement::Requirement;
-use super::static_hold::{self, EVALUATION_PERIODS};
+use super::static_hold;
 use crate::Result;
 use crate::control::cascade::{Cascade, Gains};
 use crate::control::trajectory::Reference;
-use crate::params::Params;
+use crate::params::{ControlMode, Params};
 use crate::plant::Plant;
 use crate::sim::RunStats;
 use serde::Serialize;
@@ -136,6 +136,20 @@ pub fn run(
     case: LoadCase,
     duration_s: Option<f64>,
 ) -> Result<(Recording, Summary)> {
+    let (rec, summary, _) = run_with_reference(p, sheaves, case, duration_s)?;
+    Ok((rec, summary))
+}
+
+/// The uncompensated run of LC1 (drum held), kept for figures and reports.
+pub type ReferenceRun = (Recording, static_hold::Summary);
+
+/// [`run`], also handing back the uncompensated reference run of LC1 it compares against.
+pub fn run_with_reference(
+    p: &Params,
+    sheaves: u32,
+    case: LoadCase,
+    duration_s: Option<f64>,
+) -> Result<(Recording, Summary, Option<ReferenceRun>)> {
     let plant = Plant::hydraulic(p, sheaves)?;
     let (reference, default_duration) = match case {
         LoadCase::Heave => (Reference::hold(), p.load_cases.heave_duration_s),
@@ -146,18 +160,16 @@ pub fn run(
     };
     let duration_s = duration_s.unwrap_or(default_duration);
     let rec = closed_loop::run(p, &plant, &reference, &plant.steady_state(0.0), duration_s)?;
-    let uncompensated = match case {
-        LoadCase::Heave => {
-            let (_, s) = static_hold::run(p, sheaves, duration_s)?;
-            Some(Uncompensated {
-                payload_peak_to_peak_m: s.payload_peak_to_peak_m,
-                compensation_efficiency: s.compensation_efficiency,
-            })
-        }
+    let held = match case {
+        LoadCase::Heave => Some(static_hold::run(p, sheaves, duration_s)?),
         LoadCase::Landing => None,
     };
+    let uncompensated = held.as_ref().map(|(_, s)| Uncompensated {
+        payload_peak_to_peak_m: s.payload_peak_to_peak_m,
+        compensation_efficiency: s.compensation_efficiency,
+    });
     let summary = summarize(p, &plant, &rec, case, &reference, duration_s, uncompensated);
-    Ok((rec, summary))
+    Ok((rec, summary, held))
 }
 
 /// Metrics from the recorded samples alone (as a reader of `timeseries.csv` would compute them).
@@ -171,20 +183,7 @@ pub fn summarize(
     uncompensated: Option<Uncompensated>,
 ) -> Summary {
     let samples = &rec.samples;
-    let t0 = window_start(duration_s, plant.heave.period_s(), EVALUATION_PERIODS);
-    let window = || samples.iter().filter(move |s| s.t >= t0 - 1e-9);
-    let heave_pp = peak_to_peak(window().map(|s| s.heave));
-    let payload_pp = peak_to_peak(window().map(|s| s.payload));
-    let efficiency = compensation_efficiency(payload_pp, heave_pp);
-    let sections = plant.rig.reeving.sections();
-    let wire_force_n: Vec<Range> = (0..sections)
-        .map(|j| Range::of(samples.iter().map(|s| s.wire_force[j])))
-        .collect();
-    let max_wire = wire_force_n.iter().map(|r| r.max).fold(0.0, f64::max);
-    let min_wire = wire_force_n
-        .iter()
-        .map(|r| r.min)
-        .fold(f64::INFINITY, f64::min);
+    let m = RunMetrics::of(samples, duration_s, plant.heave.period_s());
     let h = || samples.iter().filter_map(|s| s.hydraulic.as_ref());
     let dt = p.solver.output_interval_s;
     let contact = samples.iter().find(|s| s.seabed_force > 0.0);
@@ -195,7 +194,6 @@ pub fn summarize(
         _ => None,
     };
     let landing_speed = start.map(|_| contact.map_or(f64::INFINITY, |c| c.payload_velocity.abs()));
-    let peak_seabed = samples.iter().map(|s| s.seabed_force).fold(0.0, f64::max);
     let max_stroke = h().map(|s| s.valve_stroke.abs()).fold(0.0, f64::max);
     let max_dp = h()
         .map(|s| (s.pressure_a - s.pressure_b).abs())
@@ -210,72 +208,53 @@ pub fn summarize(
     let lc = &p.load_cases;
     let submerged_weight = plant.rig.submerged_weight();
     let requirements = Requirements {
-        compensation_efficiency: (case == LoadCase::Heave)
-            .then(|| Requirement::at_least(efficiency, lc.min_compensation_efficiency)),
+        compensation_efficiency: (case == LoadCase::Heave).then(|| {
+            Requirement::at_least(m.compensation_efficiency, lc.min_compensation_efficiency)
+        }),
         lowering_time_s: lowering_time.map(|t| Requirement::below(t, lc.max_lowering_time_s)),
         landing_speed_m_s: landing_speed.map(|v| Requirement::at_most(v, lc.max_landing_speed_m_s)),
         // No impact spike: the seabed never pushes harder than the payload's submerged weight.
         peak_seabed_force_n: (case == LoadCase::Landing)
-            .then(|| Requirement::at_most(peak_seabed, submerged_weight)),
-        min_wire_force_n: Requirement::above(min_wire, 0.0),
+            .then(|| Requirement::at_most(m.peak_seabed_force_n, submerged_weight)),
+        min_wire_force_n: Requirement::above(m.min_wire_force_n, 0.0),
         max_wire_force_n: Requirement::at_most(
-            max_wire,
+            m.max_wire_force_n,
             p.wire.min_breaking_load_n / p.wire.design_safety_factor,
         ),
-        min_slip_margin: Requirement::at_least(
-            samples
-                .iter()
-                .map(|s| s.slip_margin)
-                .fold(f64::INFINITY, f64::min),
-            1.0,
-        ),
+        min_slip_margin: Requirement::at_least(m.min_slip_margin, 1.0),
         max_valve_stroke: Requirement::below(max_stroke, 1.0),
         max_pressure_difference_pa: Requirement::below(max_dp, p.motor.relief_pressure_bar * 1e5),
         cavitation_time_s: Requirement::at_most(cavitation, 0.0),
     };
-    let cascade = Cascade::new(plant, &p.controller);
     Summary {
         scenario: case,
         sheaves: plant.rig.reeving.sheaves as u32,
         duration_s,
         controller: match (p.controller.mode, p.controller.flow_feedforward) {
-            (crate::params::ControlMode::Sampled, true) => {
-                "sampled cascade P-PI with valve-flow feed-forward"
-            }
-            (crate::params::ControlMode::Sampled, false) => "sampled plain cascade P-PI (paper)",
-            (crate::params::ControlMode::Continuous, true) => {
+            (ControlMode::Sampled, true) => "sampled cascade P-PI with valve-flow feed-forward",
+            (ControlMode::Sampled, false) => "sampled plain cascade P-PI (paper)",
+            (ControlMode::Continuous, true) => {
                 "continuous cascade P-PI with valve-flow feed-forward"
             }
-            (crate::params::ControlMode::Continuous, false) => {
-                "continuous plain cascade P-PI (paper)"
-            }
+            (ControlMode::Continuous, false) => "continuous plain cascade P-PI (paper)",
         },
-        gains: cascade.map(|c| c.gains).unwrap_or(Gains {
-            position_gain_1_s: 0.0,
-            speed_loop_gain: 0.0,
-            speed_integral_time_s: 0.0,
-            anti_windup_time_s: 0.0,
-        }),
-        window_start_s: t0,
-        heave_peak_to_peak_m: heave_pp,
-        payload_peak_to_peak_m: payload_pp,
-        compensation_efficiency: efficiency,
+        gains: Cascade::new(plant, &p.controller)
+            .map(|c| c.gains)
+            .unwrap_or_default(),
+        window_start_s: m.window_start_s,
+        heave_peak_to_peak_m: m.heave_peak_to_peak_m,
+        payload_peak_to_peak_m: m.payload_peak_to_peak_m,
+        compensation_efficiency: m.compensation_efficiency,
         uncompensated,
         lowering_time_s: lowering_time,
         landing_speed_m_s: landing_speed,
         touchdown_time_s: contact.map(|c| c.t),
-        peak_seabed_force_n: peak_seabed,
-        wire_force_n,
-        max_wire_force_n: max_wire,
-        min_wire_force_n: min_wire,
-        min_slip_margin: samples
-            .iter()
-            .map(|s| s.slip_margin)
-            .fold(f64::INFINITY, f64::min),
-        max_drum_torque_nm: samples
-            .iter()
-            .map(|s| s.drum_torque.abs())
-            .fold(0.0, f64::max),
+        peak_seabed_force_n: m.peak_seabed_force_n,
+        max_wire_force_n: m.max_wire_force_n,
+        min_wire_force_n: m.min_wire_force_n,
+        min_slip_margin: m.min_slip_margin,
+        max_drum_torque_nm: m.max_drum_torque_nm,
+        wire_force_n: m.wire_force_n,
         max_pressure_pa: h()
             .map(|s| s.pressure_a.max(s.pressure_b))
             .fold(0.0, f64::max),

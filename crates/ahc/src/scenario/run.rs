@@ -8,6 +8,17 @@ use crate::{Error, Result};
 /// Payload excursion beyond which a run is declared diverging [m].
 const DIVERGENCE_LIMIT_M: f64 = 1e3;
 
+/// Stop a run whose payload left ±1 km (or stopped being a number), with the time and reason.
+pub(crate) fn check_divergence(s: &Sample) -> Result<()> {
+    if s.payload.abs() <= DIVERGENCE_LIMIT_M {
+        return Ok(());
+    }
+    Err(Error::SolverFailed {
+        t: s.t,
+        reason: format!("payload at {:.1} m: simulation diverges", s.payload),
+    })
+}
+
 /// Samples of one run and the solver's work.
 #[derive(Debug, Clone)]
 pub struct Recording {
@@ -49,12 +60,7 @@ pub fn simulate_with(
         settings.output_interval_s,
         |t, y| {
             let s = plant.sample(t, y);
-            if s.payload.abs() > DIVERGENCE_LIMIT_M {
-                return Err(Error::SolverFailed {
-                    t,
-                    reason: format!("payload at {:.1} m: simulation diverges", s.payload),
-                });
-            }
+            check_divergence(&s)?;
             samples.push(s);
             Ok(())
         },

@@ -1,15 +1,12 @@
 //! `static-hold`: drum held, rig heaving (SPEC §6 "uncompensated reference").
 
-use super::metrics::{Range, compensation_efficiency, peak_to_peak, window_start};
+use super::metrics::{Range, RunMetrics};
 use super::{Recording, simulate};
 use crate::Result;
 use crate::params::Params;
 use crate::plant::{DrumDrive, Plant};
 use crate::sim::RunStats;
 use serde::Serialize;
-
-/// Heave periods evaluated at the end of a run (SPEC §6).
-pub const EVALUATION_PERIODS: f64 = 3.0;
 
 /// Metrics of an uncompensated run.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -43,43 +40,21 @@ pub fn run(p: &Params, sheaves: u32, duration_s: f64) -> Result<(Recording, Summ
 
 /// Metrics of a recorded run (only from the samples, as a CSV reader would compute them).
 pub fn summarize(plant: &Plant, rec: &Recording, duration_s: f64) -> Summary {
-    let t0 = window_start(duration_s, plant.heave.period_s(), EVALUATION_PERIODS);
-    let window = || rec.samples.iter().filter(move |s| s.t >= t0 - 1e-9);
-    let heave_pp = peak_to_peak(window().map(|s| s.heave));
-    let payload_pp = peak_to_peak(window().map(|s| s.payload));
-    let sections = plant.rig.reeving.sections();
-    let wire_force_n: Vec<Range> = (0..sections)
-        .map(|j| Range::of(rec.samples.iter().map(|s| s.wire_force[j])))
-        .collect();
+    let m = RunMetrics::of(&rec.samples, duration_s, plant.heave.period_s());
     Summary {
         scenario: "static-hold",
         sheaves: plant.rig.reeving.sheaves as u32,
         duration_s,
-        window_start_s: t0,
-        heave_peak_to_peak_m: heave_pp,
-        payload_peak_to_peak_m: payload_pp,
-        compensation_efficiency: compensation_efficiency(payload_pp, heave_pp),
-        max_wire_force_n: wire_force_n.iter().map(|r| r.max).fold(0.0, f64::max),
-        min_wire_force_n: wire_force_n
-            .iter()
-            .map(|r| r.min)
-            .fold(f64::INFINITY, f64::min),
-        wire_force_n,
-        max_drum_torque_nm: rec
-            .samples
-            .iter()
-            .map(|s| s.drum_torque)
-            .fold(0.0, f64::max),
-        max_seabed_force_n: rec
-            .samples
-            .iter()
-            .map(|s| s.seabed_force)
-            .fold(0.0, f64::max),
-        min_slip_margin: rec
-            .samples
-            .iter()
-            .map(|s| s.slip_margin)
-            .fold(f64::INFINITY, f64::min),
+        window_start_s: m.window_start_s,
+        heave_peak_to_peak_m: m.heave_peak_to_peak_m,
+        payload_peak_to_peak_m: m.payload_peak_to_peak_m,
+        compensation_efficiency: m.compensation_efficiency,
+        wire_force_n: m.wire_force_n,
+        max_wire_force_n: m.max_wire_force_n,
+        min_wire_force_n: m.min_wire_force_n,
+        max_drum_torque_nm: m.max_drum_torque_nm,
+        max_seabed_force_n: m.peak_seabed_force_n,
+        min_slip_margin: m.min_slip_margin,
         solver: rec.stats,
     }
 }
