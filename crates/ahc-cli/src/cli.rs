@@ -20,9 +20,9 @@ pub struct Common {
     /// TOML config; keys it names override the embedded default (the paper's rig).
     #[arg(long, value_name = "FILE")]
     pub config: Option<PathBuf>,
-    /// Sheave count(s): one (`7`), a list (`3,5,7`) or an odd range (`3..13`).
-    #[arg(long, value_name = "N")]
-    pub sheaves: Option<String>,
+    /// Override one config key after `--config` (repeatable), e.g. `--set heave.amplitude_m=2`.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
     /// Component catalogue (TOML with `[[gearbox]]`, `[[motor]]`, … lists); each list it has
     /// replaces the embedded one.
     #[arg(long, value_name = "FILE")]
@@ -30,6 +30,22 @@ pub struct Common {
     /// Print exactly one JSON document on stdout.
     #[arg(long)]
     pub json: bool,
+}
+
+/// `--sheaves` of the commands that run several configurations.
+#[derive(Debug, Args, Clone)]
+pub struct SheaveList {
+    /// Sheave counts: one (`7`), a list (`3,5,7`) or an odd range (`3..13`); default 3..13.
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
+    pub sheaves: Option<String>,
+}
+
+/// `--sheaves` of the commands that run one configuration.
+#[derive(Debug, Args, Clone)]
+pub struct OneSheave {
+    /// One odd sheave count, 3..41 (default: `rig.sheaves` of the config, 7).
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
+    pub sheaves: Option<String>,
 }
 
 #[derive(Debug, Subcommand)]
@@ -46,17 +62,23 @@ pub enum Command {
     Static {
         #[command(flatten)]
         common: Common,
+        #[command(flatten)]
+        sheaves: SheaveList,
     },
     /// Hydraulic sizing: gearbox, motor, servo valves, HPUs (paper §4.1, Table 2).
     Size {
         #[command(flatten)]
         common: Common,
+        #[command(flatten)]
+        sheaves: SheaveList,
     },
     /// Tune the cascade gains for LC1 (Nelder–Mead; requirements and a 6 dB gain margin kept);
     /// prints them ready to paste into a config.
     Tune {
         #[command(flatten)]
         common: Common,
+        #[command(flatten)]
+        sheaves: OneSheave,
         /// Simplex iterations.
         #[arg(long, default_value_t = 40)]
         iterations: u64,
@@ -65,6 +87,8 @@ pub enum Command {
     Simulate {
         #[command(flatten)]
         common: Common,
+        #[command(flatten)]
+        sheaves: OneSheave,
         /// Scenario to run.
         #[arg(long, value_enum)]
         scenario: Scenario,
@@ -75,16 +99,18 @@ pub enum Command {
         /// drive-step: valve command of the steps, −1..1 (default 0.5).
         #[arg(long, value_name = "U", allow_hyphen_values = true)]
         command: Option<f64>,
-        /// Output directory.
-        #[arg(long, value_name = "DIR", default_value = "out")]
-        out: PathBuf,
+        /// Output directory [default: out/<scenario>]; written whole, or left as it was.
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
     },
     /// Design optimization: size, tune and simulate every candidate, pick the cheapest that
     /// passes (paper §6.2, Table 4); writes DIR/optimize.json.
     Optimize {
         #[command(flatten)]
         common: Common,
-        /// Output directory.
+        #[command(flatten)]
+        sheaves: SheaveList,
+        /// Output directory; written whole, or left as it was.
         #[arg(long, value_name = "DIR", default_value = "out/optimize")]
         out: PathBuf,
         /// Search sheave count × catalogue drum × gear ratio, not only the sheave counts.
@@ -99,7 +125,9 @@ pub enum Command {
     Study {
         #[command(flatten)]
         common: Common,
-        /// Output directory.
+        #[command(flatten)]
+        sheaves: SheaveList,
+        /// Output directory; written whole, or left as it was.
         #[arg(long, value_name = "DIR", default_value = "out/study")]
         out: PathBuf,
     },

@@ -1,19 +1,58 @@
 //! Config files and the `--sheaves` flag, turned into validated library inputs.
 
 use crate::BadInput;
+use crate::cli::Common;
 use ahc::design::catalog::Catalog;
 use ahc::params::Params;
 use anyhow::{Context, Result};
 use std::path::Path;
 
-/// The embedded default, or the default overlaid with `path`.
-pub fn load(path: Option<&Path>) -> Result<Params> {
-    let Some(path) = path else {
-        return Ok(Params::default());
-    };
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| BadInput(format!("cannot read config {}: {e}", path.display())))?;
-    ahc::params::from_toml_str(&text).with_context(|| format!("in config {}", path.display()))
+/// The embedded default overlaid with `--config` and then every `--set` (DESIGN: "Every
+/// command takes `--set KEY=VALUE`, after `--config`").
+pub fn load(common: &Common) -> Result<Params> {
+    let text = common
+        .config
+        .as_deref()
+        .map(|p| read_text(p, "config"))
+        .transpose()?;
+    let sets = common
+        .set
+        .iter()
+        .map(|kv| match kv.split_once('=') {
+            Some((k, v)) if !k.trim().is_empty() => {
+                Ok((k.trim().to_string(), v.trim().to_string()))
+            }
+            _ => Err(BadInput::value(
+                "--set",
+                kv,
+                "KEY=VALUE, e.g. heave.amplitude_m=2",
+            )),
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let params = ahc::params::from_sources(text.as_deref(), &sets);
+    match (&common.config, sets.is_empty()) {
+        (Some(path), _) => {
+            params.with_context(|| format!("in config {} (or --set)", path.display()))
+        }
+        (None, false) => params.context("in --set"),
+        (None, true) => Ok(params?),
+    }
+}
+
+/// A text file, or bad input naming the path and, for invalid UTF-8, where it breaks.
+fn read_text(path: &Path, what: &str) -> Result<String> {
+    let bytes = std::fs::read(path)
+        .map_err(|e| BadInput::message(format!("cannot read {what} {}: {e}", path.display())))?;
+    String::from_utf8(bytes).map_err(|e| {
+        let at = e.utf8_error().valid_up_to();
+        let text = String::from_utf8_lossy(&e.as_bytes()[..at]).into_owned();
+        BadInput::message(format!(
+            "{what} {} is not UTF-8 text: invalid byte at offset {at}{}",
+            path.display(),
+            ahc::params::position(&text, Some(at..at))
+        ))
+        .into()
+    })
 }
 
 /// The embedded catalogue, or it with the lists of `path` replacing its own.
@@ -21,17 +60,18 @@ pub fn load_catalog(path: Option<&Path>) -> Result<Catalog> {
     let Some(path) = path else {
         return Ok(Catalog::embedded());
     };
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| BadInput(format!("cannot read catalogue {}: {e}", path.display())))?;
+    let text = read_text(path, "catalogue")?;
     Catalog::with_overrides(&text).with_context(|| format!("in catalogue {}", path.display()))
 }
 
 /// Parse `7`, `3,5,7` or `3..13` (odd counts only), each checked like `rig.sheaves`.
 pub fn parse_sheaves(spec: &str) -> Result<Vec<u32>> {
     let bad = |why: &str| {
-        BadInput(format!(
-            "invalid value for `--sheaves`: \"{spec}\" ({why}; e.g. 7, 3,5,7 or 3..13)"
-        ))
+        BadInput::value(
+            "--sheaves",
+            format!("\"{spec}\" ({why})"),
+            "odd counts 3..41: one (7), a list (3,5,7) or a range (3..13)",
+        )
     };
     let number = |s: &str| {
         s.trim()
@@ -73,9 +113,11 @@ pub fn single_sheave(spec: Option<&str>, params: &Params) -> Result<u32> {
         None => Ok(params.rig.sheaves),
         Some(s) => match parse_sheaves(s)?.as_slice() {
             [n] => Ok(*n),
-            _ => Err(BadInput(format!(
-                "invalid value for `--sheaves`: \"{s}\" (this command takes one sheave count)"
-            ))
+            _ => Err(BadInput::value(
+                "--sheaves",
+                format!("\"{s}\""),
+                "one odd sheave count 3..41 (this command runs one configuration)",
+            )
             .into()),
         },
     }
@@ -90,7 +132,7 @@ mod tests {
         assert_eq!(parse_sheaves("7").unwrap(), vec![7]);
         assert_eq!(parse_sheaves("3, 5,7").unwrap(), vec![3, 5, 7]);
         assert_eq!(parse_sheaves("3..13").unwrap(), vec![3, 5, 7, 9, 11, 13]);
-        for bad in ["4", "3..12", "x", "", "13..3", "1"] {
+        for bad in ["4", "3..12", "x", "", "13..3", "1", "-3"] {
             assert!(parse_sheaves(bad).is_err(), "{bad}");
         }
     }

@@ -76,7 +76,7 @@ fn main() {
 fn static_hold_100s(n: u32) -> f64 {
     let (_, s) =
         static_hold::run(&Params::default(), divan::black_box(n), 100.0).expect("static-hold runs");
-    s.payload_peak_to_peak_m
+    s.window.payload_pp().unwrap()
 }
 
 #[divan::bench(args = [3, 13], sample_count = 10)]
@@ -86,7 +86,10 @@ fn coupled_plant_100s(n: u32) -> f64 {
 
 #[divan::bench(sample_count = 10)]
 fn lc1_7_sheaves_sampled() -> f64 {
-    load_case_7(ControlMode::Sampled, LoadCase::Heave).compensation_efficiency
+    load_case_7(ControlMode::Sampled, LoadCase::Heave)
+        .window
+        .efficiency()
+        .unwrap()
 }
 
 #[divan::bench(sample_count = 10)]
@@ -96,5 +99,8 @@ fn lc2_7_sheaves_sampled() -> f64 {
 
 #[divan::bench(sample_count = 10)]
 fn lc1_7_sheaves_continuous() -> f64 {
-    load_case_7(ControlMode::Continuous, LoadCase::Heave).compensation_efficiency
+    load_case_7(ControlMode::Continuous, LoadCase::Heave)
+        .window
+        .efficiency()
+        .unwrap()
 }

@@ -19,15 +19,19 @@ pub enum Error {
         suggestion: Option<String>,
     },
     /// A configuration value of the wrong TOML type.
-    #[error("wrong type for `{key}`: expected {expected}, found {found}")]
+    #[error("wrong type for `{key}`: expected {expected}, found {found} (allowed: {allowed})")]
     WrongType {
         key: String,
         expected: String,
         found: String,
+        allowed: String,
     },
-    /// The configuration text is not valid TOML.
-    #[error("config is not valid TOML: {0}")]
-    Syntax(String),
+    /// A config or catalogue text is not valid TOML (`file` says which).
+    #[error("{file} is not valid TOML: {message}")]
+    Syntax { file: String, message: String },
+    /// A valid TOML file whose content does not fit its schema (missing or extra fields).
+    #[error("{file} does not fit its schema: {message}")]
+    Schema { file: String, message: String },
     /// The integrator could not continue.
     #[error("solver failed at t = {t:.6} s: {reason}")]
     SolverFailed { t: f64, reason: String },

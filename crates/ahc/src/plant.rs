@@ -61,8 +61,11 @@ pub struct Sample {
     pub heave: f64,
     pub payload: f64,
     pub payload_velocity: f64,
-    /// Spring force W_j of every section.
+    /// Spring force W_j of every section (mid-section; SPEC §3).
     pub wire_force: Vec<f64>,
+    /// Tension at the upper end of every section, `W_j + w_j/2`: the largest along it, the
+    /// one every wire-force metric uses (SPEC §6a).
+    pub wire_tension: Vec<f64>,
     pub drum_torque: f64,
     pub seabed_force: f64,
     /// Smallest Eytelwein margin `T_low e^{μβ} / T_high` over all sheaves (≥ 1: no slip).
@@ -279,6 +282,9 @@ impl Plant {
             payload: x,
             payload_velocity: xd,
             wire_force: f.spring[..=n].to_vec(),
+            wire_tension: (0..=n)
+                .map(|j| self.rig.upper_tension(j, f.spring[j]))
+                .collect(),
             drum_torque: match self.drive {
                 DrumDrive::Held => self.rig.drum_radius * f.drum_tension,
                 _ => e.drum_torque,

@@ -18,17 +18,18 @@ fn lc1_compensates_for_3_and_7_sheaves() {
         let s = run(&Params::default(), n, LoadCase::Heave);
         eprintln!(
             "LC1 n = {n}: η = {:.4}, payload p-p {:.4} m",
-            s.compensation_efficiency, s.payload_peak_to_peak_m
+            s.window.efficiency().unwrap(),
+            s.window.payload_pp().unwrap()
         );
         assert!(
-            s.compensation_efficiency >= 0.99,
+            s.window.efficiency().unwrap() >= 0.99,
             "n = {n}: η = {}",
-            s.compensation_efficiency
+            s.window.efficiency().unwrap()
         );
         assert!(s.passed(), "n = {n}: {:?}", s.requirements.failures());
         let reference = s.uncompensated.as_ref().unwrap();
         assert!(
-            reference.compensation_efficiency < 0.0,
+            reference.compensation_efficiency.clone().unwrap() < 0.0,
             "drum held: the payload follows the heave"
         );
     }
@@ -41,14 +42,14 @@ fn lc2_lands_softly_for_7_sheaves() {
     let s = run(&Params::default(), 7, LoadCase::Landing);
     eprintln!(
         "LC2 n = 7: lowering {:.2} s, landing {:.3} m/s, peak seabed {:.0} N, wire {:.0}..{:.0} N",
-        s.lowering_time_s.unwrap(),
-        s.landing_speed_m_s.unwrap(),
+        s.lowering_time().unwrap(),
+        s.landing_speed().unwrap(),
         s.peak_seabed_force_n,
         s.min_wire_force_n,
         s.max_wire_force_n
     );
-    assert!(s.lowering_time_s.unwrap() < 10.0);
-    assert!(s.landing_speed_m_s.unwrap() <= 0.1);
+    assert!(s.lowering_time().unwrap() < 10.0);
+    assert!(s.landing_speed().unwrap() <= 0.1);
     assert!(s.min_wire_force_n > 0.0);
     assert!(s.max_valve_stroke < 1.0);
     assert!(s.peak_seabed_force_n > 0.0, "it landed");
@@ -58,10 +59,16 @@ fn lc2_lands_softly_for_7_sheaves() {
 /// A 50 ms sensor delay (all sensors) measurably lowers the compensation efficiency.
 #[test]
 fn sensor_delay_lowers_efficiency() {
-    let base = run(&Params::default(), 7, LoadCase::Heave).compensation_efficiency;
+    let base = run(&Params::default(), 7, LoadCase::Heave)
+        .window
+        .efficiency()
+        .unwrap();
     let mut delayed = Params::default();
     delayed.sensors.delay_s = 0.05;
-    let late = run(&delayed, 7, LoadCase::Heave).compensation_efficiency;
+    let late = run(&delayed, 7, LoadCase::Heave)
+        .window
+        .efficiency()
+        .unwrap();
     eprintln!("η without delay {base:.4}, with 50 ms {late:.4}");
     assert!(late < base - 0.005, "{late} vs {base}");
 }
@@ -76,13 +83,14 @@ fn default_gains_are_stable_for_every_sheave_count() {
         let s = run(&p, n, LoadCase::Heave);
         eprintln!(
             "n = {n}: η = {:.4}, max stroke {:.2}",
-            s.compensation_efficiency, s.max_valve_stroke
+            s.window.efficiency().unwrap(),
+            s.max_valve_stroke
         );
         assert!(s.passed(), "n = {n}: {:?}", s.requirements.failures());
         assert!(
-            s.compensation_efficiency > 0.97,
+            s.window.efficiency().unwrap() > 0.97,
             "n = {n}: {}",
-            s.compensation_efficiency
+            s.window.efficiency().unwrap()
         );
     }
 }
@@ -95,8 +103,14 @@ fn continuous_mode_matches_sampled() {
     let mut p = Params::default();
     p.controller.mode = ControlMode::Continuous;
     let continuous = run(&p, 7, LoadCase::Heave);
-    assert!((sampled.compensation_efficiency - continuous.compensation_efficiency).abs() < 0.002);
-    assert!((sampled.payload_peak_to_peak_m - continuous.payload_peak_to_peak_m).abs() < 1e-3);
+    assert!(
+        (sampled.window.efficiency().unwrap() - continuous.window.efficiency().unwrap()).abs()
+            < 0.002
+    );
+    assert!(
+        (sampled.window.payload_pp().unwrap() - continuous.window.payload_pp().unwrap()).abs()
+            < 1e-3
+    );
 }
 
 /// The paper's plain cascade (no valve-flow feed-forward) is kept as the reference; with the
@@ -114,9 +128,10 @@ fn flow_feedforward_beats_the_plain_cascade() {
     );
     eprintln!(
         "plain η = {:.4}, with feed-forward η = {:.4}",
-        a.compensation_efficiency, b.compensation_efficiency
+        a.window.efficiency().unwrap(),
+        b.window.efficiency().unwrap()
     );
-    assert!(b.compensation_efficiency > a.compensation_efficiency);
+    assert!(b.window.efficiency().unwrap() > a.window.efficiency().unwrap());
 }
 
 /// `ahc tune` improves on (never loses to) the derived gains and its result keeps the 6 dB
@@ -149,7 +164,7 @@ fn results_converge_as_smoothing_widths_shrink() {
         p.controller.mode = ControlMode::Continuous;
         p.sheave.friction_velocity_m_s = v_eps;
         p.valve.regularization_bar = dp_bar;
-        run(&p, 7, LoadCase::Heave).compensation_efficiency
+        run(&p, 7, LoadCase::Heave).window.efficiency().unwrap()
     };
     for (name, values) in [
         (

@@ -215,18 +215,18 @@ fn uncompensated_heave_is_quasi_static_amplification() {
         let k = n_f * n_f * ea / (2.0 * p.wire.lead_length_m + n_f * p.wire.fall_length_m);
         let f_n = (k / plant.rig.payload_mass).sqrt() / (2.0 * PI);
         let amplification = 1.0 / (1.0 - (p.heave.frequency_hz / f_n).powi(2));
-        let ratio = summary.payload_peak_to_peak_m / summary.heave_peak_to_peak_m;
+        let ratio = summary.window.payload_pp().unwrap() / summary.window.heave_pp().unwrap();
         eprintln!("n = {n}: amplification {ratio:.4} vs 1/(1 − (f/f_n)²) = {amplification:.4}");
         assert!(
             (ratio / amplification - 1.0).abs() < 0.02,
             "n = {n}: {ratio:.4} vs {amplification:.4}"
         );
         assert!(
-            summary.compensation_efficiency < 0.0,
+            summary.window.efficiency().unwrap() < 0.0,
             "uncompensated: η = {}",
-            summary.compensation_efficiency
+            summary.window.efficiency().unwrap()
         );
-        assert!((summary.heave_peak_to_peak_m - 2.0).abs() < 1e-3);
+        assert!((summary.window.heave_pp().unwrap() - 2.0).abs() < 1e-3);
     }
 }
 

@@ -12,10 +12,11 @@ pub fn run(file: Option<&Path>, force: bool) -> Result<()> {
         None => print!("{text}"),
         Some(path) => {
             if path.exists() && !force {
-                return Err(BadInput(format!(
-                    "{} exists (use --force to overwrite)",
-                    path.display()
-                ))
+                return Err(BadInput::value(
+                    "FILE",
+                    path.display(),
+                    "a path that does not exist yet (or --force to overwrite)",
+                )
                 .into());
             }
             write_atomic(path, text.as_bytes())?;

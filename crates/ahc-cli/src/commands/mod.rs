@@ -6,6 +6,7 @@ mod simulate;
 mod size;
 mod statics;
 mod study;
+mod text;
 mod tune;
 
 use crate::cli::{Cli, Command};
@@ -14,23 +15,40 @@ use anyhow::Result;
 pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Init { file, force } => init::run(file.as_deref(), force),
-        Command::Static { common } => statics::run(&common),
-        Command::Size { common } => size::run(&common),
+        Command::Static { common, sheaves } => statics::run(&common, &sheaves),
+        Command::Size { common, sheaves } => size::run(&common, &sheaves),
         Command::Simulate {
             common,
+            sheaves,
             scenario,
             duration,
             command,
             out,
-        } => simulate::run(&common, scenario, duration, command, &out),
-        Command::Study { common, out } => study::run(&common, &out),
+        } => simulate::run(
+            &common,
+            &sheaves,
+            scenario,
+            duration,
+            command,
+            out.as_deref(),
+        ),
+        Command::Study {
+            common,
+            sheaves,
+            out,
+        } => study::run(&common, &sheaves, &out),
         Command::Optimize {
             common,
+            sheaves,
             out,
             space,
             sampled,
-        } => optimize::run(&common, &out, space, sampled),
-        Command::Tune { common, iterations } => tune::run(&common, iterations),
+        } => optimize::run(&common, &sheaves, &out, space, sampled),
+        Command::Tune {
+            common,
+            sheaves,
+            iterations,
+        } => tune::run(&common, &sheaves, iterations),
     }
 }
 

@@ -1,15 +1,17 @@
 //! `ahc optimize`: every candidate sized, tuned and simulated; the cheapest feasible one wins.
 
 use super::grouped;
-use crate::cli::Common;
+use crate::RequirementFailed;
+use crate::cli::{Common, SheaveList};
 use crate::config;
-use crate::output::{Table, write_json};
+use crate::output::manifest::{manifest, sizing_entries};
+use crate::output::progress::Progress;
+use crate::output::{RunDir, Table, write_json};
 use ahc::design::catalog::Catalog;
 use ahc::design::optimize::{Optimization, grid_points, optimize, sheave_points};
 use ahc::design::paper;
 use ahc::params::{ControlMode, Params};
 use anyhow::Result;
-use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 use std::path::Path;
 use std::time::Instant;
@@ -19,6 +21,8 @@ use std::time::Instant;
 pub struct Document<'a> {
     pub candidates: &'a [ahc::design::optimize::Candidate],
     pub best: Option<&'a ahc::design::optimize::Candidate>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub best_reason: Option<&'static str>,
     pub pareto: Vec<&'a ahc::design::optimize::Candidate>,
     pub wall_time_s: f64,
 }
@@ -28,6 +32,10 @@ impl<'a> Document<'a> {
         Document {
             candidates: &o.candidates,
             best: o.best.map(|i| &o.candidates[i]),
+            best_reason: o
+                .best
+                .is_none()
+                .then_some("no candidate passes every requirement (see each verdict)"),
             pareto: o.pareto.iter().map(|&i| &o.candidates[i]).collect(),
             wall_time_s,
         }
@@ -47,23 +55,48 @@ pub fn sweep(
     } else {
         sheave_points(sheaves)
     };
-    let bar = ProgressBar::new(points.len() as u64);
-    bar.set_style(
-        ProgressStyle::with_template("{prefix} [{bar:40}] {pos}/{len} candidates, {elapsed}")
-            .unwrap_or_else(|_| ProgressStyle::default_bar())
-            .progress_chars("=> "),
-    );
-    bar.set_prefix("optimize");
+    let progress = Progress::new("optimize", points.len() as u64, "candidates");
     let start = Instant::now();
-    let o = optimize(params, catalog, &points, mode, &|| bar.inc(1));
-    bar.finish_and_clear();
+    let o = optimize(params, catalog, &points, mode, &|| progress.inc());
+    progress.finish();
     (o, start.elapsed().as_secs_f64())
 }
 
-pub fn run(common: &Common, out: &Path, space: bool, sampled: bool) -> Result<()> {
-    let params = config::load(common.config.as_deref())?;
+/// The catalogue entries every sized candidate uses, keyed by candidate.
+pub fn candidates_entries(o: &Optimization) -> serde_json::Value {
+    o.candidates
+        .iter()
+        .filter_map(|c| {
+            let key = format!(
+                "{} sheaves{}{}",
+                c.point.sheaves,
+                c.point
+                    .drum
+                    .as_ref()
+                    .map(|d| format!(", {d}"))
+                    .unwrap_or_default(),
+                c.point
+                    .gear_ratio
+                    .map(|r| format!(", i_g {r}"))
+                    .unwrap_or_default()
+            );
+            Some((key, sizing_entries(c.sizing.as_ref()?)))
+        })
+        .collect::<serde_json::Map<_, _>>()
+        .into()
+}
+
+pub fn run(
+    common: &Common,
+    sheaves: &SheaveList,
+    out: &Path,
+    space: bool,
+    sampled: bool,
+) -> Result<()> {
+    let params = config::load(common)?;
     let catalog = config::load_catalog(common.catalog.as_deref())?;
-    let sheaves = config::sheave_list(common.sheaves.as_deref())?;
+    let sheaves = config::sheave_list(sheaves.sheaves.as_deref())?;
+    let dir = RunDir::prepare(out)?;
     let mode = if sampled {
         ControlMode::Sampled
     } else {
@@ -71,9 +104,15 @@ pub fn run(common: &Common, out: &Path, space: bool, sampled: bool) -> Result<()
     };
     let (o, wall) = sweep(&params, &catalog, &sheaves, space, mode);
     let doc = Document::of(&o, wall);
-    write_json(&out.join("optimize.json"), &doc)?;
+    write_json(&dir.path().join("optimize.json"), &doc)?;
+    dir.commit(manifest(
+        "optimize",
+        common,
+        &params,
+        candidates_entries(&o),
+    ))?;
     if common.json {
-        println!("{}", serde_json::to_string_pretty(&doc)?);
+        crate::failure::print_json(&doc)?;
     } else {
         print!("{}", render(&o, space));
         println!(
@@ -82,7 +121,10 @@ pub fn run(common: &Common, out: &Path, space: bool, sampled: bool) -> Result<()
             out.join("optimize.json").display()
         );
     }
-    Ok(())
+    match o.best {
+        Some(_) => Ok(()),
+        None => Err(RequirementFailed("no candidate passes every requirement".into()).into()),
+    }
 }
 
 /// Table-4-like text: costs next to the paper's, simulated Table-3 quantities, the verdicts.
@@ -188,18 +230,23 @@ pub fn render(o: &Optimization, space: bool) -> String {
     );
     t.row(
         "LC1 efficiency",
-        col(&|c| num(c.lc1.as_ref().map(|r| r.compensation_efficiency), 4)),
+        col(&|c| num(c.lc1.as_ref().and_then(|r| r.window.efficiency()), 4)),
     );
+    let landing = |c: &ahc::design::optimize::Candidate| c.lc2.as_ref()?.landing.clone();
     t.row(
         "LC2 lowering time [s]",
-        col(&|c| num(c.lc2.as_ref().and_then(|r| r.lowering_time_s), 2)),
+        col(&|c| num(landing(c).and_then(|l| l.lowering_time_s.ok()), 2)),
     );
     t.row(
         "LC2 landing speed [m/s]",
-        col(&|c| num(c.lc2.as_ref().and_then(|r| r.landing_speed_m_s), 3)),
+        col(&|c| num(landing(c).and_then(|l| l.landing_speed_m_s.ok()), 3)),
     );
     t.row(
-        "max wire force [N]",
+        "LC2 landed efficiency",
+        col(&|c| num(c.lc2.as_ref().and_then(|r| r.window.efficiency()), 4)),
+    );
+    t.row(
+        "LC2 max wire tension [N]",
         col(&|c| {
             c.lc2
                 .as_ref()

@@ -1,107 +1,72 @@
-//! `ahc simulate --scenario …`: one run, its time series, summary and figures.
+//! `ahc simulate --scenario …`: one run, its time series, summary, figures and manifest.
 
-use crate::cli::{Common, Scenario};
+use super::text::{measured, requirement_line, solver_line};
+use crate::cli::{Common, OneSheave, Scenario};
 use crate::config;
 use crate::output::figures::write_figures;
-use crate::output::{timeseries_csv, write_atomic, write_json};
+use crate::output::manifest::manifest;
+use crate::output::{RunDir, timeseries_csv, write_atomic, write_json};
 use crate::{BadInput, RequirementFailed};
-use ahc::design::sizing::drive_params;
-use ahc::params::Params;
+use ahc::design::catalog::Catalog;
+use ahc::design::sizing::{drive_params, size};
+use ahc::params::{DriveSource, Params};
+use ahc::plant::Sample;
 use ahc::scenario::drive_step::{self, CommandProfile};
 use ahc::scenario::load_case::{self, LoadCase};
-use ahc::scenario::requirement::Requirement;
 use ahc::scenario::static_hold;
 use anyhow::Result;
-use serde::Serialize;
-use std::path::Path;
+use clap::ValueEnum;
+use serde_json::{Value, json};
+use std::path::{Path, PathBuf};
 
 /// Default simulated time of static-hold [s]: 3 heave periods to settle + 3 evaluated, margin.
 const DEFAULT_DURATION_S: f64 = 100.0;
+/// Default simulated time of drive-step [s]: the four steps of [`CommandProfile::step`] + 3 s.
+const DRIVE_STEP_DURATION_S: f64 = 8.0;
+/// Longest `--duration` [s]: bounded time and memory (≈ 3 h of sea at 100 Hz output).
+const MAX_DURATION_S: f64 = 2e4;
 
-/// Wire requirements of SPEC §6 for a static-hold run.
-#[derive(Debug, Clone, Serialize)]
-struct WireRequirements {
-    /// Smallest wire force [N] must stay above 0 (never slack).
-    pub min_wire_force_n: Requirement,
-    /// Largest wire force [N] within MBL / safety factor.
-    pub max_wire_force_n: Requirement,
-    /// Eytelwein margin ≥ 1 at every sheave.
-    pub min_slip_margin: Requirement,
-}
-
-impl WireRequirements {
-    pub fn check(p: &Params, s: &static_hold::Summary) -> Self {
-        WireRequirements {
-            min_wire_force_n: Requirement::above(s.min_wire_force_n, 0.0),
-            max_wire_force_n: Requirement::at_most(
-                s.max_wire_force_n,
-                p.wire.min_breaking_load_n / p.wire.design_safety_factor,
-            ),
-            min_slip_margin: Requirement::at_least(s.min_slip_margin, 1.0),
+/// The simulation's drive: `rig.drive` sized from the catalogue (with the entries it used) or
+/// the config's.
+pub fn drive(params: &Params, catalog: &Catalog, sheaves: u32) -> Result<(Params, Value)> {
+    let used = match params.rig.drive {
+        DriveSource::Sized => {
+            crate::output::manifest::sizing_entries(&size(params, catalog, sheaves)?)
         }
-    }
-
-    /// Names of the failed requirements.
-    pub fn failures(&self) -> Vec<String> {
-        [
-            ("min_wire_force_n", &self.min_wire_force_n),
-            ("max_wire_force_n", &self.max_wire_force_n),
-            ("min_slip_margin", &self.min_slip_margin),
-        ]
-        .into_iter()
-        .filter(|(_, r)| !r.pass)
-        .map(|(n, r)| format!("{n} = {:.4} (limit {:.4})", r.value, r.limit))
-        .collect()
-    }
+        DriveSource::Config => json!("none: rig.drive = \"config\""),
+    };
+    Ok((drive_params(params, catalog, sheaves)?, used))
 }
 
-#[derive(Serialize)]
-struct StaticHoldFile<'a> {
-    #[serde(flatten)]
-    summary: &'a static_hold::Summary,
-    requirements: &'a WireRequirements,
+/// The time series and summary of one run, and its figures under `plots/`.
+fn write_run(dir: &Path, samples: &[Sample], summary: &impl serde::Serialize) -> Result<()> {
+    write_atomic(&dir.join("timeseries.csv"), &timeseries_csv(samples)?)?;
+    write_json(&dir.join("summary.json"), summary)
 }
 
-/// Run static-hold and write its files into `out`.
-fn static_hold_files(
-    params: &Params,
-    sheaves: u32,
-    duration_s: f64,
-    out: &Path,
-) -> Result<(static_hold::Summary, WireRequirements)> {
-    let (rec, summary) = static_hold::run(params, sheaves, duration_s)?;
-    let requirements = WireRequirements::check(params, &summary);
-    write_atomic(&out.join("timeseries.csv"), &timeseries_csv(&rec.samples)?)?;
-    write_json(
-        &out.join("summary.json"),
-        &StaticHoldFile {
-            summary: &summary,
-            requirements: &requirements,
-        },
-    )?;
-    Ok((summary, requirements))
-}
-
-/// Run a load case on the drive `rig.drive` gives and write its files and figures into `out`.
+/// Run a load case on `drive` and write its files and figures into `dir`.
 pub fn load_case_files(
-    params: &Params,
+    drive: &Params,
     sheaves: u32,
     case: LoadCase,
     duration_s: Option<f64>,
-    out: &Path,
+    dir: &Path,
 ) -> Result<(load_case::Summary, Option<static_hold::Summary>)> {
     let (rec, summary, reference) =
-        load_case::run_with_reference(params, sheaves, case, duration_s)?;
-    write_atomic(&out.join("timeseries.csv"), &timeseries_csv(&rec.samples)?)?;
-    write_json(&out.join("summary.json"), &summary)?;
+        load_case::run_with_reference(drive, sheaves, case, duration_s)?;
+    write_run(dir, &rec.samples, &summary)?;
     let seabed = (case == LoadCase::Landing).then(|| {
         (
-            params.seabed.position_m,
-            summary.touchdown_time_s.unwrap_or(summary.duration_s / 2.0),
+            drive.seabed.position_m,
+            summary
+                .landing
+                .as_ref()
+                .and_then(|l| l.touchdown_time_s.clone().ok())
+                .unwrap_or(summary.duration_s / 2.0),
         )
     });
     write_figures(
-        &out.join("plots"),
+        &dir.join("plots"),
         &rec.samples,
         reference.as_ref().map(|(r, _)| r.samples.as_slice()),
         seabed,
@@ -109,70 +74,66 @@ pub fn load_case_files(
     Ok((summary, reference.map(|(_, s)| s)))
 }
 
+/// `--duration` checked: positive, finite, at most [`MAX_DURATION_S`].
+fn checked_duration(duration: Option<f64>) -> Result<Option<f64>> {
+    match duration {
+        Some(d) if !(d.is_finite() && d > 0.0 && d <= MAX_DURATION_S) => {
+            Err(BadInput::value("--duration", d, format!("0 < S <= {MAX_DURATION_S} s")).into())
+        }
+        d => Ok(d),
+    }
+}
+
 pub fn run(
     common: &Common,
+    sheaves: &OneSheave,
     scenario: Scenario,
     duration: Option<f64>,
     command: Option<f64>,
-    out: &Path,
+    out: Option<&Path>,
 ) -> Result<()> {
-    let params = config::load(common.config.as_deref())?;
-    let sheaves = config::single_sheave(common.sheaves.as_deref(), &params)?;
-    if let Some(d) = duration.filter(|d| !(d.is_finite() && *d > 0.0 && *d <= 1e6)) {
-        return Err(BadInput(format!(
-            "invalid value for `--duration`: {d} (allowed: 0 < S <= 1e6 s)"
-        ))
-        .into());
+    let params = config::load(common)?;
+    let sheaves = config::single_sheave(sheaves.sheaves.as_deref(), &params)?;
+    let duration = checked_duration(duration)?;
+    let u = command.unwrap_or(0.5);
+    if !(-1.0..=1.0).contains(&u) {
+        return Err(BadInput::value("--command", u, "-1 <= U <= 1").into());
     }
-    let failed = match scenario {
+    let catalog = config::load_catalog(common.catalog.as_deref())?;
+    let name = scenario
+        .to_possible_value()
+        .map_or("run".to_string(), |v| v.get_name().to_string());
+    let out = out.map_or_else(|| PathBuf::from("out").join(&name), Path::to_path_buf);
+    let dir = RunDir::prepare(&out)?;
+    let (doc, failures, used) = match scenario {
         Scenario::StaticHold => {
-            let (summary, req) = static_hold_files(
-                &params,
-                sheaves,
-                duration.unwrap_or(DEFAULT_DURATION_S),
-                out,
-            )?;
-            if common.json {
-                println!(
-                    "{}",
-                    serde_json::to_string_pretty(&StaticHoldFile {
-                        summary: &summary,
-                        requirements: &req
-                    })?
-                );
-            } else {
-                print_static_hold(&summary, &req);
+            let (rec, s) =
+                static_hold::run(&params, sheaves, duration.unwrap_or(DEFAULT_DURATION_S))?;
+            write_run(dir.path(), &rec.samples, &s)?;
+            write_figures(&dir.path().join("plots"), &rec.samples, None, None)?;
+            if !common.json {
+                print_static_hold(&s);
             }
-            req.failures()
+            (
+                json!(s),
+                s.requirements.failures(),
+                json!("none: the drum is held"),
+            )
         }
         Scenario::DriveStep => {
-            let u = command.unwrap_or(0.5);
-            if !(-1.0..=1.0).contains(&u) {
-                return Err(BadInput(format!(
-                    "invalid value for `--command`: {u} (allowed: -1 <= U <= 1)"
-                ))
-                .into());
-            }
-            let drive = drive_params(
-                &params,
-                &config::load_catalog(common.catalog.as_deref())?,
-                sheaves,
-            )?;
-            let (rec, summary) = drive_step::run(
+            let (drive, used) = drive(&params, &catalog, sheaves)?;
+            let (rec, s) = drive_step::run(
                 &drive,
                 sheaves,
-                duration.unwrap_or(8.0),
+                duration.unwrap_or(DRIVE_STEP_DURATION_S),
                 &CommandProfile::step(u),
             )?;
-            write_atomic(&out.join("timeseries.csv"), &timeseries_csv(&rec.samples)?)?;
-            write_json(&out.join("summary.json"), &summary)?;
-            write_figures(&out.join("plots"), &rec.samples, None, None)?;
-            if common.json {
-                println!("{}", serde_json::to_string_pretty(&summary)?);
-            } else {
-                print_drive_step(&summary);
+            write_run(dir.path(), &rec.samples, &s)?;
+            write_figures(&dir.path().join("plots"), &rec.samples, None, None)?;
+            if !common.json {
+                print_drive_step(&s);
             }
-            vec![]
+            (json!(s), vec![], used)
         }
         Scenario::Heave | Scenario::Landing => {
             let case = if scenario == Scenario::Heave {
@@ -180,93 +141,75 @@ pub fn run(
             } else {
                 LoadCase::Landing
             };
-            let drive = drive_params(
-                &params,
-                &config::load_catalog(common.catalog.as_deref())?,
-                sheaves,
-            )?;
-            let (summary, _) = load_case_files(&drive, sheaves, case, duration, out)?;
-            if common.json {
-                println!("{}", serde_json::to_string_pretty(&summary)?);
-            } else {
-                print_load_case(&summary);
+            let (drive, used) = drive(&params, &catalog, sheaves)?;
+            let (s, _) = load_case_files(&drive, sheaves, case, duration, dir.path())?;
+            if !common.json {
+                print_load_case(&s);
             }
-            summary.requirements.failures()
+            (json!(s), s.requirements.failures(), used)
         }
     };
+    let target = dir.target().to_path_buf();
+    dir.commit(manifest(
+        &format!("simulate --scenario {name}"),
+        common,
+        &params,
+        used,
+    ))?;
+    if common.json {
+        crate::failure::print_json(&doc)?;
+    }
     eprintln!(
-        "wrote {}/timeseries.csv and {}/summary.json",
-        out.display(),
-        out.display()
+        "wrote {}/ (timeseries.csv, summary.json, plots/, manifest.json)",
+        target.display()
     );
-    if failed.is_empty() {
+    if failures.is_empty() {
         Ok(())
     } else {
-        Err(RequirementFailed(failed.join("; ")).into())
+        Err(RequirementFailed(failures.join("; ")).into())
     }
 }
 
-fn print_solver(st: &ahc::sim::RunStats) {
-    let s = &st.solver;
-    println!(
-        "  solver: {} steps ({} rejected), {} rhs, {} Jacobians, {} LU; {:.3} s wall, {:.0}x real time",
-        s.steps,
-        s.rejected_steps,
-        s.rhs_evaluations,
-        s.jacobian_evaluations,
-        s.lu_decompositions,
-        st.wall_time_s,
-        st.real_time_factor
-    );
-}
-
-fn print_requirement(name: &str, r: &Requirement) {
-    println!(
-        "  {:<34}{} (value {:.4}, limit {:.4})",
-        name,
-        if r.pass { "pass" } else { "FAIL" },
-        r.value,
-        r.limit
-    );
-}
-
-fn print_static_hold(s: &static_hold::Summary, req: &WireRequirements) {
+fn print_static_hold(s: &static_hold::Summary) {
+    let w = &s.window;
     println!(
         "{} — {} sheaves, {:.0} s (drum held: the uncompensated reference)",
         s.scenario, s.sheaves, s.duration_s
     );
     println!(
-        "  heave peak-to-peak        {:.4} m",
-        s.heave_peak_to_peak_m
+        "  heave peak-to-peak        {}",
+        measured(&w.heave_peak_to_peak_m, 1.0, 4, " m")
     );
     println!(
-        "  payload peak-to-peak      {:.4} m (last 3 periods from {:.0} s)",
-        s.payload_peak_to_peak_m, s.window_start_s
+        "  payload peak-to-peak      {} (last 3 periods from {})",
+        measured(&w.payload_peak_to_peak_m, 1.0, 4, " m"),
+        measured(&w.window_start_s, 1.0, 0, " s")
     );
     println!(
-        "  compensation efficiency   {:.4}",
-        s.compensation_efficiency
+        "  compensation efficiency   {}",
+        measured(&w.compensation_efficiency, 100.0, 2, " %")
     );
     println!(
-        "  wire force min / max      {:.0} / {:.0} N",
-        s.min_wire_force_n, s.max_wire_force_n
+        "  wire tension min / max    {:.1} / {:.1} kN (upper ends)",
+        s.min_wire_force_n / 1e3,
+        s.max_wire_force_n / 1e3
     );
     println!(
-        "  max drum torque           {:.0} N m",
-        s.max_drum_torque_nm
+        "  max drum torque           {:.2} kN m",
+        s.max_drum_torque_nm / 1e3
     );
     println!("  min slip margin           {:.3}", s.min_slip_margin);
-    print_requirement("never slack", &req.min_wire_force_n);
-    print_requirement("wire within MBL/SF", &req.max_wire_force_n);
-    print_requirement("no slip", &req.min_slip_margin);
-    print_solver(&s.solver);
+    for (n, r) in s.requirements.entries() {
+        println!("{}", requirement_line(n, r));
+    }
+    println!("{}", solver_line(&s.solver));
 }
 
 fn print_drive_step(s: &drive_step::Summary) {
     let bar = |p: f64| p / 1e5;
     let lpm = |q: f64| q * 60_000.0;
     println!(
-        "{} — {} sheaves, {:.1} s, valve steps {:?}",
+        "{} — {} sheaves, {:.1} s, valve steps {:?} (open loop, still water)",
         s.scenario, s.sheaves, s.duration_s, s.profile.0
     );
     println!(
@@ -279,11 +222,6 @@ fn print_drive_step(s: &drive_step::Summary) {
         bar(s.pressure_a_pa.max),
         bar(s.pressure_b_pa.min),
         bar(s.pressure_b_pa.max)
-    );
-    println!(
-        "  supply pressure           {:.1} .. {:.1} bar",
-        bar(s.supply_pressure_pa.min),
-        bar(s.supply_pressure_pa.max)
     );
     println!(
         "  max |p_A − p_B|           {:.1} bar (relief cracks at {:.0} bar; max relief flow {:.0} l/min)",
@@ -307,10 +245,19 @@ fn print_drive_step(s: &drive_step::Summary) {
         s.max_hpu_power_w / 1e3
     );
     println!(
-        "  wire force min / max      {:.0} / {:.0} N",
-        s.min_wire_force_n, s.max_wire_force_n
+        "  wire tension min / max    {:.1} / {:.1} kN{}",
+        s.min_wire_force_n / 1e3,
+        s.max_wire_force_n / 1e3,
+        if s.min_wire_force_n <= 0.0 {
+            " — a wire went SLACK"
+        } else {
+            ""
+        }
     );
-    print_solver(&s.solver);
+    for flag in &s.flags {
+        println!("  warning: {flag}");
+    }
+    println!("{}", solver_line(&s.solver));
 }
 
 fn print_load_case(s: &load_case::Summary) {
@@ -318,6 +265,7 @@ fn print_load_case(s: &load_case::Summary) {
         LoadCase::Heave => "heave (LC1)",
         LoadCase::Landing => "landing (LC2)",
     };
+    let w = &s.window;
     println!(
         "{name} — {} sheaves, {:.0} s, {}",
         s.sheaves, s.duration_s, s.controller
@@ -328,54 +276,56 @@ fn print_load_case(s: &load_case::Summary) {
         g.position_gain_1_s, g.speed_loop_gain, g.speed_integral_time_s
     );
     println!(
-        "  payload peak-to-peak      {:.4} m over the last 3 periods (heave {:.3} m)",
-        s.payload_peak_to_peak_m, s.heave_peak_to_peak_m
+        "  payload peak-to-peak      {} (heave {}; window from {})",
+        measured(&w.payload_peak_to_peak_m, 1e3, 1, " mm"),
+        measured(&w.heave_peak_to_peak_m, 1.0, 3, " m"),
+        measured(&w.window_start_s, 1.0, 1, " s")
     );
     if let Some(u) = &s.uncompensated {
         println!(
-            "  drum held (reference)     {:.4} m, η = {:.4}",
-            u.payload_peak_to_peak_m, u.compensation_efficiency
+            "  drum held (reference)     {}, η = {}",
+            measured(&u.payload_peak_to_peak_m, 1.0, 4, " m"),
+            measured(&u.compensation_efficiency, 100.0, 2, " %")
         );
     }
     println!(
-        "  compensation efficiency   {:.4}",
-        s.compensation_efficiency
+        "  compensation efficiency   {}",
+        measured(&w.compensation_efficiency, 100.0, 2, " %")
     );
-    if let (Some(t), Some(v)) = (s.lowering_time_s, s.landing_speed_m_s) {
+    if let Some(t) = &s.start {
         println!(
-            "  lowering time             {t:.2} s, landing speed {v:.3} m/s, peak seabed force {:.0} N",
-            s.peak_seabed_force_n
+            "  start transient           {} before the window; within ±10 mm from {}",
+            measured(&t.start_deviation_m, 1e3, 1, " mm"),
+            measured(&t.settling_time_s, 1.0, 1, " s")
+        );
+    }
+    if let Some(l) = &s.landing {
+        println!(
+            "  lowering time             {}, landing speed {}, lift-offs {}",
+            measured(&l.lowering_time_s, 1.0, 2, " s"),
+            measured(&l.landing_speed_m_s, 1.0, 3, " m/s"),
+            measured(&l.lift_offs, 1.0, 0, "")
+        );
+        println!(
+            "  peak seabed force         {:.1} kN",
+            s.peak_seabed_force_n / 1e3
         );
     }
     println!(
-        "  wire force min / max      {:.0} / {:.0} N, min slip margin {:.3}",
-        s.min_wire_force_n, s.max_wire_force_n, s.min_slip_margin
+        "  wire tension min / max    {:.1} / {:.1} kN, ≥ {:.0} % of static, min slip margin {:.3}",
+        s.min_wire_force_n / 1e3,
+        s.max_wire_force_n / 1e3,
+        100.0 * s.min_tension_ratio,
+        s.min_slip_margin
     );
     println!(
-        "  max drum torque           {:.0} N m, max |Δp| {:.1} bar, max stroke {:.1} %",
-        s.max_drum_torque_nm,
+        "  max drum torque           {:.2} kN m, max |Δp| {:.1} bar, max stroke {:.1} %",
+        s.max_drum_torque_nm / 1e3,
         s.max_pressure_difference_pa / 1e5,
         100.0 * s.max_valve_stroke
     );
-    let r = &s.requirements;
-    for (n, req) in [
-        ("compensation efficiency", r.compensation_efficiency),
-        ("lowering time [s]", r.lowering_time_s),
-        ("landing speed [m/s]", r.landing_speed_m_s),
-        ("peak seabed force [N]", r.peak_seabed_force_n),
-        ("never slack [N]", Some(r.min_wire_force_n)),
-        ("wire within MBL/SF [N]", Some(r.max_wire_force_n)),
-        ("no slip", Some(r.min_slip_margin)),
-        ("valve stroke", Some(r.max_valve_stroke)),
-        (
-            "load pressure below relief [Pa]",
-            Some(r.max_pressure_difference_pa),
-        ),
-        ("no cavitation [s]", Some(r.cavitation_time_s)),
-    ] {
-        if let Some(req) = req {
-            print_requirement(n, &req);
-        }
+    for (n, r) in s.requirements.entries() {
+        println!("{}", requirement_line(n, r));
     }
-    print_solver(&s.solver);
+    println!("{}", solver_line(&s.solver));
 }

@@ -1,17 +1,18 @@
 //! `ahc size`: the hydraulic sizing chain of paper §4.1 for each configuration.
 
 use super::grouped;
-use crate::cli::Common;
+use crate::RequirementFailed;
+use crate::cli::{Common, SheaveList};
 use crate::config;
 use crate::output::Table;
 use ahc::design::sizing::{HydraulicSizing, size};
 use anyhow::Result;
 use serde_json::json;
 
-pub fn run(common: &Common) -> Result<()> {
-    let params = config::load(common.config.as_deref())?;
+pub fn run(common: &Common, sheaves: &SheaveList) -> Result<()> {
+    let params = config::load(common)?;
     let catalog = config::load_catalog(common.catalog.as_deref())?;
-    let sheaves = config::sheave_list(common.sheaves.as_deref())?;
+    let sheaves = config::sheave_list(sheaves.sheaves.as_deref())?;
     let results: Vec<(u32, Result<HydraulicSizing, ahc::Error>)> = sheaves
         .iter()
         .map(|n| (*n, size(&params, &catalog, *n)))
@@ -24,14 +25,24 @@ pub fn run(common: &Common) -> Result<()> {
                 Err(e) => json!({ "sheaves": n, "error": e.to_string() }),
             })
             .collect();
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&json!({ "configurations": configs }))?
-        );
+        crate::failure::print_json(&json!({ "configurations": configs }))?;
     } else {
         print!("{}", render(&results));
     }
-    Ok(())
+    // DESIGN: a command that finds nothing to do is not ok.
+    let not_sized: Vec<String> = results
+        .iter()
+        .filter_map(|(n, r)| r.as_ref().err().map(|e| format!("{n} sheaves: {e}")))
+        .collect();
+    if not_sized.is_empty() {
+        Ok(())
+    } else {
+        Err(RequirementFailed(format!(
+            "not sizable from the catalogue: {}",
+            not_sized.join("; ")
+        ))
+        .into())
+    }
 }
 
 fn render(results: &[(u32, Result<HydraulicSizing, ahc::Error>)]) -> String {
@@ -134,7 +145,9 @@ fn render(results: &[(u32, Result<HydraulicSizing, ahc::Error>)]) -> String {
     let mut out = String::from(
         "Hydraulic sizing (paper §4.1, eqs 34–41), cheapest catalogue combination per configuration\n",
     );
-    out.push_str(&t.render());
+    if !sized.is_empty() {
+        out.push_str(&t.render());
+    }
     for (n, r) in results {
         if let Err(e) = r {
             out.push_str(&format!(

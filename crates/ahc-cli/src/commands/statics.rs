@@ -1,7 +1,7 @@
 //! `ahc static`: the static dimensioning table next to the paper's Table 3.
 
 use super::grouped;
-use crate::cli::Common;
+use crate::cli::{Common, SheaveList};
 use crate::config;
 use crate::output::Table;
 use ahc::design::paper;
@@ -31,9 +31,9 @@ pub fn designs(params: &Params, sheaves: &[u32]) -> Result<Vec<StaticDesign>> {
         .collect::<Result<_, _>>()?)
 }
 
-pub fn run(common: &Common) -> Result<()> {
-    let params = config::load(common.config.as_deref())?;
-    let sheaves = config::sheave_list(common.sheaves.as_deref())?;
+pub fn run(common: &Common, sheaves: &SheaveList) -> Result<()> {
+    let params = config::load(common)?;
+    let sheaves = config::sheave_list(sheaves.sheaves.as_deref())?;
     let designs = designs(&params, &sheaves)?;
     if common.json {
         let doc = Document {
@@ -45,7 +45,7 @@ pub fn run(common: &Common) -> Result<()> {
                 })
                 .collect(),
         };
-        println!("{}", serde_json::to_string_pretty(&doc)?);
+        crate::failure::print_json(&doc)?;
     } else {
         print!("{}", render(&designs));
     }
@@ -102,8 +102,14 @@ pub fn render(designs: &[StaticDesign]) -> String {
         col(&|d| format!("{:.3}", d.slip_margin)),
     );
     t.row(
-        "D_sh/D_w",
-        col(&|d| format!("{:.1} {}", d.d_over_d, yes_no(d.d_over_d_ok))),
+        "D_sh/D_w (advisory)",
+        col(&|d| {
+            format!(
+                "{:.1} {}",
+                d.d_over_d,
+                if d.d_over_d_advice_met { "ok" } else { "below" }
+            )
+        }),
     );
     t.row(
         "wire safety factor",
@@ -111,10 +117,12 @@ pub fn render(designs: &[StaticDesign]) -> String {
     );
     let first = designs.first();
     format!(
-        "Static dimensioning (paper §3.1, frictionless equilibrium with wire weight and buoyancy, SPEC §3)\n{}\
-         D_sh/D_w required >= {}; wire safety factor required >= {} (MBL / highest tension).\n",
+        "Static dimensioning (paper §3.1, frictionless equilibrium with wire weight and buoyancy, docs/model.md)\n{}\
+         D_sh/D_w advised >= {} (advisory, not a requirement: the paper accepts 525/22 = 23.9 as \"≈ 24\"; \
+         a larger catalogue sheave, sheave.outer_diameter_m, meets it);\n\
+         wire safety factor required >= {} (MBL / highest tension).\n",
         t.render(),
-        first.map_or(0.0, |d| d.d_over_d_required),
+        first.map_or(0.0, |d| d.d_over_d_advised),
         first.map_or(0.0, |d| d.wire_safety_factor_required),
     )
 }

@@ -5,10 +5,11 @@
 use super::optimize::{Document, sweep};
 use super::simulate::load_case_files;
 use super::statics::designs;
-use crate::cli::Common;
+use crate::cli::{Common, SheaveList};
 use crate::config;
+use crate::output::manifest::manifest;
 use crate::output::report::{Study, report};
-use crate::output::{write_atomic, write_json};
+use crate::output::{RunDir, write_atomic, write_json};
 use ahc::design::sizing::size;
 use ahc::params::ControlMode;
 use ahc::scenario::load_case::LoadCase;
@@ -16,11 +17,14 @@ use anyhow::{Result, anyhow};
 use std::path::Path;
 use std::time::Instant;
 
-pub fn run(common: &Common, out: &Path) -> Result<()> {
+pub fn run(common: &Common, sheaves: &SheaveList, out: &Path) -> Result<()> {
     let start = Instant::now();
-    let params = config::load(common.config.as_deref())?;
+    let params = config::load(common)?;
     let catalog = config::load_catalog(common.catalog.as_deref())?;
-    let sheaves = config::sheave_list(common.sheaves.as_deref())?;
+    let sheaves = config::sheave_list(sheaves.sheaves.as_deref())?;
+    let dir = RunDir::prepare(out)?;
+    let target = out;
+    let out = dir.path();
     let statics = designs(&params, &sheaves)?;
     write_json(
         &out.join("static.json"),
@@ -35,7 +39,7 @@ pub fn run(common: &Common, out: &Path) -> Result<()> {
     let best = opt.best.map(|i| opt.candidates[i].clone()).ok_or_else(|| {
         anyhow!(
             "no candidate passes every requirement; see {}",
-            out.join("optimize.json").display()
+            target.join("optimize.json").display()
         )
     })?;
     let sized = best
@@ -77,30 +81,31 @@ pub fn run(common: &Common, out: &Path) -> Result<()> {
     };
     let html = report(&study)?;
     write_atomic(&out.join("report.html"), html.as_bytes())?;
+    let used = super::optimize::candidates_entries(&opt);
+    dir.commit(manifest("study", common, &params, used))?;
     let verdict = serde_json::json!({
-        "best": { "sheaves": best.point.sheaves, "cost": best.cost, "lc1_efficiency": lc1.compensation_efficiency,
-                  "lc2_lowering_time_s": lc2.lowering_time_s, "lc2_landing_speed_m_s": lc2.landing_speed_m_s },
-        "report": out.join("report.html"),
+        "best": { "sheaves": best.point.sheaves, "cost": best.cost, "lc1": lc1.window, "lc2": lc2.landing },
+        "report": target.join("report.html"),
         "wall_time_s": start.elapsed().as_secs_f64(),
     });
     if common.json {
-        println!("{}", serde_json::to_string_pretty(&verdict)?);
+        crate::failure::print_json(&verdict)?;
     } else {
         print!("{}", super::statics::render(&statics));
         println!();
         print!("{}", super::optimize::render(&opt, false));
         println!(
-            "\nChosen design: {} sheaves. LC1 (sampled): η = {:.4}, payload ±{:.1} mm (paper ≈ ±10 mm). LC2: lowering {:.2} s, landing {:.3} m/s.",
+            "\nChosen design: {} sheaves. LC1 (sampled): η = {}, payload ±{} (paper ≈ ±10 mm). LC2: lowering {}, landing {}.",
             best.point.sheaves,
-            lc1.compensation_efficiency,
-            500.0 * lc1.payload_peak_to_peak_m,
-            lc2.lowering_time_s.unwrap_or_default(),
-            lc2.landing_speed_m_s.unwrap_or_default()
+            super::text::maybe(lc1.window.efficiency(), 4),
+            super::text::measured(&lc1.window.payload_peak_to_peak_m, 500.0, 1, " mm"),
+            super::text::maybe(lc2.lowering_time(), 2) + " s",
+            super::text::maybe(lc2.landing_speed(), 3) + " m/s"
         );
         println!(
             "Study in {:.2} s wall; wrote {}",
             start.elapsed().as_secs_f64(),
-            out.join("report.html").display()
+            target.join("report.html").display()
         );
     }
     Ok(())

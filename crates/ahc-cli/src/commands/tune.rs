@@ -1,14 +1,14 @@
 //! `ahc tune`: search the cascade gains for one configuration and print them as config keys.
 
-use crate::cli::Common;
+use crate::cli::{Common, OneSheave};
 use crate::config;
 use ahc::control::tune::tune;
 use ahc::design::sizing::drive_params;
 use anyhow::Result;
 
-pub fn run(common: &Common, iterations: u64) -> Result<()> {
-    let params = config::load(common.config.as_deref())?;
-    let sheaves = config::single_sheave(common.sheaves.as_deref(), &params)?;
+pub fn run(common: &Common, sheaves: &OneSheave, iterations: u64) -> Result<()> {
+    let params = config::load(common)?;
+    let sheaves = config::single_sheave(sheaves.sheaves.as_deref(), &params)?;
     let drive = drive_params(
         &params,
         &config::load_catalog(common.catalog.as_deref())?,
@@ -24,8 +24,7 @@ pub fn run(common: &Common, iterations: u64) -> Result<()> {
         params.load_cases.heave_duration_s,
     )?;
     if common.json {
-        println!("{}", serde_json::to_string_pretty(&t)?);
-        return Ok(());
+        return crate::failure::print_json(&t);
     }
     println!(
         "# {} sheaves: η {:.4} with the derived gains, {:.4} tuned ({:.4} with the tuned gains doubled); {} LC1 runs",

@@ -26,9 +26,45 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     result.with_context(|| format!("cannot write {}", path.display()))
 }
 
-/// Pretty JSON of `value`, written atomically.
+/// Pretty JSON of `value` (checked by [`checked_json`]), written atomically.
 pub fn write_json(path: &Path, value: &impl serde::Serialize) -> Result<()> {
-    let mut text = serde_json::to_string_pretty(value)?;
+    let mut text = serde_json::to_string_pretty(&checked_json(value)?)?;
     text.push('\n');
     write_atomic(path, text.as_bytes())
+}
+
+/// `value` as JSON, refused when it holds a bare `null`: every `null` must have a `reason` or a
+/// `<key>_reason` string next to it (SPEC §6a; serde writes `inf` and `NaN` as `null`, so this
+/// also catches a non-finite number that slipped through).
+pub fn checked_json(value: &impl serde::Serialize) -> Result<serde_json::Value> {
+    let v = serde_json::to_value(value)?;
+    if let Some(path) = bare_null(&v, "") {
+        return Err(ahc::Error::SolverFailed {
+            t: 0.0,
+            reason: format!("internal: `{path}` was not computed and no reason was given"),
+        }
+        .into());
+    }
+    Ok(v)
+}
+
+/// The path of the first `null` without a reason next to it.
+fn bare_null(v: &serde_json::Value, path: &str) -> Option<String> {
+    use serde_json::Value;
+    match v {
+        Value::Object(map) => map.iter().find_map(|(k, x)| {
+            let here = format!("{path}.{k}");
+            let explained = map.contains_key(&format!("{k}_reason"))
+                || map.get("reason").is_some_and(Value::is_string);
+            match x {
+                Value::Null if !explained => Some(here),
+                _ => bare_null(x, &here),
+            }
+        }),
+        Value::Array(items) => items
+            .iter()
+            .enumerate()
+            .find_map(|(i, x)| bare_null(x, &format!("{path}[{i}]"))),
+        _ => None,
+    }
 }

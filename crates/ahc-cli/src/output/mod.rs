@@ -1,12 +1,16 @@
-//! Files and tables: atomic writes, the time-series CSV, aligned text tables.
+//! Files and tables: run directories, atomic writes, the time-series CSV, aligned text tables.
 
 mod atomic;
 pub mod figures;
+pub mod manifest;
 pub mod plots;
+pub mod progress;
 pub mod report;
+mod run_dir;
 mod table;
 mod timeseries;
 
-pub use atomic::{write_atomic, write_json};
+pub use atomic::{checked_json, write_atomic, write_json};
+pub use run_dir::RunDir;
 pub use table::Table;
 pub use timeseries::timeseries_csv;

@@ -77,7 +77,7 @@ fn requirement_rows(s: &Summary) -> Vec<(&'static str, Vec<String>)> {
                 if r.pass { "" } else { "fail" },
                 vec![
                     n.to_string(),
-                    format!("{:.4}", r.value),
+                    opt(r.value, 4),
                     format!("{:.4}", r.limit),
                     if r.pass { "pass" } else { "FAIL" }.to_string(),
                 ],
@@ -115,12 +115,12 @@ pub fn report(s: &Study) -> Result<String> {
         b.point.sheaves,
         b.point.sheaves - 1,
         cost,
-        s.lc1.compensation_efficiency,
-        500.0 * s.lc1.payload_peak_to_peak_m,
+        s.lc1.efficiency_or_zero(),
+        500.0 * s.lc1.window.payload_pp().unwrap_or_default(),
         1e3 * paper::LC1_PAYLOAD_AMPLITUDE_M,
-        s.reference.compensation_efficiency,
-        opt(s.lc2.lowering_time_s, 2),
-        opt(s.lc2.landing_speed_m_s, 3),
+        s.reference.window.efficiency().unwrap_or_default(),
+        opt(s.lc2.lowering_time(), 2),
+        opt(s.lc2.landing_speed(), 3),
         grouped(s.lc2.peak_seabed_force_n),
     );
 
@@ -195,7 +195,17 @@ pub fn report(s: &Study) -> Result<String> {
                 "",
                 with(
                     "D_sh/D_w (≥ 24)",
-                    row(&|d| format!("{:.1}{}", d.d_over_d, if d.d_over_d_ok { "" } else { " ✗" })),
+                    row(&|d| {
+                        format!(
+                            "{:.1}{}",
+                            d.d_over_d,
+                            if d.d_over_d_advice_met {
+                                ""
+                            } else {
+                                " (advisory)"
+                            }
+                        )
+                    }),
                 ),
             ),
             (
@@ -339,8 +349,13 @@ pub fn report(s: &Study) -> Result<String> {
                     opt(c.cost.as_ref().map(|k| k.hydraulic), 2),
                     opt(c.cost.as_ref().map(|k| k.total), 2),
                     opt(paper::table4(c.point.sheaves).map(|p| p.total), 2),
-                    opt(c.lc1.as_ref().map(|r| r.compensation_efficiency), 4),
-                    opt(c.lc2.as_ref().and_then(|r| r.lowering_time_s), 2),
+                    opt(c.lc1.as_ref().and_then(|r| r.window.efficiency()), 4),
+                    opt(
+                        c.lc2
+                            .as_ref()
+                            .and_then(|r| r.landing.clone()?.lowering_time_s.ok()),
+                        2,
+                    ),
                     c.verdict.clone(),
                 ],
             )
@@ -506,8 +521,8 @@ pub fn report(s: &Study) -> Result<String> {
         h,
         "<section id=\"reference\"><h2>Uncompensated reference</h2><p>Drum held, same heave: payload peak-to-peak {:.3} m, η = {:.4} — the payload \
          follows the rig, slightly amplified by the wire spring (1/(1 − (f/f_n)²)); wire force {}…{} N.</p></section>",
-        r.payload_peak_to_peak_m,
-        r.compensation_efficiency,
+        r.window.payload_pp().unwrap_or_default(),
+        r.window.efficiency().unwrap_or_default(),
         grouped(r.min_wire_force_n),
         grouped(r.max_wire_force_n)
     );

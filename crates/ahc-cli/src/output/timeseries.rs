@@ -17,6 +17,13 @@ fn control(name: &str, f: fn(&ControlSample) -> f64) -> Column {
     column(name, move |s| s.control.as_ref().map_or(0.0, f))
 }
 
+/// A CSV cell that always reads as a float (`0.0`, not `0`: pandas would make an all-zero
+/// column int64), shortest round-trip digits; `None` for a non-finite value, which never goes
+/// into an output.
+fn float(v: f64) -> Option<String> {
+    v.is_finite().then(|| format!("{v:?}"))
+}
+
 /// CSV text of `samples`: mechanics always, hydraulics and controller signals when present.
 pub fn timeseries_csv(samples: &[Sample]) -> Result<Vec<u8>> {
     let sections = samples.first().map_or(0, |s| s.wire_force.len());
@@ -27,8 +34,15 @@ pub fn timeseries_csv(samples: &[Sample]) -> Result<Vec<u8>> {
         control("payload_ref_m", |c| c.payload_ref),
         column("payload_velocity_m_s", |s| s.payload_velocity),
     ];
+    // SPEC §6a: the tension at a section's upper end is the wire force; the mid-section
+    // spring force keeps a name that says what it is.
     for j in 0..sections {
-        columns.push(column(&format!("wire_force_{j}_n"), move |s| {
+        columns.push(column(&format!("wire_tension_top_{j}_n"), move |s| {
+            s.wire_tension[j]
+        }));
+    }
+    for j in 0..sections {
+        columns.push(column(&format!("wire_spring_force_{j}_n"), move |s| {
             s.wire_force[j]
         }));
     }
@@ -38,7 +52,7 @@ pub fn timeseries_csv(samples: &[Sample]) -> Result<Vec<u8>> {
     if samples.first().is_some_and(|s| s.hydraulic.is_some()) {
         columns.extend([
             hydraulic("motor_speed_rad_s", |h| h.motor_speed),
-            hydraulic("motor_torque_nm", |h| h.motor_torque),
+            hydraulic("total_motor_torque_nm", |h| h.motor_torque),
             hydraulic("pressure_a_pa", |h| h.pressure_a),
             hydraulic("pressure_b_pa", |h| h.pressure_b),
             hydraulic("supply_pressure_pa", |h| h.supply_pressure),
@@ -62,7 +76,14 @@ pub fn timeseries_csv(samples: &[Sample]) -> Result<Vec<u8>> {
     let mut w = csv::Writer::from_writer(Vec::new());
     w.write_record(columns.iter().map(|(name, _)| name))?;
     for s in samples {
-        w.write_record(columns.iter().map(|(_, f)| f(s).to_string()))?;
+        let mut row = Vec::with_capacity(columns.len());
+        for (name, f) in &columns {
+            row.push(float(f(s)).ok_or_else(|| ahc::Error::SolverFailed {
+                t: s.t,
+                reason: format!("`{name}` is not a number ({})", f(s)),
+            })?);
+        }
+        w.write_record(&row)?;
     }
     w.into_inner().map_err(|e| anyhow::anyhow!("csv: {e}"))
 }

@@ -53,7 +53,7 @@ impl Problem<'_> {
             LoadCase::Heave,
             Some(self.duration_s),
         ) {
-            Ok((_, s)) => (s.compensation_efficiency, s.passed()),
+            Ok((_, s)) => (s.efficiency_or_zero(), s.passed()),
             Err(_) => (f64::NEG_INFINITY, false),
         }
     }

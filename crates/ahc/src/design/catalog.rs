@@ -129,8 +129,16 @@ const EMBEDDED: [&str; 8] = [
     include_str!("../../../../data/catalog/drums.toml"),
 ];
 
+/// Parse a catalogue file: TOML syntax first, then the lists' schema, so each error says which.
 fn parse(text: &str) -> Result<Partial> {
-    toml::from_str(text).map_err(|e: toml::de::Error| Error::Syntax(format!("catalogue: {e}")))
+    let table: toml::Table = text.parse().map_err(|e: toml::de::Error| Error::Syntax {
+        file: "catalogue".into(),
+        message: e.message().to_string() + &crate::params::position(text, e.span()),
+    })?;
+    Partial::deserialize(table).map_err(|e| Error::Schema {
+        file: "catalogue".into(),
+        message: e.message().to_string(),
+    })
 }
 
 impl Catalog {
@@ -177,6 +185,32 @@ impl Catalog {
         put(&mut self.block, p.block);
     }
 
+    /// Names identify entries in reports, manifests and `--space` design points: two entries of
+    /// one list with the same name would be ambiguous.
+    fn check_unique_names(&self) -> Result<()> {
+        fn unique<'a>(list: &str, names: impl Iterator<Item = &'a String>) -> Result<()> {
+            let mut seen = std::collections::BTreeSet::new();
+            for (i, n) in names.enumerate() {
+                if !seen.insert(n) {
+                    return Err(Error::invalid(
+                        format!("{list}[{i}].name"),
+                        format!("\"{n}\""),
+                        format!("a name no other {list} entry has"),
+                    ));
+                }
+            }
+            Ok(())
+        }
+        unique("gearbox", self.gearbox.iter().map(|e| &e.name))?;
+        unique("motor", self.motor.iter().map(|e| &e.name))?;
+        unique("valve", self.valve.iter().map(|e| &e.name))?;
+        unique("hpu", self.hpu.iter().map(|e| &e.name))?;
+        unique("rope", self.rope.iter().map(|e| &e.name))?;
+        unique("sheave", self.sheave.iter().map(|e| &e.name))?;
+        unique("drum", self.drum.iter().map(|e| &e.name))?;
+        unique("block", self.block.iter().map(|e| &e.name))
+    }
+
     /// Every rating positive and finite, efficiencies in (0, 1], every list non-empty; errors
     /// name the entry and field, e.g. `motor[2].displacement_cm3`.
     pub fn validate(&self) -> Result<()> {
@@ -213,6 +247,7 @@ impl Catalog {
                 return Err(Error::invalid(name, "[]", "at least one entry"));
             }
         }
+        self.check_unique_names()?;
         for (i, g) in self.gearbox.iter().enumerate() {
             for (f, v) in [
                 ("ratio", g.ratio),

@@ -8,7 +8,8 @@ use super::cost::{Cost, cost};
 use super::sizing::{HydraulicSizing, size};
 use super::statics::static_design;
 use crate::params::{ControlMode, Params};
-use crate::scenario::load_case::{self, LoadCase};
+use crate::scenario::load_case::{self, Landing, LoadCase};
+use crate::scenario::metrics::WindowMetrics;
 use crate::scenario::requirement::Requirement;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -26,12 +27,12 @@ pub struct DesignPoint {
 /// What a load-case run says about a candidate (deterministic fields only: no wall times).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct CaseResult {
-    pub compensation_efficiency: f64,
-    pub payload_peak_to_peak_m: f64,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub lowering_time_s: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub landing_speed_m_s: Option<f64>,
+    /// Efficiency and motion over the case's evaluation window (SPEC §6a).
+    #[serde(flatten)]
+    pub window: WindowMetrics,
+    /// LC2's touchdown metrics.
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub landing: Option<Landing>,
     pub peak_seabed_force_n: f64,
     pub max_wire_force_n: f64,
     pub min_wire_force_n: f64,
@@ -102,17 +103,13 @@ fn case_result(
     rec: &crate::scenario::Recording,
     falls: usize,
 ) -> CaseResult {
-    let window: Vec<_> = rec
-        .samples
-        .iter()
-        .filter(|x| x.t >= s.window_start_s - 1e-9)
-        .collect();
+    // Table 3's "simulated" values are means over the window, else over the whole run.
+    let from = s.window.window_start_s.clone().unwrap_or(0.0);
+    let window: Vec<_> = rec.samples.iter().filter(|x| x.t >= from - 1e-9).collect();
     let n = window.len().max(1) as f64;
     CaseResult {
-        compensation_efficiency: s.compensation_efficiency,
-        payload_peak_to_peak_m: s.payload_peak_to_peak_m,
-        lowering_time_s: s.lowering_time_s,
-        landing_speed_m_s: s.landing_speed_m_s,
+        window: s.window.clone(),
+        landing: s.landing.clone(),
         peak_seabed_force_n: s.peak_seabed_force_n,
         max_wire_force_n: s.max_wire_force_n,
         min_wire_force_n: s.min_wire_force_n,
@@ -181,7 +178,7 @@ pub fn evaluate(
         match load_case::run(&sim, point.sheaves, case, None) {
             Ok((rec, s)) => {
                 for (name, r) in s.requirements.entries() {
-                    c.requirements.insert(format!("{prefix}.{name}"), r);
+                    c.requirements.insert(format!("{prefix}.{name}"), r.clone());
                 }
                 let r = Some(case_result(&s, &rec, falls));
                 if case == LoadCase::Heave {
@@ -232,12 +229,9 @@ pub fn optimize(
         } else if let Some(f) = &c.failure {
             f.clone()
         } else if !c.feasible {
-            let failed: Vec<String> = c
-                .requirements
-                .iter()
-                .filter(|(_, r)| !r.pass)
-                .map(|(k, r)| format!("{k} = {:.4} (limit {:.4})", r.value, r.limit))
-                .collect();
+            let failed = crate::scenario::requirement::failures(
+                c.requirements.iter().map(|(k, r)| (k.as_str(), r)),
+            );
             format!("fails {}", failed.join(", "))
         } else {
             format!(
@@ -249,7 +243,8 @@ pub fn optimize(
     let eff = |c: &Candidate| {
         c.lc1
             .as_ref()
-            .map_or(f64::NEG_INFINITY, |r| r.compensation_efficiency)
+            .and_then(|r| r.window.compensation_efficiency.clone().ok())
+            .unwrap_or(f64::NEG_INFINITY)
     };
     let feasible: Vec<usize> = (0..candidates.len())
         .filter(|&i| candidates[i].feasible)

@@ -36,20 +36,26 @@ pub struct GearboxChoice {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
+/// JSON names say per motor or total (issue 8: `displacement_cm3` per motor sat next to a
+/// total HPU flow).
 pub struct MotorChoice {
     pub name: String,
     /// Motors on the gearbox input (each with the displacement below).
     pub count: u32,
     /// Torque of one motor, `τ_drum / (i_g count)` (eq 38), plus the acceleration of its inertia.
+    #[serde(rename = "torque_per_motor_nm")]
     pub torque_nm: f64,
     /// `D_min = 2π τ_m / (Δp_m η_hm)` (eq 40) and the catalogue size chosen.
+    #[serde(rename = "displacement_min_per_motor_cm3")]
     pub displacement_min_cm3: f64,
+    #[serde(rename = "displacement_per_motor_cm3")]
     pub displacement_cm3: f64,
     /// Pressure drop the chosen size needs for `τ_m`.
     pub working_pressure_bar: f64,
     pub speed_rpm: f64,
     pub speed_heave_rpm: f64,
     pub max_speed_rpm: f64,
+    #[serde(rename = "total_cost")]
     pub cost: f64,
 }
 
@@ -57,12 +63,17 @@ pub struct MotorChoice {
 pub struct ValveChoice {
     pub name: String,
     pub count: u32,
+    #[serde(rename = "nominal_flow_per_valve_l_min")]
     pub nominal_flow_l_min: f64,
     /// `Q_M = D n_M / (1000 η_vm)` (eq 41), for our duty and for the paper's heave-only duty.
+    #[serde(rename = "total_required_flow_l_min")]
     pub required_flow_l_min: f64,
+    #[serde(rename = "total_required_flow_heave_l_min")]
     pub required_flow_heave_l_min: f64,
     /// Flow of all valves at full stroke and the sizing valve drop.
+    #[serde(rename = "total_capacity_l_min")]
     pub capacity_l_min: f64,
+    #[serde(rename = "total_cost")]
     pub cost: f64,
 }
 
@@ -73,8 +84,11 @@ pub struct HpuChoice {
     /// `p_s ≥ Δp_motor + Δp_valve + margin` (paper §4.1.5).
     pub required_pressure_bar: f64,
     pub pressure_bar: f64,
+    #[serde(rename = "total_required_flow_l_min")]
     pub required_flow_l_min: f64,
+    #[serde(rename = "total_flow_l_min")]
     pub flow_l_min: f64,
+    #[serde(rename = "total_cost")]
     pub cost: f64,
 }
 

@@ -35,16 +35,20 @@ pub struct StaticDesign {
     /// Dead line tension at the crown (its upper end).
     pub dead_line_tension_n: f64,
     pub drum_torque_nm: f64,
-    /// Combined payload mass m_c and its submerged weight `m_c g − B`.
-    pub payload_mass_kg: f64,
+    /// Suspended mass m_c (payload + travelling block + its sheaves) and its submerged weight
+    /// `m_c g − B`.
+    pub suspended_mass_kg: f64,
     pub submerged_weight_n: f64,
     /// Worst sheave's Eytelwein limit and margin.
     pub slip_limit_n: f64,
     pub slip_margin: f64,
     pub sheave_slip: Vec<SheaveSlip>,
+    /// Sheave-to-wire diameter ratio against `slip.min_d_over_d`: advisory, not a requirement
+    /// of the study (the paper accepts its 525/22 = 23.9 as "≈ 24"), so a design that misses
+    /// it is shown as such and still passes.
     pub d_over_d: f64,
-    pub d_over_d_required: f64,
-    pub d_over_d_ok: bool,
+    pub d_over_d_advised: f64,
+    pub d_over_d_advice_met: bool,
     /// MBL / highest tension in the wire.
     pub wire_safety_factor: f64,
     pub wire_safety_factor_required: f64,
@@ -99,14 +103,14 @@ pub fn static_design(p: &Params, sheaves: u32) -> Result<StaticDesign> {
         lead_upper_tension_n: rig.upper_tension(0, w[0]),
         dead_line_tension_n: rig.upper_tension(n, w[n]),
         drum_torque_nm: rig.drum_radius * lead,
-        payload_mass_kg: rig.payload_mass,
+        suspended_mass_kg: rig.payload_mass,
         submerged_weight_n: rig.submerged_weight(),
         slip_limit_n: worst.slip_limit_n,
         slip_margin: worst.slip_margin,
         sheave_slip,
         d_over_d,
-        d_over_d_required: p.slip.min_d_over_d,
-        d_over_d_ok: d_over_d >= p.slip.min_d_over_d,
+        d_over_d_advised: p.slip.min_d_over_d,
+        d_over_d_advice_met: d_over_d >= p.slip.min_d_over_d,
         wire_safety_factor: safety,
         wire_safety_factor_required: p.wire.design_safety_factor,
         wire_safety_ok: safety >= p.wire.design_safety_factor,

@@ -184,6 +184,17 @@ impl Rig {
             .collect())
     }
 
+    /// Static upper-end tension of every section (`W_j + w_j/2`, SPEC §6a): the reference
+    /// of the slack criterion.
+    pub fn static_tensions(&self) -> Result<Vec<f64>> {
+        Ok(self
+            .static_spring_forces()?
+            .into_iter()
+            .enumerate()
+            .map(|(j, w)| self.upper_tension(j, w))
+            .collect())
+    }
+
     /// Tension of section j at its upper end (`W + w/2`) and lower end (`max(0, W − w/2)`).
     pub fn upper_tension(&self, j: usize, spring: f64) -> f64 {
         spring + self.half_weight[j]

@@ -4,7 +4,7 @@
 mod overlay;
 mod schema;
 
-pub use overlay::{from_toml_str, to_commented_toml};
+pub use overlay::{from_sources, from_toml_str, to_commented_toml};
 pub use schema::{KeyDoc, Rule, SCHEMA};
 
 use serde::{Deserialize, Serialize};
@@ -557,6 +557,22 @@ impl Default for Solver {
             output_interval_s: 0.01,
         }
     }
+}
+
+/// ` (line L, column C)` of a byte span in `text`, for parse errors; empty without a span.
+pub fn position(text: &str, span: Option<std::ops::Range<usize>>) -> String {
+    let Some(at) = span.map(|s| s.start.min(text.len())) else {
+        return String::new();
+    };
+    let before = &text.as_bytes()[..at];
+    let line = before.iter().filter(|b| **b == b'\n').count() + 1;
+    let column = at
+        - before
+            .iter()
+            .rposition(|b| *b == b'\n')
+            .map_or(0, |i| i + 1)
+        + 1;
+    format!(" (line {line}, column {column})")
 }
 
 impl Params {

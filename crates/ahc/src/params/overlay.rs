@@ -10,11 +10,47 @@ use toml::{Table, Value};
 /// Errors name the offending key: unknown keys (with the nearest known key), wrong TOML types,
 /// values outside the [`SCHEMA`] range, and cross-field conflicts ([`Params::validate`]).
 pub fn from_toml_str(text: &str) -> Result<Params> {
-    let user: Table = text
-        .parse()
-        .map_err(|e: toml::de::Error| Error::Syntax(e.to_string()))?;
+    from_sources(Some(text), &[])
+}
+
+/// The defaults overlaid with a config file's text, then with `KEY=VALUE` pairs (`--set`), in
+/// that order; the result checked like [`from_toml_str`]. A value is read as TOML (`2`, `true`,
+/// `"sdirk3"`), or as a bare string when it is not TOML (`solver.method=dopri5`).
+pub fn from_sources(file_text: Option<&str>, sets: &[(String, String)]) -> Result<Params> {
     let mut merged = default_table();
-    overlay(&mut merged, &user, "")?;
+    if let Some(text) = file_text {
+        let user: Table = text.parse().map_err(|e: toml::de::Error| Error::Syntax {
+            file: "config".into(),
+            message: e.message().to_string() + &super::position(text, e.span()),
+        })?;
+        overlay(&mut merged, &user, "")?;
+    }
+    for (key, value) in sets {
+        if !SCHEMA.iter().any(|d| d.key == key) {
+            return Err(Error::UnknownKey {
+                key: key.clone(),
+                suggestion: nearest_key(key),
+            });
+        }
+        let parsed = format!("v = {value}")
+            .parse::<Table>()
+            .ok()
+            .and_then(|mut t| t.remove("v"))
+            .unwrap_or_else(|| Value::String(value.clone()));
+        let mut user = Table::new();
+        let mut leaf = &mut user;
+        let mut parts: Vec<&str> = key.split('.').collect();
+        let last = parts.pop().unwrap_or_default();
+        for part in parts {
+            leaf = leaf
+                .entry(part)
+                .or_insert_with(|| Value::Table(Table::new()))
+                .as_table_mut()
+                .expect("just inserted a table");
+        }
+        leaf.insert(last.to_string(), parsed);
+        overlay(&mut merged, &user, "")?;
+    }
     for doc in SCHEMA {
         if let Some(v) = lookup(&merged, doc.key) {
             doc.rule.check(doc.key, v)?;
@@ -22,7 +58,10 @@ pub fn from_toml_str(text: &str) -> Result<Params> {
     }
     let params: Params = Value::Table(merged)
         .try_into()
-        .map_err(|e: toml::de::Error| Error::Syntax(e.to_string()))?;
+        .map_err(|e: toml::de::Error| Error::Schema {
+            file: "config".into(),
+            message: e.message().to_string(),
+        })?;
     params.validate()?;
     Ok(params)
 }
@@ -96,6 +135,10 @@ fn overlay(base: &mut Table, user: &Table, prefix: &str) -> Result<()> {
             }
             (slot, v) => {
                 return Err(Error::WrongType {
+                    allowed: SCHEMA
+                        .iter()
+                        .find(|d| d.key == path)
+                        .map_or_else(|| "a table".into(), |d| d.rule.allowed()),
                     key: path,
                     expected: slot.type_str().to_string(),
                     found: v.type_str().to_string(),
@@ -106,7 +149,9 @@ fn overlay(base: &mut Table, user: &Table, prefix: &str) -> Result<()> {
     Ok(())
 }
 
-/// The known key closest to `path` (edit distance on the dotted path and on the leaf name).
+/// The known key closest to `path`: edit distance on the dotted path, on the leaf name, and
+/// on the leaf against `section_leaf`, so that a key in the wrong table (`rig.payload_mas_kg`)
+/// still finds `payload.mass_kg`.
 fn nearest_key(path: &str) -> Option<String> {
     let leaf = path.rsplit('.').next().unwrap_or(path);
     let candidates = SCHEMA.iter().map(|d| d.key.to_string()).chain(
@@ -118,7 +163,9 @@ fn nearest_key(path: &str) -> Option<String> {
     candidates
         .map(|k| {
             let k_leaf = k.rsplit('.').next().unwrap_or(&k).to_string();
-            let d = strsim::levenshtein(path, &k).min(strsim::levenshtein(leaf, &k_leaf));
+            let d = strsim::levenshtein(path, &k)
+                .min(strsim::levenshtein(leaf, &k_leaf))
+                .min(strsim::levenshtein(leaf, &k.replace('.', "_")));
             (d, k)
         })
         .filter(|(d, k)| *d <= (k.len() / 3).max(2))
@@ -169,6 +216,39 @@ mod tests {
         let p = from_toml_str("[payload]\nmass_kg = 12000\n").unwrap();
         assert_eq!(p.payload.mass_kg, 12000.0);
         assert_eq!(p.payload.volume_m3, Params::default().payload.volume_m3);
+    }
+
+    /// Issue 8: a key in the wrong table still gets a suggestion; a wrong type names the range.
+    #[test]
+    fn wrong_table_and_wrong_type_are_explained() {
+        let e = from_toml_str("[rig]\npayload_mas_kg = 1.0\n").unwrap_err();
+        assert!(e.to_string().contains("payload.mass_kg"), "{e}");
+        let e = from_toml_str("[payload]\nmass_kg = \"heavy\"\n").unwrap_err();
+        assert!(e.to_string().contains("allowed: 0 < value"), "{e}");
+        let e = from_toml_str("[payload]\nmass_kg = \n").unwrap_err();
+        assert!(e.to_string().contains("line 2"), "{e}");
+    }
+
+    /// `--set` pairs overlay the file, are typed as TOML or else as strings, and name the key.
+    #[test]
+    fn set_pairs_override_the_file() {
+        let sets = |pairs: &[(&str, &str)]| -> Vec<(String, String)> {
+            pairs
+                .iter()
+                .map(|(k, v)| (k.to_string(), v.to_string()))
+                .collect()
+        };
+        let p = from_sources(
+            Some("[heave]\namplitude_m = 1.5\n"),
+            &sets(&[("heave.amplitude_m", "2"), ("solver.method", "dopri5")]),
+        )
+        .unwrap();
+        assert_eq!(p.heave.amplitude_m, 2.0);
+        assert_eq!(p.solver.method, super::super::Method::Dopri5);
+        let e = from_sources(None, &sets(&[("heave.amplitude", "2")])).unwrap_err();
+        assert!(e.to_string().contains("heave.amplitude_m"), "{e}");
+        let e = from_sources(None, &sets(&[("heave.amplitude_m", "-1")])).unwrap_err();
+        assert!(matches!(e, Error::InvalidParameter { .. }), "{e}");
     }
 
     #[test]

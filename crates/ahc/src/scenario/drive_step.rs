@@ -96,6 +96,9 @@ pub struct Summary {
     pub max_wire_force_n: f64,
     pub min_wire_force_n: f64,
     pub max_drum_torque_nm: f64,
+    /// What an open-loop run must not hide (issue 8): slack wire, load pressure at the relief
+    /// setting, cavitation.
+    pub flags: Vec<String>,
     pub solver: RunStats,
 }
 
@@ -143,6 +146,37 @@ fn summarize(
         crate::plant::DrumDrive::Hydraulic(d) => d.motor,
         _ => unreachable!("drive-step always builds the hydraulic plant"),
     };
+    let tensions = || {
+        rec.samples
+            .iter()
+            .flat_map(|s| s.wire_tension.iter().copied())
+    };
+    let dt_slack = rec
+        .samples
+        .iter()
+        .filter(|s| {
+            s.wire_tension.iter().any(|t| *t <= 0.0) || s.wire_force.iter().any(|w| *w <= 0.0)
+        })
+        .count() as f64
+        * dt;
+    let max_dp = max(&mut h().map(|s| (s.pressure_a - s.pressure_b).abs()));
+    let cavitation = h().filter(|s| s.cavitating).count() as f64 * dt;
+    let mut flags = Vec::new();
+    if dt_slack > 0.0 {
+        flags.push(format!("a wire section was slack for {dt_slack:.2} s"));
+    }
+    if max_dp >= motor.relief_pressure {
+        flags.push(format!(
+            "the load pressure reached {:.0} bar, at or above the relief setting {:.0} bar",
+            max_dp / 1e5,
+            motor.relief_pressure / 1e5
+        ));
+    }
+    if cavitation > 0.0 {
+        flags.push(format!(
+            "a motor chamber was in the cavitation zone for {cavitation:.2} s"
+        ));
+    }
     Summary {
         scenario: "drive-step",
         sheaves: plant.rig.reeving.sheaves as u32,
@@ -152,28 +186,22 @@ fn summarize(
         pressure_a_pa: Range::of(h().map(|s| s.pressure_a)),
         pressure_b_pa: Range::of(h().map(|s| s.pressure_b)),
         supply_pressure_pa: Range::of(h().map(|s| s.supply_pressure)),
-        max_pressure_difference_pa: max(&mut h().map(|s| (s.pressure_a - s.pressure_b).abs())),
+        max_pressure_difference_pa: max_dp,
         relief_pressure_pa: motor.relief_pressure,
         max_relief_flow_m3_s: max(&mut h().map(|s| s.relief_flow.abs())),
         min_pressure_pa: h()
             .map(|s| s.pressure_a.min(s.pressure_b))
             .fold(f64::INFINITY, f64::min),
         vapour_pressure_pa: motor.vapour_pressure,
-        cavitation_time_s: h().filter(|s| s.cavitating).count() as f64 * dt,
+        cavitation_time_s: cavitation,
         max_motor_speed_rad_s: max(&mut h().map(|s| s.motor_speed.abs())),
         max_valve_stroke: max(&mut h().map(|s| s.valve_stroke.abs())),
         max_hpu_flow_m3_s: max(&mut h().map(|s| s.hpu_flow)),
         max_hpu_power_w: max(&mut h().map(|s| s.hpu_power)),
-        max_wire_force_n: max(&mut rec
-            .samples
-            .iter()
-            .flat_map(|s| s.wire_force.iter().copied())),
-        min_wire_force_n: rec
-            .samples
-            .iter()
-            .flat_map(|s| s.wire_force.iter().copied())
-            .fold(f64::INFINITY, f64::min),
+        max_wire_force_n: max(&mut tensions()),
+        min_wire_force_n: tensions().fold(f64::INFINITY, f64::min),
         max_drum_torque_nm: max(&mut rec.samples.iter().map(|s| s.drum_torque.abs())),
+        flags,
         solver: rec.stats,
     }
 }

@@ -3,14 +3,14 @@
 
 use super::Recording;
 use super::closed_loop;
-use super::metrics::{Range, RunMetrics};
-use super::requirement::Requirement;
-use super::static_hold;
+use super::metrics::{Range, RunMetrics, Window, WindowMetrics, first_contact};
+use super::requirement::{self, Measured, Requirement, serialize_measured};
+use super::static_hold::{self, WireRequirements};
 use crate::Result;
 use crate::control::cascade::{Cascade, Gains};
 use crate::control::trajectory::Reference;
 use crate::params::{ControlMode, Params};
-use crate::plant::Plant;
+use crate::plant::{Plant, Sample};
 use crate::sim::RunStats;
 use serde::Serialize;
 
@@ -22,23 +22,31 @@ pub enum LoadCase {
     Landing,
 }
 
-/// Every SPEC §6 requirement of a run (LC-specific ones absent for the other case).
+/// Position band of the paper's Fig 16 (±1 cm): LC1 reports when the payload settles into it.
+pub const POSITION_BAND_M: f64 = 0.01;
+
+/// Every SPEC §6/§6a requirement of a run (LC-specific ones absent for the other case).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Requirements {
+    /// LC1: η ≥ the configured minimum.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub compensation_efficiency: Option<Requirement>,
+    /// LC2: from lowering start to first contact.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub lowering_time_s: Option<Requirement>,
+    /// LC2 soft landing: first-contact speed.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub landing_speed_m_s: Option<Requirement>,
+    /// LC2 soft landing, no impact spike: the seabed never pushes harder than the payload's
+    /// submerged weight.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub peak_seabed_force_n: Option<Requirement>,
-    /// Never slack: the smallest wire force stays above 0.
-    pub min_wire_force_n: Requirement,
-    /// Within MBL / safety factor.
-    pub max_wire_force_n: Requirement,
-    /// Eytelwein margin ≥ 1 at every sheave.
-    pub min_slip_margin: Requirement,
+    /// LC2 soft landing: one touchdown, no lift-off afterwards.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lift_offs: Option<Requirement>,
+    /// Never slack, within MBL / safety factor, no slip.
+    #[serde(flatten)]
+    pub wire: WireRequirements,
     /// Valves inside their stroke (1 = saturated).
     pub max_valve_stroke: Requirement,
     /// Load pressure below the relief setting.
@@ -49,42 +57,128 @@ pub struct Requirements {
 
 impl Requirements {
     /// Every requirement that applies, by name.
-    pub fn entries(&self) -> Vec<(&'static str, Requirement)> {
-        [
-            ("compensation_efficiency", self.compensation_efficiency),
-            ("lowering_time_s", self.lowering_time_s),
-            ("landing_speed_m_s", self.landing_speed_m_s),
-            ("peak_seabed_force_n", self.peak_seabed_force_n),
-            ("min_wire_force_n", Some(self.min_wire_force_n)),
-            ("max_wire_force_n", Some(self.max_wire_force_n)),
-            ("min_slip_margin", Some(self.min_slip_margin)),
-            ("max_valve_stroke", Some(self.max_valve_stroke)),
+    pub fn entries(&self) -> Vec<(&'static str, &Requirement)> {
+        let optional = [
+            ("compensation_efficiency", &self.compensation_efficiency),
+            ("lowering_time_s", &self.lowering_time_s),
+            ("landing_speed_m_s", &self.landing_speed_m_s),
+            ("peak_seabed_force_n", &self.peak_seabed_force_n),
+            ("lift_offs", &self.lift_offs),
+        ];
+        let mut all: Vec<_> = optional
+            .into_iter()
+            .filter_map(|(n, r)| r.as_ref().map(|r| (n, r)))
+            .collect();
+        all.extend(self.wire.entries());
+        all.extend([
+            ("max_valve_stroke", &self.max_valve_stroke),
             (
                 "max_pressure_difference_pa",
-                Some(self.max_pressure_difference_pa),
+                &self.max_pressure_difference_pa,
             ),
-            ("cavitation_time_s", Some(self.cavitation_time_s)),
-        ]
-        .into_iter()
-        .filter_map(|(n, r)| r.map(|r| (n, r)))
-        .collect()
+            ("cavitation_time_s", &self.cavitation_time_s),
+        ]);
+        all
     }
 
-    /// Names of the failed requirements with value and limit.
+    /// The failed requirements, each with value and limit or the reason.
     pub fn failures(&self) -> Vec<String> {
-        self.entries()
-            .into_iter()
-            .filter(|(_, r)| !r.pass)
-            .map(|(n, r)| format!("{n} = {:.4} (limit {:.4})", r.value, r.limit))
-            .collect()
+        requirement::failures(self.entries())
     }
 }
 
 /// The uncompensated reference of LC1 (drum held, same heave, same evaluation window).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Uncompensated {
-    pub payload_peak_to_peak_m: f64,
-    pub compensation_efficiency: f64,
+    pub payload_peak_to_peak_m: Measured,
+    pub compensation_efficiency: Measured,
+}
+
+impl Serialize for Uncompensated {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        serialize_measured(
+            s,
+            &[
+                ("payload_peak_to_peak_m", &self.payload_peak_to_peak_m),
+                ("compensation_efficiency", &self.compensation_efficiency),
+            ],
+        )
+    }
+}
+
+/// LC1's start: how far the payload strays before the evaluation window and when it settles
+/// into the ±1 cm band for good (issue 8: the start transient was nowhere reported).
+#[derive(Debug, Clone, PartialEq)]
+pub struct StartTransient {
+    /// Largest `|x − x_ref|` before the evaluation window (the whole run without one) [m].
+    pub start_deviation_m: Measured,
+    /// First time after which `|x − x_ref|` stays within ±1 cm to the end [s].
+    pub settling_time_s: Measured,
+}
+
+impl Serialize for StartTransient {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        serialize_measured(
+            s,
+            &[
+                ("start_deviation_m", &self.start_deviation_m),
+                ("settling_time_s", &self.settling_time_s),
+            ],
+        )
+    }
+}
+
+/// LC2's landing (SPEC §6, §6a), each absent with the reason when the payload never touched.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Landing {
+    /// From lowering start to first seabed contact [s].
+    pub lowering_time_s: Measured,
+    /// `|ẋ|` at first contact [m/s].
+    pub landing_speed_m_s: Measured,
+    /// Time of first contact [s].
+    pub touchdown_time_s: Measured,
+    /// Times the seabed force fell back to zero after first contact (0: one touchdown).
+    pub lift_offs: Measured,
+}
+
+impl Serialize for Landing {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        serialize_measured(
+            s,
+            &[
+                ("lowering_time_s", &self.lowering_time_s),
+                ("landing_speed_m_s", &self.landing_speed_m_s),
+                ("touchdown_time_s", &self.touchdown_time_s),
+                ("lift_offs", &self.lift_offs),
+            ],
+        )
+    }
+}
+
+impl Landing {
+    fn of(samples: &[Sample], lowering_start_s: f64, duration_s: f64) -> Landing {
+        let Some(contact) = first_contact(samples) else {
+            let why = format!("no seabed contact within the run ({duration_s:.1} s)");
+            return Landing {
+                lowering_time_s: Err(why.clone()),
+                landing_speed_m_s: Err(why.clone()),
+                touchdown_time_s: Err(why.clone()),
+                lift_offs: Err(why),
+            };
+        };
+        let after: Vec<bool> = samples
+            .iter()
+            .filter(|s| s.t >= contact.t)
+            .map(|s| s.seabed_force > 0.0)
+            .collect();
+        let lift_offs = after.windows(2).filter(|w| w[0] && !w[1]).count();
+        Landing {
+            lowering_time_s: Ok(contact.t - lowering_start_s),
+            landing_speed_m_s: Ok(contact.payload_velocity.abs()),
+            touchdown_time_s: Ok(contact.t),
+            lift_offs: Ok(lift_offs as f64),
+        }
+    }
 }
 
 /// SPEC §6 metrics of one load-case run (SI, units in the key names).
@@ -95,22 +189,21 @@ pub struct Summary {
     pub duration_s: f64,
     pub controller: &'static str,
     pub gains: Gains,
-    pub window_start_s: f64,
-    pub heave_peak_to_peak_m: f64,
-    pub payload_peak_to_peak_m: f64,
-    pub compensation_efficiency: f64,
+    /// LC1: the last 3 heave periods; LC2: from first contact + 2 periods (SPEC §6a).
+    #[serde(flatten)]
+    pub window: WindowMetrics,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub uncompensated: Option<Uncompensated>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub lowering_time_s: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub landing_speed_m_s: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub touchdown_time_s: Option<f64>,
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub start: Option<StartTransient>,
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub landing: Option<Landing>,
     pub peak_seabed_force_n: f64,
-    pub wire_force_n: Vec<Range>,
+    /// Upper-end tension of every section, section 0 = lead line at the drum (SPEC §6a).
+    pub wire_tension_n: Vec<Range>,
     pub max_wire_force_n: f64,
     pub min_wire_force_n: f64,
+    pub min_tension_ratio: f64,
     pub min_slip_margin: f64,
     pub max_drum_torque_nm: f64,
     pub max_pressure_pa: f64,
@@ -126,6 +219,22 @@ pub struct Summary {
 impl Summary {
     pub fn passed(&self) -> bool {
         self.requirements.failures().is_empty()
+    }
+
+    /// LC2's lowering time, when the payload touched down [s].
+    pub fn lowering_time(&self) -> Option<f64> {
+        self.landing.as_ref()?.lowering_time_s.clone().ok()
+    }
+
+    /// LC2's first-contact speed, when the payload touched down [m/s].
+    pub fn landing_speed(&self) -> Option<f64> {
+        self.landing.as_ref()?.landing_speed_m_s.clone().ok()
+    }
+
+    /// η of the evaluation window, 0 when it could not be computed (for objectives that need
+    /// a number; the summary itself keeps the reason).
+    pub fn efficiency_or_zero(&self) -> f64 {
+        self.window.compensation_efficiency.clone().unwrap_or(0.0)
     }
 }
 
@@ -165,10 +274,10 @@ pub fn run_with_reference(
         LoadCase::Landing => None,
     };
     let uncompensated = held.as_ref().map(|(_, s)| Uncompensated {
-        payload_peak_to_peak_m: s.payload_peak_to_peak_m,
-        compensation_efficiency: s.compensation_efficiency,
+        payload_peak_to_peak_m: s.window.payload_peak_to_peak_m.clone(),
+        compensation_efficiency: s.window.compensation_efficiency.clone(),
     });
-    let summary = summarize(p, &plant, &rec, case, &reference, duration_s, uncompensated);
+    let summary = summarize(p, &plant, &rec, case, &reference, duration_s, uncompensated)?;
     Ok((rec, summary, held))
 }
 
@@ -181,19 +290,25 @@ pub fn summarize(
     reference: &Reference,
     duration_s: f64,
     uncompensated: Option<Uncompensated>,
-) -> Summary {
+) -> Result<Summary> {
     let samples = &rec.samples;
-    let m = RunMetrics::of(samples, duration_s, plant.heave.period_s());
+    let window = match case {
+        LoadCase::Heave => Window::LastPeriods,
+        LoadCase::Landing => Window::AfterContact,
+    };
+    let m = RunMetrics::of(
+        samples,
+        duration_s,
+        plant.heave.period_s(),
+        window,
+        &plant.rig.static_tensions()?,
+    );
     let h = || samples.iter().filter_map(|s| s.hydraulic.as_ref());
     let dt = p.solver.output_interval_s;
-    let contact = samples.iter().find(|s| s.seabed_force > 0.0);
-    let start = reference.start_time();
-    let lowering_time = match (start, contact) {
-        (Some(t_start), Some(c)) => Some(c.t - t_start),
-        (Some(_), None) => Some(f64::INFINITY),
-        _ => None,
-    };
-    let landing_speed = start.map(|_| contact.map_or(f64::INFINITY, |c| c.payload_velocity.abs()));
+    let landing = reference
+        .start_time()
+        .map(|t0| Landing::of(samples, t0, duration_s));
+    let start = (case == LoadCase::Heave).then(|| start_transient(samples, &m.window));
     let max_stroke = h().map(|s| s.valve_stroke.abs()).fold(0.0, f64::max);
     let max_dp = h()
         .map(|s| (s.pressure_a - s.pressure_b).abs())
@@ -209,24 +324,32 @@ pub fn summarize(
     let submerged_weight = plant.rig.submerged_weight();
     let requirements = Requirements {
         compensation_efficiency: (case == LoadCase::Heave).then(|| {
-            Requirement::at_least(m.compensation_efficiency, lc.min_compensation_efficiency)
+            Requirement::at_least(
+                &m.window.compensation_efficiency,
+                lc.min_compensation_efficiency,
+            )
         }),
-        lowering_time_s: lowering_time.map(|t| Requirement::below(t, lc.max_lowering_time_s)),
-        landing_speed_m_s: landing_speed.map(|v| Requirement::at_most(v, lc.max_landing_speed_m_s)),
-        // No impact spike: the seabed never pushes harder than the payload's submerged weight.
+        lowering_time_s: landing
+            .as_ref()
+            .map(|l| Requirement::below(&l.lowering_time_s, lc.max_lowering_time_s)),
+        landing_speed_m_s: landing
+            .as_ref()
+            .map(|l| Requirement::at_most(&l.landing_speed_m_s, lc.max_landing_speed_m_s)),
         peak_seabed_force_n: (case == LoadCase::Landing)
             .then(|| Requirement::at_most(m.peak_seabed_force_n, submerged_weight)),
-        min_wire_force_n: Requirement::above(m.min_wire_force_n, 0.0),
-        max_wire_force_n: Requirement::at_most(
-            m.max_wire_force_n,
-            p.wire.min_breaking_load_n / p.wire.design_safety_factor,
-        ),
-        min_slip_margin: Requirement::at_least(m.min_slip_margin, 1.0),
-        max_valve_stroke: Requirement::below(max_stroke, 1.0),
-        max_pressure_difference_pa: Requirement::below(max_dp, p.motor.relief_pressure_bar * 1e5),
-        cavitation_time_s: Requirement::at_most(cavitation, 0.0),
+        lift_offs: landing.as_ref().map(|l| {
+            Requirement::at_most(&l.lift_offs, 0.0)
+                .explained("bounced: the payload lifted off the seabed after touchdown")
+        }),
+        wire: WireRequirements::check(p, &m),
+        max_valve_stroke: Requirement::below(max_stroke, 1.0)
+            .explained("saturated: the valves reached full stroke"),
+        max_pressure_difference_pa: Requirement::below(max_dp, p.motor.relief_pressure_bar * 1e5)
+            .explained("reached the relief setting"),
+        cavitation_time_s: Requirement::at_most(cavitation, 0.0)
+            .explained("a motor chamber entered the cavitation zone"),
     };
-    Summary {
+    Ok(Summary {
         scenario: case,
         sheaves: plant.rig.reeving.sheaves as u32,
         duration_s,
@@ -241,20 +364,17 @@ pub fn summarize(
         gains: Cascade::new(plant, &p.controller)
             .map(|c| c.gains)
             .unwrap_or_default(),
-        window_start_s: m.window_start_s,
-        heave_peak_to_peak_m: m.heave_peak_to_peak_m,
-        payload_peak_to_peak_m: m.payload_peak_to_peak_m,
-        compensation_efficiency: m.compensation_efficiency,
+        window: m.window,
         uncompensated,
-        lowering_time_s: lowering_time,
-        landing_speed_m_s: landing_speed,
-        touchdown_time_s: contact.map(|c| c.t),
+        start,
+        landing,
         peak_seabed_force_n: m.peak_seabed_force_n,
         max_wire_force_n: m.max_wire_force_n,
         min_wire_force_n: m.min_wire_force_n,
+        min_tension_ratio: m.min_tension_ratio,
         min_slip_margin: m.min_slip_margin,
         max_drum_torque_nm: m.max_drum_torque_nm,
-        wire_force_n: m.wire_force_n,
+        wire_tension_n: m.wire_tension_n,
         max_pressure_pa: h()
             .map(|s| s.pressure_a.max(s.pressure_b))
             .fold(0.0, f64::max),
@@ -264,5 +384,31 @@ pub fn summarize(
         speed_tracking_rms_rad_s: (tracking / samples.len().max(1) as f64).sqrt(),
         requirements,
         solver: rec.stats,
+    })
+}
+
+/// LC1's start transient from the recorded payload and reference.
+fn start_transient(samples: &[Sample], window: &WindowMetrics) -> StartTransient {
+    let error = |s: &Sample| (s.payload - s.control.map_or(0.0, |c| c.payload_ref)).abs();
+    let before = window.window_start_s.clone().unwrap_or(f64::INFINITY);
+    let start_deviation = samples
+        .iter()
+        .filter(|s| s.t < before)
+        .map(error)
+        .fold(0.0, f64::max);
+    let settling = match samples.iter().rposition(|s| error(s) > POSITION_BAND_M) {
+        None => samples
+            .first()
+            .map(|s| s.t)
+            .ok_or_else(|| "no samples".to_string()),
+        Some(i) if i + 1 < samples.len() => Ok(samples[i + 1].t),
+        Some(_) => Err(format!(
+            "the payload is outside the ±{:.0} mm band at the end of the run",
+            POSITION_BAND_M * 1e3
+        )),
+    };
+    StartTransient {
+        start_deviation_m: Ok(start_deviation),
+        settling_time_s: settling,
     }
 }

@@ -1,5 +1,7 @@
 //! SPEC §6 metrics, computed from recorded samples only (so they can be recomputed from the CSV).
 
+use super::requirement::{Measured, serialize_measured};
+use crate::plant::Sample;
 use serde::Serialize;
 
 /// Peak-to-peak of `values`.
@@ -12,18 +14,66 @@ pub fn peak_to_peak(values: impl IntoIterator<Item = f64>) -> f64 {
     if hi >= lo { hi - lo } else { 0.0 }
 }
 
-/// Start of the evaluation window: the last `periods` full heave periods of a run of
-/// `duration_s` (SPEC §6: last 3 periods after ≥ 3 of settling).
-pub fn window_start(duration_s: f64, period_s: f64, periods: f64) -> f64 {
-    (duration_s - periods * period_s).max(0.0)
+/// Heave periods evaluated at the end of a hold (SPEC §6: the last 3, after ≥ 3 of settling).
+pub const EVALUATION_PERIODS: f64 = 3.0;
+
+/// Heave periods after first seabed contact before the LC2 window opens (SPEC §6a).
+pub const LANDED_SETTLING_PERIODS: f64 = 2.0;
+
+/// Where the efficiency of a run is measured (SPEC §6, §6a).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Window {
+    /// The last 3 full heave periods, after at least 3 of settling (LC1, static-hold).
+    LastPeriods,
+    /// From first seabed contact plus 2 heave periods to the end, at least one full period
+    /// (LC2: the landed payload, never the descent).
+    AfterContact,
 }
 
-/// Compensation efficiency `η = 1 − pp(x)/pp(z)` (SPEC §6).
-pub fn compensation_efficiency(payload_pp: f64, heave_pp: f64) -> f64 {
+impl Window {
+    /// Start of the window in a run of `duration_s`, or why there is none.
+    pub fn start(&self, samples: &[Sample], duration_s: f64, period_s: f64) -> Measured {
+        match self {
+            Window::LastPeriods => {
+                let needed = 2.0 * EVALUATION_PERIODS * period_s;
+                if duration_s + 1e-9 < needed {
+                    return Err(format!(
+                        "the run ({duration_s:.1} s) is shorter than {:.0} heave periods \
+                         ({needed:.1} s): 3 to settle and 3 to evaluate",
+                        2.0 * EVALUATION_PERIODS
+                    ));
+                }
+                Ok(duration_s - EVALUATION_PERIODS * period_s)
+            }
+            Window::AfterContact => {
+                let contact = first_contact(samples).ok_or_else(|| {
+                    format!("no seabed contact within the run ({duration_s:.1} s)")
+                })?;
+                let start = contact.t + LANDED_SETTLING_PERIODS * period_s;
+                if duration_s - start + 1e-9 < period_s {
+                    return Err(format!(
+                        "less than one heave period ({period_s:.1} s) between first contact \
+                         + {LANDED_SETTLING_PERIODS:.0} periods ({start:.1} s) and the end of the \
+                         run ({duration_s:.1} s)"
+                    ));
+                }
+                Ok(start)
+            }
+        }
+    }
+}
+
+/// The first sample in seabed contact.
+pub fn first_contact(samples: &[Sample]) -> Option<&Sample> {
+    samples.iter().find(|s| s.seabed_force > 0.0)
+}
+
+/// Compensation efficiency `η = 1 − pp(x)/pp(z)` (SPEC §6); undefined without heave.
+pub fn compensation_efficiency(payload_pp: f64, heave_pp: f64) -> Measured {
     if heave_pp > 0.0 {
-        1.0 - payload_pp / heave_pp
+        Ok(1.0 - payload_pp / heave_pp)
     } else {
-        0.0
+        Err("no heave in the window (peak-to-peak 0 m): nothing to compensate".into())
     }
 }
 
@@ -59,50 +109,114 @@ impl Range {
     }
 }
 
-/// The metrics every run shares: heave and payload motion over the evaluation window (the
-/// last `EVALUATION_PERIODS` heave periods, SPEC §6), and the wire, slip, drum-torque and seabed
-/// extremes over the whole run.
+/// Heave and payload motion over the evaluation window, and the efficiency from them; each
+/// absent, with the reason, when the run has no window (SPEC §6a). Written flat into a summary.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WindowMetrics {
+    pub window_start_s: Measured,
+    pub heave_peak_to_peak_m: Measured,
+    pub payload_peak_to_peak_m: Measured,
+    pub compensation_efficiency: Measured,
+}
+
+impl WindowMetrics {
+    /// η, when it could be computed.
+    pub fn efficiency(&self) -> Option<f64> {
+        self.compensation_efficiency.clone().ok()
+    }
+    /// Payload peak-to-peak in the window, when there is one [m].
+    pub fn payload_pp(&self) -> Option<f64> {
+        self.payload_peak_to_peak_m.clone().ok()
+    }
+    /// Heave peak-to-peak in the window, when there is one [m].
+    pub fn heave_pp(&self) -> Option<f64> {
+        self.heave_peak_to_peak_m.clone().ok()
+    }
+}
+
+impl Serialize for WindowMetrics {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        serialize_measured(
+            s,
+            &[
+                ("window_start_s", &self.window_start_s),
+                ("heave_peak_to_peak_m", &self.heave_peak_to_peak_m),
+                ("payload_peak_to_peak_m", &self.payload_peak_to_peak_m),
+                ("compensation_efficiency", &self.compensation_efficiency),
+            ],
+        )
+    }
+}
+
+/// The metrics every run shares: heave and payload motion over the evaluation window, and the
+/// wire, slip, drum-torque and seabed extremes over the whole run. Wire forces are the
+/// tensions at the sections' upper ends, the largest along each (SPEC §6a).
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunMetrics {
-    pub window_start_s: f64,
-    pub heave_peak_to_peak_m: f64,
-    pub payload_peak_to_peak_m: f64,
-    pub compensation_efficiency: f64,
-    /// Spring force of every section, section 0 = lead line at the drum.
-    pub wire_force_n: Vec<Range>,
+    pub window: WindowMetrics,
+    /// Upper-end tension of every section, section 0 = lead line at the drum.
+    pub wire_tension_n: Vec<Range>,
     pub max_wire_force_n: f64,
     pub min_wire_force_n: f64,
+    /// Smallest tension over its static value, over every section and the whole run (SPEC
+    /// §6a: never slack means ≥ 10 %).
+    pub min_tension_ratio: f64,
     pub min_slip_margin: f64,
     pub max_drum_torque_nm: f64,
     pub peak_seabed_force_n: f64,
 }
 
-/// Heave periods evaluated at the end of a run (SPEC §6).
-pub const EVALUATION_PERIODS: f64 = 3.0;
-
 impl RunMetrics {
-    /// From the samples alone, as a reader of `timeseries.csv` would compute them.
-    pub fn of(samples: &[crate::plant::Sample], duration_s: f64, heave_period_s: f64) -> Self {
-        let t0 = window_start(duration_s, heave_period_s, EVALUATION_PERIODS);
-        let window = || samples.iter().filter(move |s| s.t >= t0 - 1e-9);
-        let heave_pp = peak_to_peak(window().map(|s| s.heave));
-        let payload_pp = peak_to_peak(window().map(|s| s.payload));
-        let sections = samples.first().map_or(0, |s| s.wire_force.len());
-        let wire_force_n: Vec<Range> = (0..sections)
-            .map(|j| Range::of(samples.iter().map(|s| s.wire_force[j])))
+    /// From the samples alone, as a reader of `timeseries.csv` would compute them;
+    /// `static_tension_n` is the static upper-end tension of every section.
+    pub fn of(
+        samples: &[Sample],
+        duration_s: f64,
+        heave_period_s: f64,
+        window: Window,
+        static_tension_n: &[f64],
+    ) -> Self {
+        let t0 = window.start(samples, duration_s, heave_period_s);
+        let pp = |f: fn(&Sample) -> f64| -> Measured {
+            let t0 = t0.clone()?;
+            Ok(peak_to_peak(
+                samples.iter().filter(|s| s.t >= t0 - 1e-9).map(f),
+            ))
+        };
+        let heave_pp = pp(|s| s.heave);
+        let payload_pp = pp(|s| s.payload);
+        let efficiency = match (&payload_pp, &heave_pp) {
+            (Ok(x), Ok(z)) => compensation_efficiency(*x, *z),
+            (Err(e), _) | (_, Err(e)) => Err(e.clone()),
+        };
+        let sections = samples.first().map_or(0, |s| s.wire_tension.len());
+        let wire_tension_n: Vec<Range> = (0..sections)
+            .map(|j| Range::of(samples.iter().map(|s| s.wire_tension[j])))
             .collect();
+        let min_tension_ratio = wire_tension_n
+            .iter()
+            .zip(static_tension_n)
+            .map(|(r, t)| if *t > 0.0 { r.min / t } else { 1.0 })
+            .fold(f64::INFINITY, f64::min);
         let max = |it: &mut dyn Iterator<Item = f64>| it.fold(0.0, f64::max);
         RunMetrics {
-            window_start_s: t0,
-            heave_peak_to_peak_m: heave_pp,
-            payload_peak_to_peak_m: payload_pp,
-            compensation_efficiency: compensation_efficiency(payload_pp, heave_pp),
-            max_wire_force_n: max(&mut wire_force_n.iter().map(|r| r.max)),
-            min_wire_force_n: wire_force_n
+            window: WindowMetrics {
+                window_start_s: t0,
+                heave_peak_to_peak_m: heave_pp,
+                payload_peak_to_peak_m: payload_pp,
+                compensation_efficiency: efficiency,
+            },
+            max_wire_force_n: max(&mut wire_tension_n.iter().map(|r| r.max)),
+            min_wire_force_n: wire_tension_n
                 .iter()
                 .map(|r| r.min)
                 .fold(f64::INFINITY, f64::min),
-            wire_force_n,
+            min_tension_ratio: if min_tension_ratio.is_finite() {
+                min_tension_ratio
+            } else {
+                1.0
+            },
+            wire_tension_n,
             min_slip_margin: samples
                 .iter()
                 .map(|s| s.slip_margin)
@@ -119,9 +233,13 @@ mod tests {
 
     #[test]
     fn efficiency_of_a_perfect_and_a_useless_compensator() {
-        assert_eq!(compensation_efficiency(0.0, 2.0), 1.0);
-        assert_eq!(compensation_efficiency(2.0, 2.0), 0.0);
+        assert_eq!(compensation_efficiency(0.0, 2.0), Ok(1.0));
+        assert_eq!(compensation_efficiency(2.0, 2.0), Ok(0.0));
+        assert!(compensation_efficiency(0.0, 0.0).is_err());
         assert_eq!(peak_to_peak([1.0, -1.5, 0.3]), 2.5);
-        assert_eq!(window_start(100.0, 10.0, 3.0), 70.0);
+        assert_eq!(Window::LastPeriods.start(&[], 100.0, 10.0,), Ok(70.0));
+        // Issue 8: a 5 s run has no 3 settled periods of a 10 s heave.
+        assert!(Window::LastPeriods.start(&[], 5.0, 10.0).is_err());
+        assert!(Window::AfterContact.start(&[], 40.0, 10.0).is_err());
     }
 }

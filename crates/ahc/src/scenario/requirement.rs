@@ -1,41 +1,160 @@
-//! A requirement as DESIGN.md writes it: `{"limit", "value", "pass"}`.
+//! A requirement as DESIGN.md writes it: `{"limit", "value", "pass"}`, with a `reason` when the
+//! metric could not be computed (SPEC §6a: then `value` is `null` and the requirement fails) or
+//! when a bare comparison would mislead (a saturated valve "equals" its limit of 100 %).
 
 use serde::Serialize;
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+/// A metric's value, or the reason it cannot be computed (SPEC §6a: no contact, window too
+/// short). Summaries write the value or `null`, and the reason next to it.
+pub type Measured = Result<f64, String>;
+
+/// A plain value or a [`Measured`] one, for the requirement constructors.
+pub trait IntoMeasured {
+    fn measured(self) -> Measured;
+}
+impl IntoMeasured for f64 {
+    fn measured(self) -> Measured {
+        Ok(self)
+    }
+}
+impl IntoMeasured for Measured {
+    fn measured(self) -> Measured {
+        self
+    }
+}
+impl IntoMeasured for &Measured {
+    fn measured(self) -> Measured {
+        self.clone()
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Requirement {
     pub limit: f64,
-    pub value: f64,
+    pub value: Option<f64>,
     pub pass: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reason: Option<String>,
 }
 
 impl Requirement {
-    pub fn at_most(value: f64, limit: f64) -> Self {
-        Requirement {
-            limit,
-            value,
-            pass: value <= limit,
+    fn check(value: impl IntoMeasured, limit: f64, ok: impl Fn(f64, f64) -> bool) -> Self {
+        match value.measured() {
+            Ok(v) if v.is_finite() => Requirement {
+                limit,
+                value: Some(v),
+                pass: ok(v, limit),
+                reason: None,
+            },
+            Ok(v) => Requirement::absent(limit, format!("the metric is not finite ({v})")),
+            Err(reason) => Requirement::absent(limit, reason),
         }
     }
-    pub fn below(value: f64, limit: f64) -> Self {
+
+    /// A requirement on a metric that could not be computed: it fails, and says why.
+    pub fn absent(limit: f64, reason: impl Into<String>) -> Self {
         Requirement {
             limit,
-            value,
-            pass: value < limit,
+            value: None,
+            pass: false,
+            reason: Some(reason.into()),
         }
     }
-    pub fn at_least(value: f64, limit: f64) -> Self {
-        Requirement {
-            limit,
-            value,
-            pass: value >= limit,
+
+    /// `value ≤ limit`.
+    pub fn at_most(value: impl IntoMeasured, limit: f64) -> Self {
+        Self::check(value, limit, |v, l| v <= l)
+    }
+    /// `value < limit`.
+    pub fn below(value: impl IntoMeasured, limit: f64) -> Self {
+        Self::check(value, limit, |v, l| v < l)
+    }
+    /// `value ≥ limit`.
+    pub fn at_least(value: impl IntoMeasured, limit: f64) -> Self {
+        Self::check(value, limit, |v, l| v >= l)
+    }
+    /// `value > limit`.
+    pub fn above(value: impl IntoMeasured, limit: f64) -> Self {
+        Self::check(value, limit, |v, l| v > l)
+    }
+
+    /// Attach `reason` when the requirement fails (e.g. "saturated" for a valve at full stroke,
+    /// which a comparison `1.0000 < 1.0000` does not make obvious).
+    pub fn explained(mut self, reason: impl Into<String>) -> Self {
+        if !self.pass && self.reason.is_none() {
+            self.reason = Some(reason.into());
+        }
+        self
+    }
+
+    /// One line for a failure list: `name = value (limit L)` or `name: reason`.
+    pub fn failure_text(&self, name: &str) -> String {
+        match (&self.reason, self.value) {
+            (Some(r), Some(v)) => format!("{name} {r} (value {v:.4}, limit {:.4})", self.limit),
+            (Some(r), None) => format!("{name}: not computed ({r})"),
+            (None, v) => format!(
+                "{name} = {:.4} (limit {:.4})",
+                v.unwrap_or(f64::NAN),
+                self.limit
+            ),
         }
     }
-    pub fn above(value: f64, limit: f64) -> Self {
-        Requirement {
-            limit,
-            value,
-            pass: value > limit,
+}
+
+/// Write `(key, metric)` pairs as map entries: `key: value`, or `key: null` and
+/// `key_reason: "…"` next to it (SPEC §6a). A non-finite value is written as `null` with a
+/// reason too, so no output ever holds a bare `null`, `inf` or `NaN`.
+pub fn serialize_measured<S: serde::Serializer>(
+    serializer: S,
+    entries: &[(&str, &Measured)],
+) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeMap;
+    let mut map = serializer.serialize_map(None)?;
+    for (key, m) in entries {
+        match m {
+            Ok(v) if v.is_finite() => map.serialize_entry(key, v)?,
+            Ok(v) => {
+                map.serialize_entry(key, &None::<f64>)?;
+                map.serialize_entry(&format!("{key}_reason"), &format!("not finite ({v})"))?;
+            }
+            Err(reason) => {
+                map.serialize_entry(key, &None::<f64>)?;
+                map.serialize_entry(&format!("{key}_reason"), reason)?;
+            }
         }
+    }
+    map.end()
+}
+
+/// Names of the failed requirements of `entries`, each as [`Requirement::failure_text`].
+pub fn failures<'a>(entries: impl IntoIterator<Item = (&'a str, &'a Requirement)>) -> Vec<String> {
+    entries
+        .into_iter()
+        .filter(|(_, r)| !r.pass)
+        .map(|(n, r)| r.failure_text(n))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// SPEC §6a: a metric that cannot be computed fails its requirement and says why; a
+    /// non-finite value is never written as a number.
+    #[test]
+    fn absent_and_non_finite_metrics_fail_with_a_reason() {
+        let r = Requirement::below(Err("no seabed contact".to_string()), 10.0);
+        assert!(!r.pass && r.value.is_none());
+        assert_eq!(r.reason.as_deref(), Some("no seabed contact"));
+        let r = Requirement::at_most(f64::INFINITY, 1.0);
+        assert!(!r.pass && r.value.is_none() && r.reason.is_some());
+        let r = Requirement::at_least(0.99, 0.95);
+        assert!(r.pass && r.reason.is_none());
+        assert!(
+            Requirement::below(1.0, 1.0)
+                .explained("saturated")
+                .failure_text("max_valve_stroke")
+                .contains("saturated")
+        );
     }
 }

@@ -1,6 +1,7 @@
 //! `static-hold`: drum held, rig heaving (SPEC §6 "uncompensated reference").
 
-use super::metrics::{Range, RunMetrics};
+use super::metrics::{Range, RunMetrics, Window, WindowMetrics};
+use super::requirement::{self, Requirement};
 use super::{Recording, simulate};
 use crate::Result;
 use crate::params::Params;
@@ -8,25 +9,68 @@ use crate::plant::{DrumDrive, Plant};
 use crate::sim::RunStats;
 use serde::Serialize;
 
+/// Smallest tension as a share of its static value that still counts as "not slack" (SPEC
+/// §6a, the slack-sling criterion of offshore lifting standards).
+pub const MIN_TENSION_RATIO: f64 = 0.1;
+
+/// The wire requirements every run has (SPEC §6, §6a).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct WireRequirements {
+    /// Never slack: every upper-end tension stays ≥ 10 % of its static value.
+    pub min_tension_ratio: Requirement,
+    /// Largest tension within MBL / safety factor.
+    pub max_wire_force_n: Requirement,
+    /// Eytelwein margin ≥ 1 at every sheave.
+    pub min_slip_margin: Requirement,
+}
+
+impl WireRequirements {
+    pub fn check(p: &Params, m: &RunMetrics) -> Self {
+        WireRequirements {
+            min_tension_ratio: Requirement::at_least(m.min_tension_ratio, MIN_TENSION_RATIO),
+            max_wire_force_n: Requirement::at_most(
+                m.max_wire_force_n,
+                p.wire.min_breaking_load_n / p.wire.design_safety_factor,
+            ),
+            min_slip_margin: Requirement::at_least(m.min_slip_margin, 1.0),
+        }
+    }
+
+    /// Every requirement by name.
+    pub fn entries(&self) -> [(&'static str, &Requirement); 3] {
+        [
+            ("min_tension_ratio", &self.min_tension_ratio),
+            ("max_wire_force_n", &self.max_wire_force_n),
+            ("min_slip_margin", &self.min_slip_margin),
+        ]
+    }
+
+    /// The failed ones, each with value and limit or the reason.
+    pub fn failures(&self) -> Vec<String> {
+        requirement::failures(self.entries())
+    }
+}
+
 /// Metrics of an uncompensated run.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
     pub scenario: &'static str,
     pub sheaves: u32,
     pub duration_s: f64,
-    /// Evaluation window start (last 3 heave periods).
-    pub window_start_s: f64,
-    pub heave_peak_to_peak_m: f64,
-    pub payload_peak_to_peak_m: f64,
-    pub compensation_efficiency: f64,
-    /// Spring force of every section over the whole run, section 0 = lead line at the drum.
-    pub wire_force_n: Vec<Range>,
+    /// Evaluation window (last 3 heave periods) and the motion in it.
+    #[serde(flatten)]
+    pub window: WindowMetrics,
+    /// Upper-end tension of every section over the whole run, section 0 = lead line at the drum.
+    pub wire_tension_n: Vec<Range>,
     pub max_wire_force_n: f64,
     pub min_wire_force_n: f64,
+    /// Smallest tension over its static value (SPEC §6a).
+    pub min_tension_ratio: f64,
     pub max_drum_torque_nm: f64,
     pub max_seabed_force_n: f64,
     /// Smallest Eytelwein margin seen (≥ 1: no slip anywhere).
     pub min_slip_margin: f64,
+    pub requirements: WireRequirements,
     pub solver: RunStats,
 }
 
@@ -34,27 +78,32 @@ pub struct Summary {
 pub fn run(p: &Params, sheaves: u32, duration_s: f64) -> Result<(Recording, Summary)> {
     let plant = Plant::new(p, sheaves, DrumDrive::Held)?;
     let rec = simulate(&plant, &plant.initial_state(), &p.solver, duration_s)?;
-    let summary = summarize(&plant, &rec, duration_s);
+    let summary = summarize(p, &plant, &rec, duration_s)?;
     Ok((rec, summary))
 }
 
 /// Metrics of a recorded run (only from the samples, as a CSV reader would compute them).
-pub fn summarize(plant: &Plant, rec: &Recording, duration_s: f64) -> Summary {
-    let m = RunMetrics::of(&rec.samples, duration_s, plant.heave.period_s());
-    Summary {
+pub fn summarize(p: &Params, plant: &Plant, rec: &Recording, duration_s: f64) -> Result<Summary> {
+    let m = RunMetrics::of(
+        &rec.samples,
+        duration_s,
+        plant.heave.period_s(),
+        Window::LastPeriods,
+        &plant.rig.static_tensions()?,
+    );
+    Ok(Summary {
         scenario: "static-hold",
         sheaves: plant.rig.reeving.sheaves as u32,
         duration_s,
-        window_start_s: m.window_start_s,
-        heave_peak_to_peak_m: m.heave_peak_to_peak_m,
-        payload_peak_to_peak_m: m.payload_peak_to_peak_m,
-        compensation_efficiency: m.compensation_efficiency,
-        wire_force_n: m.wire_force_n,
+        requirements: WireRequirements::check(p, &m),
+        window: m.window,
+        wire_tension_n: m.wire_tension_n,
         max_wire_force_n: m.max_wire_force_n,
         min_wire_force_n: m.min_wire_force_n,
+        min_tension_ratio: m.min_tension_ratio,
         max_drum_torque_nm: m.max_drum_torque_nm,
         max_seabed_force_n: m.peak_seabed_force_n,
         min_slip_margin: m.min_slip_margin,
         solver: rec.stats,
-    }
+    })
 }

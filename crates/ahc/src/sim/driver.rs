@@ -75,11 +75,8 @@ pub fn run(
         solver: stepper.stats(),
         simulated_time_s: simulated,
         wall_time_s: wall,
-        real_time_factor: if wall > 0.0 {
-            simulated / wall
-        } else {
-            f64::INFINITY
-        },
+        // A clock tick (1 ns) at least, so a tiny run reports a large but finite factor.
+        real_time_factor: simulated / wall.max(1e-9),
     })
 }
 

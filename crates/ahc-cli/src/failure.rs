@@ -1,0 +1,141 @@
+//! How a command fails: the exit codes of the CLI contract (docs/outputs.md) and the
+//! `{"error": {...}}` document `--json` prints on stdout instead of the result.
+//!
+//! 0 ok, 1 a requirement failed (the run worked; also when no candidate of a sweep passes or
+//! nothing is sizable), 2 bad input (config, flags, catalogue, an unwritable `--out`), 3 the
+//! solver failed (with the time and the reason).
+
+use serde_json::{Value, json};
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// The run worked but a requirement failed (exit code 1); its result was already printed.
+#[derive(Debug)]
+pub struct RequirementFailed(pub String);
+
+impl std::fmt::Display for RequirementFailed {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "requirement failed: {}", self.0)
+    }
+}
+
+impl std::error::Error for RequirementFailed {}
+
+/// Bad flags or files (exit code 2): what the user must change.
+#[derive(Debug)]
+pub struct BadInput {
+    pub message: String,
+    pub key: Option<String>,
+    pub value: Option<String>,
+    pub allowed: Option<String>,
+}
+
+impl BadInput {
+    /// A flag or path with a value outside what it allows.
+    pub fn value(key: &str, value: impl std::fmt::Display, allowed: impl Into<String>) -> Self {
+        let allowed = allowed.into();
+        BadInput {
+            message: format!("invalid value for `{key}`: {value} (allowed: {allowed})"),
+            key: Some(key.to_string()),
+            value: Some(value.to_string()),
+            allowed: Some(allowed),
+        }
+    }
+
+    /// A message with no single key (a file that cannot be read, …).
+    pub fn message(message: impl Into<String>) -> Self {
+        BadInput {
+            message: message.into(),
+            key: None,
+            value: None,
+            allowed: None,
+        }
+    }
+}
+
+impl std::fmt::Display for BadInput {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for BadInput {}
+
+/// The exit code of a failed command.
+pub fn exit_code(e: &anyhow::Error) -> u8 {
+    if let Some(err) = e.downcast_ref::<ahc::Error>() {
+        return match err {
+            ahc::Error::SolverFailed { .. } => 3,
+            _ => 2,
+        };
+    }
+    if e.downcast_ref::<BadInput>().is_some() {
+        return 2;
+    }
+    1
+}
+
+/// `{"error": {kind, message, …}}` with the fields a script needs: key, value and allowed range
+/// for bad input; time and reason for a solver failure.
+pub fn error_json(e: &anyhow::Error) -> Value {
+    let message = format!("{e:#}");
+    let detail = match e.downcast_ref::<ahc::Error>() {
+        Some(ahc::Error::InvalidParameter {
+            key,
+            value,
+            allowed,
+        }) => json!({ "kind": "bad_input", "key": key, "value": value, "allowed": allowed }),
+        Some(ahc::Error::UnknownKey { key, suggestion }) => {
+            json!({ "kind": "bad_input", "key": key, "suggestion": suggestion.clone().unwrap_or_default() })
+        }
+        Some(ahc::Error::WrongType {
+            key,
+            expected,
+            found,
+            allowed,
+        }) => {
+            json!({ "kind": "bad_input", "key": key, "value": found, "expected": expected, "allowed": allowed })
+        }
+        Some(ahc::Error::Syntax { file, .. } | ahc::Error::Schema { file, .. }) => {
+            json!({ "kind": "bad_input", "file": file })
+        }
+        Some(ahc::Error::SolverFailed { t, reason }) => {
+            json!({ "kind": "solver_failed", "t": t, "reason": reason })
+        }
+        None => match e.downcast_ref::<BadInput>() {
+            Some(b) => {
+                let mut v = json!({ "kind": "bad_input" });
+                for (k, f) in [
+                    ("key", &b.key),
+                    ("value", &b.value),
+                    ("allowed", &b.allowed),
+                ] {
+                    if let Some(f) = f {
+                        v[k] = json!(f);
+                    }
+                }
+                v
+            }
+            None => json!({ "kind": "failed" }),
+        },
+    };
+    let mut detail = detail;
+    detail["message"] = json!(message);
+    detail["exit_code"] = json!(exit_code(e));
+    json!({ "error": detail })
+}
+
+/// Whether the command printed its JSON document already (then a failure prints no second one).
+static PRINTED: AtomicBool = AtomicBool::new(false);
+
+/// Print the command's one JSON document on stdout, after checking it holds no bare `null`.
+pub fn print_json(value: &impl serde::Serialize) -> anyhow::Result<()> {
+    let v = crate::output::checked_json(value)?;
+    println!("{}", serde_json::to_string_pretty(&v)?);
+    PRINTED.store(true, Ordering::SeqCst);
+    Ok(())
+}
+
+/// True once [`print_json`] ran.
+pub fn printed() -> bool {
+    PRINTED.load(Ordering::SeqCst)
+}

@@ -1,0 +1,35 @@
+//! `manifest.json` of a run directory (DESIGN, "Outputs"): what made these files — the ahc
+//! version, the command line, the resolved config (every key, after `--config` and `--set`),
+//! the catalogue entries used, the seeds; [`super::RunDir::commit`] adds the output hashes.
+
+use crate::cli::Common;
+use ahc::params::Params;
+use serde_json::{Value, json};
+
+/// The manifest of a run of `command` on `params`; `catalogue_used` names the catalogue entries
+/// the run used (a sizing, the candidates' sizings), `null`-free.
+pub fn manifest(command: &str, common: &Common, params: &Params, catalogue_used: Value) -> Value {
+    json!({
+        "ahc_version": env!("CARGO_PKG_VERSION"),
+        "command": command,
+        "command_line": std::env::args().collect::<Vec<_>>(),
+        "config_file": common.config.as_ref().map_or("(embedded default)".into(), |p| p.display().to_string()),
+        "set": common.set,
+        "config": params,
+        "catalogue": {
+            "source": common.catalog.as_ref().map_or("(embedded)".into(), |p| p.display().to_string()),
+            "used": catalogue_used,
+        },
+        "seeds": { "sensors.seed": params.sensors.seed },
+    })
+}
+
+/// The catalogue entries a sized drive uses, by list.
+pub fn sizing_entries(s: &ahc::design::sizing::HydraulicSizing) -> Value {
+    json!({
+        "gearbox": s.gearbox.name,
+        "motor": { "name": s.motor.name, "count": s.motor.count },
+        "valve": { "name": s.valves.name, "count": s.valves.count },
+        "hpu": { "name": s.hpu.name, "count": s.hpu.count },
+    })
+}

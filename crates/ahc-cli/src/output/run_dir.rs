@@ -1,0 +1,179 @@
+//! A run directory is written whole or not at all, and never mixes two runs (DESIGN,
+//! "Outputs"): every file goes into a private temporary directory beside the target, which is
+//! renamed into place at the end with its `manifest.json`. A killed run leaves only its
+//! temporary directory, which the next run into the same place removes.
+
+use crate::BadInput;
+use anyhow::{Context, Result};
+use serde_json::{Value, json};
+use sha2::{Digest, Sha256};
+use std::path::{Path, PathBuf};
+
+/// Files that mark a directory as an earlier run's output, which a new run may replace.
+const RUN_MARKERS: [&str; 4] = [
+    "manifest.json",
+    "summary.json",
+    "report.html",
+    "optimize.json",
+];
+
+/// The private directory of one run and where it goes when it is done.
+pub struct RunDir {
+    target: PathBuf,
+    tmp: PathBuf,
+    committed: bool,
+}
+
+fn unique_suffix() -> String {
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.subsec_nanos());
+    format!("{}-{nanos}", std::process::id())
+}
+
+/// Whether process `pid` still runs (Linux `/proc`; elsewhere assume it does).
+fn alive(pid: u32) -> bool {
+    !Path::new("/proc").exists() || Path::new(&format!("/proc/{pid}")).exists()
+}
+
+impl RunDir {
+    /// Check, before any work, that `target` can become this run's directory (exit 2 naming the
+    /// path otherwise): a new path, an empty directory, or an earlier run's output. Creates the
+    /// private directory it will be written in.
+    pub fn prepare(target: &Path) -> Result<RunDir> {
+        let shown = target.display();
+        let bad = |why: String| BadInput::value("--out", shown.to_string(), why);
+        if target.exists() {
+            if !target.is_dir() {
+                return Err(bad("a directory; this path exists and is not one".into()).into());
+            }
+            let entries: Vec<_> = std::fs::read_dir(target)
+                .map_err(|e| bad(format!("a readable directory ({e})")))?
+                .filter_map(|e| e.ok())
+                .collect();
+            let is_run = RUN_MARKERS.iter().any(|m| target.join(m).exists());
+            if !entries.is_empty() && !is_run {
+                return Err(bad(
+                    "a new or empty directory, or an earlier ahc run's; this one holds other \
+                     files, which a run would replace"
+                        .into(),
+                )
+                .into());
+            }
+        }
+        let name = target
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .filter(|n| n != "." && n != "..")
+            .ok_or_else(|| bad("a path that ends in a directory name".into()))?;
+        let parent = match target.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        std::fs::create_dir_all(&parent)
+            .map_err(|e| bad(format!("a writable place ({}: {e})", parent.display())))?;
+        remove_stale(&parent, &name);
+        let tmp = parent.join(format!(".{name}.tmp-{}", unique_suffix()));
+        std::fs::create_dir(&tmp)
+            .map_err(|e| bad(format!("a writable place ({}: {e})", parent.display())))?;
+        Ok(RunDir {
+            target: target.to_path_buf(),
+            tmp,
+            committed: false,
+        })
+    }
+
+    /// Where this run writes its files until [`RunDir::commit`].
+    pub fn path(&self) -> &Path {
+        &self.tmp
+    }
+
+    /// Where the files end up.
+    pub fn target(&self) -> &Path {
+        &self.target
+    }
+
+    /// Write `manifest.json` (with `manifest` and the hash of every file) and move the whole
+    /// directory into place, replacing an earlier run's as one rename.
+    pub fn commit(mut self, mut manifest: Value) -> Result<()> {
+        manifest["outputs"] = json!(hashes(&self.tmp)?);
+        super::write_json(&self.tmp.join("manifest.json"), &manifest)?;
+        let parent = self.tmp.parent().unwrap_or(Path::new(".")).to_path_buf();
+        let name = self
+            .target
+            .file_name()
+            .unwrap_or_default()
+            .to_string_lossy();
+        // Another run may rename its directory in between: try again a few times.
+        let mut last = None;
+        for _ in 0..20 {
+            let old = parent.join(format!(".{name}.old-{}", unique_suffix()));
+            let moved = std::fs::rename(&self.target, &old).is_ok();
+            match std::fs::rename(&self.tmp, &self.target) {
+                Ok(()) => {
+                    if moved {
+                        let _ = std::fs::remove_dir_all(&old);
+                    }
+                    self.committed = true;
+                    return Ok(());
+                }
+                Err(e) => {
+                    if moved {
+                        let _ = std::fs::remove_dir_all(&old);
+                    }
+                    last = Some(e);
+                }
+            }
+        }
+        Err(last.map_or_else(|| anyhow::anyhow!("rename failed"), Into::into))
+            .with_context(|| format!("cannot move the run into {}", self.target.display()))
+    }
+}
+
+impl Drop for RunDir {
+    fn drop(&mut self) {
+        if !self.committed {
+            let _ = std::fs::remove_dir_all(&self.tmp);
+        }
+    }
+}
+
+/// Remove temporary and replaced directories of runs into `parent/name` whose process is gone.
+fn remove_stale(parent: &Path, name: &str) {
+    let Ok(entries) = std::fs::read_dir(parent) else {
+        return;
+    };
+    for e in entries.filter_map(|e| e.ok()) {
+        let file = e.file_name().to_string_lossy().into_owned();
+        let rest = file
+            .strip_prefix(&format!(".{name}.tmp-"))
+            .or_else(|| file.strip_prefix(&format!(".{name}.old-")));
+        let pid = rest.and_then(|r| r.split('-').next()?.parse::<u32>().ok());
+        if pid.is_some_and(|p| !alive(p)) {
+            let _ = std::fs::remove_dir_all(e.path());
+        }
+    }
+}
+
+/// `sha256:<hex>` of every file below `dir`, keyed by its relative path, sorted.
+fn hashes(dir: &Path) -> Result<std::collections::BTreeMap<String, String>> {
+    let mut out = std::collections::BTreeMap::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d)? {
+            let path = e?.path();
+            if path.is_dir() {
+                stack.push(path);
+            } else {
+                let digest = Sha256::digest(std::fs::read(&path)?);
+                let hex: String = digest.iter().map(|b| format!("{b:02x}")).collect();
+                let rel = path.strip_prefix(dir).unwrap_or(&path);
+                out.insert(
+                    rel.to_string_lossy().replace('\\', "/"),
+                    format!("sha256:{hex}"),
+                );
+            }
+        }
+    }
+    Ok(out)
+}
