@@ -3,7 +3,15 @@
 //! The velocity is a chain of raised-cosine blends, `v = v_s + (v_e − v_s)(1 − cos(πτ/T))/2`,
 //! so velocity, acceleration and jerk are bounded (peak acceleration `π |Δv| / 2T` = the
 //! configured maximum): accelerate to the lowering speed, cruise, slow to the landing speed
-//! `approach_gap` above the seabed, creep through contact, stop `set_down` below the seabed level.
+//! `approach_gap` above the seabed, creep to contact, then slack off faster (`set_down_speed`)
+//! and stop `set_down` below the seabed level.
+//!
+//! Why slack off faster after contact: on a stiff, lightly damped seabed the payload rebounds
+//! at about its contact speed. If the drum then pays out slower than that, the wire lifts the
+//! payload off again; paying out faster than the rebound keeps it down (the offshore practice
+//! "land, then slack off"). For a seabed `k_sb` and a wire `k_w` the first rebound clears the
+//! seabed unless `v_contact < v_set_down · (1 + 3π/2) k_w / (k_w + k_sb)` (linear contact
+//! model, SPEC §3); with 2 falls that needs `v_set_down > 1.2 v_contact`.
 
 use crate::params::{Lowering, Seabed};
 use crate::{Error, Result};
@@ -59,13 +67,29 @@ impl Reference {
     /// The LC2 lowering profile for the seabed at `seabed.position_m`.
     pub fn lowering(l: &Lowering, seabed: &Seabed) -> Result<Self> {
         let depth = -seabed.position_m;
-        let (v, vl, a) = (l.max_speed_m_s, l.landing_speed_m_s, l.max_accel_m_s2);
+        let (v, vl, vs, a) = (
+            l.max_speed_m_s,
+            l.landing_speed_m_s,
+            l.set_down_speed_m_s,
+            l.max_accel_m_s2,
+        );
         let blend = |dv: f64| PI * dv.abs() / (2.0 * a);
-        let (ta, td, ts) = (blend(v), blend(v - vl), blend(vl));
-        let (da, dd, ds) = (v * ta / 2.0, (v + vl) * td / 2.0, vl * ts / 2.0);
+        let (ta, td, tu, ts) = (blend(v), blend(v - vl), blend(vs - vl), blend(vs));
+        let (da, dd) = (v * ta / 2.0, (v + vl) * td / 2.0);
+        let (du, ds) = ((vl + vs) * tu / 2.0, vs * ts / 2.0);
         let cruise = depth - l.approach_gap_m - da - dd;
-        let creep = l.approach_gap_m + l.set_down_m - ds;
-        if cruise < 0.0 || creep < 0.0 {
+        let set_down = l.set_down_m - du - ds;
+        if set_down < 0.0 {
+            return Err(Error::invalid(
+                "lowering.set_down_m",
+                l.set_down_m,
+                format!(
+                    ">= {:.3} m: speeding up to lowering.set_down_speed_m_s and stopping take that",
+                    du + ds
+                ),
+            ));
+        }
+        if cruise < 0.0 {
             return Err(Error::invalid(
                 "lowering.max_speed_m_s",
                 v,
@@ -91,9 +115,23 @@ impl Reference {
         push(ta, 0.0, -v);
         push(cruise / v, -v, -v);
         push(td, -v, -vl);
-        push(creep / vl, -vl, -vl);
-        push(ts, -vl, 0.0);
+        push(l.approach_gap_m / vl, -vl, -vl);
+        push(tu, -vl, -vs);
+        push(set_down / vs, -vs, -vs);
+        push(ts, -vs, 0.0);
         Ok(Reference { segments })
+    }
+
+    /// The drum-side reference `(x_ref + τ² ẍ_ref, ẋ_ref)` for a payload hanging on a
+    /// compliance `τ² = m_c / k_eff` [s²]: accelerating the payload stretches the falls by
+    /// `m_c ẍ / k_eff`, so the drum must lead by as much or the payload overshoots every speed
+    /// change by centimetres and rings at the wire's mode — it then touches down faster than the
+    /// creep speed and bounces (issue 8). Quasi-static inversion of SPEC §3's wire spring. The
+    /// offset's rate (τ² times the jerk) is left to the position loop: the raised-cosine blends'
+    /// jerk steps at their ends, and a stepped speed reference saturates the valves.
+    pub fn drum_side(&self, t: f64, compliance_s2: f64) -> (f64, f64) {
+        let (x, v, a) = self.at(t);
+        (x + compliance_s2 * a, v)
     }
 
     /// `(x_ref, ẋ_ref, ẍ_ref)` at `t`.
@@ -128,6 +166,15 @@ mod tests {
         let end = r.end_time().unwrap();
         let (x, v, _) = r.at(end + 1.0);
         assert!((x - (sb.position_m - l.set_down_m)).abs() < 1e-9 && v == 0.0);
+        assert!(
+            (r.at(end - 1e-3 * (PI / 2.0 * l.set_down_speed_m_s / l.max_accel_m_s2) - 1e-2)
+                .1
+                .abs()
+                - l.set_down_speed_m_s)
+                .abs()
+                < 0.05,
+            "slacks off at the set-down speed before stopping"
+        );
         let mut prev = r.at(0.0);
         let dt = 1e-3;
         let mut contact_speed = None;

@@ -150,6 +150,16 @@ impl Rig {
         Ok(rig)
     }
 
+    /// Quasi-static compliance of the hanging payload, `τ² = m_c / k_eff` [s²], with
+    /// `1/k_eff = Σ_j 1/(n_f² k_j)`: a payload force F puts F/n_f in every section
+    /// (frictionless sheaves), and the sections' stretch, shared by the n_f falls, lowers the
+    /// block by `Σ (F/n_f)/k_j / n_f` with the drum held (SPEC §3).
+    pub fn payload_compliance_s2(&self) -> f64 {
+        let nf = self.reeving.falls() as f64;
+        let flexibility: f64 = self.stiffness.iter().map(|k| 1.0 / (nf * nf * k)).sum();
+        self.payload_mass * flexibility
+    }
+
     /// Payload's net downward load `m_c g − B` [N]; positive when it hangs.
     pub fn submerged_weight(&self) -> f64 {
         self.payload_mass * self.gravity - self.buoyancy

@@ -158,6 +158,7 @@ pub struct Lowering {
     pub landing_speed_m_s: f64,
     pub approach_gap_m: f64,
     pub set_down_m: f64,
+    pub set_down_speed_m_s: f64,
 }
 
 /// Hydraulic sizing rules (paper §4.1).
@@ -484,7 +485,8 @@ impl Default for Lowering {
             max_accel_m_s2: 0.6,
             landing_speed_m_s: 0.05,
             approach_gap_m: 0.05,
-            set_down_m: 0.03,
+            set_down_m: 0.1,
+            set_down_speed_m_s: 0.1,
         }
     }
 }
@@ -538,7 +540,7 @@ impl Default for LoadCases {
     fn default() -> Self {
         LoadCases {
             heave_duration_s: 100.0,
-            landing_duration_s: 40.0,
+            landing_duration_s: 60.0,
             min_compensation_efficiency: 0.95,
             max_lowering_time_s: 10.0,
             max_landing_speed_m_s: 0.1,

@@ -29,6 +29,12 @@ pub fn truth(plant: &Plant, t: f64, y: &[f64]) -> Measurement {
     }
 }
 
+/// The reference the cascade tracks: the payload reference led by the wire stretch of its
+/// acceleration ([`Reference::drum_side`]).
+fn drum_side(plant: &Plant, reference: &Reference, t: f64) -> (f64, f64) {
+    reference.drum_side(t, plant.rig.payload_compliance_s2())
+}
+
 /// The sampled controller: at every period it reads the sensors and sets the held command.
 struct Sampled<'a> {
     plant: &'a Plant,
@@ -45,7 +51,7 @@ impl Schedule for Sampled<'_> {
     }
     fn apply(&mut self, t: f64, y: &[f64]) {
         let m = self.sensors.read(truth(self.plant, t, y));
-        let (x_ref, x_ref_rate, _) = self.reference.at(t);
+        let (x_ref, x_ref_rate) = drum_side(self.plant, self.reference, t);
         let out = self.cascade.step(x_ref, x_ref_rate, &m, self.period);
         self.plant.set_command(out.command);
         self.last.set(out);
@@ -62,7 +68,7 @@ struct Continuous<'a> {
 impl Continuous<'_> {
     fn output(&self, t: f64, y: &[f64]) -> Output {
         let n = self.plant.dim();
-        let (x_ref, x_ref_rate, _) = self.reference.at(t);
+        let (x_ref, x_ref_rate) = drum_side(self.plant, self.reference, t);
         self.cascade
             .law(x_ref, x_ref_rate, &truth(self.plant, t, &y[..n]), y[n])
     }
@@ -101,7 +107,7 @@ pub fn run(
     // of the initial drum speed (no start-up pressure spike).
     let mut y0 = y0.to_vec();
     if let Some(h) = plant.hydraulic_index() {
-        let (x_ref, x_ref_rate, _) = reference.at(0.0);
+        let (x_ref, x_ref_rate) = drum_side(plant, reference, 0.0);
         y0[h + 2] = cascade
             .law(x_ref, x_ref_rate, &truth(plant, 0.0, &y0), 0.0)
             .command;
