@@ -1,6 +1,7 @@
 //! Files and tables: atomic writes, the time-series CSV, aligned text tables.
 
 mod atomic;
+pub mod display;
 pub mod figures;
 pub mod plots;
 pub mod report;
