@@ -2,7 +2,7 @@
 
 use crate::cli::{Common, Scenario};
 use crate::config;
-use crate::output::figures::write_figures;
+use crate::output::figures::{self, write_figures};
 use crate::output::{timeseries_csv, write_atomic, write_json};
 use crate::{BadInput, RequirementFailed};
 use ahc::design::sizing::drive_params;
@@ -72,6 +72,13 @@ fn static_hold_files(
     let (rec, summary) = static_hold::run(params, sheaves, duration_s)?;
     let requirements = WireRequirements::check(params, &summary);
     write_atomic(&out.join("timeseries.csv"), &timeseries_csv(&rec.samples)?)?;
+    write_figures(
+        &out.join("plots"),
+        figures::Run::StaticHold,
+        params,
+        &rec.samples,
+        None,
+    )?;
     write_json(
         &out.join("summary.json"),
         &StaticHoldFile {
@@ -94,17 +101,18 @@ pub fn load_case_files(
         load_case::run_with_reference(params, sheaves, case, duration_s)?;
     write_atomic(&out.join("timeseries.csv"), &timeseries_csv(&rec.samples)?)?;
     write_json(&out.join("summary.json"), &summary)?;
-    let seabed = (case == LoadCase::Landing).then(|| {
-        (
-            params.seabed.position_m,
-            summary.touchdown_time_s.unwrap_or(summary.duration_s / 2.0),
-        )
-    });
+    let run = match case {
+        LoadCase::Heave => figures::Run::Heave,
+        LoadCase::Landing => figures::Run::Landing {
+            touchdown_s: summary.touchdown_time_s.unwrap_or(summary.duration_s / 2.0),
+        },
+    };
     write_figures(
         &out.join("plots"),
+        run,
+        params,
         &rec.samples,
         reference.as_ref().map(|(r, _)| r.samples.as_slice()),
-        seabed,
     )?;
     Ok((summary, reference.map(|(_, s)| s)))
 }
@@ -166,7 +174,13 @@ pub fn run(
             )?;
             write_atomic(&out.join("timeseries.csv"), &timeseries_csv(&rec.samples)?)?;
             write_json(&out.join("summary.json"), &summary)?;
-            write_figures(&out.join("plots"), &rec.samples, None, None)?;
+            write_figures(
+                &out.join("plots"),
+                figures::Run::DriveStep { command: u },
+                &drive,
+                &rec.samples,
+                None,
+            )?;
             if common.json {
                 println!("{}", serde_json::to_string_pretty(&summary)?);
             } else {

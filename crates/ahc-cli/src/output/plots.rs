@@ -1,25 +1,60 @@
-//! Line charts as SVG and PNG (plotters), with an embedded font so a bare machine renders text.
+//! Line charts as SVG and PNG (plotters) with an embedded font, so a bare machine renders the
+//! same text: the PNG is typeset here from the font's outlines, the SVG carries the font itself.
 
+use super::display::tick;
+use ab_glyph::{Font, FontRef, Glyph, PxScale, ScaleFont, point};
 use anyhow::{Result, anyhow};
+use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+use plotters_backend::{BackendColor, BackendCoord, BackendTextStyle, DrawingErrorKind};
 use std::path::Path;
-use std::sync::Once;
+use std::sync::{Once, OnceLock};
+
+/// How a curve is drawn. Curves that lie on top of each other (a reference and what follows it)
+/// stay visible when they differ in kind: a wide pale band below, a solid line, a dashed line on
+/// top; charts draw them in that order whatever order the series come in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Stroke {
+    /// Wide and pale, drawn first: the thing the others are compared with (rig heave).
+    Wide,
+    Solid,
+    /// Dashed, drawn last: the solid curve below shows through its gaps (references, commands).
+    Dashed,
+}
 
 /// One curve.
-pub struct Series<'a> {
-    pub name: &'a str,
+pub struct Series {
+    pub name: String,
     pub points: Vec<(f64, f64)>,
+    pub color: RGBColor,
+    pub stroke: Stroke,
+}
+
+/// A horizontal reference line: a limit or a level (relief pressure, zero force, the seabed).
+pub struct Level {
+    pub name: String,
+    pub y: f64,
     pub color: RGBColor,
 }
 
-/// A chart: title, axis labels with units, curves, optional horizontal reference lines.
-pub struct Chart<'a> {
-    pub title: &'a str,
-    pub x_label: &'a str,
-    pub y_label: &'a str,
-    pub series: Vec<Series<'a>>,
-    pub hlines: Vec<(&'a str, f64, RGBColor)>,
+/// Time spans to shade over the whole height: when the run was slack, relieving, cavitating.
+pub struct Band {
+    pub name: String,
+    pub spans: Vec<(f64, f64)>,
+    pub color: RGBColor,
+}
+
+/// A chart: title, axis labels with units, curves, reference lines and shaded spans.
+pub struct Chart {
+    pub title: String,
+    pub x_label: String,
+    pub y_label: String,
+    pub series: Vec<Series>,
+    /// Levels; several with one name get one legend entry (the ±100 % pair).
+    pub levels: Vec<Level>,
+    pub bands: Vec<Band>,
     /// Fixed x range (a zoom); the data range otherwise.
     pub x_range: Option<(f64, f64)>,
 }
@@ -35,17 +70,199 @@ pub const PALETTE: [RGBColor; 8] = [
     RGBColor(23, 190, 207),
 ];
 
+/// Canvas of every chart [px].
+const SIZE: (u32, u32) = (960, 540);
+/// Font sizes [px]: title, axis titles, tick and legend labels.
+const TITLE_PX: u32 = 22;
+const AXIS_PX: u32 = 17;
+const LABEL_PX: u32 = 15;
+/// Family name the charts ask for; plotters (layout) and the SVG `@font-face` both resolve it to
+/// the embedded font.
+const FAMILY: &str = "sans-serif";
+/// Name of the embedded font inside SVG and HTML.
+pub const FONT_NAME: &str = "ahc-ubuntu-light";
+
+/// The embedded font (Ubuntu Light, from egui's default fonts).
+fn font_bytes() -> &'static [u8] {
+    epaint_default_fonts::UBUNTU_LIGHT
+}
+
+fn face() -> &'static FontRef<'static> {
+    static FACE: OnceLock<FontRef<'static>> = OnceLock::new();
+    FACE.get_or_init(|| FontRef::try_from_slice(font_bytes()).expect("the embedded font parses"))
+}
+
 fn register_font() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
-        let _ = plotters::style::register_font(
-            "sans-serif",
-            FontStyle::Normal,
-            epaint_default_fonts::UBUNTU_LIGHT,
-        );
+        // plotters measures text with it (tick-label widths, label areas) for both backends.
+        let _ = plotters::style::register_font(FAMILY, FontStyle::Normal, font_bytes());
     });
 }
 
+/// One line of text laid out with the font: positioned glyphs (baseline at y = ascent, so the
+/// line box starts at y = 0), its advance width and height [px].
+fn layout(text: &str, size: f64) -> (Vec<Glyph>, f32, f32) {
+    let font = face().as_scaled(PxScale::from(size as f32));
+    let mut caret = 0.0f32;
+    let mut prev = None;
+    let mut glyphs = Vec::with_capacity(text.len());
+    for c in text.chars() {
+        let id = font.glyph_id(c);
+        if let Some(p) = prev {
+            caret += font.kern(p, id);
+        }
+        glyphs.push(id.with_scale_and_position(font.scale(), point(caret, font.ascent())));
+        caret += font.h_advance(id);
+        prev = Some(id);
+    }
+    (glyphs, caret, font.height())
+}
+
+/// A raster backend whose text is typeset here.
+///
+/// plotters' `ab_glyph` text (0.3.7, `style/font/ab_glyph.rs`) draws each glyph's coverage at the
+/// caret without adding the glyph's left side bearing (`px_bounds().min.x`): narrow glyphs with a
+/// large bearing (l, i, t) shift left into their neighbour while the gap after them grows, which
+/// turned "rig heave" into "righeave" and "payload" into "payl oad". Here every glyph is placed at
+/// its real bounds; everything else goes to the wrapped backend unchanged.
+struct Typeset<B>(B);
+
+impl<B: DrawingBackend> DrawingBackend for Typeset<B> {
+    type ErrorType = B::ErrorType;
+
+    fn get_size(&self) -> (u32, u32) {
+        self.0.get_size()
+    }
+    fn ensure_prepared(&mut self) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+        self.0.ensure_prepared()
+    }
+    fn present(&mut self) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+        self.0.present()
+    }
+    fn draw_pixel(
+        &mut self,
+        point: BackendCoord,
+        color: BackendColor,
+    ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+        self.0.draw_pixel(point, color)
+    }
+    fn draw_line<S: plotters_backend::BackendStyle>(
+        &mut self,
+        from: BackendCoord,
+        to: BackendCoord,
+        style: &S,
+    ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+        self.0.draw_line(from, to, style)
+    }
+    fn draw_rect<S: plotters_backend::BackendStyle>(
+        &mut self,
+        upper_left: BackendCoord,
+        bottom_right: BackendCoord,
+        style: &S,
+        fill: bool,
+    ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+        self.0.draw_rect(upper_left, bottom_right, style, fill)
+    }
+    fn draw_path<S: plotters_backend::BackendStyle, I: IntoIterator<Item = BackendCoord>>(
+        &mut self,
+        path: I,
+        style: &S,
+    ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+        self.0.draw_path(path, style)
+    }
+    fn draw_circle<S: plotters_backend::BackendStyle>(
+        &mut self,
+        center: BackendCoord,
+        radius: u32,
+        style: &S,
+        fill: bool,
+    ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+        self.0.draw_circle(center, radius, style, fill)
+    }
+    fn fill_polygon<S: plotters_backend::BackendStyle, I: IntoIterator<Item = BackendCoord>>(
+        &mut self,
+        vert: I,
+        style: &S,
+    ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+        self.0.fill_polygon(vert, style)
+    }
+    fn blit_bitmap(
+        &mut self,
+        pos: BackendCoord,
+        size: (u32, u32),
+        src: &[u8],
+    ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+        self.0.blit_bitmap(pos, size, src)
+    }
+
+    fn estimate_text_size<S: BackendTextStyle>(
+        &self,
+        text: &str,
+        style: &S,
+    ) -> Result<(u32, u32), DrawingErrorKind<Self::ErrorType>> {
+        let (_, w, h) = layout(text, style.size());
+        Ok((w.ceil() as u32, h.ceil() as u32))
+    }
+
+    fn draw_text<S: BackendTextStyle>(
+        &mut self,
+        text: &str,
+        style: &S,
+        pos: BackendCoord,
+    ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+        let color = style.color();
+        if color.alpha == 0.0 {
+            return Ok(());
+        }
+        let (glyphs, w, h) = layout(text, style.size());
+        let anchor = style.anchor();
+        let dx = match anchor.h_pos {
+            HPos::Left => 0.0,
+            HPos::Center => -w / 2.0,
+            HPos::Right => -w,
+        };
+        let dy = match anchor.v_pos {
+            VPos::Top => 0.0,
+            VPos::Center => -h / 2.0,
+            VPos::Bottom => -h,
+        };
+        let turn = style.transform();
+        let mut result = Ok(());
+        for glyph in glyphs {
+            let Some(outline) = face().outline_glyph(glyph) else {
+                continue; // a space
+            };
+            let b = outline.px_bounds();
+            outline.draw(|x, y, coverage| {
+                let (tx, ty) = turn.transform(
+                    (b.min.x + dx) as i32 + x as i32,
+                    (b.min.y + dy) as i32 + y as i32,
+                );
+                if result.is_ok() && coverage > 0.0 {
+                    result = self.0.draw_pixel(
+                        (pos.0 + tx, pos.1 + ty),
+                        BackendColor {
+                            alpha: color.alpha * f64::from(coverage.min(1.0)),
+                            rgb: color.rgb,
+                        },
+                    );
+                }
+            });
+            result.as_ref().map_err(|_| {
+                DrawingErrorKind::FontError(anyhow!("drawing a glyph of {text:?} failed").into())
+            })?;
+        }
+        Ok(())
+    }
+}
+
+fn err<E: std::fmt::Debug>(e: E) -> anyhow::Error {
+    anyhow!("{e:?}")
+}
+
+/// The x range shown and a padded y range holding every point in it, every level and zero
+/// when a level sits at zero.
 fn bounds(chart: &Chart) -> ((f64, f64), (f64, f64)) {
     let (x0, x1) = chart.x_range.unwrap_or_else(|| {
         let xs = chart
@@ -61,7 +278,7 @@ fn bounds(chart: &Chart) -> ((f64, f64), (f64, f64)) {
         .series
         .iter()
         .flat_map(|s| s.points.iter().filter(in_x).map(|p| p.1))
-        .chain(chart.hlines.iter().map(|h| h.1));
+        .chain(chart.levels.iter().map(|h| h.y));
     let (mut y0, mut y1) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| {
         (a.min(y), b.max(y))
     });
@@ -72,6 +289,137 @@ fn bounds(chart: &Chart) -> ((f64, f64), (f64, f64)) {
     ((x0, x1.max(x0 + 1e-9)), (y0 - pad, y1 + pad))
 }
 
+/// What a legend entry shows before its name.
+#[derive(Clone, Copy)]
+enum Mark {
+    Curve(Stroke, RGBColor),
+    Level(RGBColor),
+    Band(RGBColor),
+}
+
+/// Shape style of a curve of `stroke` (also its legend mark).
+fn curve_style(stroke: Stroke, color: RGBColor) -> ShapeStyle {
+    match stroke {
+        Stroke::Wide => color.mix(0.35).stroke_width(7),
+        Stroke::Solid | Stroke::Dashed => color.stroke_width(2),
+    }
+}
+
+/// Dash and gap [px] of dashed curves, and of levels (longer: they are limits, not data).
+const CURVE_DASH: (i32, i32) = (7, 6);
+const LEVEL_DASH: (i32, i32) = (14, 6);
+
+/// Fill of a shaded band (also its legend mark).
+fn band_style(color: RGBColor) -> ShapeStyle {
+    color.mix(0.18).filled()
+}
+
+/// Draw a polyline of `points` (pixel or data coordinates alike) in `stroke`.
+fn polyline<DB: DrawingBackend, CT: plotters::coord::CoordTranslate>(
+    area: &DrawingArea<DB, CT>,
+    points: Vec<CT::From>,
+    style: ShapeStyle,
+    dash: Option<(i32, i32)>,
+) -> Result<()>
+where
+    CT::From: Clone,
+    DB::ErrorType: 'static,
+{
+    match dash {
+        Some((on, off)) => area.draw(&DashedPathElement::new(points, on, off, style)),
+        None => area.draw(&PathElement::new(points, style)),
+    }
+    .map_err(err)
+}
+
+/// Legend entries in drawing order: curves, levels (one per name), bands that have spans.
+fn legend_entries(chart: &Chart) -> Vec<(&str, Mark)> {
+    let mut out: Vec<(&str, Mark)> = chart
+        .series
+        .iter()
+        .map(|s| (s.name.as_str(), Mark::Curve(s.stroke, s.color)))
+        .collect();
+    for l in &chart.levels {
+        if !out.iter().any(|(n, _)| *n == l.name) {
+            out.push((l.name.as_str(), Mark::Level(l.color)));
+        }
+    }
+    out.extend(
+        chart
+            .bands
+            .iter()
+            .filter(|b| !b.spans.is_empty())
+            .map(|b| (b.name.as_str(), Mark::Band(b.color))),
+    );
+    out
+}
+
+/// Legend geometry [px]: mark length, gaps, row height, side margin.
+const MARK_W: i32 = 30;
+const ROW_H: i32 = 22;
+const SIDE: i32 = 16;
+
+/// The legend laid out in rows under the chart, where it never covers data: each entry's
+/// x offset and row, and the strip height needed.
+fn legend_layout<DB: DrawingBackend>(
+    root: &DrawingArea<DB, plotters::coord::Shift>,
+    entries: &[(&str, Mark)],
+) -> Result<(Vec<(i32, i32)>, i32)> {
+    let font = TextStyle::from((FAMILY, LABEL_PX).into_font());
+    let width = SIZE.0 as i32 - 2 * SIDE;
+    let (mut x, mut row) = (0, 0);
+    let mut at = Vec::with_capacity(entries.len());
+    for (name, _) in entries {
+        let w = MARK_W + 6 + root.estimate_text_size(name, &font).map_err(err)?.0 as i32 + 22;
+        if x > 0 && x + w > width {
+            (x, row) = (0, row + 1);
+        }
+        at.push((x, row));
+        x += w;
+    }
+    let rows = if entries.is_empty() { 0 } else { row + 1 };
+    Ok((at, rows * ROW_H + 6))
+}
+
+fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    entries: &[(&str, Mark)],
+    at: &[(i32, i32)],
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    let text =
+        TextStyle::from((FAMILY, LABEL_PX).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
+    for ((name, mark), (x, row)) in entries.iter().zip(at) {
+        let (x, y) = (SIDE + x, row * ROW_H + ROW_H / 2);
+        let line = vec![(x, y), (x + MARK_W, y)];
+        match *mark {
+            Mark::Curve(stroke, color) => polyline(
+                area,
+                line,
+                curve_style(stroke, color),
+                (stroke == Stroke::Dashed).then_some((7, 4)),
+            )?,
+            Mark::Level(color) => polyline(area, line, color.stroke_width(2), Some((8, 4)))?,
+            Mark::Band(color) => {
+                area.draw(&Rectangle::new(
+                    [(x, y - 7), (x + MARK_W, y + 7)],
+                    band_style(color),
+                ))
+                .map_err(err)?;
+            }
+        }
+        area.draw(&Text::new(
+            name.to_string(),
+            (x + MARK_W + 6, y),
+            text.clone(),
+        ))
+        .map_err(err)?;
+    }
+    Ok(())
+}
+
 fn draw<DB: DrawingBackend>(
     root: DrawingArea<DB, plotters::coord::Shift>,
     chart: &Chart,
@@ -79,71 +427,183 @@ fn draw<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
-    root.fill(&WHITE).map_err(|e| anyhow!("{e:?}"))?;
+    root.fill(&WHITE).map_err(err)?;
+    let entries = legend_entries(chart);
+    let (at, legend_h) = legend_layout(&root, &entries)?;
+    let (plot, legend) = root.split_vertically(SIZE.1 as i32 - legend_h);
     let ((x0, x1), (y0, y1)) = bounds(chart);
-    let mut c = ChartBuilder::on(&root)
-        .caption(chart.title, ("sans-serif", 24))
-        .margin(12)
-        .x_label_area_size(44)
-        .y_label_area_size(78)
+    let mut c = ChartBuilder::on(&plot)
+        .caption(&chart.title, (FAMILY, TITLE_PX))
+        .margin(10)
+        // Room for half of the last x tick label, which is centred on the right edge.
+        .margin_right(34)
+        .x_label_area_size(46)
+        .y_label_area_size(72)
         .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(|e| anyhow!("{e:?}"))?;
+        .map_err(err)?;
+    let fmt = |v: &f64| tick(*v);
     c.configure_mesh()
-        .x_desc(chart.x_label)
-        .y_desc(chart.y_label)
-        .label_style(("sans-serif", 15))
-        .axis_desc_style(("sans-serif", 17))
-        .light_line_style(RGBColor(235, 235, 235))
+        .x_desc(&chart.x_label)
+        .y_desc(&chart.y_label)
+        .x_label_formatter(&fmt)
+        .y_label_formatter(&fmt)
+        .label_style((FAMILY, LABEL_PX))
+        .axis_desc_style((FAMILY, AXIS_PX))
+        .light_line_style(RGBColor(238, 238, 238))
         .draw()
-        .map_err(|e| anyhow!("{e:?}"))?;
-    for (name, y, color) in &chart.hlines {
-        let color = *color;
-        let line = c
-            .draw_series(LineSeries::new([(x0, *y), (x1, *y)], color.stroke_width(2)))
-            .map_err(|e| anyhow!("{e:?}"))?;
-        // A second line of a pair (the −100 % of ±100 %) gets no legend entry of its own.
-        if !name.is_empty() {
-            line.label(*name).legend(move |(x, y)| {
-                PathElement::new([(x, y), (x + 18, y)], color.stroke_width(2))
-            });
+        .map_err(err)?;
+    let area = c.plotting_area();
+    // Bands first, so curves and levels stay on top of the shading; a span narrower than a few
+    // pixels is widened to stay visible.
+    let min_w = 0.004 * (x1 - x0);
+    for b in &chart.bands {
+        for &(a, e) in &b.spans {
+            let mid = 0.5 * (a + e);
+            let half = (0.5 * (e - a)).max(0.5 * min_w);
+            area.draw(&Rectangle::new(
+                [(mid - half, y0), (mid + half, y1)],
+                band_style(b.color),
+            ))
+            .map_err(err)?;
         }
     }
-    for s in &chart.series {
-        let color = s.color;
-        let pts = s.points.iter().copied().filter(|p| p.0 >= x0 && p.0 <= x1);
-        c.draw_series(LineSeries::new(pts, color.stroke_width(2)))
-            .map_err(|e| anyhow!("{e:?}"))?
-            .label(s.name)
-            .legend(move |(x, y)| PathElement::new([(x, y), (x + 18, y)], color.stroke_width(2)));
+    for l in &chart.levels {
+        polyline(
+            area,
+            vec![(x0, l.y), (x1, l.y)],
+            l.color.stroke_width(2),
+            Some(LEVEL_DASH),
+        )?;
     }
-    c.configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(RGBColor(180, 180, 180))
-        .label_font(("sans-serif", 15))
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()
-        .map_err(|e| anyhow!("{e:?}"))?;
-    root.present().map_err(|e| anyhow!("{e:?}"))?;
+    let mut order: Vec<&Series> = chart.series.iter().collect();
+    order.sort_by_key(|s| s.stroke);
+    for s in order {
+        let pts: Vec<(f64, f64)> = s
+            .points
+            .iter()
+            .copied()
+            .filter(|p| p.0 >= x0 && p.0 <= x1)
+            .collect();
+        let dash = (s.stroke == Stroke::Dashed).then_some(CURVE_DASH);
+        polyline(area, pts, curve_style(s.stroke, s.color), dash)?;
+    }
+    draw_legend(&legend, &entries, &at)?;
+    root.present().map_err(err)?;
     Ok(())
+}
+
+/// Standard base64 (RFC 4648, padded) for the `data:` URL of the embedded font.
+fn base64(bytes: &[u8]) -> String {
+    const ABC: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
+    for chunk in bytes.chunks(3) {
+        let b = [
+            chunk[0],
+            *chunk.get(1).unwrap_or(&0),
+            *chunk.get(2).unwrap_or(&0),
+        ];
+        let n = (u32::from(b[0]) << 16) | (u32::from(b[1]) << 8) | u32::from(b[2]);
+        for i in 0..4 {
+            if i <= chunk.len() {
+                out.push(ABC[(n >> (18 - 6 * i)) as usize & 63] as char);
+            } else {
+                out.push('=');
+            }
+        }
+    }
+    out
+}
+
+/// CSS that makes every `<text>` use the embedded font: an `@font-face` with the font inline and
+/// a rule that overrides plotters' `font-family="sans-serif"` attribute (a presentation
+/// attribute loses to any style rule).
+///
+/// plotters writes `font-size` as its pixel size / 1.24, while the PNG (ab_glyph) scales the
+/// font so that ascent − descent equals that pixel size; `size-adjust` makes the browser draw the
+/// glyphs as large as the PNG does and as plotters measured them for the layout.
+pub fn font_css() -> &'static str {
+    static CSS: OnceLock<String> = OnceLock::new();
+    CSS.get_or_init(|| {
+        let f = face();
+        let em_per_height = f.units_per_em().unwrap_or(1000.0) / f.height_unscaled();
+        format!(
+            "@font-face{{font-family:\"{FONT_NAME}\";src:url(data:font/ttf;base64,{});size-adjust:{:.2}%}}\
+             svg text{{font-family:\"{FONT_NAME}\",sans-serif}}",
+            base64(font_bytes()),
+            100.0 * 1.24 * em_per_height
+        )
+    })
+}
+
+/// Opening and closing of the style element [`write_chart`] puts into each SVG; the report strips
+/// it from every figure it inlines and carries the font once.
+const STYLE_OPEN: &str = "<style id=\"ahc-font\">";
+const STYLE_CLOSE: &str = "</style>";
+
+/// `svg` without the embedded-font style element [`write_chart`] adds.
+pub fn without_font(svg: &str) -> String {
+    match svg.find(STYLE_OPEN) {
+        Some(i) => match svg[i..].find(STYLE_CLOSE) {
+            Some(j) => format!("{}{}", &svg[..i], &svg[i + j + STYLE_CLOSE.len()..]),
+            None => svg.to_string(),
+        },
+        None => svg.to_string(),
+    }
 }
 
 /// Write `DIR/NAME.svg` and `DIR/NAME.png` (960 × 540).
 pub fn write_chart(dir: &Path, name: &str, chart: &Chart) -> Result<()> {
     register_font();
     std::fs::create_dir_all(dir)?;
-    let svg = dir.join(format!("{name}.svg"));
+    let mut svg = String::new();
+    draw(
+        SVGBackend::with_string(&mut svg, SIZE).into_drawing_area(),
+        chart,
+    )?;
+    let open = svg
+        .find("<svg")
+        .and_then(|i| svg[i..].find('>').map(|j| i + j + 1));
+    let open = open.ok_or_else(|| anyhow!("plotters wrote no <svg> element"))?;
+    svg.insert_str(open, &format!("\n{STYLE_OPEN}{}{STYLE_CLOSE}", font_css()));
+    super::write_atomic(&dir.join(format!("{name}.svg")), svg.as_bytes())?;
     let png = dir.join(format!("{name}.png"));
-    let tmp_svg = dir.join(format!(".{name}.svg.tmp"));
     let tmp_png = dir.join(format!(".{name}.tmp.png"));
     draw(
-        SVGBackend::new(&tmp_svg, (960, 540)).into_drawing_area(),
+        Typeset(BitMapBackend::new(&tmp_png, SIZE)).into_drawing_area(),
         chart,
     )?;
-    draw(
-        BitMapBackend::new(&tmp_png, (960, 540)).into_drawing_area(),
-        chart,
-    )?;
-    std::fs::rename(&tmp_svg, &svg)?;
     std::fs::rename(&tmp_png, &png)?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn base64_matches_rfc4648() {
+        assert_eq!(base64(b""), "");
+        assert_eq!(base64(b"f"), "Zg==");
+        assert_eq!(base64(b"fo"), "Zm8=");
+        assert_eq!(base64(b"foo"), "Zm9v");
+        assert_eq!(base64(b"foobar"), "Zm9vYmFy");
+    }
+
+    /// The bug plotters has: a glyph must start at its bearing, not at the caret.
+    #[test]
+    fn glyphs_keep_their_side_bearing() {
+        let (glyphs, w, _) = layout("il", 15.0);
+        let l = face().outline_glyph(glyphs[1].clone()).unwrap().px_bounds();
+        assert!(
+            l.min.x > glyphs[1].position.x,
+            "the l starts right of its caret"
+        );
+        assert!(w > 0.0);
+    }
+
+    #[test]
+    fn the_font_style_is_stripped_for_the_report() {
+        let svg = format!("<svg a=\"1\">\n{STYLE_OPEN}x{STYLE_CLOSE}<text/></svg>");
+        assert_eq!(without_font(&svg), "<svg a=\"1\">\n<text/></svg>");
+    }
 }
