@@ -1,6 +1,8 @@
 //! `report.html`: one self-contained page (inline SVG, tables, no network) that puts the study's
 //! numbers next to the paper's and says where and why they differ.
 
+use super::display;
+use super::plots;
 use crate::commands::grouped;
 use ahc::design::optimize::{Candidate, Optimization};
 use ahc::design::paper;
@@ -34,14 +36,21 @@ fn esc(s: &str) -> String {
         .replace('>', "&gt;")
 }
 
-fn opt(v: Option<f64>, digits: usize) -> String {
+/// Metric `key` in its display unit, or a dash when there is none (not computed, not finite).
+fn maybe(key: &str, v: Option<f64>) -> String {
     v.filter(|v| v.is_finite())
-        .map_or("–".into(), |v| format!("{v:.digits$}"))
+        .map_or("–".into(), |v| display::quantity(key, v))
 }
 
-/// A table: header cells, then rows of (class, cells).
+/// A cost (the paper's dimensionless units, two decimals as its Table 4), or a dash.
+fn cost_cell(v: Option<f64>) -> String {
+    v.map_or("–".into(), |v| display::fixed(v, 2))
+}
+
+/// A table: header cells, then rows of (class, cells). It scrolls sideways inside its own box
+/// when the page is narrower than the table, instead of being cut off.
 fn table(h: &mut String, header: &[String], rows: &[(&str, Vec<String>)]) {
-    h.push_str("<table><tr>");
+    h.push_str("<div class=\"scroll\"><table><tr>");
     for c in header {
         let _ = write!(h, "<th>{}</th>", esc(c));
     }
@@ -53,13 +62,15 @@ fn table(h: &mut String, header: &[String], rows: &[(&str, Vec<String>)]) {
         }
         h.push_str("</tr>");
     }
-    h.push_str("</table>");
+    h.push_str("</table></div>");
 }
 
 fn figure(h: &mut String, dir: &Path, name: &str, caption: &str) {
     let Ok(svg) = std::fs::read_to_string(dir.join(format!("{name}.svg"))) else {
         return;
     };
+    // The page carries the embedded font once (in its head) instead of once per figure.
+    let svg = plots::without_font(&svg);
     let body = svg.find("<svg").map_or(svg.as_str(), |i| &svg[i..]);
     let _ = write!(
         h,
@@ -68,22 +79,94 @@ fn figure(h: &mut String, dir: &Path, name: &str, caption: &str) {
     );
 }
 
-fn requirement_rows(s: &Summary) -> Vec<(&'static str, Vec<String>)> {
-    s.requirements
+/// The requirement table of a load case: human name, value and limit in display units, verdict.
+fn requirements(h: &mut String, s: &Summary) {
+    let rows: Vec<(&str, Vec<String>)> = s
+        .requirements
         .entries()
         .into_iter()
-        .map(|(n, r)| {
+        .map(|(key, r)| {
+            let (value, limit) = display::requirement_values(key, &r);
             (
                 if r.pass { "" } else { "fail" },
                 vec![
-                    n.to_string(),
-                    format!("{:.4}", r.value),
-                    format!("{:.4}", r.limit),
-                    if r.pass { "pass" } else { "FAIL" }.to_string(),
+                    display::label(key).to_string(),
+                    value,
+                    limit,
+                    display::verdict(key, &r),
                 ],
             )
         })
-        .collect()
+        .collect();
+    table(
+        h,
+        &[
+            "requirement".into(),
+            "value".into(),
+            "limit".into(),
+            "".into(),
+        ],
+        &rows,
+    );
+}
+
+/// Why a candidate won or lost. A failed one is retold from its requirements in display units,
+/// so a valve at its end stop reads "saturated (100 %)" rather than "1.0000 (limit 1.0000)".
+fn verdict(c: &Candidate) -> String {
+    if c.feasible || c.failure.is_some() {
+        return c.verdict.clone();
+    }
+    let failed: Vec<String> = c
+        .requirements
+        .iter()
+        .filter(|(_, r)| !r.pass)
+        .map(|(k, r)| display::failure(k, r))
+        .collect();
+    format!("fails: {}", failed.join("; "))
+}
+
+/// Every config key after overlays with its value and meaning (from the schema), so a report
+/// says what it was computed from.
+fn inputs(h: &mut String, p: &Params) -> Result<()> {
+    let mut flat = Vec::new();
+    // TOML keeps the structs' field order (the config file's order); JSON maps would sort.
+    flatten("", &toml::Value::try_from(p)?, &mut flat);
+    let rows: Vec<(&str, Vec<String>)> = flat
+        .into_iter()
+        .map(|(key, value)| {
+            let doc = ahc::params::SCHEMA.iter().find(|d| d.key == key);
+            (
+                "",
+                vec![
+                    key,
+                    value,
+                    doc.map_or(String::new(), |d| d.meaning.to_string()),
+                ],
+            )
+        })
+        .collect();
+    h.push_str("<div class=\"inputs\">");
+    table(h, &["key".into(), "value".into(), "meaning".into()], &rows);
+    h.push_str("</div>");
+    Ok(())
+}
+
+/// `section.key = value` of every leaf of `v`, in serialization order.
+fn flatten(prefix: &str, v: &toml::Value, out: &mut Vec<(String, String)>) {
+    match v {
+        toml::Value::Table(m) => {
+            for (k, v) in m {
+                let key = if prefix.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{prefix}.{k}")
+                };
+                flatten(&key, v, out);
+            }
+        }
+        toml::Value::String(s) => out.push((prefix.to_string(), s.clone())),
+        other => out.push((prefix.to_string(), other.to_string())),
+    }
 }
 
 pub fn report(s: &Study) -> Result<String> {
@@ -96,32 +179,45 @@ pub fn report(s: &Study) -> Result<String> {
         "tr.best td{background:#eaf6ea;font-weight:600}tr.fail td{background:#fdecec}",
         "figure{margin:1rem 0}figure svg{width:100%;height:auto;border:1px solid #eee}figcaption{color:#555;font-size:.9rem}",
         ".grid{display:grid;grid-template-columns:1fr 1fr;gap:1rem}.note{color:#555}.kpi{font-size:1.15rem}",
-        "</style></head><body>\n<h1>Active heave compensation — study report</h1>\n",
+        // Wide tables scroll inside their box on a narrow page; figures go one per row there.
+        ".scroll{overflow-x:auto;max-width:100%}.inputs td:nth-child(2){text-align:left;font-family:ui-monospace,monospace}.inputs td:last-child{text-align:left}",
+        "td{white-space:nowrap}td:first-child,#optimization td:last-child,.inputs td:last-child{white-space:normal}",
+        "@media (max-width:50rem){.grid{grid-template-columns:1fr}}",
     ));
+    // The figures' embedded font, once for every inline SVG (see plots::font_css).
+    let _ = write!(
+        h,
+        "{}</style></head><body>\n<h1>Active heave compensation — study report</h1>\n",
+        plots::font_css()
+    );
     let b = s.best;
     let cost = b.cost.as_ref().map_or(0.0, |c| c.total);
     let _ = write!(
         h,
         "<p class=\"note\">Hoisting-rig draw-works of <em>Modeling, simulation and design optimization of a hoisting rig active heave compensation system</em>, \
-         modelled per SPEC.md and simulated by ahc in {:.1} s wall. Italic rows are the paper's numbers.</p>\
+         modelled per SPEC.md and simulated by ahc {} in {:.1} s wall. Italic rows are the paper's numbers.</p>\
          <section id=\"summary\"><h2>Summary</h2><p class=\"kpi\">Chosen design: <b>{} sheaves</b> ({} falls), total cost {:.2}. \
-         LC1: compensation efficiency <b>{:.4}</b> (payload ±{:.1} mm for ±1 m heave; paper Fig 16 ≈ ±{:.0} mm; drum held: {:.4}). \
-         LC2: lowering {} s, landing speed {} m/s, peak seabed force {} N.</p>\
+         LC1: compensation efficiency <b>{}</b> (payload ±{} for ±1 m heave; paper Fig 16 ≈ ±{}; drum held: {}). \
+         LC2: lowering {}, landing speed {}, peak seabed force {}.</p>\
          <p>The paper picks 7 sheaves from its Table 4. Here every candidate is sized for the real duty — the heave speed <em>plus</em> the LC2 lowering speed \
          (SPEC §4) — and simulated before its cost counts. More falls gear the payload down, so the drum turns faster and the drive needs more flow; \
          with the catalogues' costs the hydraulic side grows faster than the mechanical side shrinks, and fewer sheaves win. \
          Set <code>sizing.include_lowering = false</code> to size for heave only as the paper did.</p></section>",
+        env!("CARGO_PKG_VERSION"),
         s.wall_time_s,
         b.point.sheaves,
         b.point.sheaves - 1,
         cost,
-        s.lc1.compensation_efficiency,
-        500.0 * s.lc1.payload_peak_to_peak_m,
-        1e3 * paper::LC1_PAYLOAD_AMPLITUDE_M,
-        s.reference.compensation_efficiency,
-        opt(s.lc2.lowering_time_s, 2),
-        opt(s.lc2.landing_speed_m_s, 3),
-        grouped(s.lc2.peak_seabed_force_n),
+        display::quantity("compensation_efficiency", s.lc1.compensation_efficiency),
+        display::in_unit(display::MM, 0.5 * s.lc1.payload_peak_to_peak_m),
+        display::in_unit(display::MM, paper::LC1_PAYLOAD_AMPLITUDE_M),
+        display::quantity(
+            "compensation_efficiency",
+            s.reference.compensation_efficiency
+        ),
+        maybe("lowering_time_s", s.lc2.lowering_time_s),
+        maybe("landing_speed_m_s", s.lc2.landing_speed_m_s),
+        display::quantity("peak_seabed_force_n", s.lc2.peak_seabed_force_n),
     );
 
     h.push_str("<section id=\"static\"><h2>Static dimensioning and slip check (paper §3.1, §3.4, Table 3)</h2>");
@@ -309,17 +405,18 @@ pub fn report(s: &Study) -> Result<String> {
 
     h.push_str("<section id=\"optimization\"><h2>Cost and performance optimization (paper §6.2, Table 4)</h2>");
     let cands = &s.optimization.candidates;
-    let mut header = vec![
+    let header = vec![
         "sheaves".to_string(),
         "mechanical".into(),
+        "paper mech.".into(),
         "hydraulic".into(),
+        "paper hydr.".into(),
         "total".into(),
         "paper total".into(),
         "LC1 η".into(),
-        "LC2 lowering [s]".into(),
+        "LC2 lowering".into(),
         "verdict".into(),
     ];
-    header.truncate(8);
     let rows: Vec<(&str, Vec<String>)> = cands
         .iter()
         .enumerate()
@@ -331,17 +428,29 @@ pub fn report(s: &Study) -> Result<String> {
             } else {
                 "fail"
             };
+            let ours = |f: fn(&ahc::design::cost::Cost) -> f64| cost_cell(c.cost.as_ref().map(f));
+            let theirs = |f: fn(&paper::Table4) -> f64| {
+                cost_cell(paper::table4(c.point.sheaves).map(|p| f(&p)))
+            };
             (
                 class,
                 vec![
                     c.point.sheaves.to_string(),
-                    opt(c.cost.as_ref().map(|k| k.mechanical), 2),
-                    opt(c.cost.as_ref().map(|k| k.hydraulic), 2),
-                    opt(c.cost.as_ref().map(|k| k.total), 2),
-                    opt(paper::table4(c.point.sheaves).map(|p| p.total), 2),
-                    opt(c.lc1.as_ref().map(|r| r.compensation_efficiency), 4),
-                    opt(c.lc2.as_ref().and_then(|r| r.lowering_time_s), 2),
-                    c.verdict.clone(),
+                    ours(|k| k.mechanical),
+                    theirs(|p| p.mechanical),
+                    ours(|k| k.hydraulic),
+                    theirs(|p| p.hydraulic),
+                    ours(|k| k.total),
+                    theirs(|p| p.total),
+                    maybe(
+                        "compensation_efficiency",
+                        c.lc1.as_ref().map(|r| r.compensation_efficiency),
+                    ),
+                    maybe(
+                        "lowering_time_s",
+                        c.lc2.as_ref().and_then(|r| r.lowering_time_s),
+                    ),
+                    verdict(c),
                 ],
             )
         })
@@ -358,9 +467,9 @@ pub fn report(s: &Study) -> Result<String> {
                     vec![
                         i.component.clone(),
                         i.name.clone(),
-                        format!("{:.1}", i.count),
-                        format!("{:.4}", i.unit_cost),
-                        format!("{:.2}", i.cost),
+                        display::count(i.count),
+                        display::number(i.unit_cost),
+                        display::fixed(i.cost, 2),
                     ],
                 )
             })
@@ -390,16 +499,7 @@ pub fn report(s: &Study) -> Result<String> {
         s.lc1.gains.speed_loop_gain,
         s.lc1.gains.speed_integral_time_s
     );
-    table(
-        &mut h,
-        &[
-            "requirement".into(),
-            "value".into(),
-            "limit".into(),
-            "".into(),
-        ],
-        &requirement_rows(s.lc1),
-    );
+    requirements(&mut h, s.lc1);
     h.push_str("<div class=\"grid\">");
     figure(
         &mut h,
@@ -434,22 +534,19 @@ pub fn report(s: &Study) -> Result<String> {
     figure(
         &mut h,
         &heave_dir,
+        "valve_stroke",
+        "Relative valve stroke during LC1: spool and command.",
+    );
+    figure(
+        &mut h,
+        &heave_dir,
         "pressures",
-        "Motor chamber and supply pressures.",
+        "Motor chamber, load and supply pressures.",
     );
     h.push_str("</div></section>");
 
     h.push_str("<section id=\"lc2\"><h2>Load case 2: lowering 5 m onto the seabed</h2>");
-    table(
-        &mut h,
-        &[
-            "requirement".into(),
-            "value".into(),
-            "limit".into(),
-            "".into(),
-        ],
-        &requirement_rows(s.lc2),
-    );
+    requirements(&mut h, s.lc2);
     h.push_str("<div class=\"grid\">");
     figure(
         &mut h,
@@ -521,7 +618,7 @@ pub fn report(s: &Study) -> Result<String> {
          <li>The cascade adds a valve-flow feed-forward that inverts the orifice law at the measured load pressure; the paper's plain cascade is available (<code>controller.flow_feedforward = false</code>).</li>\
          </ul></section>\
          <section id=\"solver\"><h2>Solver statistics</h2><p>LC1 with the sampled controller: {} steps, {} right-hand-side evaluations, {} Jacobians, {:.2} s wall, {:.0}× real time \
-         (SDIRK3, rtol {}).</p></section></body></html>",
+         (SDIRK3, rtol {}).</p></section>",
         s.params.sheave.friction_velocity_m_s,
         s.params.motor.relief_pressure_bar,
         st.solver.steps,
@@ -531,6 +628,13 @@ pub fn report(s: &Study) -> Result<String> {
         st.real_time_factor,
         s.params.solver.rel_tol
     );
-    h.push('\n');
+    let _ = write!(
+        h,
+        "<section id=\"inputs\"><h2>Inputs</h2><p>Every config key after defaults, the config file and overlays (ahc {}); \
+         the chosen design's drive is sized from these (section Hydraulic sizing).</p>",
+        env!("CARGO_PKG_VERSION")
+    );
+    inputs(&mut h, s.params)?;
+    h.push_str("</section></body></html>\n");
     Ok(h)
 }
