@@ -180,7 +180,7 @@ pub fn report(s: &Study) -> Result<String> {
         "figure{margin:1rem 0}figure svg{width:100%;height:auto;border:1px solid #eee}figcaption{color:#555;font-size:.9rem}",
         ".grid{display:grid;grid-template-columns:1fr 1fr;gap:1rem}.note{color:#555}.kpi{font-size:1.15rem}",
         // Wide tables scroll inside their box on a narrow page; figures go one per row there.
-        ".scroll{overflow-x:auto;max-width:100%}.inputs td:nth-child(2){text-align:left;font-family:ui-monospace,monospace}.inputs td:last-child{text-align:left}",
+        ".scroll{overflow-x:auto;max-width:100%}.inputs td:nth-child(2){text-align:left;font-family:ui-monospace,monospace}.inputs td:last-child,.inputs th{text-align:left}#optimization td:last-child{min-width:16rem}",
         "td{white-space:nowrap}td:first-child,#optimization td:last-child,.inputs td:last-child{white-space:normal}",
         "@media (max-width:50rem){.grid{grid-template-columns:1fr}}",
     ));
@@ -601,12 +601,12 @@ pub fn report(s: &Study) -> Result<String> {
     let r = s.reference;
     let _ = write!(
         h,
-        "<section id=\"reference\"><h2>Uncompensated reference</h2><p>Drum held, same heave: payload peak-to-peak {:.3} m, η = {:.4} — the payload \
-         follows the rig, slightly amplified by the wire spring (1/(1 − (f/f_n)²)); wire force {}…{} N.</p></section>",
-        r.payload_peak_to_peak_m,
-        r.compensation_efficiency,
-        grouped(r.min_wire_force_n),
-        grouped(r.max_wire_force_n)
+        "<section id=\"reference\"><h2>Uncompensated reference</h2><p>Drum held, same heave: payload peak-to-peak {}, η = {} — the payload \
+         follows the rig, slightly amplified by the wire spring (1/(1 − (f/f_n)²)); wire force {} … {}.</p></section>",
+        display::quantity("payload_peak_to_peak_m", r.payload_peak_to_peak_m),
+        display::quantity("compensation_efficiency", r.compensation_efficiency),
+        display::quantity("min_wire_force_n", r.min_wire_force_n),
+        display::quantity("max_wire_force_n", r.max_wire_force_n)
     );
     let st = &s.lc1.solver;
     let _ = write!(
