@@ -3,7 +3,7 @@
 use super::text::{measured, requirement_line, solver_line};
 use crate::cli::{Common, OneSheave, Scenario};
 use crate::config;
-use crate::output::figures::write_figures;
+use crate::output::figures::{self, write_figures};
 use crate::output::manifest::manifest;
 use crate::output::{RunDir, timeseries_csv, write_atomic, write_json};
 use crate::{BadInput, RequirementFailed};
@@ -55,21 +55,22 @@ pub fn load_case_files(
     let (rec, summary, reference) =
         load_case::run_with_reference(drive, sheaves, case, duration_s)?;
     write_run(dir, &rec.samples, &summary)?;
-    let seabed = (case == LoadCase::Landing).then(|| {
-        (
-            drive.seabed.position_m,
-            summary
+    let run = match case {
+        LoadCase::Heave => figures::Run::Heave,
+        LoadCase::Landing => figures::Run::Landing {
+            touchdown_s: summary
                 .landing
                 .as_ref()
                 .and_then(|l| l.touchdown_time_s.clone().ok())
                 .unwrap_or(summary.duration_s / 2.0),
-        )
-    });
+        },
+    };
     write_figures(
         &dir.join("plots"),
+        run,
+        drive,
         &rec.samples,
         reference.as_ref().map(|(r, _)| r.samples.as_slice()),
-        seabed,
     )?;
     Ok((summary, reference.map(|(_, s)| s)))
 }
@@ -110,7 +111,13 @@ pub fn run(
             let (rec, s) =
                 static_hold::run(&params, sheaves, duration.unwrap_or(DEFAULT_DURATION_S))?;
             write_run(dir.path(), &rec.samples, &s)?;
-            write_figures(&dir.path().join("plots"), &rec.samples, None, None)?;
+            write_figures(
+                &dir.path().join("plots"),
+                figures::Run::StaticHold,
+                &params,
+                &rec.samples,
+                None,
+            )?;
             if !common.json {
                 print_static_hold(&s);
             }
@@ -129,7 +136,13 @@ pub fn run(
                 &CommandProfile::step(u),
             )?;
             write_run(dir.path(), &rec.samples, &s)?;
-            write_figures(&dir.path().join("plots"), &rec.samples, None, None)?;
+            write_figures(
+                &dir.path().join("plots"),
+                figures::Run::DriveStep { command: u },
+                &drive,
+                &rec.samples,
+                None,
+            )?;
             if !common.json {
                 print_drive_step(&s);
             }

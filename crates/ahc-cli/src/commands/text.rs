@@ -1,6 +1,7 @@
 //! Terminal text shared by the commands: metrics that may be absent, requirement lines, solver
 //! statistics.
 
+use crate::output::display;
 use ahc::scenario::requirement::{Measured, Requirement};
 
 /// `value unit`, or `– (reason)` when the metric could not be computed (SPEC §6a).
@@ -16,38 +17,19 @@ pub fn maybe(v: Option<f64>, digits: usize) -> String {
     v.map_or("–".to_string(), |v| format!("{v:.digits$}"))
 }
 
-/// One requirement: pass/FAIL, the value against the limit in display units, or the reason.
+/// One requirement: its name, pass/FAIL/saturated, the value against the limit in display
+/// units, and the reason when there is one.
 pub fn requirement_line(name: &str, r: &Requirement) -> String {
-    let verdict = if r.pass { "pass" } else { "FAIL" };
-    let (scale, unit, digits) = display_unit(name);
-    let value = r.value.map_or("–".to_string(), |v| {
-        format!("{:.digits$}{unit}", v * scale)
-    });
-    let limit = format!("{:.digits$}{unit}", r.limit * scale);
-    let mut line = format!("  {name:<34}{verdict} (value {value}, limit {limit})");
-    if let Some(why) = &r.reason {
-        line.push_str(&format!(": {why}"));
+    let (value, limit) = display::requirement_values(name, r);
+    let mut line = format!(
+        "  {:<44}{:<16}{value} (limit {limit})",
+        display::label(name),
+        display::verdict(name, r)
+    );
+    if let Some(why) = r.reason.as_deref().filter(|_| !r.pass) {
+        line.push_str(&format!(" — {why}"));
     }
     line
-}
-
-/// Scale, unit and digits a key is shown in: bar, kN, %, s, m/s.
-fn display_unit(key: &str) -> (f64, &'static str, usize) {
-    if key.ends_with("_pa") {
-        (1e-5, " bar", 1)
-    } else if key.ends_with("_nm") {
-        (1e-3, " kN m", 2)
-    } else if key.ends_with("_n") {
-        (1e-3, " kN", 2)
-    } else if key.ends_with("_m_s") {
-        (1.0, " m/s", 3)
-    } else if key.ends_with("_s") {
-        (1.0, " s", 2)
-    } else if key.contains("efficiency") || key.contains("stroke") || key.contains("ratio") {
-        (100.0, " %", 1)
-    } else {
-        (1.0, "", 3)
-    }
 }
 
 /// Solver work and speed of a run.

@@ -1,6 +1,7 @@
 //! Files and tables: run directories, atomic writes, the time-series CSV, aligned text tables.
 
 mod atomic;
+pub mod display;
 pub mod figures;
 pub mod manifest;
 pub mod plots;

@@ -1,6 +1,8 @@
 //! `report.html`: one self-contained page (inline SVG, tables, no network) that puts the study's
 //! numbers next to the paper's and says where and why they differ.
 
+use super::display;
+use super::plots;
 use crate::commands::grouped;
 use ahc::design::optimize::{Candidate, Optimization};
 use ahc::design::paper;
@@ -19,13 +21,20 @@ pub struct Study<'a> {
     pub statics: &'a [StaticDesign],
     pub sizings: &'a [(u32, Result<HydraulicSizing, ahc::Error>)],
     pub optimization: &'a Optimization,
+    /// The cheapest passing design and its sampled LC1/LC2 runs; `None` when no candidate
+    /// passes (the report then says why each failed — when the user needs it most).
+    pub chosen: Option<Chosen<'a>>,
+    /// Directory holding `heave/plots` and `landing/plots`.
+    pub plots: &'a Path,
+    pub wall_time_s: f64,
+}
+
+/// The chosen design and its load-case runs with the sampled controller.
+pub struct Chosen<'a> {
     pub best: &'a Candidate,
     pub lc1: &'a Summary,
     pub lc2: &'a Summary,
     pub reference: &'a static_hold::Summary,
-    /// Directory holding `heave/plots` and `landing/plots`.
-    pub plots: &'a Path,
-    pub wall_time_s: f64,
 }
 
 fn esc(s: &str) -> String {
@@ -34,14 +43,21 @@ fn esc(s: &str) -> String {
         .replace('>', "&gt;")
 }
 
-fn opt(v: Option<f64>, digits: usize) -> String {
+/// Metric `key` in its display unit, or a dash when there is none (not computed, not finite).
+fn maybe(key: &str, v: Option<f64>) -> String {
     v.filter(|v| v.is_finite())
-        .map_or("–".into(), |v| format!("{v:.digits$}"))
+        .map_or("–".into(), |v| display::quantity(key, v))
 }
 
-/// A table: header cells, then rows of (class, cells).
+/// A cost (the paper's dimensionless units, two decimals as its Table 4), or a dash.
+fn cost_cell(v: Option<f64>) -> String {
+    v.map_or("–".into(), |v| display::fixed(v, 2))
+}
+
+/// A table: header cells, then rows of (class, cells). It scrolls sideways inside its own box
+/// when the page is narrower than the table, instead of being cut off.
 fn table(h: &mut String, header: &[String], rows: &[(&str, Vec<String>)]) {
-    h.push_str("<table><tr>");
+    h.push_str("<div class=\"scroll\"><table><tr>");
     for c in header {
         let _ = write!(h, "<th>{}</th>", esc(c));
     }
@@ -53,13 +69,15 @@ fn table(h: &mut String, header: &[String], rows: &[(&str, Vec<String>)]) {
         }
         h.push_str("</tr>");
     }
-    h.push_str("</table>");
+    h.push_str("</table></div>");
 }
 
 fn figure(h: &mut String, dir: &Path, name: &str, caption: &str) {
     let Ok(svg) = std::fs::read_to_string(dir.join(format!("{name}.svg"))) else {
         return;
     };
+    // The page carries the embedded font once (in its head) instead of once per figure.
+    let svg = plots::without_font(&svg);
     let body = svg.find("<svg").map_or(svg.as_str(), |i| &svg[i..]);
     let _ = write!(
         h,
@@ -68,22 +86,94 @@ fn figure(h: &mut String, dir: &Path, name: &str, caption: &str) {
     );
 }
 
-fn requirement_rows(s: &Summary) -> Vec<(&'static str, Vec<String>)> {
-    s.requirements
+/// The requirement table of a load case: human name, value and limit in display units, verdict.
+fn requirements(h: &mut String, s: &Summary) {
+    let rows: Vec<(&str, Vec<String>)> = s
+        .requirements
         .entries()
         .into_iter()
-        .map(|(n, r)| {
+        .map(|(key, r)| {
+            let (value, limit) = display::requirement_values(key, &r);
             (
                 if r.pass { "" } else { "fail" },
                 vec![
-                    n.to_string(),
-                    opt(r.value, 4),
-                    format!("{:.4}", r.limit),
-                    if r.pass { "pass" } else { "FAIL" }.to_string(),
+                    display::label(key).to_string(),
+                    value,
+                    limit,
+                    display::verdict(key, &r),
                 ],
             )
         })
-        .collect()
+        .collect();
+    table(
+        h,
+        &[
+            "requirement".into(),
+            "value".into(),
+            "limit".into(),
+            "".into(),
+        ],
+        &rows,
+    );
+}
+
+/// Why a candidate won or lost. A failed one is retold from its requirements in display units,
+/// so a valve at its end stop reads "saturated (100 %)" rather than "1.0000 (limit 1.0000)".
+fn verdict(c: &Candidate) -> String {
+    if c.feasible || c.failure.is_some() {
+        return c.verdict.clone();
+    }
+    let failed: Vec<String> = c
+        .requirements
+        .iter()
+        .filter(|(_, r)| !r.pass)
+        .map(|(k, r)| display::failure(k, r))
+        .collect();
+    format!("fails: {}", failed.join("; "))
+}
+
+/// Every config key after overlays with its value and meaning (from the schema), so a report
+/// says what it was computed from.
+fn inputs(h: &mut String, p: &Params) -> Result<()> {
+    let mut flat = Vec::new();
+    // TOML keeps the structs' field order (the config file's order); JSON maps would sort.
+    flatten("", &toml::Value::try_from(p)?, &mut flat);
+    let rows: Vec<(&str, Vec<String>)> = flat
+        .into_iter()
+        .map(|(key, value)| {
+            let doc = ahc::params::SCHEMA.iter().find(|d| d.key == key);
+            (
+                "",
+                vec![
+                    key,
+                    value,
+                    doc.map_or(String::new(), |d| d.meaning.to_string()),
+                ],
+            )
+        })
+        .collect();
+    h.push_str("<div class=\"inputs\">");
+    table(h, &["key".into(), "value".into(), "meaning".into()], &rows);
+    h.push_str("</div>");
+    Ok(())
+}
+
+/// `section.key = value` of every leaf of `v`, in serialization order.
+fn flatten(prefix: &str, v: &toml::Value, out: &mut Vec<(String, String)>) {
+    match v {
+        toml::Value::Table(m) => {
+            for (k, v) in m {
+                let key = if prefix.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{prefix}.{k}")
+                };
+                flatten(&key, v, out);
+            }
+        }
+        toml::Value::String(s) => out.push((prefix.to_string(), s.clone())),
+        other => out.push((prefix.to_string(), other.to_string())),
+    }
 }
 
 pub fn report(s: &Study) -> Result<String> {
@@ -96,33 +186,28 @@ pub fn report(s: &Study) -> Result<String> {
         "tr.best td{background:#eaf6ea;font-weight:600}tr.fail td{background:#fdecec}",
         "figure{margin:1rem 0}figure svg{width:100%;height:auto;border:1px solid #eee}figcaption{color:#555;font-size:.9rem}",
         ".grid{display:grid;grid-template-columns:1fr 1fr;gap:1rem}.note{color:#555}.kpi{font-size:1.15rem}",
-        "</style></head><body>\n<h1>Active heave compensation — study report</h1>\n",
+        // Wide tables scroll inside their box on a narrow page; figures go one per row there.
+        ".scroll{overflow-x:auto;max-width:100%}.inputs td:nth-child(2){text-align:left;font-family:ui-monospace,monospace}.inputs td:last-child,.inputs th{text-align:left}#optimization td:last-child{min-width:16rem}",
+        "td{white-space:nowrap}td:first-child,#optimization td:last-child,.inputs td:last-child{white-space:normal}",
+        "@media (max-width:50rem){.grid{grid-template-columns:1fr}}",
     ));
-    let b = s.best;
-    let cost = b.cost.as_ref().map_or(0.0, |c| c.total);
+    // The figures' embedded font, once for every inline SVG (see plots::font_css).
+    let _ = write!(
+        h,
+        "{}</style></head><body>\n<h1>Active heave compensation — study report</h1>\n",
+        plots::font_css()
+    );
     let _ = write!(
         h,
         "<p class=\"note\">Hoisting-rig draw-works of <em>Modeling, simulation and design optimization of a hoisting rig active heave compensation system</em>, \
-         modelled per SPEC.md and simulated by ahc in {:.1} s wall. Italic rows are the paper's numbers.</p>\
-         <section id=\"summary\"><h2>Summary</h2><p class=\"kpi\">Chosen design: <b>{} sheaves</b> ({} falls), total cost {:.2}. \
-         LC1: compensation efficiency <b>{:.4}</b> (payload ±{:.1} mm for ±1 m heave; paper Fig 16 ≈ ±{:.0} mm; drum held: {:.4}). \
-         LC2: lowering {} s, landing speed {} m/s, peak seabed force {} N.</p>\
-         <p>The paper picks 7 sheaves from its Table 4. Here every candidate is sized for the real duty — the heave speed <em>plus</em> the LC2 lowering speed \
-         (SPEC §4) — and simulated before its cost counts. More falls gear the payload down, so the drum turns faster and the drive needs more flow; \
-         with the catalogues' costs the hydraulic side grows faster than the mechanical side shrinks, and fewer sheaves win. \
-         Set <code>sizing.include_lowering = false</code> to size for heave only as the paper did.</p></section>",
+         modelled as docs/model.md describes and simulated by ahc {} in {:.1} s wall. Italic rows are the paper's numbers.</p>",
+        env!("CARGO_PKG_VERSION"),
         s.wall_time_s,
-        b.point.sheaves,
-        b.point.sheaves - 1,
-        cost,
-        s.lc1.efficiency_or_zero(),
-        500.0 * s.lc1.window.payload_pp().unwrap_or_default(),
-        1e3 * paper::LC1_PAYLOAD_AMPLITUDE_M,
-        s.reference.window.efficiency().unwrap_or_default(),
-        opt(s.lc2.lowering_time(), 2),
-        opt(s.lc2.landing_speed(), 3),
-        grouped(s.lc2.peak_seabed_force_n),
     );
+    match &s.chosen {
+        Some(c) => summary_section(&mut h, c),
+        None => no_design_section(&mut h, s.optimization),
+    }
 
     h.push_str("<section id=\"static\"><h2>Static dimensioning and slip check (paper §3.1, §3.4, Table 3)</h2>");
     let mut header = vec!["sheaves".to_string()];
@@ -194,7 +279,7 @@ pub fn report(s: &Study) -> Result<String> {
             (
                 "",
                 with(
-                    "D_sh/D_w (≥ 24)",
+                    "D_sh/D_w (advised ≥ 24)",
                     row(&|d| {
                         format!(
                             "{:.1}{}",
@@ -202,7 +287,7 @@ pub fn report(s: &Study) -> Result<String> {
                             if d.d_over_d_advice_met {
                                 ""
                             } else {
-                                " (advisory)"
+                                " (below, advisory)"
                             }
                         )
                     }),
@@ -319,17 +404,18 @@ pub fn report(s: &Study) -> Result<String> {
 
     h.push_str("<section id=\"optimization\"><h2>Cost and performance optimization (paper §6.2, Table 4)</h2>");
     let cands = &s.optimization.candidates;
-    let mut header = vec![
+    let header = vec![
         "sheaves".to_string(),
         "mechanical".into(),
+        "paper mech.".into(),
         "hydraulic".into(),
+        "paper hydr.".into(),
         "total".into(),
         "paper total".into(),
         "LC1 η".into(),
-        "LC2 lowering [s]".into(),
+        "LC2 lowering".into(),
         "verdict".into(),
     ];
-    header.truncate(8);
     let rows: Vec<(&str, Vec<String>)> = cands
         .iter()
         .enumerate()
@@ -341,28 +427,37 @@ pub fn report(s: &Study) -> Result<String> {
             } else {
                 "fail"
             };
+            let ours = |f: fn(&ahc::design::cost::Cost) -> f64| cost_cell(c.cost.as_ref().map(f));
+            let theirs = |f: fn(&paper::Table4) -> f64| {
+                cost_cell(paper::table4(c.point.sheaves).map(|p| f(&p)))
+            };
             (
                 class,
                 vec![
                     c.point.sheaves.to_string(),
-                    opt(c.cost.as_ref().map(|k| k.mechanical), 2),
-                    opt(c.cost.as_ref().map(|k| k.hydraulic), 2),
-                    opt(c.cost.as_ref().map(|k| k.total), 2),
-                    opt(paper::table4(c.point.sheaves).map(|p| p.total), 2),
-                    opt(c.lc1.as_ref().and_then(|r| r.window.efficiency()), 4),
-                    opt(
+                    ours(|k| k.mechanical),
+                    theirs(|p| p.mechanical),
+                    ours(|k| k.hydraulic),
+                    theirs(|p| p.hydraulic),
+                    ours(|k| k.total),
+                    theirs(|p| p.total),
+                    maybe(
+                        "compensation_efficiency",
+                        c.lc1.as_ref().and_then(|r| r.window.efficiency()),
+                    ),
+                    maybe(
+                        "lowering_time_s",
                         c.lc2
                             .as_ref()
                             .and_then(|r| r.landing.clone()?.lowering_time_s.ok()),
-                        2,
                     ),
-                    c.verdict.clone(),
+                    verdict(c),
                 ],
             )
         })
         .collect();
     table(&mut h, &header, &rows);
-    if let Some(cost) = &b.cost {
+    if let Some(cost) = s.chosen.as_ref().and_then(|c| c.best.cost.as_ref()) {
         h.push_str("<p>Bill of materials of the chosen design (counts explicit: the paper's Table 4 counts one valve and one HPU although Table 2 lists two):</p>");
         let rows: Vec<(&str, Vec<String>)> = cost
             .items
@@ -373,9 +468,9 @@ pub fn report(s: &Study) -> Result<String> {
                     vec![
                         i.component.clone(),
                         i.name.clone(),
-                        format!("{:.1}", i.count),
-                        format!("{:.4}", i.unit_cost),
-                        format!("{:.2}", i.cost),
+                        display::count(i.count),
+                        display::number(i.unit_cost),
+                        display::fixed(i.cost, 2),
                     ],
                 )
             })
@@ -394,151 +489,199 @@ pub fn report(s: &Study) -> Result<String> {
     }
     h.push_str("<p class=\"note\">Costs are the paper's dimensionless units; other sizes are scaled smoothly from its Table 1/2 values (rules in data/catalog). Candidates are simulated with the continuous controller mode, which a test checks against the sampled one; the chosen design is then run with the sampled 1 ms controller below.</p></section>");
 
+    if let Some(c) = &s.chosen {
+        load_case_sections(&mut h, s, c);
+    }
+    let _ = write!(
+        h,
+        "<section id=\"model\"><h2>Model and assumptions</h2><ul>\
+         <li>Runs start in static equilibrium (the paper's 0–2 s slack transient is not copied); the payload starts still, the drum already paying out.</li>\
+         <li>Buoyancy with ρ, quadratic drag, one-sided wire and seabed laws, tanh bearing friction (v_ε = {} m/s) — the paper's typos fixed (docs/model.md).</li>\
+         <li>Critically lapped servo valves with a regularized square root, motor chambers with leakage, cross-port relief at {:.0} bar and a fading bulk modulus near the vapour pressure.</li>\
+         <li>The cascade adds a valve-flow feed-forward that inverts the orifice law at the measured load pressure; the paper's plain cascade is available (<code>controller.flow_feedforward = false</code>).</li>\
+         </ul></section>",
+        s.params.sheave.friction_velocity_m_s, s.params.motor.relief_pressure_bar,
+    );
+    let _ = write!(
+        h,
+        "<section id=\"inputs\"><h2>Inputs</h2><p>Every config key after defaults, the config file and overlays (ahc {}); \
+         the chosen design's drive is sized from these (section Hydraulic sizing).</p>",
+        env!("CARGO_PKG_VERSION")
+    );
+    inputs(&mut h, s.params)?;
+    h.push_str("</section></body></html>\n");
+    Ok(h)
+}
+
+/// The summary of a study with a chosen design.
+fn summary_section(h: &mut String, c: &Chosen) {
+    let b = c.best;
+    let cost = b.cost.as_ref().map_or(0.0, |c| c.total);
+    let _ = write!(
+        h,
+        "<section id=\"summary\"><h2>Summary</h2><p class=\"kpi\">Chosen design: <b>{} sheaves</b> ({} falls), total cost {:.2}. \
+         LC1: compensation efficiency <b>{}</b> (payload ±{} for ±1 m heave; paper Fig 16 ≈ ±{}; drum held: {}). \
+         LC2: lowering {}, landing speed {}, peak seabed force {}.</p>\
+         <p>The paper picks 7 sheaves from its Table 4. Here every candidate is sized for the real duty — the heave speed <em>plus</em> the LC2 lowering speed \
+         (docs/model.md, sizing) — and simulated before its cost counts. More falls gear the payload down, so the drum turns faster and the drive needs more flow; \
+         with the catalogues' costs the hydraulic side grows faster than the mechanical side shrinks, and fewer sheaves win. \
+         Set <code>sizing.include_lowering = false</code> to size for heave only as the paper did.</p></section>",
+        b.point.sheaves,
+        b.point.sheaves - 1,
+        cost,
+        maybe("compensation_efficiency", c.lc1.window.efficiency()),
+        c.lc1
+            .window
+            .payload_pp()
+            .map_or("–".into(), |pp| display::in_unit(display::MM, 0.5 * pp)),
+        display::in_unit(display::MM, paper::LC1_PAYLOAD_AMPLITUDE_M),
+        maybe("compensation_efficiency", c.reference.window.efficiency()),
+        maybe("lowering_time_s", c.lc2.lowering_time()),
+        maybe("landing_speed_m_s", c.lc2.landing_speed()),
+        display::quantity("peak_seabed_force_n", c.lc2.peak_seabed_force_n),
+    );
+}
+
+/// The summary of a study in which no candidate passes: what failed, candidate by candidate.
+fn no_design_section(h: &mut String, o: &Optimization) {
+    h.push_str(
+        "<section id=\"summary\"><h2>Summary</h2><p class=\"kpi\"><b>No design passes every requirement.</b> \
+         Each candidate below was sized and simulated; the list says what stopped it. The optimization table \
+         further down has the numbers.</p><ul>",
+    );
+    for c in &o.candidates {
+        let _ = write!(
+            h,
+            "<li>{} sheaves{}: {}</li>",
+            c.point.sheaves,
+            c.point
+                .drum
+                .as_ref()
+                .map(|d| format!(" ({})", esc(d)))
+                .unwrap_or_default(),
+            esc(&verdict(c))
+        );
+    }
+    h.push_str("</ul></section>");
+}
+
+/// LC1, LC2, the uncompensated reference and the solver statistics of the chosen design.
+fn load_case_sections(h: &mut String, s: &Study, c: &Chosen) {
     let heave_dir = s.plots.join("heave/plots");
     let landing_dir = s.plots.join("landing/plots");
     let _ = write!(
         h,
         "<section id=\"lc1\"><h2>Load case 1: position stabilization under heave</h2><p>{}, gains K_θ = {:.3} 1/s, K_ω = {:.3}, T_i = {:.3} s. \
          Efficiency η = 1 − pp(x)/pp(z) over the last three heave periods.</p>",
-        esc(s.lc1.controller),
-        s.lc1.gains.position_gain_1_s,
-        s.lc1.gains.speed_loop_gain,
-        s.lc1.gains.speed_integral_time_s
+        esc(c.lc1.controller),
+        c.lc1.gains.position_gain_1_s,
+        c.lc1.gains.speed_loop_gain,
+        c.lc1.gains.speed_integral_time_s
     );
-    table(
-        &mut h,
-        &[
-            "requirement".into(),
-            "value".into(),
-            "limit".into(),
-            "".into(),
-        ],
-        &requirement_rows(s.lc1),
-    );
+    requirements(h, c.lc1);
     h.push_str("<div class=\"grid\">");
     figure(
-        &mut h,
+        h,
         &heave_dir,
         "payload_position",
         "Payload with AHC and with the drum held (the uncompensated reference), rig heave (paper Fig 16).",
     );
     figure(
-        &mut h,
+        h,
         &heave_dir,
         "payload_residual",
         "Remaining payload motion with AHC; the paper shows about ±10 mm.",
     );
     figure(
-        &mut h,
+        h,
         &heave_dir,
         "wire_forces",
         "Wire force of every section (paper Fig 14).",
     );
+    figure(h, &heave_dir, "drum_torque", "Drum torque (paper Fig 15).");
     figure(
-        &mut h,
-        &heave_dir,
-        "drum_torque",
-        "Drum torque (paper Fig 15).",
-    );
-    figure(
-        &mut h,
+        h,
         &heave_dir,
         "motor_speed",
         "Motor speed and its reference.",
     );
     figure(
-        &mut h,
+        h,
+        &heave_dir,
+        "valve_stroke",
+        "Relative valve stroke during LC1: spool and command.",
+    );
+    figure(
+        h,
         &heave_dir,
         "pressures",
-        "Motor chamber and supply pressures.",
+        "Motor chamber, load and supply pressures.",
     );
     h.push_str("</div></section>");
 
     h.push_str("<section id=\"lc2\"><h2>Load case 2: lowering 5 m onto the seabed</h2>");
-    table(
-        &mut h,
-        &[
-            "requirement".into(),
-            "value".into(),
-            "limit".into(),
-            "".into(),
-        ],
-        &requirement_rows(s.lc2),
-    );
+    requirements(h, c.lc2);
     h.push_str("<div class=\"grid\">");
     figure(
-        &mut h,
+        h,
         &landing_dir,
         "payload_position",
         "Lowering onto the seabed (paper Fig 17).",
     );
     figure(
-        &mut h,
+        h,
         &landing_dir,
         "touchdown_zoom",
         "Touchdown, zoomed (paper Fig 18).",
     );
     figure(
-        &mut h,
+        h,
         &landing_dir,
         "wire_forces",
         "Wire forces during LC2 (paper Fig 19).",
     );
     figure(
-        &mut h,
+        h,
         &landing_dir,
         "drum_torque",
         "Drum torque during LC2 (paper Fig 20).",
     );
     figure(
-        &mut h,
+        h,
         &landing_dir,
         "motor_speed",
         "Motor speed and reference (paper Fig 21).",
     );
     figure(
-        &mut h,
+        h,
         &landing_dir,
         "valve_stroke",
         "Relative valve stroke (paper Fig 22).",
     );
+    figure(h, &landing_dir, "seabed_force", "Seabed contact force.");
     figure(
-        &mut h,
-        &landing_dir,
-        "seabed_force",
-        "Seabed contact force.",
-    );
-    figure(
-        &mut h,
+        h,
         &landing_dir,
         "pressures",
         "Chamber pressures during LC2.",
     );
     h.push_str("</div></section>");
 
-    let r = s.reference;
+    let r = c.reference;
     let _ = write!(
         h,
-        "<section id=\"reference\"><h2>Uncompensated reference</h2><p>Drum held, same heave: payload peak-to-peak {:.3} m, η = {:.4} — the payload \
-         follows the rig, slightly amplified by the wire spring (1/(1 − (f/f_n)²)); wire force {}…{} N.</p></section>",
-        r.window.payload_pp().unwrap_or_default(),
-        r.window.efficiency().unwrap_or_default(),
-        grouped(r.min_wire_force_n),
-        grouped(r.max_wire_force_n)
+        "<section id=\"reference\"><h2>Uncompensated reference</h2><p>Drum held, same heave: payload peak-to-peak {}, η = {} — the payload \
+         follows the rig, slightly amplified by the wire spring (1/(1 − (f/f_n)²)); wire force {} … {}.</p></section>",
+        maybe("payload_peak_to_peak_m", r.window.payload_pp()),
+        maybe("compensation_efficiency", r.window.efficiency()),
+        display::quantity("min_wire_force_n", r.min_wire_force_n),
+        display::quantity("max_wire_force_n", r.max_wire_force_n)
     );
-    let st = &s.lc1.solver;
+    let st = &c.lc1.solver;
     let _ = write!(
         h,
-        "<section id=\"model\"><h2>Model and assumptions</h2><ul>\
-         <li>Runs start in static equilibrium (the paper's 0–2 s slack transient is not copied); the payload starts still, the drum already paying out.</li>\
-         <li>Buoyancy with ρ, quadratic drag, one-sided wire and seabed laws, tanh bearing friction (v_ε = {} m/s) — the paper's typos fixed per SPEC §10.</li>\
-         <li>Critically lapped servo valves with a regularized square root, motor chambers with leakage, cross-port relief at {:.0} bar and a fading bulk modulus near the vapour pressure.</li>\
-         <li>The cascade adds a valve-flow feed-forward that inverts the orifice law at the measured load pressure; the paper's plain cascade is available (<code>controller.flow_feedforward = false</code>).</li>\
-         </ul></section>\
-         <section id=\"solver\"><h2>Solver statistics</h2><p>LC1 with the sampled controller: {} steps, {} right-hand-side evaluations, {} Jacobians, {:.2} s wall, {:.0}× real time \
-         (SDIRK3, rtol {}).</p></section></body></html>",
-        s.params.sheave.friction_velocity_m_s,
-        s.params.motor.relief_pressure_bar,
+        "<section id=\"solver\"><h2>Solver statistics</h2><p>LC1 with the sampled controller: {} steps, {} right-hand-side evaluations, {} Jacobians, {:.2} s wall, {:.0}× real time \
+         (SDIRK3, rtol {}).</p></section>",
         st.solver.steps,
         st.solver.rhs_evaluations,
         st.solver.jacobian_evaluations,
@@ -546,6 +689,4 @@ pub fn report(s: &Study) -> Result<String> {
         st.real_time_factor,
         s.params.solver.rel_tol
     );
-    h.push('\n');
-    Ok(h)
 }
