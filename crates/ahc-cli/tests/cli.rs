@@ -22,12 +22,13 @@ fn ahc_with_config(name: &str, toml: &str, args: &[&str]) -> Output {
     let dir = temp_dir(name);
     let cfg = dir.join("config.toml");
     std::fs::write(&cfg, toml).unwrap();
+    let out = dir.join("run");
     let mut all = args.to_vec();
     all.extend([
         "--config",
         cfg.to_str().unwrap(),
         "--out",
-        dir.to_str().unwrap(),
+        out.to_str().unwrap(),
     ]);
     ahc(&all)
 }
@@ -44,7 +45,7 @@ fn invalid_configs_exit_2_and_name_the_key() {
         (
             "negative mass",
             "[payload]\nmass_kg = -5.0\n",
-            &["payload.mass_kg", "-5", "0 < value"],
+            &["payload.mass_kg", "-5", "1 <= value"],
         ),
         (
             "even sheaves",
@@ -54,7 +55,7 @@ fn invalid_configs_exit_2_and_name_the_key() {
         (
             "zero modulus",
             "[wire]\nmodulus_pa = 0.0\n",
-            &["wire.modulus_pa", "0 < value"],
+            &["wire.modulus_pa", "1000000000 <= value"],
         ),
         (
             "misspelled key",
@@ -117,11 +118,12 @@ fn invalid_configs_exit_2_and_name_the_key() {
             &["simulate", "--scenario", "static-hold", "--duration", "1"][..],
         ] {
             let mut args = cmd.to_vec();
+            let out = dir.join("run");
             args.extend([
                 "--config",
                 path.to_str().unwrap(),
                 "--out",
-                dir.to_str().unwrap(),
+                out.to_str().unwrap(),
             ]);
             if cmd[0] == "static" {
                 args.truncate(args.len() - 2);
@@ -221,8 +223,9 @@ fn static_hold_writes_csv_and_summary() {
         "heave_m",
         "payload_m",
         "payload_ref_m",
-        "wire_force_0_n",
-        "wire_force_3_n",
+        "wire_tension_top_0_n",
+        "wire_tension_top_3_n",
+        "wire_spring_force_0_n",
         "drum_torque_nm",
         "seabed_force_n",
     ] {
@@ -241,8 +244,8 @@ fn static_hold_writes_csv_and_summary() {
     ] {
         assert!(summary["solver"][key].is_number(), "{key}");
     }
-    assert_eq!(summary["wire_force_n"].as_array().unwrap().len(), 4);
-    assert_eq!(summary["requirements"]["min_wire_force_n"]["pass"], true);
+    assert_eq!(summary["wire_tension_n"].as_array().unwrap().len(), 4);
+    assert_eq!(summary["requirements"]["min_tension_ratio"]["pass"], true);
 }
 
 /// `size --json`: one document with the keys; the drive is sized for the real duty
@@ -257,20 +260,22 @@ fn size_json_has_the_sizing_chain() {
     for path in [
         &["drum_speed_rpm"][..],
         &["gearbox", "ratio"],
-        &["motor", "displacement_min_cm3"],
-        &["motor", "displacement_cm3"],
+        &["motor", "displacement_min_per_motor_cm3"],
+        &["motor", "displacement_per_motor_cm3"],
         &["valves", "count"],
-        &["valves", "nominal_flow_l_min"],
-        &["valves", "required_flow_l_min"],
+        &["valves", "nominal_flow_per_valve_l_min"],
+        &["valves", "total_required_flow_l_min"],
         &["hpu", "pressure_bar"],
-        &["hpu", "flow_l_min"],
+        &["hpu", "total_flow_l_min"],
     ] {
         let v = path.iter().fold(c, |v, k| &v[*k]);
         assert!(v.as_f64().is_some_and(f64::is_finite), "{path:?}");
     }
     // Flow ∝ speed (eq 41): heave + lowering 0.628 + 1.0 m/s against the paper's 0.628 m/s.
-    let ratio = c["valves"]["required_flow_l_min"].as_f64().unwrap()
-        / c["valves"]["required_flow_heave_l_min"].as_f64().unwrap();
+    let ratio = c["valves"]["total_required_flow_l_min"].as_f64().unwrap()
+        / c["valves"]["total_required_flow_heave_l_min"]
+            .as_f64()
+            .unwrap();
     assert!((ratio / (1.628_f64 / 0.628) - 1.0).abs() < 0.01, "{ratio}");
 }
 
@@ -459,7 +464,7 @@ fn load_case_metrics_are_recomputable_from_the_csv() {
         let wire_cols: Vec<usize> = header
             .iter()
             .enumerate()
-            .filter(|(_, h)| h.starts_with("wire_force_"))
+            .filter(|(_, h)| h.starts_with("wire_tension_top_"))
             .map(|(i, _)| i)
             .collect();
         let max_wire = rows
@@ -506,6 +511,8 @@ fn load_case_metrics_are_recomputable_from_the_csv() {
         if scenario == "landing" {
             let first = seabed.iter().position(|f| *f > 0.0).expect("touches down");
             close(t[first] - 5.0, &s["lowering_time_s"], "lowering_time_s");
+            // SPEC §6a: the landed window opens 2 heave periods after first contact.
+            close(t[first] + 20.0, &s["window_start_s"], "window_start_s");
             close(
                 get("payload_velocity_m_s")[first].abs(),
                 &s["landing_speed_m_s"],
@@ -513,7 +520,7 @@ fn load_case_metrics_are_recomputable_from_the_csv() {
             );
         }
         assert!(
-            s["requirements"]["min_wire_force_n"]["pass"]
+            s["requirements"]["min_tension_ratio"]["pass"]
                 .as_bool()
                 .unwrap()
         );
@@ -592,7 +599,8 @@ fn optimize_best_is_the_cheapest_feasible_candidate() {
 }
 
 /// Drives sized like the paper (heave only, no lowering speed) cannot lower the payload in
-/// time: the optimizer rejects them and says which LC2 requirement failed by how much.
+/// time: the optimizer rejects them, says which LC2 requirement failed by how much, and
+/// exits 1 because no candidate passes.
 #[test]
 fn undersized_valves_are_rejected_with_the_reason() {
     let o = ahc_with_config(
@@ -600,11 +608,11 @@ fn undersized_valves_are_rejected_with_the_reason() {
         "[sizing]\ninclude_lowering = false\n",
         &["optimize", "--json", "--sheaves", "7"],
     );
-    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let c = &doc["candidates"][0];
     assert_eq!(c["feasible"], false);
-    assert!(doc["best"].is_null());
+    assert!(doc["best"].is_null() && doc["best_reason"].is_string());
     let verdict = c["verdict"].as_str().unwrap();
     assert!(
         verdict.starts_with("fails") && verdict.contains("lc2.") && verdict.contains("limit"),

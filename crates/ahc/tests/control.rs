@@ -56,6 +56,32 @@ fn lc2_lands_softly_for_7_sheaves() {
     assert!(s.passed(), "{:?}", s.requirements.failures());
 }
 
+/// Source: SPEC §6a soft landing, issue 8 (before: 3 sheaves touched down at 0.085 m/s and
+/// lifted off twice). For every sheave count with the sampled controller: one touchdown, no
+/// lift-off, contact ≤ 0.1 m/s, seabed force ≤ the submerged weight, every tension ≥ 10 % of its
+/// static value, and the landed payload held still (η after landing ≥ 0.95).
+#[test]
+fn lc2_lands_softly_for_every_sheave_count() {
+    for n in [3, 5, 7, 9, 11, 13] {
+        let s = run(&Params::default(), n, LoadCase::Landing);
+        let landing = s.landing.as_ref().unwrap();
+        eprintln!(
+            "LC2 n = {n}: contact {:.3} m/s at {:.2} s, lift-offs {}, peak seabed {:.0} N, tension ≥ {:.0} % static, landed η {:.4}",
+            s.landing_speed().unwrap(),
+            landing.touchdown_time_s.clone().unwrap(),
+            landing.lift_offs.clone().unwrap(),
+            s.peak_seabed_force_n,
+            100.0 * s.min_tension_ratio,
+            s.window.efficiency().unwrap()
+        );
+        assert_eq!(landing.lift_offs, Ok(0.0), "n = {n}");
+        assert!(s.landing_speed().unwrap() <= 0.1, "n = {n}");
+        assert!(s.min_tension_ratio >= 0.1, "n = {n}");
+        assert!(s.window.efficiency().unwrap() >= 0.95, "n = {n}");
+        assert!(s.passed(), "n = {n}: {:?}", s.requirements.failures());
+    }
+}
+
 /// A 50 ms sensor delay (all sensors) measurably lowers the compensation efficiency.
 #[test]
 fn sensor_delay_lowers_efficiency() {

@@ -154,7 +154,7 @@ fn lossless_model_conserves_energy() {
             0.0,
             &y0,
             100.0,
-            0.05,
+            ahc::sim::Output::every(0.05),
             |_, y| {
                 worst = worst.max((plant.mechanical_energy(y) - e0).abs());
                 Ok(())
@@ -241,6 +241,9 @@ fn default_tolerance_matches_tight_reference() {
         tight.solver.rel_tol = 1e-10;
         tight.solver.abs_tol = 1e-12;
         tight.solver.max_step_s = 0.01;
+        // A 1e-10 reference takes ≈ 32,000 steps per simulated second: above the default
+        // budget, which is for users' runs, not for references.
+        tight.solver.max_steps_per_s = 1e6;
         let (run, _) = ahc::scenario::static_hold::run(&p, n, 100.0).unwrap();
         let (reference, _) = ahc::scenario::static_hold::run(&tight, n, 100.0).unwrap();
         let w = static_design(&p, n).unwrap().fall_tension_n;
@@ -261,5 +264,53 @@ fn default_tolerance_matches_tight_reference() {
             "n = {n}: wire force error {:.2e} of W",
             ew / w
         );
+    }
+}
+
+/// Source: SPEC §6a — a section's wire force is its largest tension, at the upper end:
+/// `W_j + w_j/2`. Drum held, 3 sheaves: every recorded tension is the spring force plus half
+/// the section's apparent weight, and the reported maximum (≈ 47.7 kN) is that tension, not the
+/// mid-section spring force (≈ 46.6 kN, 2.5 % low: issue 8).
+#[test]
+fn wire_force_metrics_use_the_upper_end_tension() {
+    let p = Params::default();
+    let (rec, s) = ahc::scenario::static_hold::run(&p, 3, 30.0).unwrap();
+    let plant = Plant::new(&p, 3, DrumDrive::Held).unwrap();
+    let mut max_spring: f64 = 0.0;
+    for x in &rec.samples {
+        for (j, (t, w)) in x.wire_tension.iter().zip(&x.wire_force).enumerate() {
+            assert!((t - w - plant.rig.half_weight[j]).abs() < 1e-9 * t.abs().max(1.0));
+            max_spring = max_spring.max(*w);
+        }
+    }
+    let max_tension = rec
+        .samples
+        .iter()
+        .flat_map(|x| x.wire_tension.iter().copied())
+        .fold(0.0, f64::max);
+    eprintln!(
+        "3 sheaves, drum held: max tension {:.0} N, max spring force {max_spring:.0} N",
+        s.max_wire_force_n
+    );
+    assert_eq!(s.max_wire_force_n, max_tension);
+    // The spring force alone under-reports the largest tension by about 2.4 %.
+    assert!(s.max_wire_force_n / max_spring - 1.0 > 0.02);
+    assert!(s.min_tension_ratio > 0.9 && s.min_tension_ratio < 1.0);
+}
+
+/// Source: springs in series — a payload force F puts F/n_f in every section, whose stretch
+/// `Σ F L_j / (n_f² E A)` lowers the block: `τ² = m_c (n_f L_i + 2 L_o) / (n_f² E A)`, the
+/// same stiffness the amplification test above uses.
+#[test]
+fn payload_compliance_is_the_series_spring() {
+    let p = Params::default();
+    for n in [3, 7, 13] {
+        let rig = Plant::new(&p, n, DrumDrive::Held).unwrap().rig;
+        let n_f = f64::from(n - 1);
+        let ea = p.wire.modulus_pa * p.wire.metallic_area_m2;
+        let k = n_f * n_f * ea / (2.0 * p.wire.lead_length_m + n_f * p.wire.fall_length_m);
+        let want = rig.payload_mass / k;
+        let got = rig.payload_compliance_s2();
+        assert!((got / want - 1.0).abs() < 1e-12, "n = {n}: {got} vs {want}");
     }
 }

@@ -288,12 +288,14 @@ fn print_load_case(s: &load_case::Summary) {
         "  gains: K_θ {:.3} 1/s, K_ω {:.3}, T_i {:.4} s",
         g.position_gain_1_s, g.speed_loop_gain, g.speed_integral_time_s
     );
-    println!(
-        "  payload peak-to-peak      {} (heave {}; window from {})",
-        measured(&w.payload_peak_to_peak_m, 1e3, 1, " mm"),
-        measured(&w.heave_peak_to_peak_m, 1.0, 3, " m"),
-        measured(&w.window_start_s, 1.0, 1, " s")
-    );
+    match &w.window_start_s {
+        Ok(t0) => println!(
+            "  payload peak-to-peak      {} (heave {}; window from {t0:.1} s)",
+            measured(&w.payload_peak_to_peak_m, 1e3, 1, " mm"),
+            measured(&w.heave_peak_to_peak_m, 1.0, 3, " m"),
+        ),
+        Err(why) => println!("  evaluation window         none: {why}"),
+    }
     if let Some(u) = &s.uncompensated {
         println!(
             "  drum held (reference)     {}, η = {}",

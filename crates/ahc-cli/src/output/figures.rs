@@ -475,6 +475,7 @@ mod tests {
             payload: 0.0,
             payload_velocity: 0.0,
             wire_force: vec![if slack { 0.0 } else { 1.0 }],
+            wire_tension: vec![if slack { 0.0 } else { 1.0 }],
             drum_torque: 0.0,
             seabed_force: 0.0,
             slip_margin: 1.0,

@@ -166,15 +166,12 @@ mod tests {
         let end = r.end_time().unwrap();
         let (x, v, _) = r.at(end + 1.0);
         assert!((x - (sb.position_m - l.set_down_m)).abs() < 1e-9 && v == 0.0);
-        assert!(
-            (r.at(end - 1e-3 * (PI / 2.0 * l.set_down_speed_m_s / l.max_accel_m_s2) - 1e-2)
-                .1
-                .abs()
-                - l.set_down_speed_m_s)
-                .abs()
-                < 0.05,
-            "slacks off at the set-down speed before stopping"
-        );
+        // Below the seabed level it slacks off at the set-down speed, faster than the creep.
+        let below = (0..((end + 1.0) / 1e-3) as usize)
+            .map(|k| r.at(k as f64 * 1e-3))
+            .filter(|(x, _, _)| *x < sb.position_m)
+            .fold(0.0, |m: f64, (_, v, _)| m.max(v.abs()));
+        assert!((below - l.set_down_speed_m_s).abs() < 1e-9, "{below}");
         let mut prev = r.at(0.0);
         let dt = 1e-3;
         let mut contact_speed = None;
@@ -191,7 +188,9 @@ mod tests {
             }
             prev = now;
         }
-        assert!((contact_speed.unwrap() - l.landing_speed_m_s).abs() < 1e-6);
+        // The blend to the set-down speed starts at the seabed level: one 1 ms sample later the
+        // speed has grown by well under 1e-4 m/s.
+        assert!((contact_speed.unwrap() - l.landing_speed_m_s).abs() < 1e-4);
     }
 
     #[test]

@@ -20,7 +20,11 @@ use std::collections::BTreeMap;
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct DesignPoint {
     pub sheaves: u32,
+    /// Absent: the config's drum.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub drum: Option<String>,
+    /// Absent: the cheapest ratio the sizing finds.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub gear_ratio: Option<f64>,
 }
 

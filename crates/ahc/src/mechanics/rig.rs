@@ -175,7 +175,8 @@ impl Rig {
                 "payload.volume_m3",
                 "(floats)",
                 format!(
-                    "payload must sink: m_c g = {:.0} N must exceed buoyancy {:.0} N",
+                    "a payload that sinks (raise payload.mass_kg or lower payload.volume_m3): \
+                     m_c g = {:.0} N must exceed the buoyancy {:.0} N",
                     self.payload_mass * self.gravity,
                     self.buoyancy
                 ),

@@ -311,6 +311,18 @@ pub struct Solver {
     pub max_step_s: f64,
     pub fixed_step_s: f64,
     pub output_interval_s: f64,
+    pub max_steps_per_s: f64,
+}
+
+impl Solver {
+    /// Output grid and step budget of a run of `duration_s` (at least 10,000 steps, so that
+    /// a short run has room for its start).
+    pub fn output(&self, duration_s: f64) -> crate::sim::Output {
+        crate::sim::Output {
+            interval_s: self.output_interval_s,
+            max_steps: (self.max_steps_per_s * duration_s).max(1e4) as u64,
+        }
+    }
 }
 
 impl Default for Rig {
@@ -557,6 +569,7 @@ impl Default for Solver {
             max_step_s: 0.1,
             fixed_step_s: 1e-3,
             output_interval_s: 0.01,
+            max_steps_per_s: 20_000.0,
         }
     }
 }
@@ -643,6 +656,30 @@ impl Params {
                 format!(
                     "<= lowering.max_speed_m_s = {}",
                     self.lowering.max_speed_m_s
+                ),
+            ));
+        }
+        if self.solver.method == Method::Sdirk3Fixed
+            && 1.0 / self.solver.fixed_step_s > self.solver.max_steps_per_s
+        {
+            return Err(Error::invalid(
+                "solver.fixed_step_s",
+                self.solver.fixed_step_s,
+                format!(
+                    ">= 1 / solver.max_steps_per_s = {:.3e} s (or raise solver.max_steps_per_s)",
+                    1.0 / self.solver.max_steps_per_s
+                ),
+            ));
+        }
+        if self.controller.mode == ControlMode::Sampled
+            && 1.0 / self.controller.sample_period_s > self.solver.max_steps_per_s
+        {
+            return Err(Error::invalid(
+                "controller.sample_period_s",
+                self.controller.sample_period_s,
+                format!(
+                    ">= 1 / solver.max_steps_per_s = {:.3e} s: every sample ends a step",
+                    1.0 / self.solver.max_steps_per_s
                 ),
             ));
         }

@@ -70,7 +70,7 @@ pub fn from_sources(file_text: Option<&str>, sets: &[(String, String)]) -> Resul
 pub fn to_commented_toml(params: &Params) -> String {
     let table = as_table(params);
     let mut out = String::from(
-        "# ahc configuration: the paper's rig (Table 1, Table 2) with SPEC §9 defaults.\n\
+        "# ahc configuration: the paper's rig (Table 1, Table 2) with the defaults of docs/model.md §11.\n\
          # Every key is optional: a partial file overrides only the keys it names.\n\
          # SI units unless the key name says otherwise.\n",
     );
@@ -224,7 +224,7 @@ mod tests {
         let e = from_toml_str("[rig]\npayload_mas_kg = 1.0\n").unwrap_err();
         assert!(e.to_string().contains("payload.mass_kg"), "{e}");
         let e = from_toml_str("[payload]\nmass_kg = \"heavy\"\n").unwrap_err();
-        assert!(e.to_string().contains("allowed: 0 < value"), "{e}");
+        assert!(e.to_string().contains("allowed: 1 <= value"), "{e}");
         let e = from_toml_str("[payload]\nmass_kg = \n").unwrap_err();
         assert!(e.to_string().contains("line 2"), "{e}");
     }

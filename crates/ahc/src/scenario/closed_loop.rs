@@ -114,7 +114,9 @@ pub fn run(
     }
     let y0 = y0.as_slice();
     let mut stepper = sim::stepper(&p.solver);
-    let mut samples = Vec::with_capacity((duration_s / p.solver.output_interval_s) as usize + 2);
+    let mut samples = Vec::with_capacity(
+        (duration_s / p.solver.output_interval_s).min(sim::MAX_SAMPLES) as usize + 2,
+    );
     let record =
         |t: f64, y: &[f64], out: Output, samples: &mut Vec<crate::plant::Sample>| -> Result<()> {
             let mut s = plant.sample(t, y);
@@ -149,7 +151,7 @@ pub fn run(
                 0.0,
                 y0,
                 duration_s,
-                p.solver.output_interval_s,
+                p.solver.output(duration_s),
                 |t, y| record(t, y, last.get(), &mut samples),
             )?
         }
@@ -169,7 +171,7 @@ pub fn run(
                 0.0,
                 &y,
                 duration_s,
-                p.solver.output_interval_s,
+                p.solver.output(duration_s),
                 |t, y| {
                     let out = sys.output(t, y);
                     record(t, &y[..n], out, &mut samples)

@@ -68,12 +68,18 @@ pub fn first_contact(samples: &[Sample]) -> Option<&Sample> {
     samples.iter().find(|s| s.seabed_force > 0.0)
 }
 
+/// Smallest heave peak-to-peak an efficiency is computed for [m]: below a micrometre the ratio
+/// only measures the integrator's error.
+pub const MIN_HEAVE_PP_M: f64 = 1e-6;
+
 /// Compensation efficiency `η = 1 − pp(x)/pp(z)` (SPEC §6); undefined without heave.
 pub fn compensation_efficiency(payload_pp: f64, heave_pp: f64) -> Measured {
-    if heave_pp > 0.0 {
+    if heave_pp >= MIN_HEAVE_PP_M {
         Ok(1.0 - payload_pp / heave_pp)
     } else {
-        Err("no heave in the window (peak-to-peak 0 m): nothing to compensate".into())
+        Err(format!(
+            "no heave in the window (peak-to-peak {heave_pp:.1e} m < {MIN_HEAVE_PP_M:.0e} m): nothing to compensate"
+        ))
     }
 }
 

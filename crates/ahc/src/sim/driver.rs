@@ -24,6 +24,30 @@ pub trait Schedule {
     fn apply(&mut self, t: f64, y: &[f64]);
 }
 
+/// Most output samples one run may record: bounds memory (≈ 0.5 GB of samples and a CSV of
+/// similar size) whatever `solver.output_interval_s` and the duration are.
+pub const MAX_SAMPLES: f64 = 1e6;
+
+/// The output grid of a run and its step budget.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Output {
+    /// Time between recorded samples [s].
+    pub interval_s: f64,
+    /// Most steps the run may take before it stops (a stiff system under an explicit method
+    /// would otherwise run for hours).
+    pub max_steps: u64,
+}
+
+impl Output {
+    /// A sample every `interval_s`, no step budget (tests of the integrators).
+    pub fn every(interval_s: f64) -> Self {
+        Output {
+            interval_s,
+            max_steps: u64::MAX,
+        }
+    }
+}
+
 /// A run without discrete inputs.
 pub struct NoEvents;
 
@@ -34,8 +58,9 @@ impl Schedule for NoEvents {
     fn apply(&mut self, _t: f64, _y: &[f64]) {}
 }
 
-/// Integrate from `(t0, y0)` to `t_end`, calling `observe(t, y)` at `t0 + k·dt_out` (and at
-/// `t_end`). Steps end exactly on the schedule's events, where it updates the inputs.
+/// Integrate from `(t0, y0)` to `t_end`, calling `observe(t, y)` every `output.interval_s`
+/// (and at `t_end`); refuses a grid of more than [`MAX_SAMPLES`] samples and stops with the time
+/// and reason when the step budget runs out. Steps end exactly on the schedule's events, where it updates the inputs.
 /// `observe` may stop the run with an error (e.g. a divergence check).
 #[allow(clippy::too_many_arguments)]
 pub fn run(
@@ -45,9 +70,22 @@ pub fn run(
     t0: f64,
     y0: &[f64],
     t_end: f64,
-    dt_out: f64,
+    output: Output,
     mut observe: impl FnMut(f64, &[f64]) -> Result<()>,
 ) -> Result<RunStats> {
+    let dt_out = output.interval_s;
+    let samples = (t_end - t0) / dt_out;
+    if samples > MAX_SAMPLES {
+        return Err(crate::Error::invalid(
+            "solver.output_interval_s",
+            dt_out,
+            format!(
+                ">= {:.3e} s for this {:.0} s run (at most {MAX_SAMPLES:.0} samples)",
+                (t_end - t0) / MAX_SAMPLES,
+                t_end - t0
+            ),
+        ));
+    }
     let start = Instant::now();
     schedule.apply(t0, y0);
     stepper.init(sys, t0, y0);
@@ -58,6 +96,20 @@ pub fn run(
     let mut event = schedule.next_event(t0);
     while stepper.t() < t_end {
         stepper.step(sys, t_end.min(event))?;
+        let steps = stepper.stats().steps;
+        if steps >= output.max_steps {
+            return Err(crate::Error::SolverFailed {
+                t: stepper.t(),
+                reason: format!(
+                    "step budget of {steps} steps used up after {:.4} s of {:.1} s simulated \
+                     (solver.max_steps_per_s): the system is too stiff or too fast for this \
+                     method and tolerance — use solver.method = \"sdirk3\", loosen \
+                     solver.rel_tol, or raise solver.max_steps_per_s",
+                    stepper.t() - t0,
+                    t_end - t0
+                ),
+            });
+        }
         while k as f64 * dt_out <= (t_end - t0) * (1.0 + 1e-12) && next(k) <= stepper.t() + 1e-12 {
             stepper.interpolate(next(k), &mut buf);
             observe(next(k), &buf)?;
@@ -132,10 +184,19 @@ mod tests {
         exact: impl Fn(f64) -> f64,
     ) -> f64 {
         let mut worst: f64 = 0.0;
-        run(sys, st, &mut NoEvents, 0.0, y0, t_end, 0.01, |t, y| {
-            worst = worst.max((y[0] - exact(t)).abs());
-            Ok(())
-        })
+        run(
+            sys,
+            st,
+            &mut NoEvents,
+            0.0,
+            y0,
+            t_end,
+            Output::every(0.01),
+            |t, y| {
+                worst = worst.max((y[0] - exact(t)).abs());
+                Ok(())
+            },
+        )
         .unwrap();
         worst
     }

@@ -8,7 +8,7 @@ mod norm;
 mod sdirk3;
 
 pub use dopri5::Dopri5;
-pub use driver::{NoEvents, RunStats, Schedule, run};
+pub use driver::{MAX_SAMPLES, NoEvents, Output, RunStats, Schedule, run};
 pub use sdirk3::Sdirk3;
 
 use crate::Result;
