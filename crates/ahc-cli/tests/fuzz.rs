@@ -567,6 +567,15 @@ fn run_case(case: &Case, dir: &Path, shared: &Shared) -> Vec<Failure> {
         if !(0..=3).contains(&code) {
             fail(format!("exit code {code}"), format!("{first_err:.200}"));
         }
+        // The output check of the binary turns a bare `null` (an uncomputed metric without a
+        // reason, or a non-finite number) into exit 3 "internal: …": a defect, not a failure
+        // of the solver.
+        if e.stderr.contains("internal:") {
+            fail(
+                "bare null caught by the output check".into(),
+                format!("{first_err:.200}"),
+            );
+        }
         if let Some(key) = case.rejects {
             if code != 2 || !e.stderr.contains(key) {
                 fail(

@@ -279,16 +279,12 @@ pub fn report(s: &Study) -> Result<String> {
             (
                 "",
                 with(
-                    "D_sh/D_w (advised ≥ 24)",
+                    "D_sh/D_w (advisory: ≥ 24)",
                     row(&|d| {
                         format!(
                             "{:.1}{}",
                             d.d_over_d,
-                            if d.d_over_d_advice_met {
-                                ""
-                            } else {
-                                " (below, advisory)"
-                            }
+                            if d.d_over_d_advice_met { "" } else { " below" }
                         )
                     }),
                 ),
@@ -304,9 +300,10 @@ pub fn report(s: &Study) -> Result<String> {
     );
     h.push_str(
         "<p>Why ours differ: the paper's static calculation treats the wire as massless and applies a factor; ours carries the lower half of every fall with \
-         the payload and counts wire weight and buoyancy (SPEC §3), which lands between the paper's static and simulated wire forces (within 10 % of the latter \
-         for every count). The paper's drum torques do not follow from its own wire forces (12,880 N m / 0.22 m = 58.5 kN); ours are the drum radius times \
-         the lead-line tension. Its 525 mm sheave on a 22 mm rope gives D/d = 23.9, just under the 24 it asks for.</p></section>",
+         the payload and counts wire weight and buoyancy (docs/model.md §2–5), which lands within 7 % of the paper's simulated wire force for every count \
+         (below it for 3 and 5 sheaves, above it from 7 on). The paper's drum torques do not follow from its own wire forces (12,880 N m / 0.22 m = 58.5 kN); ours are the drum radius times \
+         the lead-line tension. Its 525 mm sheave on a 22 mm rope gives D/d = 23.9, just under the 24 it asks for; the paper accepts that as \
+         \"≈ 24\", so D/d is advisory here, not a requirement (a larger sheave, <code>sheave.outer_diameter_m</code>, meets it).</p></section>",
     );
 
     h.push_str("<section id=\"sizing\"><h2>Hydraulic sizing (paper §4.1, Table 2)</h2>");

@@ -110,7 +110,10 @@ impl Stepper for Dopri5 {
             if h <= 1e-14 * self.t.abs().max(1.0) {
                 return Err(Error::SolverFailed {
                     t: self.t,
-                    reason: format!("step size underflow (h = {h:.3e} s)"),
+                    reason: format!(
+                        "step size underflow (h = {h:.3e} s): the model jumps or runs away here; \
+                         check the controller gains and the inputs at this time"
+                    ),
                 });
             }
             for s in 1..7 {

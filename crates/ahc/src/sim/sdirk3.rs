@@ -320,7 +320,10 @@ impl Stepper for Sdirk3 {
             if h <= 1e-14 * self.t.abs().max(1.0) {
                 return Err(Error::SolverFailed {
                     t: self.t,
-                    reason: format!("step size underflow (h = {h:.3e} s)"),
+                    reason: format!(
+                        "step size underflow (h = {h:.3e} s): the model jumps or runs away here; \
+                         check the controller gains and the inputs at this time"
+                    ),
                 });
             }
             if !self.jac_valid {
@@ -345,7 +348,14 @@ impl Stepper for Sdirk3 {
                     if failures > 40 || !self.adaptive {
                         return Err(Error::SolverFailed {
                             t: self.t,
-                            reason: format!("Newton iteration does not converge (h = {h:.3e} s)"),
+                            reason: format!(
+                                "Newton iteration does not converge (h = {h:.3e} s){}",
+                                if self.adaptive {
+                                    ": the model jumps or runs away here"
+                                } else {
+                                    ": lower solver.fixed_step_s or use solver.method = \"sdirk3\""
+                                }
+                            ),
                         });
                     }
                     self.stats.rejected_steps += 1;
