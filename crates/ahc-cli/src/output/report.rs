@@ -93,14 +93,14 @@ fn requirements(h: &mut String, s: &Summary) {
         .entries()
         .into_iter()
         .map(|(key, r)| {
-            let (value, limit) = display::requirement_values(key, &r);
+            let (value, limit) = display::requirement_values(key, r);
             (
                 if r.pass { "" } else { "fail" },
                 vec![
                     display::label(key).to_string(),
                     value,
                     limit,
-                    display::verdict(key, &r),
+                    display::verdict(key, r),
                 ],
             )
         })
