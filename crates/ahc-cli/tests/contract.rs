@@ -26,6 +26,16 @@ fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
+/// `o` ended with `code` and its stderr says `needle`.
+fn expect(o: &Output, code: i32, needle: &str) {
+    assert_eq!(o.status.code(), Some(code), "{}", stderr(o));
+    assert!(
+        stderr(o).contains(needle),
+        "`{needle}` missing: {}",
+        stderr(o)
+    );
+}
+
 fn stdout_json(o: &Output) -> Value {
     serde_json::from_slice(&o.stdout).unwrap_or_else(|e| {
         panic!(
@@ -456,12 +466,7 @@ fn progress_shows_when_piped() {
         &dir,
         &["optimize", "--sheaves", "3", "--out", out.to_str().unwrap()],
     );
-    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    assert!(
-        stderr(&o).contains("optimize: 1/1 candidates"),
-        "{}",
-        stderr(&o)
-    );
+    expect(&o, 0, "optimize: 1/1 candidates");
 }
 
 /// Class 7: config and catalogue mistakes say where and what.
@@ -523,12 +528,7 @@ fn config_mistakes_are_explained() {
     let f = dir.join("dup.toml");
     std::fs::write(&f, dup).unwrap();
     let o = ahc_in(&dir, &["size", "--catalog", f.to_str().unwrap()]);
-    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    assert!(
-        stderr(&o).contains("a name no other motor entry has"),
-        "{}",
-        stderr(&o)
-    );
+    expect(&o, 2, "a name no other motor entry has");
 }
 
 /// Class 3: D_sh/D_w is advisory, shown as such, and does not fail a passing design.
