@@ -397,7 +397,7 @@ pub const SCHEMA: &[KeyDoc] = &[
     doc("controller.sample_period_s", "controller period [s]", "docs/model.md §7: 1 ms", closed(1e-4, 0.1)),
     doc("controller.gains", "derived (from the plant, README 'Controller') or manual (the keys below)", "docs/model.md (controller)", Rule::Choice(&["derived", "manual"])),
     doc("controller.position_gain_1_s", "outer P gain K_θ on motor angle, manual gains only [1/s]", "`ahc tune` prints values", closed(0.0, 1e4)),
-    doc("controller.speed_loop_gain", "inner PI loop gain K_ω on motor speed, manual gains only [-]", "`ahc tune`", closed(0.0, 100.0)),
+    doc("controller.speed_loop_gain", "inner PI loop gain K_ω on motor speed, manual gains only [-]", "`ahc tune`", closed(1e-3, 100.0)),
     doc("controller.speed_integral_time_s", "inner PI integral time T_i, manual gains only [s]", "`ahc tune`", closed(1e-4, 1e4)),
     doc("controller.flow_feedforward", "valve command feed-forward from the reference speed and the measured load pressure (false: the paper's plain cascade)", "README 'Controller'", Rule::Bool),
     doc("controller.anti_windup_time_s", "back-calculation time constant of the PI anti-windup [s]", "assumed", closed(1e-4, 1e3)),
