@@ -92,7 +92,7 @@ pub enum Command {
         /// Scenario to run.
         #[arg(long, value_enum)]
         scenario: Scenario,
-        /// Simulated time [s] (default: static-hold and heave 100 s, landing 40 s, drive-step 8 s;
+        /// Simulated time [s] (default: static-hold and heave 100 s, landing 60 s, drive-step 8 s;
         /// the load-case lengths are config keys).
         #[arg(long, value_name = "S")]
         duration: Option<f64>,

@@ -575,6 +575,20 @@ fn load_case_sections(h: &mut String, s: &Study, c: &Chosen) {
         c.lc1.gains.speed_loop_gain,
         c.lc1.gains.speed_integral_time_s
     );
+    if let Some(t) = &c.lc1.start {
+        // Issue 8: the start transient lies outside the evaluation window; say how large it is.
+        let _ = write!(
+            h,
+            "<p>Start: the payload strays by up to {} from its reference before the evaluation window; it stays within ±10 mm from {}.</p>",
+            t.start_deviation_m
+                .clone()
+                .map_or("–".into(), |d| display::in_unit(display::MM, d)),
+            t.settling_time_s.clone().map_or_else(
+                |why| format!("– ({})", esc(&why)),
+                |s| display::quantity("settling_time_s", s)
+            ),
+        );
+    }
     requirements(h, c.lc1);
     h.push_str("<div class=\"grid\">");
     figure(
