@@ -1,4 +1,4 @@
-//! Command-line surface (DESIGN.md "CLI contract").
+//! Command-line surface (docs/outputs.md).
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;

@@ -60,18 +60,34 @@ impl std::fmt::Display for BadInput {
 
 impl std::error::Error for BadInput {}
 
-/// The exit code of a failed command.
+/// A defect of ahc itself (an output that would hold a bare `null`): exit 3, kind `internal`.
+#[derive(Debug)]
+pub struct Internal(pub String);
+
+impl std::fmt::Display for Internal {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "internal error (please report): {}", self.0)
+    }
+}
+
+impl std::error::Error for Internal {}
+
+/// The exit code of a failed command: 1 only for a failed requirement, 2 for bad input and for
+/// outputs that cannot be written, 3 for the solver and for defects of ahc itself.
 pub fn exit_code(e: &anyhow::Error) -> u8 {
+    if e.downcast_ref::<RequirementFailed>().is_some() {
+        return 1;
+    }
     if let Some(err) = e.downcast_ref::<ahc::Error>() {
         return match err {
             ahc::Error::SolverFailed { .. } => 3,
             _ => 2,
         };
     }
-    if e.downcast_ref::<BadInput>().is_some() {
+    if e.downcast_ref::<BadInput>().is_some() || e.downcast_ref::<std::io::Error>().is_some() {
         return 2;
     }
-    1
+    3
 }
 
 /// `{"error": {kind, message, …}}` with the fields a script needs: key, value and allowed range
@@ -115,7 +131,11 @@ pub fn error_json(e: &anyhow::Error) -> Value {
                 }
                 v
             }
-            None => json!({ "kind": "failed" }),
+            None if e.downcast_ref::<std::io::Error>().is_some() => json!({ "kind": "io" }),
+            None if e.downcast_ref::<RequirementFailed>().is_some() => {
+                json!({ "kind": "requirement_failed" })
+            }
+            None => json!({ "kind": "internal" }),
         },
     };
     let mut detail = detail;

@@ -14,7 +14,7 @@ use std::process::ExitCode;
 
 fn main() -> ExitCode {
     // `--json` must shape the output even when the flags themselves are wrong.
-    let json = std::env::args().any(|a| a == "--json");
+    let json = std::env::args_os().any(|a| a == "--json");
     let args = match cli::Cli::try_parse() {
         Ok(a) => a,
         Err(e) => {

@@ -1,4 +1,4 @@
-//! The `ahc` binary as a user drives it: exit codes, messages, files (DESIGN.md CLI contract).
+//! The `ahc` binary as a user drives it: exit codes, messages, files (docs/outputs.md).
 
 use std::path::PathBuf;
 use std::process::{Command, Output};
@@ -198,7 +198,7 @@ fn init_round_trips_through_static() {
     assert_eq!(with.stdout, without.stdout);
 }
 
-/// static-hold writes the CSV (DESIGN.md columns, `t_s` first, no NaN) and the summary.
+/// static-hold writes the CSV (docs/outputs.md columns, `t_s` first, no NaN) and the summary.
 #[test]
 fn static_hold_writes_csv_and_summary() {
     let dir = temp_dir("hold");

@@ -531,6 +531,17 @@ fn config_mistakes_are_explained() {
     expect(&o, 2, "a name no other motor entry has");
 }
 
+/// Class 2: a sheave count the paper's Table 3 lacks has no `paper` column, not a bare `null`.
+#[test]
+fn counts_beyond_the_paper_have_no_paper_column() {
+    let dir = temp_dir("beyond");
+    let o = ahc_in(&dir, &["static", "--sheaves", "15", "--json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let doc = stdout_json(&o);
+    assert_no_bare_null(&doc, "");
+    assert!(doc["configurations"][0].get("paper").is_none());
+}
+
 /// Class 3: D_sh/D_w is advisory, shown as such, and does not fail a passing design.
 #[test]
 fn d_over_d_is_advisory() {

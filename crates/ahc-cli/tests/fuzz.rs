@@ -4,7 +4,7 @@
 //! Every run must
 //! - end within [`TIMEOUT`] (else "hang"; the child is killed),
 //! - not panic or abort (exit 101/134, a signal, or "panicked" on stderr),
-//! - exit 0..=3 (DESIGN.md: ok, requirement failed, bad input, solver failed),
+//! - exit 0..=3 (docs/outputs.md: ok, requirement failed, bad input, solver failed),
 //! - on exit 0 or 1 print exactly one JSON document on stdout (the `--json` contract), and
 //!   a simulation must have written `summary.json` and `timeseries.csv`,
 //! - write no non-finite number: no `inf`/`NaN` string in the JSON, every CSV data cell a

@@ -1,5 +1,5 @@
 //! `ahc`: hydro-mechanical model, simulation and design of an active heave compensated
-//! draw-works (SPEC.md; the paper in `shared/seed`). No printing, no files: front-ends do that.
+//! draw-works (docs/model.md; the paper it implements is cited there). No printing, no files: front-ends do that.
 
 // Index loops mirror the equations (section j between sheaves j and j+1) and touch several
 // arrays at once; iterator chains would hide the physics.

@@ -23,7 +23,8 @@ use std::path::{Path, PathBuf};
 const DEFAULT_DURATION_S: f64 = 100.0;
 /// Default simulated time of drive-step [s]: the four steps of [`CommandProfile::step`] + 3 s.
 const DRIVE_STEP_DURATION_S: f64 = 8.0;
-/// Longest `--duration` [s]: bounded time and memory (≈ 3 h of sea at 100 Hz output).
+/// Longest `--duration` [s]: bounded time and memory (5.6 h; past 1e4 s the 1,000,000-sample
+/// cap asks for a longer `solver.output_interval_s`).
 const MAX_DURATION_S: f64 = 2e4;
 
 /// The simulation's drive: `rig.drive` sized from the catalogue (with the entries it used) or

@@ -18,13 +18,13 @@ pub fn run(common: &Common, sheaves: &SheaveList) -> Result<()> {
         .map(|n| (*n, size(&params, &catalog, *n)))
         .collect();
     if common.json {
-        let configs: Vec<_> = results
+        let configs = results
             .iter()
             .map(|(n, r)| match r {
-                Ok(s) => serde_json::to_value(s).unwrap_or_default(),
-                Err(e) => json!({ "sheaves": n, "error": e.to_string() }),
+                Ok(s) => serde_json::to_value(s),
+                Err(e) => Ok(json!({ "sheaves": n, "error": e.to_string() })),
             })
-            .collect();
+            .collect::<Result<Vec<_>, _>>()?;
         crate::failure::print_json(&json!({ "configurations": configs }))?;
     } else {
         print!("{}", render(&results));

@@ -14,7 +14,8 @@ use serde::Serialize;
 struct Configuration {
     #[serde(flatten)]
     design: StaticDesign,
-    /// The paper's Table 3 column for this count, for comparison.
+    /// The paper's Table 3 column for this count, for comparison (it has 3 … 13 only).
+    #[serde(skip_serializing_if = "Option::is_none")]
     paper: Option<paper::Table3>,
 }
 

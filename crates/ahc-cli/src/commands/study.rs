@@ -118,14 +118,18 @@ pub fn run(common: &Common, sheaves: &SheaveList, target: &Path) -> Result<()> {
         );
     }
     if common.json {
-        crate::failure::print_json(&json!({
+        let mut doc = json!({
             "best": best.zip(runs.as_ref()).map(|(b, r)| json!({
                 "sheaves": b.point.sheaves, "cost": b.cost, "lc1": r.lc1.window, "lc2": r.lc2.landing,
-            })).unwrap_or_else(|| json!({ "none": "no candidate passes every requirement" })),
+            })),
             "failures": failures,
             "report": report_path,
             "wall_time_s": start.elapsed().as_secs_f64(),
-        }))?;
+        });
+        if best.is_none() {
+            doc["best_reason"] = json!("no candidate passes every requirement");
+        }
+        crate::failure::print_json(&doc)?;
     } else {
         print!("{}", super::statics::render(&statics));
         println!();

@@ -39,23 +39,23 @@ pub fn write_json(path: &Path, value: &impl serde::Serialize) -> Result<()> {
 pub fn checked_json(value: &impl serde::Serialize) -> Result<serde_json::Value> {
     let v = serde_json::to_value(value)?;
     if let Some(path) = bare_null(&v, "") {
-        return Err(ahc::Error::SolverFailed {
-            t: 0.0,
-            reason: format!("internal: `{path}` was not computed and no reason was given"),
-        }
+        return Err(crate::failure::Internal(format!(
+            "`{path}` was not computed and no reason was given"
+        ))
         .into());
     }
     Ok(v)
 }
 
-/// The path of the first `null` without a reason next to it.
+/// The path of the first `null` without a reason next to it: `<key>_reason`, or for a
+/// requirement's `value` its `reason`.
 fn bare_null(v: &serde_json::Value, path: &str) -> Option<String> {
     use serde_json::Value;
     match v {
         Value::Object(map) => map.iter().find_map(|(k, x)| {
             let here = format!("{path}.{k}");
             let explained = map.contains_key(&format!("{k}_reason"))
-                || map.get("reason").is_some_and(Value::is_string);
+                || (k == "value" && map.get("reason").is_some_and(Value::is_string));
             match x {
                 Value::Null if !explained => Some(here),
                 _ => bare_null(x, &here),

@@ -12,7 +12,9 @@ pub fn manifest(command: &str, common: &Common, params: &Params, catalogue_used:
     json!({
         "ahc_version": env!("CARGO_PKG_VERSION"),
         "command": command,
-        "command_line": std::env::args().collect::<Vec<_>>(),
+        "command_line": std::env::args_os()
+            .map(|a| a.to_string_lossy().into_owned())
+            .collect::<Vec<_>>(),
         "config_file": common.config.as_ref().map_or("(embedded default)".into(), |p| p.display().to_string()),
         "set": common.set,
         "config": params,

@@ -1,7 +1,8 @@
-//! A run directory is written whole or not at all, and never mixes two runs (DESIGN,
-//! "Outputs"): every file goes into a private temporary directory beside the target, which is
-//! renamed into place at the end with its `manifest.json`. A killed run leaves only its
-//! temporary directory, which the next run into the same place removes.
+//! A run directory is written whole or not at all, and never mixes two runs (docs/outputs.md):
+//! every file goes into a private temporary directory beside the target, which is renamed into
+//! place at the end with its `manifest.json`; of two runs into one place the last to finish
+//! wins. A killed run leaves only its temporary directory, which the next run into the same
+//! place removes (when no process of that id runs on this machine).
 
 use crate::BadInput;
 use anyhow::{Context, Result};
@@ -9,12 +10,19 @@ use serde_json::{Value, json};
 use sha2::{Digest, Sha256};
 use std::path::{Path, PathBuf};
 
-/// Files that mark a directory as an earlier run's output, which a new run may replace.
-const RUN_MARKERS: [&str; 4] = [
+/// Every name a run writes at the top of its directory. A directory holding only these is an
+/// earlier run's output, which a new run may replace; anything else there is the user's, and
+/// the run refuses rather than delete it.
+const RUN_FILES: [&str; 9] = [
     "manifest.json",
     "summary.json",
+    "timeseries.csv",
+    "plots",
     "report.html",
     "optimize.json",
+    "static.json",
+    "heave",
+    "landing",
 ];
 
 /// The private directory of one run and where it goes when it is done.
@@ -43,16 +51,28 @@ impl RunDir {
     pub fn prepare(target: &Path) -> Result<RunDir> {
         let shown = target.display();
         let bad = |why: String| BadInput::value("--out", shown.to_string(), why);
+        if target.is_symlink() {
+            return Err(bad("a real directory, not a symbolic link".into()).into());
+        }
+        let cwd = std::env::current_dir()
+            .ok()
+            .and_then(|d| d.canonicalize().ok());
+        if let (Some(cwd), Ok(t)) = (cwd, target.canonicalize()) {
+            if cwd.starts_with(&t) {
+                return Err(
+                    bad("a directory that is not the current one or above it".into()).into(),
+                );
+            }
+        }
         if target.exists() {
             if !target.is_dir() {
                 return Err(bad("a directory; this path exists and is not one".into()).into());
             }
-            let entries: Vec<_> = std::fs::read_dir(target)
+            let foreign = std::fs::read_dir(target)
                 .map_err(|e| bad(format!("a readable directory ({e})")))?
                 .filter_map(|e| e.ok())
-                .collect();
-            let is_run = RUN_MARKERS.iter().any(|m| target.join(m).exists());
-            if !entries.is_empty() && !is_run {
+                .any(|e| !RUN_FILES.contains(&e.file_name().to_string_lossy().as_ref()));
+            if foreign {
                 return Err(bad(
                     "a new or empty directory, or an earlier ahc run's; this one holds other \
                      files, which a run would replace"

@@ -1,4 +1,4 @@
-//! `timeseries.csv` (DESIGN.md "Outputs"): one row per output sample, SI units in the header.
+//! `timeseries.csv` (docs/outputs.md §4): one row per output sample, SI units in the header.
 
 use ahc::plant::{ControlSample, HydraulicSample, Sample};
 use anyhow::Result;

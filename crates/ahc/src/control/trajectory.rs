@@ -11,7 +11,8 @@
 //! payload off again; paying out faster than the rebound keeps it down (the offshore practice
 //! "land, then slack off"). For a seabed `k_sb` and a wire `k_w` the first rebound clears the
 //! seabed unless `v_contact < v_set_down · (1 + 3π/2) k_w / (k_w + k_sb)` (linear contact
-//! model, SPEC §3); with 2 falls that needs `v_set_down > 1.2 v_contact`.
+//! model, SPEC §3, `k_w = 1 / Σ 1/(n_f² k_j)`); with 3 sheaves (k_w ≈ 1.5e5 N/m) that needs
+//! `v_set_down > 1.35 v_contact`: 0.083 m/s for its measured 0.061 m/s contact, under the 0.1 default.
 
 use crate::params::{Lowering, Seabed};
 use crate::{Error, Result};
@@ -94,8 +95,9 @@ impl Reference {
                 "lowering.max_speed_m_s",
                 v,
                 format!(
-                    "a profile that fits {depth} m: speeding up and slowing down alone take {:.2} m",
-                    da + dd + ds
+                    "a profile that fits {depth} m: speeding up, slowing down and the approach \
+                     gap alone take {:.2} m",
+                    da + dd + l.approach_gap_m
                 ),
             ));
         }

@@ -35,8 +35,8 @@ pub struct StaticDesign {
     /// Dead line tension at the crown (its upper end).
     pub dead_line_tension_n: f64,
     pub drum_torque_nm: f64,
-    /// Suspended mass m_c (payload + travelling block + its sheaves) and its submerged weight
-    /// `m_c g − B`.
+    /// Suspended mass m_c (payload + travelling block + its sheaves + the lower halves of the
+    /// falls, which ride with it) and its submerged weight `m_c g − B`.
     pub suspended_mass_kg: f64,
     pub submerged_weight_n: f64,
     /// Worst sheave's Eytelwein limit and margin.

@@ -683,6 +683,24 @@ impl Params {
                 ),
             ));
         }
+        // The LC2 profile and the load cases' sample counts depend on the config alone: check
+        // them here, so every command refuses them alike (exit 2), not only `simulate`.
+        crate::control::trajectory::Reference::lowering(&self.lowering, &self.seabed)?;
+        let longest = self
+            .load_cases
+            .heave_duration_s
+            .max(self.load_cases.landing_duration_s);
+        if longest / self.solver.output_interval_s > crate::sim::MAX_SAMPLES {
+            return Err(Error::invalid(
+                "solver.output_interval_s",
+                self.solver.output_interval_s,
+                format!(
+                    ">= {:.3e} s: the load cases run {longest} s and record at most {:.0} samples",
+                    longest / crate::sim::MAX_SAMPLES,
+                    crate::sim::MAX_SAMPLES
+                ),
+            ));
+        }
         if self.solver.output_interval_s < self.solver.fixed_step_s
             && self.solver.method == Method::Sdirk3Fixed
         {

@@ -30,9 +30,23 @@ pub fn truth(plant: &Plant, t: f64, y: &[f64]) -> Measurement {
 }
 
 /// The reference the cascade tracks: the payload reference led by the wire stretch of its
-/// acceleration ([`Reference::drum_side`]).
-fn drum_side(plant: &Plant, reference: &Reference, t: f64) -> (f64, f64) {
-    reference.drum_side(t, plant.rig.payload_compliance_s2())
+/// acceleration ([`Reference::drum_side`]), with the payload's compliance computed once.
+#[derive(Clone, Copy)]
+struct DrumSide<'a> {
+    reference: &'a Reference,
+    compliance_s2: f64,
+}
+
+impl<'a> DrumSide<'a> {
+    fn new(plant: &Plant, reference: &'a Reference) -> Self {
+        DrumSide {
+            reference,
+            compliance_s2: plant.rig.payload_compliance_s2(),
+        }
+    }
+    fn at(&self, t: f64) -> (f64, f64) {
+        self.reference.drum_side(t, self.compliance_s2)
+    }
 }
 
 /// The sampled controller: at every period it reads the sensors and sets the held command.
@@ -40,7 +54,7 @@ struct Sampled<'a> {
     plant: &'a Plant,
     cascade: Cascade,
     sensors: Sensors,
-    reference: &'a Reference,
+    reference: DrumSide<'a>,
     period: f64,
     last: Rc<Cell<Output>>,
 }
@@ -51,7 +65,7 @@ impl Schedule for Sampled<'_> {
     }
     fn apply(&mut self, t: f64, y: &[f64]) {
         let m = self.sensors.read(truth(self.plant, t, y));
-        let (x_ref, x_ref_rate) = drum_side(self.plant, self.reference, t);
+        let (x_ref, x_ref_rate) = self.reference.at(t);
         let out = self.cascade.step(x_ref, x_ref_rate, &m, self.period);
         self.plant.set_command(out.command);
         self.last.set(out);
@@ -62,13 +76,13 @@ impl Schedule for Sampled<'_> {
 struct Continuous<'a> {
     plant: &'a Plant,
     cascade: Cascade,
-    reference: &'a Reference,
+    reference: DrumSide<'a>,
 }
 
 impl Continuous<'_> {
     fn output(&self, t: f64, y: &[f64]) -> Output {
         let n = self.plant.dim();
-        let (x_ref, x_ref_rate) = drum_side(self.plant, self.reference, t);
+        let (x_ref, x_ref_rate) = self.reference.at(t);
         self.cascade
             .law(x_ref, x_ref_rate, &truth(self.plant, t, &y[..n]), y[n])
     }
@@ -107,7 +121,7 @@ pub fn run(
     // of the initial drum speed (no start-up pressure spike).
     let mut y0 = y0.to_vec();
     if let Some(h) = plant.hydraulic_index() {
-        let (x_ref, x_ref_rate) = drum_side(plant, reference, 0.0);
+        let (x_ref, x_ref_rate) = DrumSide::new(plant, reference).at(0.0);
         y0[h + 2] = cascade
             .law(x_ref, x_ref_rate, &truth(plant, 0.0, &y0), 0.0)
             .command;
@@ -140,7 +154,7 @@ pub fn run(
                 plant,
                 cascade,
                 sensors: Sensors::new(&p.sensors, p.controller.sample_period_s),
-                reference,
+                reference: DrumSide::new(plant, reference),
                 period: p.controller.sample_period_s,
                 last: last.clone(),
             };
@@ -159,7 +173,7 @@ pub fn run(
             let sys = Continuous {
                 plant,
                 cascade,
-                reference,
+                reference: DrumSide::new(plant, reference),
             };
             let mut y = y0.to_vec();
             y.push(0.0);

@@ -1,4 +1,4 @@
-//! A requirement as DESIGN.md writes it: `{"limit", "value", "pass"}`, with a `reason` when the
+//! A requirement as docs/outputs.md writes it: `{"limit", "value", "pass"}`, with a `reason` when the
 //! metric could not be computed (SPEC §6a: then `value` is `null` and the requirement fails) or
 //! when a bare comparison would mislead (a saturated valve "equals" its limit of 100 %).
 
@@ -72,10 +72,6 @@ impl Requirement {
     /// `value ≥ limit`.
     pub fn at_least(value: impl IntoMeasured, limit: f64) -> Self {
         Self::check(value, limit, |v, l| v >= l)
-    }
-    /// `value > limit`.
-    pub fn above(value: impl IntoMeasured, limit: f64) -> Self {
-        Self::check(value, limit, |v, l| v > l)
     }
 
     /// Attach `reason` when the requirement fails (e.g. "saturated" for a valve at full stroke,
