@@ -57,12 +57,10 @@ impl RunDir {
         let cwd = std::env::current_dir()
             .ok()
             .and_then(|d| d.canonicalize().ok());
-        if let (Some(cwd), Ok(t)) = (cwd, target.canonicalize()) {
-            if cwd.starts_with(&t) {
-                return Err(
-                    bad("a directory that is not the current one or above it".into()).into(),
-                );
-            }
+        if let (Some(cwd), Ok(t)) = (cwd, target.canonicalize())
+            && cwd.starts_with(&t)
+        {
+            return Err(bad("a directory that is not the current one or above it".into()).into());
         }
         if target.exists() {
             if !target.is_dir() {
