@@ -27,6 +27,13 @@ fn lc1_compensates_for_3_and_7_sheaves() {
             s.window.efficiency().unwrap()
         );
         assert!(s.passed(), "n = {n}: {:?}", s.requirements.failures());
+        // Issue 8: the start stays inside the paper's ±10 mm band (it strayed 22 mm before the
+        // feed-forward added the motor's leakage flow).
+        let start = s.start.as_ref().unwrap();
+        let deviation = start.start_deviation_m.clone().unwrap();
+        eprintln!("LC1 n = {n}: start deviation {:.1} mm", 1e3 * deviation);
+        assert!(deviation < 0.01, "n = {n}: {deviation} m");
+        assert_eq!(start.settling_time_s, Ok(0.0), "n = {n}");
         let reference = s.uncompensated.as_ref().unwrap();
         assert!(
             reference.compensation_efficiency.clone().unwrap() < 0.0,

@@ -4,7 +4,7 @@
 //! θ_ref = G (x_ref − z_meas),  G = i_g n_f / r_drum        (pay out as the rig rises)
 //! ω_ref = G (ẋ_ref − ż_meas) + K_θ (θ_ref − θ_m)           (paper eq 36 feed-forward + outer P)
 //! ω_d   = K_ω (e + I / T_i),  e = ω_ref − ω_m              (inner PI on motor speed)
-//! u     = D (ω_ref + ω_d) / (n_sv K_v √Δp_edge)             (valve-flow feed-forward, default)
+//! u     = (D (ω_ref + ω_d) + C_i p_L) / (n_sv K_v √Δp_edge) (valve-flow feed-forward, default)
 //! u     = ω_d / k_v                                         (the paper's plain cascade)
 //! İ     = e + (sat(u) − u)·k_v / (K_ω T_t)                  (back-calculation anti-windup)
 //! ```
@@ -47,6 +47,11 @@ pub struct ControlModel {
     pub hydraulic_frequency_rad_s: f64,
     /// Motor speed per unit valve stroke at the holding load pressure [rad/s].
     pub speed_per_stroke_rad_s: f64,
+    /// Internal leakage as motor speed per pascal of load pressure, `C_i / D` [rad/s/Pa]: the
+    /// speed the load drives the motor at through its leakage, which the feed-forward adds to
+    /// the valve flow (else the payload sinks by it until the slow integral catches up — the
+    /// 22 mm start transient of issue 8).
+    pub leakage_speed_rad_s_pa: f64,
 }
 
 impl ControlModel {
@@ -76,6 +81,7 @@ impl ControlModel {
             tank_pressure_pa: hpu.tank_pressure,
             hydraulic_frequency_rad_s: (k_oil / j_drive).sqrt(),
             speed_per_stroke_rad_s: valve.count * valve.k * edge.sqrt() / motor.d_rad,
+            leakage_speed_rad_s_pa: motor.c_internal / motor.d_rad,
         })
     }
 
@@ -155,11 +161,9 @@ impl Cascade {
         let e = speed_ref - m.motor_speed;
         let correction = g.speed_loop_gain * (e + integral / g.speed_integral_time_s);
         let (demand, per_stroke) = if self.flow_feedforward {
-            let demand = speed_ref + correction;
-            (
-                demand,
-                md.speed_per_stroke(demand, m.pressure_a - m.pressure_b),
-            )
+            let load = m.pressure_a - m.pressure_b;
+            let demand = speed_ref + correction + md.leakage_speed_rad_s_pa * load;
+            (demand, md.speed_per_stroke(demand, load))
         } else {
             (correction, md.speed_per_stroke_rad_s)
         };
