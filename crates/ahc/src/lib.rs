@@ -12,6 +12,7 @@ mod error;
 pub mod hydraulics;
 pub mod mechanics;
 pub mod params;
+pub mod pipeline;
 pub mod plant;
 pub mod scenario;
 pub mod sim;

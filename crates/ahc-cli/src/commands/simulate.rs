@@ -1,88 +1,64 @@
 //! `ahc simulate --scenario …`: one run, its time series, summary, figures and manifest.
 
 use super::text::{measured, requirement_line, solver_line};
+use crate::RequirementFailed;
 use crate::cli::{Common, OneSheave, Scenario};
 use crate::config;
 use crate::output::figures::{self, write_figures};
-use crate::output::manifest::manifest;
+use crate::output::manifest::{manifest, sizing_entries};
 use crate::output::{RunDir, timeseries_csv, write_atomic, write_json};
-use crate::{BadInput, RequirementFailed};
-use ahc::design::catalog::Catalog;
-use ahc::design::sizing::{drive_params, size};
-use ahc::params::{DriveSource, Params};
-use ahc::plant::Sample;
-use ahc::scenario::drive_step::{self, CommandProfile};
+use ahc::pipeline::{self, ScenarioRun, Summary};
+use ahc::scenario::drive_step;
 use ahc::scenario::load_case::{self, LoadCase};
 use ahc::scenario::static_hold;
 use anyhow::Result;
-use clap::ValueEnum;
-use serde_json::{Value, json};
+use serde_json::json;
 use std::path::{Path, PathBuf};
 
-/// Default simulated time of static-hold [s]: 3 heave periods to settle + 3 evaluated, margin.
-const DEFAULT_DURATION_S: f64 = 100.0;
-/// Default simulated time of drive-step [s]: the four steps of [`CommandProfile::step`] + 3 s.
-const DRIVE_STEP_DURATION_S: f64 = 8.0;
-/// Longest `--duration` [s]: bounded time and memory (5.6 h; past 1e4 s the 1,000,000-sample
-/// cap asks for a longer `solver.output_interval_s`).
-const MAX_DURATION_S: f64 = 2e4;
-
-/// The simulation's drive: `rig.drive` sized from the catalogue (with the entries it used) or
-/// the config's.
-pub fn drive(params: &Params, catalog: &Catalog, sheaves: u32) -> Result<(Params, Value)> {
-    let used = match params.rig.drive {
-        DriveSource::Sized => {
-            crate::output::manifest::sizing_entries(&size(params, catalog, sheaves)?)
-        }
-        DriveSource::Config => json!("none: rig.drive = \"config\""),
-    };
-    Ok((drive_params(params, catalog, sheaves)?, used))
+/// The library's scenario of a `--scenario` value.
+fn scenario_of(s: Scenario) -> pipeline::Scenario {
+    match s {
+        Scenario::StaticHold => pipeline::Scenario::StaticHold,
+        Scenario::DriveStep => pipeline::Scenario::DriveStep,
+        Scenario::Heave => pipeline::Scenario::Heave,
+        Scenario::Landing => pipeline::Scenario::Landing,
+    }
 }
 
-/// The time series and summary of one run, and its figures under `plots/`.
-fn write_run(dir: &Path, samples: &[Sample], summary: &impl serde::Serialize) -> Result<()> {
-    write_atomic(&dir.join("timeseries.csv"), &timeseries_csv(samples)?)?;
-    write_json(&dir.join("summary.json"), summary)
-}
-
-/// Run a load case on `drive` and write its files and figures into `dir`.
-pub fn load_case_files(
-    drive: &Params,
-    sheaves: u32,
-    case: LoadCase,
-    duration_s: Option<f64>,
-    dir: &Path,
-) -> Result<(load_case::Summary, Option<static_hold::Summary>)> {
-    let (rec, summary, reference) =
-        load_case::run_with_reference(drive, sheaves, case, duration_s)?;
-    write_run(dir, &rec.samples, &summary)?;
-    let run = match case {
-        LoadCase::Heave => figures::Run::Heave,
-        LoadCase::Landing => figures::Run::Landing {
-            touchdown_s: summary
+/// `timeseries.csv`, `summary.json` and `plots/` of one run into `dir`.
+pub fn write_scenario(dir: &Path, run: &ScenarioRun) -> Result<()> {
+    write_atomic(&dir.join("timeseries.csv"), &timeseries_csv(&run.samples)?)?;
+    write_json(&dir.join("summary.json"), &run.summary)?;
+    let kind = match (&run.summary, run.scenario) {
+        (Summary::LoadCase(s), pipeline::Scenario::Landing) => figures::Run::Landing {
+            touchdown_s: s
                 .landing
                 .as_ref()
                 .and_then(|l| l.touchdown_time_s.clone().ok())
-                .unwrap_or(summary.duration_s / 2.0),
+                .unwrap_or(s.duration_s / 2.0),
         },
+        (Summary::LoadCase(_), _) => figures::Run::Heave,
+        (Summary::DriveStep(_), _) => figures::Run::DriveStep {
+            command: run.command.unwrap_or(pipeline::DRIVE_STEP_COMMAND),
+        },
+        (Summary::StaticHold(_), _) => figures::Run::StaticHold,
     };
     write_figures(
         &dir.join("plots"),
-        run,
-        drive,
-        &rec.samples,
-        reference.as_ref().map(|(r, _)| r.samples.as_slice()),
+        kind,
+        &run.params,
+        &run.samples,
+        run.reference.as_ref().map(|(r, _)| r.as_slice()),
     )?;
-    Ok((summary, reference.map(|(_, s)| s)))
+    Ok(())
 }
 
-/// `--duration` checked: positive, finite, at most [`MAX_DURATION_S`].
-fn checked_duration(duration: Option<f64>) -> Result<Option<f64>> {
-    match duration {
-        Some(d) if !(d.is_finite() && d > 0.0 && d <= MAX_DURATION_S) => {
-            Err(BadInput::value("--duration", d, format!("0 < S <= {MAX_DURATION_S} s")).into())
-        }
-        d => Ok(d),
+/// The catalogue entries a run used, for its manifest.
+pub fn entries_used(run: &ScenarioRun) -> serde_json::Value {
+    match (&run.sizing, run.scenario) {
+        (Some(s), _) => sizing_entries(s),
+        (None, pipeline::Scenario::StaticHold) => json!("none: the drum is held"),
+        (None, _) => json!("none: rig.drive = \"config\""),
     }
 }
 
@@ -96,91 +72,56 @@ pub fn run(
 ) -> Result<()> {
     let params = config::load(common)?;
     let sheaves = config::single_sheave(sheaves.sheaves.as_deref(), &params)?;
-    let duration = checked_duration(duration)?;
-    let u = command.unwrap_or(0.5);
-    if !(-1.0..=1.0).contains(&u) {
-        return Err(BadInput::value("--command", u, "-1 <= U <= 1").into());
-    }
     let catalog = config::load_catalog(common.catalog.as_deref())?;
-    let name = scenario
-        .to_possible_value()
-        .map_or("run".to_string(), |v| v.get_name().to_string());
-    let out = out.map_or_else(|| PathBuf::from("out").join(&name), Path::to_path_buf);
+    let scenario = scenario_of(scenario);
+    let name = scenario.name();
+    let out = out.map_or_else(|| PathBuf::from("out").join(name), Path::to_path_buf);
     let dir = RunDir::prepare(&out)?;
-    let (doc, failures, used) = match scenario {
-        Scenario::StaticHold => {
-            let (rec, s) =
-                static_hold::run(&params, sheaves, duration.unwrap_or(DEFAULT_DURATION_S))?;
-            write_run(dir.path(), &rec.samples, &s)?;
-            write_figures(
-                &dir.path().join("plots"),
-                figures::Run::StaticHold,
-                &params,
-                &rec.samples,
-                None,
-            )?;
-            if !common.json {
-                print_static_hold(&s);
-            }
-            (
-                json!(s),
-                s.requirements.failures(),
-                json!("none: the drum is held"),
-            )
+    let run = pipeline::simulate(&params, &catalog, scenario, sheaves, duration, command)
+        .map_err(|e| flag_names(e, duration, command))?;
+    write_scenario(dir.path(), &run)?;
+    if !common.json {
+        match &run.summary {
+            Summary::StaticHold(s) => print_static_hold(s),
+            Summary::DriveStep(s) => print_drive_step(s),
+            Summary::LoadCase(s) => print_load_case(s),
         }
-        Scenario::DriveStep => {
-            let (drive, used) = drive(&params, &catalog, sheaves)?;
-            let (rec, s) = drive_step::run(
-                &drive,
-                sheaves,
-                duration.unwrap_or(DRIVE_STEP_DURATION_S),
-                &CommandProfile::step(u),
-            )?;
-            write_run(dir.path(), &rec.samples, &s)?;
-            write_figures(
-                &dir.path().join("plots"),
-                figures::Run::DriveStep { command: u },
-                &drive,
-                &rec.samples,
-                None,
-            )?;
-            if !common.json {
-                print_drive_step(&s);
-            }
-            (json!(s), vec![], used)
-        }
-        Scenario::Heave | Scenario::Landing => {
-            let case = if scenario == Scenario::Heave {
-                LoadCase::Heave
-            } else {
-                LoadCase::Landing
-            };
-            let (drive, used) = drive(&params, &catalog, sheaves)?;
-            let (s, _) = load_case_files(&drive, sheaves, case, duration, dir.path())?;
-            if !common.json {
-                print_load_case(&s);
-            }
-            (json!(s), s.requirements.failures(), used)
-        }
-    };
+    }
     let target = dir.target().to_path_buf();
     dir.commit(manifest(
         &format!("simulate --scenario {name}"),
         common,
         &params,
-        used,
+        entries_used(&run),
     ))?;
     if common.json {
-        crate::failure::print_json(&doc)?;
+        crate::failure::print_json(&run.summary)?;
     }
     eprintln!(
         "wrote {}/ (timeseries.csv, summary.json, plots/, manifest.json)",
         target.display()
     );
-    if failures.is_empty() {
+    let failed = run.summary.failures();
+    if failed.is_empty() {
         Ok(())
     } else {
-        Err(RequirementFailed(failures.join("; ")).into())
+        Err(RequirementFailed(failed.join("; ")).into())
+    }
+}
+
+/// The library names the run's `duration` and `command`; on the command line they are flags.
+fn flag_names(e: ahc::Error, duration: Option<f64>, command: Option<f64>) -> anyhow::Error {
+    match e {
+        ahc::Error::InvalidParameter {
+            key,
+            value,
+            allowed,
+        } if (key == "duration" && duration.is_some())
+            || (key == "command" && command.is_some()) =>
+        {
+            crate::BadInput::value(&format!("--{key}"), value, allowed).into()
+        }
+        e => e.into(),
     }
 }
 

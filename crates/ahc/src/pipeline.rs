@@ -1,0 +1,344 @@
+//! The pipelines every front end runs (DESIGN: "Pipelines live in the library"): one scenario
+//! on the drive `rig.drive` selects, and the paper's whole study. The CLI writes their results
+//! to files, the Python module hands them over as dicts and arrays; neither computes physics.
+
+use crate::design::catalog::Catalog;
+use crate::design::optimize::{Optimization, optimize, sheave_points};
+use crate::design::sizing::{HydraulicSizing, drive_params, size};
+use crate::design::statics::{StaticDesign, static_design};
+use crate::params::{ControlMode, DriveSource, Params};
+use crate::plant::Sample;
+use crate::scenario::drive_step::{self, CommandProfile};
+use crate::scenario::load_case::{self, LoadCase};
+use crate::scenario::static_hold;
+use crate::{Error, Result};
+use serde::Serialize;
+
+/// Longest simulated time of one run [s] (5.6 h; with the 1,000,000-sample cap a run past
+/// 1e4 s needs a longer `solver.output_interval_s`).
+pub const MAX_DURATION_S: f64 = 2e4;
+/// Default simulated time of static-hold [s]: 3 heave periods to settle + 3 evaluated, margin.
+pub const STATIC_HOLD_DURATION_S: f64 = 100.0;
+/// Default simulated time of drive-step [s]: the four steps of [`CommandProfile::step`] + 3 s.
+pub const DRIVE_STEP_DURATION_S: f64 = 8.0;
+/// Default valve command of drive-step's steps.
+pub const DRIVE_STEP_COMMAND: f64 = 0.5;
+
+/// The reference experiments one can simulate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Scenario {
+    /// Drum held, rig heaving: the uncompensated reference.
+    StaticHold,
+    /// Open-loop valve steps on the hydraulic drive in still water.
+    DriveStep,
+    /// Load case 1: hold the submerged payload still under heave.
+    Heave,
+    /// Load case 2: lower the payload onto the seabed and keep compensating.
+    Landing,
+}
+
+impl Scenario {
+    pub const ALL: [Scenario; 4] = [
+        Scenario::StaticHold,
+        Scenario::DriveStep,
+        Scenario::Heave,
+        Scenario::Landing,
+    ];
+
+    /// The name the CLI and Python use (`static-hold`, `drive-step`, `heave`, `landing`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Scenario::StaticHold => "static-hold",
+            Scenario::DriveStep => "drive-step",
+            Scenario::Heave => "heave",
+            Scenario::Landing => "landing",
+        }
+    }
+
+    /// The scenario called `name`, or bad input listing the names.
+    pub fn from_name(name: &str) -> Result<Scenario> {
+        Scenario::ALL
+            .into_iter()
+            .find(|s| s.name() == name)
+            .ok_or_else(|| {
+                Error::invalid(
+                    "scenario",
+                    format!("\"{name}\""),
+                    "one of static-hold, drive-step, heave, landing",
+                )
+            })
+    }
+}
+
+/// The summary of one run, whichever scenario it was (written as the scenario's own document).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum Summary {
+    StaticHold(static_hold::Summary),
+    DriveStep(drive_step::Summary),
+    LoadCase(Box<load_case::Summary>),
+}
+
+impl Summary {
+    /// The failed requirements (drive-step has none: it only looks).
+    pub fn failures(&self) -> Vec<String> {
+        match self {
+            Summary::StaticHold(s) => s.requirements.failures(),
+            Summary::DriveStep(_) => vec![],
+            Summary::LoadCase(s) => s.requirements.failures(),
+        }
+    }
+}
+
+/// One simulated scenario: what was run, on which drive, and what it gave.
+#[derive(Debug, Clone)]
+pub struct ScenarioRun {
+    pub scenario: Scenario,
+    pub sheaves: u32,
+    /// The parameters the run used (with the sized drive put in when `rig.drive = "sized"`).
+    pub params: Params,
+    /// The catalogue drive of `rig.drive = "sized"`, if the scenario has a drive.
+    pub sizing: Option<HydraulicSizing>,
+    /// The drive-step amplitude, when the scenario is drive-step.
+    pub command: Option<f64>,
+    pub samples: Vec<Sample>,
+    pub summary: Summary,
+    /// LC1's uncompensated reference run (drum held) and its summary, for contrast.
+    pub reference: Option<(Vec<Sample>, static_hold::Summary)>,
+}
+
+/// `duration_s` checked: positive, finite, at most [`MAX_DURATION_S`].
+fn checked_duration(duration_s: Option<f64>) -> Result<Option<f64>> {
+    match duration_s {
+        Some(d) if !(d.is_finite() && d > 0.0 && d <= MAX_DURATION_S) => Err(Error::invalid(
+            "duration",
+            d,
+            format!("0 < duration <= {MAX_DURATION_S} s"),
+        )),
+        d => Ok(d),
+    }
+}
+
+/// The drive `rig.drive` selects for `sheaves`, with the sizing when it comes from the catalogue.
+pub fn drive(
+    params: &Params,
+    catalog: &Catalog,
+    sheaves: u32,
+) -> Result<(Params, Option<HydraulicSizing>)> {
+    let sizing = match params.rig.drive {
+        DriveSource::Sized => Some(size(params, catalog, sheaves)?),
+        DriveSource::Config => None,
+    };
+    Ok((drive_params(params, catalog, sheaves)?, sizing))
+}
+
+/// Simulate `scenario` for `sheaves` (defaults: [`STATIC_HOLD_DURATION_S`],
+/// [`DRIVE_STEP_DURATION_S`], the load cases' config durations; `command` only for drive-step,
+/// default [`DRIVE_STEP_COMMAND`]).
+pub fn simulate(
+    params: &Params,
+    catalog: &Catalog,
+    scenario: Scenario,
+    sheaves: u32,
+    duration_s: Option<f64>,
+    command: Option<f64>,
+) -> Result<ScenarioRun> {
+    Params::check_sheaves("sheaves", sheaves)?;
+    let duration_s = checked_duration(duration_s)?;
+    let u = command.unwrap_or(DRIVE_STEP_COMMAND);
+    if !(-1.0..=1.0).contains(&u) {
+        return Err(Error::invalid("command", u, "-1 <= command <= 1"));
+    }
+    let run = |params: Params, sizing, samples, summary, reference| ScenarioRun {
+        scenario,
+        sheaves,
+        params,
+        sizing,
+        command: (scenario == Scenario::DriveStep).then_some(u),
+        samples,
+        summary,
+        reference,
+    };
+    Ok(match scenario {
+        Scenario::StaticHold => {
+            let duration = duration_s.unwrap_or(STATIC_HOLD_DURATION_S);
+            let (rec, s) = static_hold::run(params, sheaves, duration)?;
+            run(
+                params.clone(),
+                None,
+                rec.samples,
+                Summary::StaticHold(s),
+                None,
+            )
+        }
+        Scenario::DriveStep => {
+            let (drive, sizing) = drive(params, catalog, sheaves)?;
+            let duration = duration_s.unwrap_or(DRIVE_STEP_DURATION_S);
+            let (rec, s) = drive_step::run(&drive, sheaves, duration, &CommandProfile::step(u))?;
+            run(drive, sizing, rec.samples, Summary::DriveStep(s), None)
+        }
+        Scenario::Heave | Scenario::Landing => {
+            let (drive, sizing) = drive(params, catalog, sheaves)?;
+            load_case_run(drive, sizing, sheaves, scenario, duration_s)?
+        }
+    })
+}
+
+/// A load case on an already chosen drive.
+fn load_case_run(
+    drive: Params,
+    sizing: Option<HydraulicSizing>,
+    sheaves: u32,
+    scenario: Scenario,
+    duration_s: Option<f64>,
+) -> Result<ScenarioRun> {
+    let case = match scenario {
+        Scenario::Landing => LoadCase::Landing,
+        _ => LoadCase::Heave,
+    };
+    let (rec, s, reference) = load_case::run_with_reference(&drive, sheaves, case, duration_s)?;
+    Ok(ScenarioRun {
+        scenario,
+        sheaves,
+        params: drive,
+        sizing,
+        command: None,
+        samples: rec.samples,
+        summary: Summary::LoadCase(Box::new(s)),
+        reference: reference.map(|(r, s)| (r.samples, s)),
+    })
+}
+
+/// The chosen design's load cases with the sampled controller.
+#[derive(Debug, Clone)]
+pub struct Chosen {
+    /// Index of the chosen candidate in [`StudyResult::optimization`].
+    pub candidate: usize,
+    pub lc1: ScenarioRun,
+    pub lc2: ScenarioRun,
+}
+
+impl Chosen {
+    /// LC1's summary.
+    pub fn lc1(&self) -> &load_case::Summary {
+        load_case_summary(&self.lc1)
+    }
+    /// LC2's summary.
+    pub fn lc2(&self) -> &load_case::Summary {
+        load_case_summary(&self.lc2)
+    }
+    /// LC1's drum-held reference summary.
+    pub fn reference(&self) -> &static_hold::Summary {
+        &self
+            .lc1
+            .reference
+            .as_ref()
+            .expect("LC1 runs with its reference")
+            .1
+    }
+    /// The failed requirements of both runs, `lc1.` / `lc2.` in front.
+    pub fn failures(&self) -> Vec<String> {
+        let lc1 = self
+            .lc1()
+            .requirements
+            .failures()
+            .into_iter()
+            .map(|f| format!("lc1.{f}"));
+        let lc2 = self
+            .lc2()
+            .requirements
+            .failures()
+            .into_iter()
+            .map(|f| format!("lc2.{f}"));
+        lc1.chain(lc2).collect()
+    }
+}
+
+fn load_case_summary(run: &ScenarioRun) -> &load_case::Summary {
+    match &run.summary {
+        Summary::LoadCase(s) => s,
+        _ => unreachable!("Chosen holds load-case runs only"),
+    }
+}
+
+/// The paper's whole study as data: static designs, sizings, the optimization and, when a
+/// candidate passes, its LC1 and LC2 with the sampled controller.
+#[derive(Debug, Clone)]
+pub struct StudyResult {
+    pub statics: Vec<StaticDesign>,
+    pub sizings: Vec<(u32, Result<HydraulicSizing>)>,
+    pub optimization: Optimization,
+    pub chosen: Option<Chosen>,
+}
+
+impl StudyResult {
+    /// Everything that failed: each chosen run's requirements, or that no candidate passes.
+    pub fn failures(&self) -> Vec<String> {
+        match &self.chosen {
+            Some(c) => c.failures(),
+            None => vec!["no candidate passes every requirement".into()],
+        }
+    }
+}
+
+/// Run the study for `sheaves` (`progress` is called once per finished candidate).
+pub fn study(
+    params: &Params,
+    catalog: &Catalog,
+    sheaves: &[u32],
+    progress: &(dyn Fn() + Sync),
+) -> Result<StudyResult> {
+    let statics = sheaves
+        .iter()
+        .map(|&n| static_design(params, n))
+        .collect::<Result<Vec<_>>>()?;
+    let sizings = sheaves
+        .iter()
+        .map(|&n| (n, size(params, catalog, n)))
+        .collect();
+    let optimization = optimize(
+        params,
+        catalog,
+        &sheave_points(sheaves),
+        ControlMode::Continuous,
+        progress,
+    );
+    let chosen = match optimization.best {
+        Some(i) => Some(chosen_runs(params, catalog, &optimization, i)?),
+        None => None,
+    };
+    Ok(StudyResult {
+        statics,
+        sizings,
+        optimization,
+        chosen,
+    })
+}
+
+/// LC1 and LC2 of candidate `i` with the sampled controller of `params`.
+fn chosen_runs(params: &Params, catalog: &Catalog, o: &Optimization, i: usize) -> Result<Chosen> {
+    let best = &o.candidates[i];
+    let sizing = best.sizing.clone().ok_or_else(|| {
+        Error::invalid(
+            "catalogue",
+            "(none)",
+            "a sized drive for the best candidate",
+        )
+    })?;
+    let drive = sizing.apply(params, catalog);
+    let n = best.point.sheaves;
+    let lc1 = load_case_run(
+        drive.clone(),
+        Some(sizing.clone()),
+        n,
+        Scenario::Heave,
+        None,
+    )?;
+    let lc2 = load_case_run(drive, Some(sizing), n, Scenario::Landing, None)?;
+    Ok(Chosen {
+        candidate: i,
+        lc1,
+        lc2,
+    })
+}
