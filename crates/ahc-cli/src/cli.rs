@@ -80,7 +80,7 @@ pub enum Command {
         #[command(flatten)]
         sheaves: OneSheave,
         /// Simplex iterations.
-        #[arg(long, default_value_t = 40)]
+        #[arg(long, default_value_t = 40, allow_negative_numbers = true)]
         iterations: u64,
     },
     /// Simulate a scenario; writes DIR/timeseries.csv and DIR/summary.json.
@@ -94,7 +94,7 @@ pub enum Command {
         scenario: Scenario,
         /// Simulated time [s] (default: static-hold and heave 100 s, landing 60 s, drive-step 8 s;
         /// the load-case lengths are config keys).
-        #[arg(long, value_name = "S")]
+        #[arg(long, value_name = "S", allow_negative_numbers = true)]
         duration: Option<f64>,
         /// drive-step: valve command of the steps, −1..1 (default 0.5).
         #[arg(long, value_name = "U", allow_hyphen_values = true)]
@@ -103,7 +103,7 @@ pub enum Command {
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
     },
-    /// Design optimization: size, tune and simulate every candidate, pick the cheapest that
+    /// Design optimization: size and simulate every candidate (derived gains), pick the cheapest that
     /// passes (paper §6.2, Table 4); writes DIR/optimize.json.
     Optimize {
         #[command(flatten)]

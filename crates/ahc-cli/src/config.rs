@@ -93,6 +93,9 @@ pub fn parse_sheaves(spec: &str) -> Result<Vec<u32>> {
     if counts.is_empty() {
         return Err(bad("no count").into());
     }
+    if (1..counts.len()).any(|i| counts[..i].contains(&counts[i])) {
+        return Err(bad("a count appears twice").into());
+    }
     for n in &counts {
         Params::check_sheaves("--sheaves", *n)?;
     }
@@ -132,7 +135,7 @@ mod tests {
         assert_eq!(parse_sheaves("7").unwrap(), vec![7]);
         assert_eq!(parse_sheaves("3, 5,7").unwrap(), vec![3, 5, 7]);
         assert_eq!(parse_sheaves("3..13").unwrap(), vec![3, 5, 7, 9, 11, 13]);
-        for bad in ["4", "3..12", "x", "", "13..3", "1", "-3"] {
+        for bad in ["4", "3..12", "x", "", "13..3", "1", "-3", "3,3,5"] {
             assert!(parse_sheaves(bad).is_err(), "{bad}");
         }
     }

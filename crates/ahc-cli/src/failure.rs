@@ -72,6 +72,30 @@ impl std::fmt::Display for Internal {
 
 impl std::error::Error for Internal {}
 
+/// A flag error of clap as bad input: its first line as the message, and the argument, the
+/// value and the allowed values when clap knows them (for `--json`).
+pub fn clap_error(e: &clap::Error) -> BadInput {
+    use clap::error::{ContextKind, ContextValue};
+    let text = |kind| match e.get(kind) {
+        Some(ContextValue::String(s)) => Some(s.clone()),
+        Some(ContextValue::Strings(v)) => Some(v.join(", ")),
+        _ => None,
+    };
+    let rendered = e.render().to_string();
+    let first = rendered
+        .lines()
+        .next()
+        .unwrap_or_default()
+        .trim_start_matches("error: ")
+        .to_string();
+    BadInput {
+        message: first,
+        key: text(ContextKind::InvalidArg),
+        value: text(ContextKind::InvalidValue),
+        allowed: text(ContextKind::ValidValue),
+    }
+}
+
 /// The exit code of a failed command: 1 only for a failed requirement, 2 for bad input and for
 /// outputs that cannot be written, 3 for the solver and for defects of ahc itself.
 pub fn exit_code(e: &anyhow::Error) -> u8 {

@@ -23,9 +23,7 @@ fn main() -> ExitCode {
                 return ExitCode::SUCCESS;
             }
             if json {
-                let err = anyhow::Error::new(BadInput::message(e.kind().to_string()))
-                    .context(e.to_string().trim().to_string());
-                println!("{}", failure::error_json(&err));
+                println!("{}", failure::error_json(&failure::clap_error(&e).into()));
             }
             let _ = e.print();
             return ExitCode::from(2);

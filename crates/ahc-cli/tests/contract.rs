@@ -264,6 +264,11 @@ fn an_unusable_out_is_refused_before_any_work() {
     let foreign = dir.join("home");
     std::fs::create_dir_all(&foreign).unwrap();
     std::fs::write(foreign.join("thesis.tex"), "keep me").unwrap();
+    // Looks like a run at the top, but a file of the user's sits below `plots/`.
+    let lookalike = dir.join("lookalike");
+    std::fs::create_dir_all(lookalike.join("plots")).unwrap();
+    std::fs::write(lookalike.join("summary.json"), "{}").unwrap();
+    std::fs::write(lookalike.join("plots/mine.png"), "keep me").unwrap();
     for out in [
         file.clone(),
         PathBuf::from("/proc/ahc-out"),
@@ -305,6 +310,14 @@ fn json_errors_are_one_document() {
     for args in [
         &["static", "--sheaves", "-3", "--json"][..],
         &["simulate", "--scenario", "nowhere", "--json"],
+        &[
+            "simulate",
+            "--scenario",
+            "heave",
+            "--duration",
+            "-1",
+            "--json",
+        ],
         &["static", "--set", "payload.mas_kg=1", "--json"],
     ] {
         let o = ahc_in(&dir, args);
@@ -314,6 +327,23 @@ fn json_errors_are_one_document() {
     }
     let o = ahc_in(&dir, &["static", "--sheaves", "-3", "--json"]);
     assert_eq!(stdout_json(&o)["error"]["key"], "--sheaves");
+    let o = ahc_in(&dir, &["simulate", "--scenario", "nowhere", "--json"]);
+    let e = &stdout_json(&o)["error"];
+    assert!(e["key"].as_str().unwrap().contains("--scenario"), "{e}");
+    assert!(e["allowed"].as_str().unwrap().contains("landing"), "{e}");
+    assert!(!e["message"].as_str().unwrap().contains("Usage"), "{e}");
+    let o = ahc_in(
+        &dir,
+        &[
+            "simulate",
+            "--scenario",
+            "heave",
+            "--duration",
+            "-1",
+            "--json",
+        ],
+    );
+    assert_eq!(stdout_json(&o)["error"]["key"], "--duration");
     let o = ahc_in(&dir, &["static", "--set", "payload.mas_kg=1", "--json"]);
     assert!(
         stdout_json(&o)["error"]["message"]

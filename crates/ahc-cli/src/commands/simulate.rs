@@ -57,8 +57,8 @@ pub fn write_scenario(dir: &Path, run: &ScenarioRun) -> Result<()> {
 pub fn entries_used(run: &ScenarioRun) -> serde_json::Value {
     match (&run.sizing, run.scenario) {
         (Some(s), _) => sizing_entries(s),
-        (None, pipeline::Scenario::StaticHold) => json!("none: the drum is held"),
-        (None, _) => json!("none: rig.drive = \"config\""),
+        (None, pipeline::Scenario::StaticHold) => json!({ "none": "the drum is held" }),
+        (None, _) => json!({ "none": "rig.drive = \"config\": the config's drive keys" }),
     }
 }
 

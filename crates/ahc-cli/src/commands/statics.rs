@@ -34,6 +34,9 @@ pub fn designs(params: &Params, sheaves: &[u32]) -> Result<Vec<StaticDesign>> {
 
 pub fn run(common: &Common, sheaves: &SheaveList) -> Result<()> {
     let params = config::load(common)?;
+    // Statics need no catalogue, but a given one is still checked: a broken file is never
+    // silently ignored.
+    config::load_catalog(common.catalog.as_deref())?;
     let sheaves = config::sheave_list(sheaves.sheaves.as_deref())?;
     let designs = designs(&params, &sheaves)?;
     if common.json {

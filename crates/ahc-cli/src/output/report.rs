@@ -187,7 +187,7 @@ pub fn report(s: &Study) -> Result<String> {
         "figure{margin:1rem 0}figure svg{width:100%;height:auto;border:1px solid #eee}figcaption{color:#555;font-size:.9rem}",
         ".grid{display:grid;grid-template-columns:1fr 1fr;gap:1rem}.note{color:#555}.kpi{font-size:1.15rem}",
         // Wide tables scroll inside their box on a narrow page; figures go one per row there.
-        ".scroll{overflow-x:auto;max-width:100%}.inputs td:nth-child(2){text-align:left;font-family:ui-monospace,monospace}.inputs td:last-child,.inputs th{text-align:left}#optimization td:last-child{min-width:16rem}",
+        ".scroll{overflow-x:auto;max-width:100%}.inputs td:nth-child(2){text-align:left;font-family:ui-monospace,monospace}.inputs td:last-child,.inputs th{text-align:left}.inputs td:last-child{min-width:18rem}#optimization td:last-child{min-width:16rem}",
         "td{white-space:nowrap}td:first-child,#optimization td:last-child,.inputs td:last-child{white-space:normal}",
         "@media (max-width:50rem){.grid{grid-template-columns:1fr}}",
     ));

@@ -10,21 +10,6 @@ use serde_json::{Value, json};
 use sha2::{Digest, Sha256};
 use std::path::{Path, PathBuf};
 
-/// Every name a run writes at the top of its directory. A directory holding only these is an
-/// earlier run's output, which a new run may replace; anything else there is the user's, and
-/// the run refuses rather than delete it.
-const RUN_FILES: [&str; 9] = [
-    "manifest.json",
-    "summary.json",
-    "timeseries.csv",
-    "plots",
-    "report.html",
-    "optimize.json",
-    "static.json",
-    "heave",
-    "landing",
-];
-
 /// The private directory of one run and where it goes when it is done.
 pub struct RunDir {
     target: PathBuf,
@@ -66,14 +51,10 @@ impl RunDir {
             if !target.is_dir() {
                 return Err(bad("a directory; this path exists and is not one".into()).into());
             }
-            let foreign = std::fs::read_dir(target)
-                .map_err(|e| bad(format!("a readable directory ({e})")))?
-                .filter_map(|e| e.ok())
-                .any(|e| !RUN_FILES.contains(&e.file_name().to_string_lossy().as_ref()));
-            if foreign {
+            if !replaceable(target).map_err(|e| bad(format!("a readable directory ({e})")))? {
                 return Err(bad(
-                    "a new or empty directory, or an earlier ahc run's; this one holds other \
-                     files, which a run would replace"
+                    "a new or empty directory, or an earlier ahc run's (its manifest.json lists \
+                     every file in it); this one holds other files, which a run would delete"
                         .into(),
                 )
                 .into());
@@ -154,6 +135,42 @@ impl Drop for RunDir {
             let _ = std::fs::remove_dir_all(&self.tmp);
         }
     }
+}
+
+/// Whether `dir` may be replaced whole: it is empty, or it is an earlier run's, every file in it
+/// listed in its `manifest.json` (a user's own file anywhere below it keeps it).
+fn replaceable(dir: &Path) -> std::io::Result<bool> {
+    let files = relative_files(dir)?;
+    if files.is_empty() {
+        return Ok(true);
+    }
+    let Ok(text) = std::fs::read(dir.join("manifest.json")) else {
+        return Ok(false);
+    };
+    let Ok(manifest) = serde_json::from_slice::<Value>(&text) else {
+        return Ok(false);
+    };
+    let listed = |f: &String| f == "manifest.json" || manifest["outputs"].get(f).is_some();
+    Ok(manifest["ahc_version"].is_string() && files.iter().all(listed))
+}
+
+/// Every file below `dir`, as a `/`-separated path relative to it.
+fn relative_files(dir: &Path) -> std::io::Result<Vec<String>> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d)? {
+            let path = e?.path();
+            if path.is_dir() && !path.is_symlink() {
+                stack.push(path);
+            } else {
+                let rel = path.strip_prefix(dir).unwrap_or(&path);
+                out.push(rel.to_string_lossy().replace('\\', "/"));
+            }
+        }
+    }
+    out.sort();
+    Ok(out)
 }
 
 /// Remove temporary and replaced directories of runs into `parent/name` whose process is gone.

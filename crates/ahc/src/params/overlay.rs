@@ -141,7 +141,7 @@ fn overlay(base: &mut Table, user: &Table, prefix: &str) -> Result<()> {
                         .map_or_else(|| "a table".into(), |d| d.rule.allowed()),
                     key: path,
                     expected: slot.type_str().to_string(),
-                    found: v.type_str().to_string(),
+                    found: format!("{} {v}", v.type_str()),
                 });
             }
         }
