@@ -8,39 +8,13 @@ use crate::output::manifest::{manifest, sizing_entries};
 use crate::output::progress::Progress;
 use crate::output::{RunDir, Table, write_json};
 use ahc::design::catalog::Catalog;
+pub use ahc::design::optimize::Document;
 use ahc::design::optimize::{Optimization, grid_points, optimize, sheave_points};
 use ahc::design::paper;
 use ahc::params::{ControlMode, Params};
 use anyhow::Result;
-use serde::Serialize;
 use std::path::Path;
 use std::time::Instant;
-
-/// The JSON document: candidates, the best one, the Pareto front, and the wall time.
-#[derive(Serialize)]
-pub struct Document<'a> {
-    pub candidates: &'a [ahc::design::optimize::Candidate],
-    pub best: Option<&'a ahc::design::optimize::Candidate>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub best_reason: Option<&'static str>,
-    pub pareto: Vec<&'a ahc::design::optimize::Candidate>,
-    pub wall_time_s: f64,
-}
-
-impl<'a> Document<'a> {
-    pub fn of(o: &'a Optimization, wall_time_s: f64) -> Self {
-        Document {
-            candidates: &o.candidates,
-            best: o.best.map(|i| &o.candidates[i]),
-            best_reason: o
-                .best
-                .is_none()
-                .then_some("no candidate passes every requirement (see each verdict)"),
-            pareto: o.pareto.iter().map(|&i| &o.candidates[i]).collect(),
-            wall_time_s,
-        }
-    }
-}
 
 /// Run the sweep with a progress bar on stderr; returns the result and its wall time.
 pub fn sweep(

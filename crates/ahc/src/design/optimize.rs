@@ -86,6 +86,33 @@ pub struct Optimization {
     pub pareto: Vec<usize>,
 }
 
+/// The document of a sweep (`optimize.json`, Python's `ahc.optimize`): candidates, the best one
+/// (or why there is none), the Pareto front, and the wall time.
+#[derive(Serialize)]
+pub struct Document<'a> {
+    pub candidates: &'a [Candidate],
+    pub best: Option<&'a Candidate>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub best_reason: Option<&'static str>,
+    pub pareto: Vec<&'a Candidate>,
+    pub wall_time_s: f64,
+}
+
+impl<'a> Document<'a> {
+    pub fn of(o: &'a Optimization, wall_time_s: f64) -> Self {
+        Document {
+            candidates: &o.candidates,
+            best: o.best.map(|i| &o.candidates[i]),
+            best_reason: o
+                .best
+                .is_none()
+                .then_some("no candidate passes every requirement (see each verdict)"),
+            pareto: o.pareto.iter().map(|&i| &o.candidates[i]).collect(),
+            wall_time_s,
+        }
+    }
+}
+
 /// The design `p` adapted to `point`: its drum (with the end disks scaled) and `rig.sheaves`.
 fn design_params(p: &Params, catalog: &Catalog, point: &DesignPoint) -> Params {
     let mut q = p.clone();

@@ -7,5 +7,6 @@ pub mod metrics;
 pub mod requirement;
 mod run;
 pub mod static_hold;
+pub mod timeseries;
 
 pub use run::{Recording, simulate, simulate_with};
