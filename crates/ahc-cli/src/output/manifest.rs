@@ -28,10 +28,5 @@ pub fn manifest(command: &str, common: &Common, params: &Params, catalogue_used:
 
 /// The catalogue entries a sized drive uses, by list.
 pub fn sizing_entries(s: &ahc::design::sizing::HydraulicSizing) -> Value {
-    json!({
-        "gearbox": s.gearbox.name,
-        "motor": { "name": s.motor.name, "count": s.motor.count },
-        "valve": { "name": s.valves.name, "count": s.valves.count },
-        "hpu": { "name": s.hpu.name, "count": s.hpu.count },
-    })
+    json!(s.entries())
 }

@@ -372,7 +372,37 @@ pub fn drive_params(p: &Params, catalog: &Catalog, sheaves: u32) -> Result<Param
     Ok(q)
 }
 
+/// The catalogue entries a sized drive uses, by list (for manifests).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CatalogueEntries {
+    pub gearbox: String,
+    pub motor: NamedCount,
+    pub valve: NamedCount,
+    pub hpu: NamedCount,
+}
+
+/// An entry's name and how many of it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct NamedCount {
+    pub name: String,
+    pub count: u32,
+}
+
 impl HydraulicSizing {
+    /// The catalogue entries this drive uses.
+    pub fn entries(&self) -> CatalogueEntries {
+        let named = |name: &str, count| NamedCount {
+            name: name.to_string(),
+            count,
+        };
+        CatalogueEntries {
+            gearbox: self.gearbox.name.clone(),
+            motor: named(&self.motor.name, self.motor.count),
+            valve: named(&self.valves.name, self.valves.count),
+            hpu: named(&self.hpu.name, self.hpu.count),
+        }
+    }
+
     /// `p` with this drive's components put in (for simulating the sized design).
     pub fn apply(&self, p: &Params, catalog: &Catalog) -> Params {
         let mut q = p.clone();

@@ -1,0 +1,383 @@
+//! `import ahc`: the library's pipelines from Python (issue 13). The module converts — Python
+//! configs to TOML, results to dicts and numpy arrays, errors to exceptions — and computes
+//! nothing itself: every number comes from `ahc::pipeline`, as the CLI's do, so a summary here
+//! equals the CLI's `summary.json` bit for bit. Runs release the interpreter (`Python::detach`),
+//! so several may run from Python threads at once.
+
+mod convert;
+
+use ahc::design::catalog::Catalog;
+use ahc::design::optimize::{Document, grid_points, optimize as sweep, sheave_points};
+use ahc::design::sizing::size as size_drive;
+use ahc::design::statics::static_design;
+use ahc::params::{ControlMode, Params};
+use ahc::pipeline::{self, Scenario};
+use convert::{config_text, json_to_py, sets_of, to_py};
+use numpy::PyArray1;
+use pyo3::create_exception;
+use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+create_exception!(
+    ahc,
+    BadInput,
+    PyValueError,
+    "Bad input: `.key`, `.value` and `.allowed` say what to change."
+);
+create_exception!(
+    ahc,
+    SolverFailed,
+    PyRuntimeError,
+    "The solver failed: `.t` is the simulated time [s], `.reason` why."
+);
+
+/// The Python exception of a library error, with its fields as attributes.
+fn py_err(py: Python<'_>, e: ahc::Error) -> PyErr {
+    let message = e.to_string();
+    let (err, attrs): (PyErr, Vec<(&str, Py<PyAny>)>) = match e {
+        ahc::Error::SolverFailed { t, reason } => (
+            SolverFailed::new_err(message),
+            vec![("t", to_py(py, t)), ("reason", to_py(py, reason))],
+        ),
+        ahc::Error::InvalidParameter {
+            key,
+            value,
+            allowed,
+        } => (
+            BadInput::new_err(message),
+            vec![
+                ("key", to_py(py, key)),
+                ("value", to_py(py, value)),
+                ("allowed", to_py(py, allowed)),
+            ],
+        ),
+        ahc::Error::UnknownKey { key, suggestion } => (
+            BadInput::new_err(message),
+            vec![
+                ("key", to_py(py, key)),
+                ("value", py.None()),
+                ("allowed", to_py(py, suggestion.unwrap_or_default())),
+            ],
+        ),
+        ahc::Error::WrongType {
+            key,
+            found,
+            allowed,
+            ..
+        } => (
+            BadInput::new_err(message),
+            vec![
+                ("key", to_py(py, key)),
+                ("value", to_py(py, found)),
+                ("allowed", to_py(py, allowed)),
+            ],
+        ),
+        ahc::Error::Syntax { file, .. } | ahc::Error::Schema { file, .. } => (
+            BadInput::new_err(message),
+            vec![
+                ("key", to_py(py, file)),
+                ("value", py.None()),
+                ("allowed", py.None()),
+            ],
+        ),
+    };
+    let value = err.value(py);
+    for (name, v) in attrs {
+        let _ = value.setattr(name, v);
+    }
+    err
+}
+
+/// Bad input of the Python call itself (an argument, not a config key).
+fn bad_argument(py: Python<'_>, key: &str, value: String, allowed: &str) -> PyErr {
+    py_err(py, ahc::Error::invalid(key, value, allowed))
+}
+
+/// The inputs every function takes: the config (path, TOML text or dict), `set` overrides and
+/// a catalogue file.
+struct Inputs {
+    params: Params,
+    catalog: Catalog,
+    sets: Vec<(String, String)>,
+}
+
+fn inputs(
+    py: Python<'_>,
+    config: Option<&Bound<'_, PyAny>>,
+    set: Option<&Bound<'_, PyAny>>,
+    catalog: Option<std::path::PathBuf>,
+) -> PyResult<Inputs> {
+    let text = config.map(config_text).transpose()?;
+    let sets = set.map(sets_of).transpose()?.unwrap_or_default();
+    let params = ahc::params::from_sources(text.as_deref(), &sets).map_err(|e| py_err(py, e))?;
+    let catalog = match catalog {
+        None => Catalog::embedded(),
+        Some(path) => {
+            let text = std::fs::read_to_string(&path).map_err(|e| {
+                bad_argument(
+                    py,
+                    "catalog",
+                    path.display().to_string(),
+                    &format!("a readable catalogue file ({e})"),
+                )
+            })?;
+            Catalog::with_overrides(&text).map_err(|e| py_err(py, e))?
+        }
+    };
+    Ok(Inputs {
+        params,
+        catalog,
+        sets,
+    })
+}
+
+/// Sheave counts of `sheaves` (an int or a list of ints; default the paper's 3 … 13).
+fn sheave_counts(py: Python<'_>, sheaves: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<u32>> {
+    let counts: Vec<u32> = match sheaves {
+        None => ahc::design::paper::SHEAVES.to_vec(),
+        Some(s) => match s.extract::<u32>() {
+            Ok(n) => vec![n],
+            Err(_) => s.extract::<Vec<u32>>().map_err(|_| {
+                bad_argument(
+                    py,
+                    "sheaves",
+                    s.to_string(),
+                    "an odd int 3..41 or a list of them",
+                )
+            })?,
+        },
+    };
+    for &n in &counts {
+        Params::check_sheaves("sheaves", n).map_err(|e| py_err(py, e))?;
+    }
+    Ok(counts)
+}
+
+/// One simulated run: `.summary` (dict, the keys of `summary.json`), `.timeseries` (dict of
+/// numpy arrays, the columns of `timeseries.csv`), `.manifest` (dict), `.to_pandas()`.
+#[pyclass(module = "ahc", frozen, name = "Result")]
+struct RunResult {
+    #[pyo3(get)]
+    summary: Py<PyAny>,
+    #[pyo3(get)]
+    timeseries: Py<PyAny>,
+    #[pyo3(get)]
+    manifest: Py<PyAny>,
+    columns: Vec<String>,
+}
+
+#[pymethods]
+impl RunResult {
+    /// The time series as a pandas DataFrame, columns in the CSV's order (needs pandas).
+    fn to_pandas(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
+        let pandas = py.import("pandas")?;
+        let kwargs = PyDict::new(py);
+        kwargs.set_item("columns", self.columns.clone())?;
+        Ok(pandas
+            .getattr("DataFrame")?
+            .call((self.timeseries.bind(py),), Some(&kwargs))?
+            .unbind())
+    }
+
+    fn __repr__(&self, py: Python<'_>) -> String {
+        let s = self.summary.bind(py);
+        let scenario = s
+            .get_item("scenario")
+            .map(|v| v.to_string())
+            .unwrap_or_default();
+        format!("<ahc.Result {scenario}, {} columns>", self.columns.len())
+    }
+}
+
+/// Simulate `scenario` ("static-hold", "drive-step", "heave", "landing") for `sheaves`.
+#[pyfunction]
+#[pyo3(signature = (scenario, sheaves=None, config=None, set=None, duration=None, command=None, catalog=None))]
+#[allow(clippy::too_many_arguments)]
+fn simulate(
+    py: Python<'_>,
+    scenario: &str,
+    sheaves: Option<u32>,
+    config: Option<&Bound<'_, PyAny>>,
+    set: Option<&Bound<'_, PyAny>>,
+    duration: Option<f64>,
+    command: Option<f64>,
+    catalog: Option<std::path::PathBuf>,
+) -> PyResult<RunResult> {
+    let scenario = Scenario::from_name(scenario).map_err(|e| py_err(py, e))?;
+    let Inputs {
+        params,
+        catalog,
+        sets,
+    } = inputs(py, config, set, catalog)?;
+    let n = sheaves.unwrap_or(params.rig.sheaves);
+    let run = py
+        .detach(|| pipeline::simulate(&params, &catalog, scenario, n, duration, command))
+        .map_err(|e| py_err(py, e))?;
+    let columns = ahc::scenario::timeseries::columns(&run.samples);
+    let timeseries = PyDict::new(py);
+    for (name, f) in &columns {
+        let values: Vec<f64> = run.samples.iter().map(f).collect();
+        timeseries.set_item(name, PyArray1::from_vec(py, values))?;
+    }
+    let manifest = serde_json::json!({
+        "ahc_version": env!("CARGO_PKG_VERSION"),
+        "scenario": scenario.name(),
+        "sheaves": n,
+        "set": sets.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>(),
+        "config": &params,
+        "catalogue_used": run.sizing.as_ref().map(|s| s.entries()),
+        "seeds": { "sensors.seed": params.sensors.seed },
+    });
+    Ok(RunResult {
+        summary: json_to_py(py, &serde_json::to_value(&run.summary).map_err(json_err)?)?,
+        timeseries: timeseries.into_any().unbind(),
+        manifest: json_to_py(py, &manifest)?,
+        columns: columns.into_iter().map(|(name, _)| name).collect(),
+    })
+}
+
+fn json_err(e: serde_json::Error) -> PyErr {
+    PyRuntimeError::new_err(format!("internal: {e}"))
+}
+
+/// `value` as Python objects (dicts, lists, floats) through its JSON form.
+fn py_of(py: Python<'_>, value: &impl serde::Serialize) -> PyResult<Py<PyAny>> {
+    json_to_py(py, &serde_json::to_value(value).map_err(json_err)?)
+}
+
+/// Static dimensioning for `sheaves` (paper §3.1, Table 3): a list of dicts.
+#[pyfunction]
+#[pyo3(name = "static", signature = (sheaves=None, config=None, set=None))]
+fn static_(
+    py: Python<'_>,
+    sheaves: Option<&Bound<'_, PyAny>>,
+    config: Option<&Bound<'_, PyAny>>,
+    set: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Py<PyAny>> {
+    let p = inputs(py, config, set, None)?.params;
+    let designs = sheave_counts(py, sheaves)?
+        .into_iter()
+        .map(|n| static_design(&p, n))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| py_err(py, e))?;
+    py_of(py, &designs)
+}
+
+/// Hydraulic sizing for `sheaves` (paper §4.1): a list of dicts, `{"sheaves", "error"}` for a
+/// count the catalogue cannot size.
+#[pyfunction]
+#[pyo3(signature = (sheaves=None, config=None, set=None, catalog=None))]
+fn size(
+    py: Python<'_>,
+    sheaves: Option<&Bound<'_, PyAny>>,
+    config: Option<&Bound<'_, PyAny>>,
+    set: Option<&Bound<'_, PyAny>>,
+    catalog: Option<std::path::PathBuf>,
+) -> PyResult<Py<PyAny>> {
+    let i = inputs(py, config, set, catalog)?;
+    let rows: Vec<serde_json::Value> = sheave_counts(py, sheaves)?
+        .into_iter()
+        .map(|n| match size_drive(&i.params, &i.catalog, n) {
+            Ok(s) => serde_json::to_value(s).map_err(json_err),
+            Err(e) => Ok(serde_json::json!({ "sheaves": n, "error": e.to_string() })),
+        })
+        .collect::<PyResult<_>>()?;
+    json_to_py(py, &serde_json::Value::Array(rows))
+}
+
+/// Design optimization (paper §6.2): the document of `optimize.json` as a dict.
+#[pyfunction]
+#[pyo3(signature = (sheaves=None, config=None, set=None, catalog=None, space=false, sampled=false))]
+fn optimize(
+    py: Python<'_>,
+    sheaves: Option<&Bound<'_, PyAny>>,
+    config: Option<&Bound<'_, PyAny>>,
+    set: Option<&Bound<'_, PyAny>>,
+    catalog: Option<std::path::PathBuf>,
+    space: bool,
+    sampled: bool,
+) -> PyResult<Py<PyAny>> {
+    let i = inputs(py, config, set, catalog)?;
+    let counts = sheave_counts(py, sheaves)?;
+    let points = if space {
+        grid_points(&counts, &i.catalog)
+    } else {
+        sheave_points(&counts)
+    };
+    let mode = if sampled {
+        ControlMode::Sampled
+    } else {
+        ControlMode::Continuous
+    };
+    let start = std::time::Instant::now();
+    let o = py.detach(|| sweep(&i.params, &i.catalog, &points, mode, &|| {}));
+    py_of(py, &Document::of(&o, start.elapsed().as_secs_f64()))
+}
+
+/// The paper's whole study as data: static designs, sizings, the optimization and the chosen
+/// design's LC1 and LC2 summaries with the sampled controller (`chosen` is None with
+/// `chosen_reason` when no candidate passes).
+#[pyfunction]
+#[pyo3(signature = (sheaves=None, config=None, set=None, catalog=None))]
+fn study(
+    py: Python<'_>,
+    sheaves: Option<&Bound<'_, PyAny>>,
+    config: Option<&Bound<'_, PyAny>>,
+    set: Option<&Bound<'_, PyAny>>,
+    catalog: Option<std::path::PathBuf>,
+) -> PyResult<Py<PyAny>> {
+    let i = inputs(py, config, set, catalog)?;
+    let counts = sheave_counts(py, sheaves)?;
+    let start = std::time::Instant::now();
+    let r = py
+        .detach(|| pipeline::study(&i.params, &i.catalog, &counts, &|| {}))
+        .map_err(|e| py_err(py, e))?;
+    let sizings: Vec<serde_json::Value> = r
+        .sizings
+        .iter()
+        .map(|(n, s)| match s {
+            Ok(s) => serde_json::to_value(s).map_err(json_err),
+            Err(e) => Ok(serde_json::json!({ "sheaves": n, "error": e.to_string() })),
+        })
+        .collect::<PyResult<_>>()?;
+    let mut doc = serde_json::json!({
+        "static": r.statics,
+        "sizing": sizings,
+        "optimization": Document::of(&r.optimization, start.elapsed().as_secs_f64()),
+        "failures": r.failures(),
+    });
+    match &r.chosen {
+        Some(c) => {
+            doc["chosen"] = serde_json::json!({
+                "sheaves": c.lc1.sheaves,
+                "lc1": c.lc1(),
+                "lc2": c.lc2(),
+                "reference": c.reference(),
+            })
+        }
+        None => doc["chosen_reason"] = "no candidate passes every requirement".into(),
+    }
+    json_to_py(py, &doc)
+}
+
+/// The embedded default config (the paper's rig) as a dict, every key.
+#[pyfunction]
+fn default_config(py: Python<'_>) -> PyResult<Py<PyAny>> {
+    py_of(py, &Params::default())
+}
+
+#[pymodule]
+fn _ahc(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("BadInput", m.py().get_type::<BadInput>())?;
+    m.add("SolverFailed", m.py().get_type::<SolverFailed>())?;
+    m.add_class::<RunResult>()?;
+    m.add_function(wrap_pyfunction!(simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(static_, m)?)?;
+    m.add_function(wrap_pyfunction!(size, m)?)?;
+    m.add_function(wrap_pyfunction!(optimize, m)?)?;
+    m.add_function(wrap_pyfunction!(study, m)?)?;
+    m.add_function(wrap_pyfunction!(default_config, m)?)?;
+    Ok(())
+}

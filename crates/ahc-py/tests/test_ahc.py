@@ -1,0 +1,150 @@
+"""The Python module against the CLI and its own contract (issue 13).
+
+Run with the module installed (`maturin develop -m crates/ahc-py/Cargo.toml`) and the CLI built;
+`AHC_CLI` names the binary (default: target/release/ahc, else target/debug/ahc).
+"""
+
+import csv
+import json
+import os
+import pathlib
+import subprocess
+import sys
+import threading
+
+import numpy as np
+import pytest
+
+import ahc
+
+ROOT = pathlib.Path(__file__).resolve().parents[3]
+
+
+def cli():
+    for candidate in [os.environ.get("AHC_CLI"), ROOT / "target/release/ahc", ROOT / "target/debug/ahc"]:
+        if candidate and pathlib.Path(candidate).is_file():
+            return str(candidate)
+    pytest.skip("the ahc binary is not built")
+
+
+def without_timing(v):
+    """The summary without the fields that differ from run to run (wall time)."""
+    if isinstance(v, dict):
+        return {k: without_timing(x) for k, x in v.items() if k not in ("wall_time_s", "real_time_factor")}
+    if isinstance(v, list):
+        return [without_timing(x) for x in v]
+    return v
+
+
+@pytest.mark.parametrize(
+    "scenario,args",
+    [("heave", ["--sheaves", "3"]), ("landing", ["--sheaves", "7"]), ("static-hold", ["--duration", "60"])],
+)
+def test_summary_equals_the_clis_bit_for_bit(scenario, args, tmp_path):
+    out = tmp_path / "run"
+    done = subprocess.run(
+        [cli(), "simulate", "--scenario", scenario, *args, "--json", "--out", str(out)],
+        capture_output=True, check=False,
+    )
+    assert done.returncode == 0, done.stderr.decode()
+    cli_summary = json.loads(done.stdout)
+    kwargs = {"sheaves": int(args[1])} if args[0] == "--sheaves" else {"duration": float(args[1])}
+    run = ahc.simulate(scenario, **kwargs)
+    assert without_timing(run.summary) == without_timing(cli_summary)
+    # Every float identical to the last bit, not just close.
+    assert json.dumps(without_timing(run.summary), sort_keys=True) == json.dumps(
+        without_timing(cli_summary), sort_keys=True
+    )
+    with open(out / "timeseries.csv", newline="") as f:
+        rows = list(csv.reader(f))
+    header, body = rows[0], rows[1:]
+    assert list(run.timeseries) == header
+    for j, name in enumerate(header):
+        column = run.timeseries[name]
+        assert isinstance(column, np.ndarray) and column.dtype == np.float64
+        assert len(column) == len(body)
+        assert np.array_equal(column, np.array([float(r[j]) for r in body]))
+
+
+def test_bad_input_names_the_key():
+    with pytest.raises(ahc.BadInput) as e:
+        ahc.simulate("heave", set={"heave.amplitude_m": -1})
+    assert e.value.key == "heave.amplitude_m" and "<=" in e.value.allowed
+    assert isinstance(e.value, ValueError)
+    with pytest.raises(ahc.BadInput) as e:
+        ahc.simulate("heave", set=["payload.mas_kg=1"])
+    assert "payload.mass_kg" in str(e.value)
+    with pytest.raises(ahc.BadInput) as e:
+        ahc.simulate("hover")
+    assert e.value.key == "scenario"
+    with pytest.raises(ahc.BadInput) as e:
+        ahc.static(sheaves=4)
+    assert e.value.key == "sheaves"
+    with pytest.raises(ahc.BadInput) as e:
+        ahc.simulate("heave", config={"payload": {"mass_kg": "heavy"}})
+    assert e.value.key == "payload.mass_kg"
+
+
+def test_solver_failure_carries_the_time():
+    stiff = {"solver.method": "dopri5", "motor.bulk_modulus_bar": 25000, "motor.chamber_volume_l": 0.01}
+    with pytest.raises(ahc.SolverFailed) as e:
+        ahc.simulate("heave", duration=2.0, set=stiff)
+    assert 0.0 < e.value.t < 2.0 and "step budget" in e.value.reason
+    assert isinstance(e.value, RuntimeError)
+
+
+def test_config_as_path_text_or_dict_is_the_same(tmp_path):
+    text = "[heave]\namplitude_m = 1.5\n"
+    path = tmp_path / "c.toml"
+    path.write_text(text)
+    runs = [
+        ahc.simulate("static-hold", duration=60.0, config=c)
+        for c in (str(path), path, text, {"heave": {"amplitude_m": 1.5}})
+    ]
+    first = without_timing(runs[0].summary)
+    assert abs(first["heave_peak_to_peak_m"] - 3.0) < 1e-3
+    for r in runs[1:]:
+        assert without_timing(r.summary) == first
+
+
+def test_threads_give_the_same_results_as_one_after_another():
+    cases = [("heave", 3), ("heave", 7), ("landing", 5)]
+    sequential = [without_timing(ahc.simulate(s, sheaves=n).summary) for s, n in cases]
+    parallel = [None] * len(cases)
+
+    def work(i):
+        s, n = cases[i]
+        parallel[i] = without_timing(ahc.simulate(s, sheaves=n).summary)
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(len(cases))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert parallel == sequential
+
+
+def test_the_pipelines_return_the_clis_documents():
+    designs = ahc.static(sheaves=[3, 7])
+    assert [d["sheaves"] for d in designs] == [3, 7]
+    assert abs(designs[0]["fall_tension_n"] - 43212) < 1
+    sizing = ahc.size(sheaves=3)[0]
+    assert sizing["motor"]["displacement_per_motor_cm3"] > 0
+    doc = ahc.optimize(sheaves=[3, 5])
+    assert doc["best"]["sheaves"] == 3 and len(doc["candidates"]) == 2
+    study = ahc.study(sheaves=[3])
+    assert study["chosen"]["sheaves"] == 3 and study["failures"] == []
+    assert study["chosen"]["lc1"]["compensation_efficiency"] >= 0.95
+    config = ahc.default_config()
+    assert config["rig"]["sheaves"] == 7 and config["heave"]["amplitude_m"] == 1.0
+    run = ahc.simulate("static-hold", duration=60.0, set={"heave.amplitude_m": 2})
+    assert run.manifest["config"]["heave"]["amplitude_m"] == 2.0
+    assert run.manifest["set"] == ["heave.amplitude_m=2"]
+
+
+def test_example_script_runs():
+    done = subprocess.run(
+        [sys.executable, str(ROOT / "examples/python_lc1.py")], capture_output=True, text=True, check=False
+    )
+    assert done.returncode == 0, done.stderr
+    assert "compensation efficiency" in done.stdout and "all pass" in done.stdout
