@@ -148,3 +148,11 @@ def test_example_script_runs():
     )
     assert done.returncode == 0, done.stderr
     assert "compensation efficiency" in done.stdout and "all pass" in done.stdout
+
+
+def test_to_pandas_has_the_csv_columns():
+    pandas = pytest.importorskip("pandas")
+    run = ahc.simulate("static-hold", duration=10.0)
+    df = run.to_pandas()
+    assert isinstance(df, pandas.DataFrame)
+    assert list(df.columns) == list(run.timeseries) and len(df) == len(run.timeseries["t_s"])
