@@ -1,14 +1,7 @@
 //! `ahc`: static dimensioning, simulation and reports for active heave compensated draw-works.
 //! Exit codes (docs/outputs.md): 0 ok, 1 a requirement failed, 2 bad input, 3 the solver failed.
 
-mod cli;
-pub mod commands;
-mod config;
-mod failure;
-mod output;
-
-pub use failure::{BadInput, RequirementFailed};
-
+use ahc_cli::{cli, commands, failure};
 use clap::Parser;
 use std::process::ExitCode;
 

@@ -315,24 +315,68 @@ fn optimize(
     py_of(py, &Document::of(&o, start.elapsed().as_secs_f64()))
 }
 
+/// A failure of the CLI's writers as a Python exception (bad input keeps its fields).
+fn cli_err(py: Python<'_>, e: anyhow::Error) -> PyErr {
+    let message = format!("{e:#}");
+    let e = match e.downcast::<ahc::Error>() {
+        Ok(lib) => return py_err(py, lib),
+        Err(e) => e,
+    };
+    match e.downcast_ref::<ahc_cli::BadInput>() {
+        Some(b) => {
+            let err = BadInput::new_err(message);
+            let v = err.value(py);
+            let _ = v.setattr("key", b.key.clone());
+            let _ = v.setattr("value", b.value.clone());
+            let _ = v.setattr("allowed", b.allowed.clone());
+            err
+        }
+        None => pyo3::exceptions::PyOSError::new_err(message),
+    }
+}
+
 /// The paper's whole study as data: static designs, sizings, the optimization and the chosen
-/// design's LC1 and LC2 summaries with the sampled controller (`chosen` is None with
-/// `chosen_reason` when no candidate passes).
+/// design's LC1 and LC2 summaries with the sampled controller (`chosen_reason` instead of
+/// `chosen` when no candidate passes). With `out`, also every file of `ahc study --out` —
+/// figures, `report.html`, `manifest.json` — under that directory (checked before any work).
 #[pyfunction]
-#[pyo3(signature = (sheaves=None, config=None, set=None, catalog=None))]
+#[pyo3(signature = (sheaves=None, config=None, set=None, catalog=None, out=None))]
 fn study(
     py: Python<'_>,
     sheaves: Option<&Bound<'_, PyAny>>,
     config: Option<&Bound<'_, PyAny>>,
     set: Option<&Bound<'_, PyAny>>,
     catalog: Option<std::path::PathBuf>,
+    out: Option<std::path::PathBuf>,
 ) -> PyResult<Py<PyAny>> {
-    let i = inputs(py, config, set, catalog)?;
+    let config_path = config.and_then(|c| {
+        c.extract::<std::path::PathBuf>()
+            .ok()
+            .filter(|p| p.is_file())
+    });
+    let i = inputs(py, config, set, catalog.clone())?;
     let counts = sheave_counts(py, sheaves)?;
+    let dir = out
+        .as_deref()
+        .map(ahc_cli::output::RunDir::prepare)
+        .transpose()
+        .map_err(|e| cli_err(py, e))?;
     let start = std::time::Instant::now();
     let r = py
         .detach(|| pipeline::study(&i.params, &i.catalog, &counts, &|| {}))
         .map_err(|e| py_err(py, e))?;
+    if let Some(dir) = dir {
+        // The manifest records where the inputs came from, as the CLI's does.
+        let common = ahc_cli::cli::Common {
+            config: config_path.or_else(|| config.map(|_| "(a Python dict or TOML text)".into())),
+            set: i.sets.iter().map(|(k, v)| format!("{k}={v}")).collect(),
+            catalog,
+            json: false,
+        };
+        let wall = start.elapsed().as_secs_f64();
+        py.detach(|| ahc_cli::commands::study::write_files(dir, &r, &i.params, &common, wall))
+            .map_err(|e| cli_err(py, e))?;
+    }
     let sizings: Vec<serde_json::Value> = r
         .sizings
         .iter()
@@ -347,6 +391,9 @@ fn study(
         "optimization": Document::of(&r.optimization, start.elapsed().as_secs_f64()),
         "failures": r.failures(),
     });
+    if let Some(out) = &out {
+        doc["out"] = out.display().to_string().into();
+    }
     match &r.chosen {
         Some(c) => {
             doc["chosen"] = serde_json::json!({

@@ -156,3 +156,19 @@ def test_to_pandas_has_the_csv_columns():
     df = run.to_pandas()
     assert isinstance(df, pandas.DataFrame)
     assert list(df.columns) == list(run.timeseries) and len(df) == len(run.timeseries["t_s"])
+
+
+def test_study_writes_the_clis_files(tmp_path):
+    out = tmp_path / "study"
+    doc = ahc.study(sheaves=[3], out=out)
+    assert doc["out"] == str(out)
+    for name in ("report.html", "manifest.json", "optimize.json", "static.json", "heave/summary.json",
+                 "landing/plots/touchdown_zoom.svg"):
+        assert (out / name).is_file(), name
+    heave = json.loads((out / "heave/summary.json").read_text())
+    assert without_timing(heave) == without_timing(doc["chosen"]["lc1"])
+    mine = tmp_path / "mine.txt"
+    mine.write_text("keep")
+    with pytest.raises(ahc.BadInput) as e:
+        ahc.study(sheaves=[3], out=mine)
+    assert e.value.key == "--out" and mine.read_text() == "keep"

@@ -2,10 +2,10 @@
 
 mod init;
 mod optimize;
-mod simulate;
+pub mod simulate;
 mod size;
 mod statics;
-mod study;
+pub mod study;
 mod text;
 mod tune;
 

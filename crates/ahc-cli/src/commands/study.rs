@@ -13,7 +13,8 @@ use crate::output::manifest::manifest;
 use crate::output::progress::Progress;
 use crate::output::report::{Chosen, Study, report};
 use crate::output::{RunDir, write_atomic, write_json};
-use ahc::pipeline;
+use ahc::params::Params;
+use ahc::pipeline::{self, StudyResult};
 use anyhow::Result;
 use serde_json::json;
 use std::path::Path;
@@ -25,41 +26,12 @@ pub fn run(common: &Common, sheaves: &SheaveList, target: &Path) -> Result<()> {
     let catalog = config::load_catalog(common.catalog.as_deref())?;
     let sheaves = config::sheave_list(sheaves.sheaves.as_deref())?;
     let dir = RunDir::prepare(target)?;
-    let out = dir.path();
     let progress = Progress::new("study", sheaves.len() as u64, "candidates");
     let result = pipeline::study(&params, &catalog, &sheaves, &|| progress.inc());
     progress.finish();
     let result = result?;
+    write_files(dir, &result, &params, common, start.elapsed().as_secs_f64())?;
     let opt = &result.optimization;
-    write_json(
-        &out.join("static.json"),
-        &json!({ "configurations": &result.statics }),
-    )?;
-    write_json(
-        &out.join("optimize.json"),
-        &Document::of(opt, start.elapsed().as_secs_f64()),
-    )?;
-    if let Some(c) = &result.chosen {
-        write_scenario(&out.join("heave"), &c.lc1)?;
-        write_scenario(&out.join("landing"), &c.lc2)?;
-    }
-    let best = result.chosen.as_ref().map(|c| &opt.candidates[c.candidate]);
-    let study = Study {
-        params: &params,
-        statics: &result.statics,
-        sizings: &result.sizings,
-        optimization: opt,
-        chosen: result.chosen.as_ref().map(|c| Chosen {
-            best: &opt.candidates[c.candidate],
-            lc1: c.lc1(),
-            lc2: c.lc2(),
-            reference: c.reference(),
-        }),
-        plots: out,
-        wall_time_s: start.elapsed().as_secs_f64(),
-    };
-    write_atomic(&out.join("report.html"), report(&study)?.as_bytes())?;
-    dir.commit(manifest("study", common, &params, candidates_entries(opt)))?;
     let report_path = target.join("report.html");
     let failures = result.failures();
     if common.json {
@@ -74,7 +46,7 @@ pub fn run(common: &Common, sheaves: &SheaveList, target: &Path) -> Result<()> {
             "report": report_path,
             "wall_time_s": start.elapsed().as_secs_f64(),
         });
-        if best.is_none() {
+        if result.chosen.is_none() {
             doc["best_reason"] = json!("no candidate passes every requirement");
         }
         crate::failure::print_json(&doc)?;
@@ -103,4 +75,43 @@ pub fn run(common: &Common, sheaves: &SheaveList, target: &Path) -> Result<()> {
     } else {
         Err(RequirementFailed(failures.join("; ")).into())
     }
+}
+
+/// Every file of a study into `dir` — `static.json`, `optimize.json`, `heave/`, `landing/`,
+/// `report.html` — and the directory moved into place with its manifest (the CLI and Python's
+/// `ahc.study(out=...)` share it).
+pub fn write_files(
+    dir: RunDir,
+    result: &StudyResult,
+    params: &Params,
+    common: &Common,
+    wall_time_s: f64,
+) -> Result<()> {
+    let out = dir.path();
+    let opt = &result.optimization;
+    write_json(
+        &out.join("static.json"),
+        &json!({ "configurations": &result.statics }),
+    )?;
+    write_json(&out.join("optimize.json"), &Document::of(opt, wall_time_s))?;
+    if let Some(c) = &result.chosen {
+        write_scenario(&out.join("heave"), &c.lc1)?;
+        write_scenario(&out.join("landing"), &c.lc2)?;
+    }
+    let study = Study {
+        params,
+        statics: &result.statics,
+        sizings: &result.sizings,
+        optimization: opt,
+        chosen: result.chosen.as_ref().map(|c| Chosen {
+            best: &opt.candidates[c.candidate],
+            lc1: c.lc1(),
+            lc2: c.lc2(),
+            reference: c.reference(),
+        }),
+        plots: out,
+        wall_time_s,
+    };
+    write_atomic(&out.join("report.html"), report(&study)?.as_bytes())?;
+    dir.commit(manifest("study", common, params, candidates_entries(opt)))
 }

@@ -79,8 +79,10 @@ def study(
     config: Config = None,
     set: Set = None,
     catalog: "str | PathLike[str] | None" = None,
+    out: "str | PathLike[str] | None" = None,
 ) -> dict[str, Any]:
-    """The whole study: static, sizing, optimization, the chosen design's LC1/LC2 summaries."""
+    """The whole study: static, sizing, optimization, the chosen design's LC1/LC2 summaries;
+    with ``out`` also the files of ``ahc study --out`` (figures, report.html, manifest.json)."""
 
 def default_config() -> dict[str, Any]:
     """The embedded default config (the paper's rig), every key."""
