@@ -80,7 +80,8 @@ pub enum Command {
         #[command(flatten)]
         sheaves: OneSheave,
         /// Simplex iterations.
-        #[arg(long, default_value_t = 40, allow_negative_numbers = true)]
+        #[arg(long, default_value_t = 40, allow_negative_numbers = true,
+              value_parser = clap::value_parser!(u64).range(1..=10_000))]
         iterations: u64,
     },
     /// Simulate a scenario; writes DIR/timeseries.csv and DIR/summary.json.

@@ -163,9 +163,18 @@ fn print_static_hold(s: &static_hold::Summary) {
 fn print_drive_step(s: &drive_step::Summary) {
     let bar = |p: f64| p / 1e5;
     let lpm = |q: f64| q * 60_000.0;
+    let steps: Vec<String> = s
+        .profile
+        .0
+        .iter()
+        .map(|(t, u)| format!("{:+.0} % from {t} s", 100.0 * u))
+        .collect();
     println!(
-        "{} — {} sheaves, {:.1} s, valve steps {:?} (open loop, still water)",
-        s.scenario, s.sheaves, s.duration_s, s.profile.0
+        "{} — {} sheaves, {:.1} s, open loop in still water; valve command {}",
+        s.scenario,
+        s.sheaves,
+        s.duration_s,
+        steps.join(", ")
     );
     println!(
         "  payload                   {:.3} .. {:.3} m",
