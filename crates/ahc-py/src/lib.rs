@@ -8,7 +8,7 @@ mod convert;
 
 use ahc::design::catalog::Catalog;
 use ahc::design::optimize::{Document, grid_points, optimize as sweep, sheave_points};
-use ahc::design::sizing::size as size_drive;
+use ahc::design::sizing::{SizingOutcome, size as size_drive};
 use ahc::design::statics::static_design;
 use ahc::params::{ControlMode, Params};
 use ahc::pipeline::{self, Scenario};
@@ -276,14 +276,15 @@ fn size(
     catalog: Option<std::path::PathBuf>,
 ) -> PyResult<Py<PyAny>> {
     let i = inputs(py, config, set, catalog)?;
-    let rows: Vec<serde_json::Value> = sheave_counts(py, sheaves)?
+    let sized: Vec<_> = sheave_counts(py, sheaves)?
         .into_iter()
-        .map(|n| match size_drive(&i.params, &i.catalog, n) {
-            Ok(s) => serde_json::to_value(s).map_err(json_err),
-            Err(e) => Ok(serde_json::json!({ "sheaves": n, "error": e.to_string() })),
-        })
-        .collect::<PyResult<_>>()?;
-    json_to_py(py, &serde_json::Value::Array(rows))
+        .map(|n| (n, size_drive(&i.params, &i.catalog, n)))
+        .collect();
+    let rows: Vec<_> = sized
+        .iter()
+        .map(|(n, r)| SizingOutcome::of(*n, r))
+        .collect();
+    py_of(py, &rows)
 }
 
 /// Design optimization (paper §6.2): the document of `optimize.json` as a dict.
@@ -377,14 +378,11 @@ fn study(
         py.detach(|| ahc_cli::commands::study::write_files(dir, &r, &i.params, &common, wall))
             .map_err(|e| cli_err(py, e))?;
     }
-    let sizings: Vec<serde_json::Value> = r
+    let sizings: Vec<_> = r
         .sizings
         .iter()
-        .map(|(n, s)| match s {
-            Ok(s) => serde_json::to_value(s).map_err(json_err),
-            Err(e) => Ok(serde_json::json!({ "sheaves": n, "error": e.to_string() })),
-        })
-        .collect::<PyResult<_>>()?;
+        .map(|(n, s)| SizingOutcome::of(*n, s))
+        .collect();
     let mut doc = serde_json::json!({
         "static": r.statics,
         "sizing": sizings,

@@ -239,19 +239,15 @@ impl Chosen {
     }
     /// The failed requirements of both runs, `lc1.` / `lc2.` in front.
     pub fn failures(&self) -> Vec<String> {
-        let lc1 = self
-            .lc1()
-            .requirements
-            .failures()
+        [("lc1", self.lc1()), ("lc2", self.lc2())]
             .into_iter()
-            .map(|f| format!("lc1.{f}"));
-        let lc2 = self
-            .lc2()
-            .requirements
-            .failures()
-            .into_iter()
-            .map(|f| format!("lc2.{f}"));
-        lc1.chain(lc2).collect()
+            .flat_map(|(case, s)| {
+                s.requirements
+                    .failures()
+                    .into_iter()
+                    .map(move |f| format!("{case}.{f}"))
+            })
+            .collect()
     }
 }
 

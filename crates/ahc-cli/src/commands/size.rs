@@ -5,7 +5,7 @@ use crate::RequirementFailed;
 use crate::cli::{Common, SheaveList};
 use crate::config;
 use crate::output::Table;
-use ahc::design::sizing::{HydraulicSizing, size};
+use ahc::design::sizing::{HydraulicSizing, SizingOutcome, size};
 use anyhow::Result;
 use serde_json::json;
 
@@ -18,13 +18,10 @@ pub fn run(common: &Common, sheaves: &SheaveList) -> Result<()> {
         .map(|n| (*n, size(&params, &catalog, *n)))
         .collect();
     if common.json {
-        let configs = results
+        let configs: Vec<_> = results
             .iter()
-            .map(|(n, r)| match r {
-                Ok(s) => serde_json::to_value(s),
-                Err(e) => Ok(json!({ "sheaves": n, "error": e.to_string() })),
-            })
-            .collect::<Result<Vec<_>, _>>()?;
+            .map(|(n, r)| SizingOutcome::of(*n, r))
+            .collect();
         crate::failure::print_json(&json!({ "configurations": configs }))?;
     } else {
         print!("{}", render(&results));

@@ -372,6 +372,27 @@ pub fn drive_params(p: &Params, catalog: &Catalog, sheaves: u32) -> Result<Param
     Ok(q)
 }
 
+/// The sizing of one sheave count as a document (`size --json`, Python's `ahc.size`): the
+/// chain, or the count and why the catalogue has no drive for it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum SizingOutcome<'a> {
+    Sized(&'a HydraulicSizing),
+    NotSized { sheaves: u32, error: String },
+}
+
+impl<'a> SizingOutcome<'a> {
+    pub fn of(sheaves: u32, sizing: &'a Result<HydraulicSizing>) -> Self {
+        match sizing {
+            Ok(s) => SizingOutcome::Sized(s),
+            Err(e) => SizingOutcome::NotSized {
+                sheaves,
+                error: e.to_string(),
+            },
+        }
+    }
+}
+
 /// The catalogue entries a sized drive uses, by list (for manifests).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct CatalogueEntries {
