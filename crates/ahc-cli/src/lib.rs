@@ -4,7 +4,7 @@
 
 pub mod cli;
 pub mod commands;
-mod config;
+pub mod config;
 pub mod failure;
 pub mod output;
 

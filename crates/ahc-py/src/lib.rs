@@ -7,9 +7,8 @@
 mod convert;
 
 use ahc::design::catalog::Catalog;
-use ahc::design::optimize::{Document, grid_points, optimize as sweep, sheave_points};
-use ahc::design::sizing::{SizingOutcome, size as size_drive};
-use ahc::design::statics::static_design;
+use ahc::design::optimize::Document;
+use ahc::design::sizing::SizingOutcome;
 use ahc::params::{ControlMode, Params};
 use ahc::pipeline::{self, Scenario};
 use convert::{config_text, json_to_py, sets_of, to_py};
@@ -99,7 +98,8 @@ fn bad_argument(py: Python<'_>, key: &str, value: String, allowed: &str) -> PyEr
 struct Inputs {
     params: Params,
     catalog: Catalog,
-    sets: Vec<(String, String)>,
+    /// Where the inputs came from, as the CLI's manifests record it.
+    common: ahc_cli::cli::Common,
 }
 
 fn inputs(
@@ -111,24 +111,22 @@ fn inputs(
     let text = config.map(config_text).transpose()?;
     let sets = set.map(sets_of).transpose()?.unwrap_or_default();
     let params = ahc::params::from_sources(text.as_deref(), &sets).map_err(|e| py_err(py, e))?;
-    let catalog = match catalog {
-        None => Catalog::embedded(),
-        Some(path) => {
-            let text = std::fs::read_to_string(&path).map_err(|e| {
-                bad_argument(
-                    py,
-                    "catalog",
-                    path.display().to_string(),
-                    &format!("a readable catalogue file ({e})"),
-                )
-            })?;
-            Catalog::with_overrides(&text).map_err(|e| py_err(py, e))?
-        }
+    let loaded = ahc_cli::config::load_catalog(catalog.as_deref()).map_err(|e| cli_err(py, e))?;
+    let config_path = config.and_then(|c| {
+        c.extract::<std::path::PathBuf>()
+            .ok()
+            .filter(|p| p.is_file())
+    });
+    let common = ahc_cli::cli::Common {
+        config: config_path.or_else(|| config.map(|_| "(a Python dict or TOML text)".into())),
+        set: sets.iter().map(|(k, v)| format!("{k}={v}")).collect(),
+        catalog,
+        json: false,
     };
     Ok(Inputs {
         params,
-        catalog,
-        sets,
+        catalog: loaded,
+        common,
     })
 }
 
@@ -208,7 +206,7 @@ fn simulate(
     let Inputs {
         params,
         catalog,
-        sets,
+        common,
     } = inputs(py, config, set, catalog)?;
     let n = sheaves.unwrap_or(params.rig.sheaves);
     let run = py
@@ -220,15 +218,12 @@ fn simulate(
         let values: Vec<f64> = run.samples.iter().map(f).collect();
         timeseries.set_item(name, PyArray1::from_vec(py, values))?;
     }
-    let manifest = serde_json::json!({
-        "ahc_version": env!("CARGO_PKG_VERSION"),
-        "scenario": scenario.name(),
-        "sheaves": n,
-        "set": sets.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>(),
-        "config": &params,
-        "catalogue_used": run.sizing.as_ref().map(|s| s.entries()),
-        "seeds": { "sensors.seed": params.sensors.seed },
-    });
+    let manifest = ahc_cli::output::manifest::manifest(
+        &format!("ahc.simulate(\"{}\", sheaves={n})", scenario.name()),
+        &common,
+        &params,
+        ahc_cli::commands::simulate::entries_used(&run),
+    );
     Ok(RunResult {
         summary: json_to_py(py, &serde_json::to_value(&run.summary).map_err(json_err)?)?,
         timeseries: timeseries.into_any().unbind(),
@@ -256,11 +251,7 @@ fn static_(
     set: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Py<PyAny>> {
     let p = inputs(py, config, set, None)?.params;
-    let designs = sheave_counts(py, sheaves)?
-        .into_iter()
-        .map(|n| static_design(&p, n))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(|e| py_err(py, e))?;
+    let designs = pipeline::statics(&p, &sheave_counts(py, sheaves)?).map_err(|e| py_err(py, e))?;
     py_of(py, &designs)
 }
 
@@ -276,10 +267,7 @@ fn size(
     catalog: Option<std::path::PathBuf>,
 ) -> PyResult<Py<PyAny>> {
     let i = inputs(py, config, set, catalog)?;
-    let sized: Vec<_> = sheave_counts(py, sheaves)?
-        .into_iter()
-        .map(|n| (n, size_drive(&i.params, &i.catalog, n)))
-        .collect();
+    let sized = pipeline::sizings(&i.params, &i.catalog, &sheave_counts(py, sheaves)?);
     let rows: Vec<_> = sized
         .iter()
         .map(|(n, r)| SizingOutcome::of(*n, r))
@@ -301,18 +289,14 @@ fn optimize(
 ) -> PyResult<Py<PyAny>> {
     let i = inputs(py, config, set, catalog)?;
     let counts = sheave_counts(py, sheaves)?;
-    let points = if space {
-        grid_points(&counts, &i.catalog)
-    } else {
-        sheave_points(&counts)
-    };
     let mode = if sampled {
         ControlMode::Sampled
     } else {
         ControlMode::Continuous
     };
     let start = std::time::Instant::now();
-    let o = py.detach(|| sweep(&i.params, &i.catalog, &points, mode, &|| {}));
+    let o =
+        py.detach(|| pipeline::design_sweep(&i.params, &i.catalog, &counts, space, mode, &|| {}));
     py_of(py, &Document::of(&o, start.elapsed().as_secs_f64()))
 }
 
@@ -350,12 +334,7 @@ fn study(
     catalog: Option<std::path::PathBuf>,
     out: Option<std::path::PathBuf>,
 ) -> PyResult<Py<PyAny>> {
-    let config_path = config.and_then(|c| {
-        c.extract::<std::path::PathBuf>()
-            .ok()
-            .filter(|p| p.is_file())
-    });
-    let i = inputs(py, config, set, catalog.clone())?;
+    let i = inputs(py, config, set, catalog)?;
     let counts = sheave_counts(py, sheaves)?;
     let dir = out
         .as_deref()
@@ -367,15 +346,8 @@ fn study(
         .detach(|| pipeline::study(&i.params, &i.catalog, &counts, &|| {}))
         .map_err(|e| py_err(py, e))?;
     if let Some(dir) = dir {
-        // The manifest records where the inputs came from, as the CLI's does.
-        let common = ahc_cli::cli::Common {
-            config: config_path.or_else(|| config.map(|_| "(a Python dict or TOML text)".into())),
-            set: i.sets.iter().map(|(k, v)| format!("{k}={v}")).collect(),
-            catalog,
-            json: false,
-        };
         let wall = start.elapsed().as_secs_f64();
-        py.detach(|| ahc_cli::commands::study::write_files(dir, &r, &i.params, &common, wall))
+        py.detach(|| ahc_cli::commands::study::write_files(dir, &r, &i.params, &i.common, wall))
             .map_err(|e| cli_err(py, e))?;
     }
     let sizings: Vec<_> = r

@@ -3,7 +3,7 @@
 //! to files, the Python module hands them over as dicts and arrays; neither computes physics.
 
 use crate::design::catalog::Catalog;
-use crate::design::optimize::{Optimization, optimize, sheave_points};
+use crate::design::optimize::{Optimization, grid_points, optimize, sheave_points};
 use crate::design::sizing::{HydraulicSizing, drive_params, size};
 use crate::design::statics::{StaticDesign, static_design};
 use crate::params::{ControlMode, DriveSource, Params};
@@ -278,6 +278,41 @@ impl StudyResult {
     }
 }
 
+/// Static dimensioning of every count (paper §3.1).
+pub fn statics(params: &Params, sheaves: &[u32]) -> Result<Vec<StaticDesign>> {
+    sheaves.iter().map(|&n| static_design(params, n)).collect()
+}
+
+/// Hydraulic sizing of every count (paper §4.1), each with its own outcome.
+pub fn sizings(
+    params: &Params,
+    catalog: &Catalog,
+    sheaves: &[u32],
+) -> Vec<(u32, Result<HydraulicSizing>)> {
+    sheaves
+        .iter()
+        .map(|&n| (n, size(params, catalog, n)))
+        .collect()
+}
+
+/// The design sweep over `sheaves` (with `space`, × every catalogue drum × gear ratio);
+/// `progress` is called once per finished candidate.
+pub fn design_sweep(
+    params: &Params,
+    catalog: &Catalog,
+    sheaves: &[u32],
+    space: bool,
+    mode: ControlMode,
+    progress: &(dyn Fn() + Sync),
+) -> Optimization {
+    let points = if space {
+        grid_points(sheaves, catalog)
+    } else {
+        sheave_points(sheaves)
+    };
+    optimize(params, catalog, &points, mode, progress)
+}
+
 /// Run the study for `sheaves` (`progress` is called once per finished candidate).
 pub fn study(
     params: &Params,
@@ -285,18 +320,13 @@ pub fn study(
     sheaves: &[u32],
     progress: &(dyn Fn() + Sync),
 ) -> Result<StudyResult> {
-    let statics = sheaves
-        .iter()
-        .map(|&n| static_design(params, n))
-        .collect::<Result<Vec<_>>>()?;
-    let sizings = sheaves
-        .iter()
-        .map(|&n| (n, size(params, catalog, n)))
-        .collect();
-    let optimization = optimize(
+    let statics = statics(params, sheaves)?;
+    let sizings = sizings(params, catalog, sheaves);
+    let optimization = design_sweep(
         params,
         catalog,
-        &sheave_points(sheaves),
+        sheaves,
+        false,
         ControlMode::Continuous,
         progress,
     );

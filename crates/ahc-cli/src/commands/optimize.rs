@@ -9,9 +9,10 @@ use crate::output::progress::Progress;
 use crate::output::{RunDir, Table, write_json};
 use ahc::design::catalog::Catalog;
 pub use ahc::design::optimize::Document;
-use ahc::design::optimize::{Optimization, grid_points, optimize, sheave_points};
+use ahc::design::optimize::{Optimization, grid_points};
 use ahc::design::paper;
 use ahc::params::{ControlMode, Params};
+use ahc::pipeline;
 use anyhow::Result;
 use std::path::Path;
 use std::time::Instant;
@@ -24,14 +25,14 @@ pub fn sweep(
     space: bool,
     mode: ControlMode,
 ) -> (Optimization, f64) {
-    let points = if space {
-        grid_points(sheaves, catalog)
+    let total = if space {
+        grid_points(sheaves, catalog).len()
     } else {
-        sheave_points(sheaves)
+        sheaves.len()
     };
-    let progress = Progress::new("optimize", points.len() as u64, "candidates");
+    let progress = Progress::new("optimize", total as u64, "candidates");
     let start = Instant::now();
-    let o = optimize(params, catalog, &points, mode, &|| progress.inc());
+    let o = pipeline::design_sweep(params, catalog, sheaves, space, mode, &|| progress.inc());
     progress.finish();
     (o, start.elapsed().as_secs_f64())
 }

@@ -5,7 +5,7 @@ use crate::RequirementFailed;
 use crate::cli::{Common, SheaveList};
 use crate::config;
 use crate::output::Table;
-use ahc::design::sizing::{HydraulicSizing, SizingOutcome, size};
+use ahc::design::sizing::{HydraulicSizing, SizingOutcome};
 use anyhow::Result;
 use serde_json::json;
 
@@ -13,10 +13,7 @@ pub fn run(common: &Common, sheaves: &SheaveList) -> Result<()> {
     let params = config::load(common)?;
     let catalog = config::load_catalog(common.catalog.as_deref())?;
     let sheaves = config::sheave_list(sheaves.sheaves.as_deref())?;
-    let results: Vec<(u32, Result<HydraulicSizing, ahc::Error>)> = sheaves
-        .iter()
-        .map(|n| (*n, size(&params, &catalog, *n)))
-        .collect();
+    let results = ahc::pipeline::sizings(&params, &catalog, &sheaves);
     if common.json {
         let configs: Vec<_> = results
             .iter()

@@ -5,8 +5,7 @@ use crate::cli::{Common, SheaveList};
 use crate::config;
 use crate::output::Table;
 use ahc::design::paper;
-use ahc::design::statics::{StaticDesign, static_design};
-use ahc::params::Params;
+use ahc::design::statics::StaticDesign;
 use anyhow::Result;
 use serde::Serialize;
 
@@ -24,21 +23,13 @@ struct Document {
     configurations: Vec<Configuration>,
 }
 
-/// Static designs of the requested counts.
-pub fn designs(params: &Params, sheaves: &[u32]) -> Result<Vec<StaticDesign>> {
-    Ok(sheaves
-        .iter()
-        .map(|n| static_design(params, *n))
-        .collect::<Result<_, _>>()?)
-}
-
 pub fn run(common: &Common, sheaves: &SheaveList) -> Result<()> {
     let params = config::load(common)?;
     // Statics need no catalogue, but a given one is still checked: a broken file is never
     // silently ignored.
     config::load_catalog(common.catalog.as_deref())?;
     let sheaves = config::sheave_list(sheaves.sheaves.as_deref())?;
-    let designs = designs(&params, &sheaves)?;
+    let designs = ahc::pipeline::statics(&params, &sheaves)?;
     if common.json {
         let doc = Document {
             configurations: designs

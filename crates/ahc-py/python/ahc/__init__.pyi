@@ -38,7 +38,7 @@ class Result:
         """The columns of ``timeseries.csv`` as float arrays, SI units in the names."""
     @property
     def manifest(self) -> dict[str, Any]:
-        """Version, scenario, resolved config, overrides, catalogue entries used, seeds."""
+        """The CLI's manifest.json without output hashes: version, the call, config, overrides, catalogue entries, seeds."""
     def to_pandas(self) -> Any:
         """The time series as a pandas DataFrame (needs pandas)."""
 

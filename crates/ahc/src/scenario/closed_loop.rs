@@ -117,20 +117,20 @@ pub fn run(
 ) -> Result<Recording> {
     let cascade = Cascade::new(plant, &p.controller)
         .ok_or_else(|| Error::invalid("drive", "not hydraulic", "the hydraulic drive"))?;
+    let drum_side = DrumSide::new(plant, reference);
     // Start with the spool where the controller puts it, so the valve already passes the flow
     // of the initial drum speed (no start-up pressure spike).
     let mut y0 = y0.to_vec();
     if let Some(h) = plant.hydraulic_index() {
-        let (x_ref, x_ref_rate) = DrumSide::new(plant, reference).at(0.0);
+        let (x_ref, x_ref_rate) = drum_side.at(0.0);
         y0[h + 2] = cascade
             .law(x_ref, x_ref_rate, &truth(plant, 0.0, &y0), 0.0)
             .command;
     }
     let y0 = y0.as_slice();
     let mut stepper = sim::stepper(&p.solver);
-    let mut samples = Vec::with_capacity(
-        (duration_s / p.solver.output_interval_s).min(sim::MAX_SAMPLES) as usize + 2,
-    );
+    let output = p.solver.output(duration_s);
+    let mut samples = Vec::with_capacity(output.samples(duration_s));
     let record =
         |t: f64, y: &[f64], out: Output, samples: &mut Vec<crate::plant::Sample>| -> Result<()> {
             let mut s = plant.sample(t, y);
@@ -154,7 +154,7 @@ pub fn run(
                 plant,
                 cascade,
                 sensors: Sensors::new(&p.sensors, p.controller.sample_period_s),
-                reference: DrumSide::new(plant, reference),
+                reference: drum_side,
                 period: p.controller.sample_period_s,
                 last: last.clone(),
             };
@@ -165,7 +165,7 @@ pub fn run(
                 0.0,
                 y0,
                 duration_s,
-                p.solver.output(duration_s),
+                output,
                 |t, y| record(t, y, last.get(), &mut samples),
             )?
         }
@@ -173,7 +173,7 @@ pub fn run(
             let sys = Continuous {
                 plant,
                 cascade,
-                reference: DrumSide::new(plant, reference),
+                reference: drum_side,
             };
             let mut y = y0.to_vec();
             y.push(0.0);
@@ -185,7 +185,7 @@ pub fn run(
                 0.0,
                 &y,
                 duration_s,
-                p.solver.output(duration_s),
+                output,
                 |t, y| {
                     let out = sys.output(t, y);
                     record(t, &y[..n], out, &mut samples)

@@ -154,9 +154,8 @@ fn summarize(
     let dt_slack = rec
         .samples
         .iter()
-        .filter(|s| {
-            s.wire_tension.iter().any(|t| *t <= 0.0) || s.wire_force.iter().any(|w| *w <= 0.0)
-        })
+        // Slack = the spring carries nothing (a wire cannot push; SPEC §3).
+        .filter(|s| s.wire_force.iter().any(|w| *w <= 0.0))
         .count() as f64
         * dt;
     let max_dp = max(&mut h().map(|s| (s.pressure_a - s.pressure_b).abs()));

@@ -49,9 +49,8 @@ pub fn simulate_with(
         return Err(Error::invalid("duration", duration_s, "> 0 s"));
     }
     let mut stepper = sim::stepper(settings);
-    let mut samples = Vec::with_capacity(
-        (duration_s / settings.output_interval_s).min(sim::MAX_SAMPLES) as usize + 2,
-    );
+    let output = settings.output(duration_s);
+    let mut samples = Vec::with_capacity(output.samples(duration_s));
     let stats = sim::run(
         plant,
         stepper.as_mut(),
@@ -59,7 +58,7 @@ pub fn simulate_with(
         0.0,
         y0,
         duration_s,
-        settings.output(duration_s),
+        output,
         |t, y| {
             let s = plant.sample(t, y);
             check_divergence(&s)?;

@@ -39,6 +39,12 @@ pub struct Output {
 }
 
 impl Output {
+    /// Samples a run of `duration_s` records (capped at [`MAX_SAMPLES`], which `run` refuses
+    /// beyond): the capacity to reserve for them.
+    pub fn samples(&self, duration_s: f64) -> usize {
+        (duration_s / self.interval_s).min(MAX_SAMPLES) as usize + 2
+    }
+
     /// A sample every `interval_s`, no step budget (tests of the integrators).
     pub fn every(interval_s: f64) -> Self {
         Output {
