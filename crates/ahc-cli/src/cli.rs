@@ -84,7 +84,7 @@ pub enum Command {
               value_parser = clap::value_parser!(u64).range(1..=10_000))]
         iterations: u64,
     },
-    /// Simulate a scenario; writes DIR/timeseries.csv and DIR/summary.json.
+    /// Simulate a scenario; writes DIR/timeseries.csv, summary.json, plots/ and manifest.json.
     Simulate {
         #[command(flatten)]
         common: Common,

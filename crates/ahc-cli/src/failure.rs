@@ -9,19 +9,13 @@ use serde_json::{Value, json};
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// The run worked but a requirement failed (exit code 1); its result was already printed.
-#[derive(Debug)]
+#[derive(Debug, thiserror::Error)]
+#[error("requirement failed: {0}")]
 pub struct RequirementFailed(pub String);
 
-impl std::fmt::Display for RequirementFailed {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "requirement failed: {}", self.0)
-    }
-}
-
-impl std::error::Error for RequirementFailed {}
-
 /// Bad flags or files (exit code 2): what the user must change.
-#[derive(Debug)]
+#[derive(Debug, thiserror::Error)]
+#[error("{message}")]
 pub struct BadInput {
     pub message: String,
     pub key: Option<String>,
@@ -52,25 +46,10 @@ impl BadInput {
     }
 }
 
-impl std::fmt::Display for BadInput {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.message)
-    }
-}
-
-impl std::error::Error for BadInput {}
-
 /// A defect of ahc itself (an output that would hold a bare `null`): exit 3, kind `internal`.
-#[derive(Debug)]
+#[derive(Debug, thiserror::Error)]
+#[error("internal error (please report): {0}")]
 pub struct Internal(pub String);
-
-impl std::fmt::Display for Internal {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "internal error (please report): {}", self.0)
-    }
-}
-
-impl std::error::Error for Internal {}
 
 /// A flag error of clap as bad input: its first line as the message, and the argument, the
 /// value and the allowed values when clap knows them (for `--json`).
