@@ -29,7 +29,16 @@ pub fn load(common: &Common) -> Result<Params> {
             )),
         })
         .collect::<Result<Vec<_>, _>>()?;
-    let params = ahc::params::from_sources(text.as_deref(), &sets);
+    let base = common
+        .config
+        .as_deref()
+        .and_then(Path::parent)
+        .map(Path::to_path_buf)
+        .unwrap_or_default();
+    let params = ahc::params::from_sources(text.as_deref(), &sets).and_then(|mut p| {
+        ahc::environment::load_files(&mut p, |name| std::fs::read_to_string(base.join(name)))?;
+        Ok(p)
+    });
     match (&common.config, sets.is_empty()) {
         (Some(path), _) => {
             params.with_context(|| format!("in config {} (or --set)", path.display()))

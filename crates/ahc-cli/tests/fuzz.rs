@@ -102,6 +102,11 @@ fn edges(rule: Rule) -> Vec<String> {
         }
         Rule::Bool => vec!["true".into(), "false".into()],
         Rule::Choice(c) => c.iter().map(|s| format!("\"{s}\"")).collect(),
+        Rule::Text => vec![
+            "\"\"".into(),
+            "\"example-supply\"".into(),
+            "\"/no/such.csv\"".into(),
+        ],
     }
 }
 
@@ -137,6 +142,7 @@ fn outside(rule: Rule) -> Vec<String> {
         }
         Rule::Bool => vec!["1".into()],
         Rule::Choice(_) => vec!["\"none\"".into(), "1".into()],
+        Rule::Text => vec!["1".into()],
     }
 }
 
@@ -156,6 +162,7 @@ fn inside(rule: Rule, rng: &mut fastrand::Rng) -> String {
         Rule::Int { min, max } => rng.i64(min..=max).to_string(),
         Rule::Bool => rng.bool().to_string(),
         Rule::Choice(c) => format!("\"{}\"", c[rng.usize(..c.len())]),
+        Rule::Text => "\"unit\"".into(),
     }
 }
 

@@ -110,13 +110,22 @@ fn inputs(
 ) -> PyResult<Inputs> {
     let text = config.map(config_text).transpose()?;
     let sets = set.map(sets_of).transpose()?.unwrap_or_default();
-    let params = ahc::params::from_sources(text.as_deref(), &sets).map_err(|e| py_err(py, e))?;
+    let mut params =
+        ahc::params::from_sources(text.as_deref(), &sets).map_err(|e| py_err(py, e))?;
     let loaded = ahc_cli::config::load_catalog(catalog.as_deref()).map_err(|e| cli_err(py, e))?;
     let config_path = config.and_then(|c| {
         c.extract::<std::path::PathBuf>()
             .ok()
             .filter(|p| p.is_file())
     });
+    // Data files a config names are relative to it (to the working directory otherwise).
+    let base = config_path
+        .as_deref()
+        .and_then(std::path::Path::parent)
+        .map(std::path::Path::to_path_buf)
+        .unwrap_or_default();
+    ahc::environment::load_files(&mut params, |name| std::fs::read_to_string(base.join(name)))
+        .map_err(|e| py_err(py, e))?;
     let common = ahc_cli::cli::Common {
         config: config_path.or_else(|| config.map(|_| "(a Python dict or TOML text)".into())),
         set: sets.iter().map(|(k, v)| format!("{k}={v}")).collect(),

@@ -5,7 +5,7 @@
 //! hydraulic drive — the motor chamber pressures, the valve spool and the supply pressure.
 
 use crate::Result;
-use crate::environment::heave::Sinusoid;
+use crate::environment::{MotionSample, RigMotion};
 use crate::hydraulics::Drive;
 use crate::mechanics::Rig;
 use crate::params::Params;
@@ -24,11 +24,13 @@ pub enum DrumDrive {
     Hydraulic(Drive),
 }
 
-/// Hydro-mechanical plant of one design driven by rig heave and a drum drive.
+/// Hydro-mechanical plant of one design driven by rig heave and a drum drive. Its inputs are
+/// explicit: the valve command ([`Plant::set_command`]) and the rig motion (from the
+/// environment the config chooses, or set from outside with [`Plant::set_motion`]).
 #[derive(Debug, Clone)]
 pub struct Plant {
     pub rig: Rig,
-    pub heave: Sinusoid,
+    pub motion: RigMotion,
     pub drive: DrumDrive,
     /// Valve command u ∈ [−1, 1], held between controller samples.
     command: Cell<f64>,
@@ -111,7 +113,7 @@ impl Plant {
     pub fn new(p: &Params, sheaves: u32, drive: DrumDrive) -> Result<Plant> {
         Ok(Plant {
             rig: Rig::new(p, sheaves)?,
-            heave: Sinusoid::new(&p.heave),
+            motion: RigMotion::from_params(p)?,
             drive,
             command: Cell::new(0.0),
         })
@@ -125,6 +127,16 @@ impl Plant {
     /// Set the held valve command (clamped to ±1 by the valve).
     pub fn set_command(&self, u: f64) {
         self.command.set(u);
+    }
+
+    /// Take the rig motion from outside from now on, starting at rest (FMU input, HIL client).
+    pub fn use_external_motion(&mut self) {
+        self.motion = RigMotion::external();
+    }
+
+    /// Set the held rig motion of external motion; `false` (no effect) for any other source.
+    pub fn set_motion(&self, sample: MotionSample) -> bool {
+        self.motion.set(sample)
     }
 
     /// Number of position coordinates: drum, n sheaves, payload.
@@ -159,7 +171,7 @@ impl Plant {
     /// sinusoid `z = A sin ωt` starts at full speed).
     pub fn initial_state(&self) -> Vec<f64> {
         let mut y = self.equilibrium();
-        let (_, zd, _) = self.heave.at(0.0);
+        let zd = self.motion.at(0.0).zd;
         y[self.dof() + self.payload_index()] = zd;
         y
     }
@@ -170,7 +182,7 @@ impl Plant {
     /// rig's initial heave speed, `ṡ_0 = −n_f (ż(0) − ẋ)`.
     pub fn steady_state(&self, payload_velocity: f64) -> Vec<f64> {
         let mut y = self.equilibrium();
-        let (_, zd, _) = self.heave.at(0.0);
+        let zd = self.motion.at(0.0).zd;
         let m = self.dof();
         let n = self.rig.reeving.sheaves;
         let mut v = -(self.rig.reeving.falls() as f64) * (zd - payload_velocity);
@@ -217,8 +229,8 @@ impl Plant {
 
     fn evaluate(&self, t: f64, y: &[f64], u: f64) -> Evaluation {
         let (s, x, v, xd) = self.split(y);
-        let (z, zd, _) = self.heave.at(t);
-        let forces = self.rig.forces(s, v, x, xd, z, zd);
+        let heave = self.motion.at(t);
+        let forces = self.rig.forces(s, v, x, xd, heave.z, heave.zd);
         let (drum_torque, hydraulic) = match &self.drive {
             DrumDrive::Held => (0.0, None),
             DrumDrive::Torque(tau) => (*tau, None),
@@ -278,7 +290,7 @@ impl Plant {
             .fold(f64::INFINITY, f64::min);
         Sample {
             t,
-            heave: self.heave.at(t).0,
+            heave: self.motion.at(t).z,
             payload: x,
             payload_velocity: xd,
             wire_force: f.spring[..=n].to_vec(),

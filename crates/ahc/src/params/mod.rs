@@ -22,6 +22,8 @@ pub struct Params {
     pub seabed: Seabed,
     pub environment: Environment,
     pub heave: Heave,
+    pub sea: Sea,
+    pub vessel: Vessel,
     pub slip: Slip,
     pub hpu: Hpu,
     pub valve: Valve,
@@ -33,6 +35,10 @@ pub struct Params {
     pub sensors: Sensors,
     pub load_cases: LoadCases,
     pub solver: Solver,
+    /// Data files the config names (`sea.file`, `vessel.rao`), parsed by
+    /// [`crate::environment::load_files`]: front ends read them, the library never opens a file.
+    #[serde(skip)]
+    pub files: crate::environment::LoadedFiles,
 }
 
 /// How the controller runs.
@@ -81,6 +87,8 @@ pub struct Sensors {
     pub encoder_noise_rad: f64,
     pub pressure_noise_bar: f64,
     pub seed: u64,
+    /// Corner of the MRU's second-order high-pass heave filter [Hz]; 0 = off.
+    pub mru_highpass_hz: f64,
 }
 
 /// Load cases and their requirements (paper §2, §6.3; SPEC §6).
@@ -92,6 +100,9 @@ pub struct LoadCases {
     pub min_compensation_efficiency: f64,
     pub max_lowering_time_s: f64,
     pub max_landing_speed_m_s: f64,
+    pub sea_duration_s: f64,
+    pub sea_settling_s: f64,
+    pub min_rms_efficiency: f64,
 }
 
 /// Hydraulic power units (paper Table 2, SPEC §4): pressure-compensated pumps on a supply line.
@@ -174,6 +185,11 @@ pub struct Sizing {
     pub max_motors: u32,
     pub include_lowering: bool,
     pub include_acceleration: bool,
+    /// Size for this sea state's expected largest heave speed and acceleration (0: for the
+    /// `[heave]` sinusoid, as the paper).
+    pub design_hs_m: f64,
+    pub design_tp_s: f64,
+    pub design_duration_s: f64,
 }
 
 /// Reeving choice.
@@ -278,6 +294,72 @@ pub struct Environment {
 pub struct Heave {
     pub amplitude_m: f64,
     pub frequency_hz: f64,
+}
+
+/// What moves the rig (docs/seas.md).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SeaKind {
+    /// The `[heave]` sinusoid (paper eq 10).
+    Sinusoid,
+    /// JONSWAP spectrum (DNV-RP-C205 §3.5.5).
+    Jonswap,
+    /// Pierson–Moskowitz spectrum.
+    PiersonMoskowitz,
+    /// A measured record, `sea.file`.
+    TimeSeries,
+}
+
+/// The sea state (docs/seas.md; SPEC §11).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Sea {
+    pub kind: SeaKind,
+    pub significant_wave_height_m: f64,
+    pub peak_period_s: f64,
+    /// JONSWAP peak enhancement; 0 = DNV-RP-C205's rule from Hs and Tp.
+    pub gamma: f64,
+    pub components: u32,
+    pub seed: u64,
+    /// Measured record (CSV) for `kind = "time-series"`; relative to the config file.
+    pub file: String,
+}
+
+/// The vessel that carries the rig (docs/seas.md §3).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Vessel {
+    /// `"unit"` (the rig follows the wave), `"example-supply"` (shipped, illustrative) or a
+    /// CSV path.
+    pub rao: String,
+    pub crane_tip_x_m: f64,
+    pub crane_tip_y_m: f64,
+    pub heading_deg: f64,
+}
+
+impl Default for Sea {
+    fn default() -> Self {
+        Sea {
+            kind: SeaKind::Sinusoid,
+            significant_wave_height_m: 2.5,
+            peak_period_s: 8.0,
+            gamma: 0.0,
+            components: 300,
+            seed: 1,
+            file: String::new(),
+        }
+    }
+}
+
+impl Default for Vessel {
+    fn default() -> Self {
+        Vessel {
+            rao: "unit".into(),
+            crane_tip_x_m: 0.0,
+            crane_tip_y_m: 0.0,
+            heading_deg: 180.0,
+        }
+    }
 }
 
 /// Slip (Eytelwein, paper eq 33) and bending (paper §3.1) checks.
@@ -515,6 +597,9 @@ impl Default for Sizing {
             max_motors: 4,
             include_lowering: true,
             include_acceleration: true,
+            design_hs_m: 0.0,
+            design_tp_s: 10.0,
+            design_duration_s: 10_800.0,
         }
     }
 }
@@ -544,6 +629,7 @@ impl Default for Sensors {
             encoder_noise_rad: 0.0,
             pressure_noise_bar: 0.0,
             seed: 1,
+            mru_highpass_hz: 0.0,
         }
     }
 }
@@ -556,6 +642,9 @@ impl Default for LoadCases {
             min_compensation_efficiency: 0.95,
             max_lowering_time_s: 10.0,
             max_landing_speed_m_s: 0.1,
+            sea_duration_s: 1200.0,
+            sea_settling_s: 60.0,
+            min_rms_efficiency: 0.95,
         }
     }
 }
@@ -647,6 +736,20 @@ impl Params {
                     ">= 6 heave periods = {} s (3 to settle, 3 evaluated)",
                     6.0 / self.heave.frequency_hz
                 ),
+            ));
+        }
+        if self.sea.gamma > 0.0 && self.sea.gamma < 1.0 {
+            return Err(Error::invalid(
+                "sea.gamma",
+                self.sea.gamma,
+                "0 (DNV-RP-C205's rule) or 1 <= γ <= 10",
+            ));
+        }
+        if self.sea.kind == SeaKind::TimeSeries && self.sea.file.trim().is_empty() {
+            return Err(Error::invalid(
+                "sea.file",
+                "\"\"",
+                "a CSV file of rig motion when sea.kind = \"time-series\"",
             ));
         }
         if self.lowering.landing_speed_m_s > self.lowering.max_speed_m_s {

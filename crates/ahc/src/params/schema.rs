@@ -17,6 +17,8 @@ pub enum Rule {
     Bool,
     /// One of the listed strings.
     Choice(&'static [&'static str]),
+    /// Any string (a file name or a named choice checked where it is used).
+    Text,
 }
 
 const fn positive(max: f64) -> Rule {
@@ -49,6 +51,7 @@ impl Rule {
             Rule::Int { min, max } => format!("integer {min}..={max}"),
             Rule::Bool => "true or false".into(),
             Rule::Choice(c) => format!("one of {}", c.join(", ")),
+            Rule::Text => "a string".into(),
         }
     }
 
@@ -67,6 +70,7 @@ impl Rule {
             (Rule::Int { min, max }, Value::Integer(i)) => (*min..=*max).contains(i),
             (Rule::Bool, Value::Boolean(_)) => true,
             (Rule::Choice(c), Value::String(s)) => c.contains(&s.as_str()),
+            (Rule::Text, Value::String(_)) => true,
             _ => false,
         };
         if ok {
@@ -330,6 +334,17 @@ pub const SCHEMA: &[KeyDoc] = &[
         "paper eq 10",
         closed(0.01, 1.0),
     ),
+    doc("sea.kind", "what moves the rig: the [heave] sinusoid, a JONSWAP or Pierson–Moskowitz sea, or a measured time series (sea.file)", "paper eq 10 (sinusoid); docs/seas.md", Rule::Choice(&["sinusoid", "jonswap", "pierson-moskowitz", "time-series"])),
+    doc("sea.significant_wave_height_m", "significant wave height Hs [m]", "docs/seas.md §1", closed(0.05, 20.0)),
+    doc("sea.peak_period_s", "spectral peak period Tp [s]", "docs/seas.md §1", closed(2.0, 30.0)),
+    doc("sea.gamma", "JONSWAP peak enhancement γ; 0 = DNV-RP-C205's rule from Hs and Tp", "DNV-RP-C205 §3.5.5", Rule::Real { min: 0.0, max: 10.0, open_min: false }),
+    doc("sea.components", "harmonic components of the irregular sea", "docs/seas.md §2: 300 equal-energy bins", Rule::Int { min: 10, max: 5000 }),
+    doc("sea.seed", "seed of the random phases and frequencies (same seed, same sea)", "any", Rule::Int { min: 0, max: i64::MAX }),
+    doc("sea.file", "measured rig motion for kind = \"time-series\": CSV t_s,heave_m[,heave_velocity_m_s[,heave_accel_m_s2]], relative to the config file", "docs/seas.md §5", Rule::Text),
+    doc("vessel.rao", "vessel response: \"unit\" (the rig follows the wave), \"example-supply\" (shipped, illustrative) or a CSV RAO table", "docs/seas.md §3", Rule::Text),
+    doc("vessel.crane_tip_x_m", "crane tip's longitudinal offset from the motion reference point x_t [m]", "docs/seas.md §3", closed(-500.0, 500.0)),
+    doc("vessel.crane_tip_y_m", "crane tip's transverse offset y_t [m]", "docs/seas.md §3", closed(-200.0, 200.0)),
+    doc("vessel.heading_deg", "wave heading β: 180 head seas, 90 beam seas [deg]", "docs/seas.md §3", closed(0.0, 360.0)),
     doc(
         "slip.wire_sheave_friction",
         "wire-sheave friction μ_wsh [-]",
@@ -393,6 +408,9 @@ pub const SCHEMA: &[KeyDoc] = &[
     doc("sizing.max_motors", "most motors on one gearbox the sizing may choose", "assumed (draw-works use 1–4)", Rule::Int { min: 1, max: 16 }),
     doc("sizing.include_lowering", "size for heave + LC2 lowering speed (false: heave only, as the paper)", "docs/model.md §6: the real duty", Rule::Bool),
     doc("sizing.include_acceleration", "add payload and drum acceleration torque (false: static torque, as the paper's eq 38)", "docs/model.md §6", Rule::Bool),
+    doc("sizing.design_hs_m", "size for this sea state's expected largest heave speed and acceleration, Hs [m]; 0 = for the [heave] sinusoid", "docs/seas.md §8", closed(0.0, 20.0)),
+    doc("sizing.design_tp_s", "design sea state's peak period Tp [s]", "docs/seas.md §8", closed(2.0, 30.0)),
+    doc("sizing.design_duration_s", "duration over which the design sea state's maxima are expected [s]", "docs/seas.md §8: 3 h storm", closed(60.0, 1e6)),
     doc("controller.mode", "sampled (zero-order hold, as a PLC) or continuous (the same law without sampling, for sweeps)", "docs/model.md §7", Rule::Choice(&["sampled", "continuous"])),
     doc("controller.sample_period_s", "controller period [s]", "docs/model.md §7: 1 ms", closed(1e-4, 0.1)),
     doc("controller.gains", "derived (from the plant, README 'Controller') or manual (the keys below)", "docs/model.md (controller)", Rule::Choice(&["derived", "manual"])),
@@ -408,11 +426,15 @@ pub const SCHEMA: &[KeyDoc] = &[
     doc("sensors.encoder_noise_rad", "white noise on the motor angle [rad]", "off", closed(0.0, 100.0)),
     doc("sensors.pressure_noise_bar", "white noise on the chamber pressures [bar]", "off", closed(0.0, 100.0)),
     doc("sensors.seed", "seed of the noise generator (runs are reproducible)", "any", Rule::Int { min: 0, max: i64::MAX }),
+    doc("sensors.mru_highpass_hz", "corner of the MRU's second-order high-pass heave filter (sampled controller) [Hz]; 0 = off", "docs/seas.md §6: real MRUs filter drift, typically 0.01–0.03 Hz", closed(0.0, 0.5)),
     doc("load_cases.heave_duration_s", "load case 1 length: ≥ 6 heave periods [s]", "docs/model.md §9", closed(1.0, 2e4)),
     doc("load_cases.landing_duration_s", "load case 2 length [s]", "assumed: lowering plus settling on the seabed", closed(1.0, 2e4)),
     doc("load_cases.min_compensation_efficiency", "LC1 requirement η ≥ [-]", "paper §2: 95 %", closed(0.0, 1.0)),
     doc("load_cases.max_lowering_time_s", "LC2 requirement: from lowering start to first contact < [s]", "paper §2", positive(1e4)),
     doc("load_cases.max_landing_speed_m_s", "LC2 requirement: contact speed ≤ [m/s]", "docs/model.md §9 (assumed soft landing)", positive(10.0)),
+    doc("load_cases.sea_duration_s", "load case 3 (irregular sea): evaluated record after settling [s]", "docs/seas.md §7: 20 min", closed(10.0, 2e4)),
+    doc("load_cases.sea_settling_s", "load case 3: run-in before the evaluated record [s]", "docs/seas.md §7", closed(0.0, 2e3)),
+    doc("load_cases.min_rms_efficiency", "LC3 requirement η_rms ≥ [-]", "docs/seas.md §7: 95 %", closed(0.0, 1.0)),
     doc(
         "solver.method",
         "integrator: sdirk3 (adaptive implicit), dopri5 (adaptive explicit, non-stiff only), sdirk3-fixed (fixed step)",

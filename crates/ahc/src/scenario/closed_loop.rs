@@ -15,15 +15,15 @@ use std::rc::Rc;
 /// True sensor values of state `y` at `t`.
 pub fn truth(plant: &Plant, t: f64, y: &[f64]) -> Measurement {
     let (angle, speed) = plant.motor_angle_speed(y);
-    let (z, zd, _) = plant.heave.at(t);
+    let heave = plant.motion.at(t);
     let (pa, pb) = plant
         .hydraulic_index()
         .map_or((0.0, 0.0), |h| (y[h], y[h + 1]));
     Measurement {
         motor_angle: angle,
         motor_speed: speed,
-        heave: z,
-        heave_velocity: zd,
+        heave: heave.z,
+        heave_velocity: heave.zd,
         pressure_a: pa,
         pressure_b: pb,
     }

@@ -299,7 +299,7 @@ pub fn summarize(
     let m = RunMetrics::of(
         samples,
         duration_s,
-        plant.heave.period_s(),
+        plant.motion.period_s(1.0 / p.heave.frequency_hz),
         window,
         &plant.rig.static_tensions()?,
     );

@@ -87,7 +87,7 @@ pub fn summarize(p: &Params, plant: &Plant, rec: &Recording, duration_s: f64) ->
     let m = RunMetrics::of(
         &rec.samples,
         duration_s,
-        plant.heave.period_s(),
+        plant.motion.period_s(1.0 / p.heave.frequency_hz),
         Window::LastPeriods,
         &plant.rig.static_tensions()?,
     );

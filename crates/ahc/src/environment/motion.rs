@@ -1,0 +1,162 @@
+//! The one rig-motion interface the plant takes as its explicit input (docs/seas.md §4; DESIGN
+//! "Inputs are explicit"): the offline run, the FMU and the HIL server all drive it.
+
+use super::heave::Sinusoid;
+use super::spectrum::{Spectrum, dnv_gamma};
+use super::table::MotionTable;
+use super::vessel::{CraneTip, Rao, crane_tip_transfer};
+use super::waves::Harmonics;
+use crate::params::{Params, SeaKind};
+use crate::{Error, Result};
+use std::cell::Cell;
+use std::sync::Arc;
+
+/// Rig heave at one instant, positive up: position [m], velocity [m/s], acceleration [m/s²].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct MotionSample {
+    pub z: f64,
+    pub zd: f64,
+    pub zdd: f64,
+}
+
+/// Where the rig's heave comes from.
+#[derive(Debug, Clone)]
+pub enum RigMotion {
+    /// The paper's sinusoid, evaluated exactly.
+    Sinusoid(Sinusoid),
+    /// An irregular sea through the vessel, or a measured record, on a table.
+    Table {
+        table: MotionTable,
+        /// The sea's peak period (records: the mean zero-up-crossing period) [s].
+        period_s: f64,
+    },
+    /// Set from outside between steps (an FMU input, a HIL client): held until set again.
+    External(Cell<MotionSample>),
+}
+
+impl RigMotion {
+    /// The motion `p` configures (`[sea]`, `[vessel]`, `[heave]`).
+    pub fn from_params(p: &Params) -> Result<RigMotion> {
+        let sea = &p.sea;
+        let spectrum = match sea.kind {
+            SeaKind::Sinusoid => return Ok(RigMotion::Sinusoid(Sinusoid::new(&p.heave))),
+            SeaKind::TimeSeries => {
+                let record = p.files.record.as_ref().ok_or_else(|| {
+                    Error::invalid(
+                        "sea.file",
+                        format!("\"{}\"", sea.file),
+                        "a record loaded by the front end (environment::load_files)",
+                    )
+                })?;
+                let table = MotionTable::of_nodes(record.step_s, record.nodes.clone());
+                let period_s = mean_up_crossing_period(record.step_s, &record.nodes)
+                    .unwrap_or(record.duration_s());
+                return Ok(RigMotion::Table { table, period_s });
+            }
+            SeaKind::PiersonMoskowitz => Spectrum::PiersonMoskowitz {
+                hs_m: sea.significant_wave_height_m,
+                tp_s: sea.peak_period_s,
+            },
+            SeaKind::Jonswap => Spectrum::Jonswap {
+                hs_m: sea.significant_wave_height_m,
+                tp_s: sea.peak_period_s,
+                gamma: jonswap_gamma(p),
+            },
+        };
+        let harmonics = Arc::new(crane_tip_harmonics(p, &spectrum)?);
+        Ok(RigMotion::Table {
+            table: MotionTable::of_harmonics(harmonics),
+            period_s: spectrum.peak_period_s(),
+        })
+    }
+
+    /// Motion set from outside, starting at rest.
+    pub fn external() -> RigMotion {
+        RigMotion::External(Cell::new(MotionSample::default()))
+    }
+
+    /// Heave at `t`.
+    pub fn at(&self, t: f64) -> MotionSample {
+        match self {
+            RigMotion::Sinusoid(s) => {
+                let (z, zd, zdd) = s.at(t);
+                MotionSample { z, zd, zdd }
+            }
+            RigMotion::Table { table, .. } => table.at(t),
+            RigMotion::External(c) => c.get(),
+        }
+    }
+
+    /// Set the held motion of [`RigMotion::External`]; `false` (and no effect) otherwise.
+    pub fn set(&self, sample: MotionSample) -> bool {
+        match self {
+            RigMotion::External(c) => {
+                c.set(sample);
+                true
+            }
+            _ => false,
+        }
+    }
+
+    /// The period metrics windows are counted in: the sinusoid's, the sea's peak period, a
+    /// record's mean zero-up-crossing period; `fallback_s` for external motion.
+    pub fn period_s(&self, fallback_s: f64) -> f64 {
+        match self {
+            RigMotion::Sinusoid(s) => s.period_s(),
+            RigMotion::Table { period_s, .. } => *period_s,
+            RigMotion::External(_) => fallback_s,
+        }
+    }
+
+    /// Last time the motion is defined (a measured record's end), `None` if unbounded.
+    pub fn end_s(&self) -> Option<f64> {
+        match self {
+            RigMotion::Table { table, .. } => table.end_s(),
+            _ => None,
+        }
+    }
+}
+
+/// `sea.gamma`, or DNV-RP-C205's rule when it is 0.
+pub fn jonswap_gamma(p: &Params) -> f64 {
+    match p.sea.gamma {
+        g if g > 0.0 => g,
+        _ => dnv_gamma(p.sea.significant_wave_height_m, p.sea.peak_period_s),
+    }
+}
+
+/// The RAO table `vessel.rao` names.
+pub fn rao(p: &Params) -> Result<Rao> {
+    match p.vessel.rao.as_str() {
+        "unit" => Ok(Rao::unit()),
+        "example-supply" => Rao::from_csv(super::vessel::EXAMPLE_SUPPLY, "vessel.rao"),
+        path => p.files.rao.as_deref().cloned().ok_or_else(|| {
+            Error::invalid(
+                "vessel.rao",
+                format!("\"{path}\""),
+                "unit, example-supply, or a CSV loaded by the front end (environment::load_files)",
+            )
+        }),
+    }
+}
+
+/// The wave of `spectrum` (seeded by `sea.seed`) as crane-tip heave harmonics.
+pub fn crane_tip_harmonics(p: &Params, spectrum: &Spectrum) -> Result<Harmonics> {
+    let rao = rao(p)?;
+    let tip = CraneTip {
+        x_m: p.vessel.crane_tip_x_m,
+        y_m: p.vessel.crane_tip_y_m,
+        heading_rad: p.vessel.heading_deg.to_radians(),
+    };
+    let wave = Harmonics::discretize(spectrum, p.sea.components as usize, p.sea.seed);
+    Ok(wave.through(|w| crane_tip_transfer(&rao, &tip, w)))
+}
+
+/// Mean zero-up-crossing period of uniformly sampled motion (`None` with fewer than two).
+fn mean_up_crossing_period(step_s: f64, nodes: &[super::MotionSample]) -> Option<f64> {
+    let mean = nodes.iter().map(|n| n.z).sum::<f64>() / nodes.len() as f64;
+    let ups: Vec<usize> = (1..nodes.len())
+        .filter(|&i| nodes[i - 1].z < mean && nodes[i].z >= mean)
+        .collect();
+    (ups.len() >= 2).then(|| (ups[ups.len() - 1] - ups[0]) as f64 * step_s / (ups.len() - 1) as f64)
+}

@@ -1,0 +1,150 @@
+//! One-sided wave spectra by significant height and peak period (docs/seas.md §1; SPEC §11).
+
+use std::f64::consts::PI;
+
+/// A wave spectrum `S(ω)` [m² s/rad] of a sea state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Spectrum {
+    /// Pierson–Moskowitz (ITTC/ISSC two-parameter form).
+    PiersonMoskowitz { hs_m: f64, tp_s: f64 },
+    /// JONSWAP (DNV-RP-C205 §3.5.5) with peak enhancement `gamma`.
+    Jonswap { hs_m: f64, tp_s: f64, gamma: f64 },
+}
+
+/// DNV-RP-C205's default peak enhancement: `γ = 5` for `Tp/√Hs ≤ 3.6`, `exp(5.75 − 1.15 Tp/√Hs)`
+/// up to 5, `1` above (Hs 2.5 m, Tp 7 s → 1.93).
+pub fn dnv_gamma(hs_m: f64, tp_s: f64) -> f64 {
+    let r = tp_s / hs_m.sqrt();
+    if r <= 3.6 {
+        5.0
+    } else if r < 5.0 {
+        (5.75 - 1.15 * r).exp()
+    } else {
+        1.0
+    }
+}
+
+/// `S_PM(ω) = (5/16) Hs² ω_p⁴ ω⁻⁵ exp(−1.25 (ω_p/ω)⁴)`, `ω_p = 2π/Tp` (SPEC §11).
+pub fn pierson_moskowitz(omega: f64, hs_m: f64, tp_s: f64) -> f64 {
+    if omega <= 0.0 {
+        return 0.0;
+    }
+    let wp = 2.0 * PI / tp_s;
+    let r4 = (wp / omega).powi(4);
+    5.0 / 16.0 * hs_m * hs_m * r4 / omega * (-1.25 * r4).exp()
+}
+
+/// `S_J(ω) = (1 − 0.287 ln γ) S_PM(ω) γ^exp(−(ω − ω_p)²/(2σ²ω_p²))`, `σ = 0.07` at and below the
+/// peak, `0.09` above (DNV-RP-C205 eq 3.5.5.1; SPEC §11).
+pub fn jonswap(omega: f64, hs_m: f64, tp_s: f64, gamma: f64) -> f64 {
+    let wp = 2.0 * PI / tp_s;
+    let sigma = if omega <= wp { 0.07 } else { 0.09 };
+    let shape = (-(omega - wp).powi(2) / (2.0 * sigma * sigma * wp * wp)).exp();
+    (1.0 - 0.287 * gamma.ln()) * pierson_moskowitz(omega, hs_m, tp_s) * gamma.powf(shape)
+}
+
+impl Spectrum {
+    /// Spectral density at `omega` [rad/s].
+    pub fn density(&self, omega: f64) -> f64 {
+        match *self {
+            Spectrum::PiersonMoskowitz { hs_m, tp_s } => pierson_moskowitz(omega, hs_m, tp_s),
+            Spectrum::Jonswap { hs_m, tp_s, gamma } => jonswap(omega, hs_m, tp_s, gamma),
+        }
+    }
+
+    /// Peak period [s].
+    pub fn peak_period_s(&self) -> f64 {
+        match *self {
+            Spectrum::PiersonMoskowitz { tp_s, .. } | Spectrum::Jonswap { tp_s, .. } => tp_s,
+        }
+    }
+
+    /// Significant wave height the spectrum was built for [m].
+    pub fn hs_m(&self) -> f64 {
+        match *self {
+            Spectrum::PiersonMoskowitz { hs_m, .. } | Spectrum::Jonswap { hs_m, .. } => hs_m,
+        }
+    }
+
+    /// The spectrum's energy on a fine grid: `(ω_i, cumulative ∫_0^ω_i S dω)`, trapezoidal on
+    /// `[0.2 ω_p, 12 ω_p]`, which holds all but ≈ 1e-5 of `m0` (the PM tail above `ω` holds
+    /// `1.25 (ω_p/ω)⁴` of it).
+    pub fn cumulative(&self) -> (Vec<f64>, Vec<f64>) {
+        const POINTS: usize = 20_000;
+        let wp = 2.0 * PI / self.peak_period_s();
+        let (lo, hi) = (0.2 * wp, 12.0 * wp);
+        let dw = (hi - lo) / (POINTS - 1) as f64;
+        let omega: Vec<f64> = (0..POINTS).map(|i| lo + i as f64 * dw).collect();
+        let mut energy = Vec::with_capacity(POINTS);
+        let mut acc = 0.0;
+        let mut prev = self.density(lo);
+        energy.push(0.0);
+        for w in &omega[1..] {
+            let s = self.density(*w);
+            acc += 0.5 * (prev + s) * dw;
+            prev = s;
+            energy.push(acc);
+        }
+        (omega, energy)
+    }
+
+    /// Zeroth moment `m0 = ∫ S dω` [m²] (numerical, [`Spectrum::cumulative`]).
+    pub fn m0(&self) -> f64 {
+        *self.cumulative().1.last().unwrap_or(&0.0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// DNV-RP-C205 rule and the figures of the `jonswap` crate's example (Hs 2.5 m, Tp 7 s:
+    /// γ 1.932, m0 0.3897 m² with 200 harmonics).
+    #[test]
+    fn dnv_gamma_and_m0_match_a_published_implementation() {
+        let g = dnv_gamma(2.5, 7.0);
+        assert!((g - 1.932).abs() < 0.005, "{g}");
+        let m0 = Spectrum::Jonswap {
+            hs_m: 2.5,
+            tp_s: 7.0,
+            gamma: g,
+        }
+        .m0();
+        assert!((m0 / 0.3897 - 1.0).abs() < 0.005, "{m0}");
+        assert_eq!(dnv_gamma(4.0, 6.0), 5.0);
+        assert_eq!(dnv_gamma(1.0, 16.0), 1.0);
+    }
+
+    /// `m0 = Hs²/16` (definition of Hm0) within 1 % for PM and JONSWAP at γ 1, 3.3 and 5.
+    #[test]
+    fn m0_is_hs_squared_over_16() {
+        for (hs, tp) in [(1.0, 5.0), (2.5, 8.0), (4.0, 12.0)] {
+            for s in [
+                Spectrum::PiersonMoskowitz { hs_m: hs, tp_s: tp },
+                Spectrum::Jonswap {
+                    hs_m: hs,
+                    tp_s: tp,
+                    gamma: 3.3,
+                },
+                Spectrum::Jonswap {
+                    hs_m: hs,
+                    tp_s: tp,
+                    gamma: 5.0,
+                },
+            ] {
+                let r = s.m0() / (hs * hs / 16.0);
+                assert!((r - 1.0).abs() < 0.01, "{s:?}: {r}");
+            }
+        }
+    }
+
+    /// JONSWAP with γ = 1 is Pierson–Moskowitz (A_γ = 1, γ^x = 1).
+    #[test]
+    fn jonswap_with_unit_gamma_is_pierson_moskowitz() {
+        for w in [0.3, 0.8, 0.9, 1.5, 3.0] {
+            let a = jonswap(w, 3.0, 9.0, 1.0);
+            let b = pierson_moskowitz(w, 3.0, 9.0);
+            assert!((a - b).abs() <= 1e-15 * b.abs(), "{w}: {a} {b}");
+        }
+    }
+}
