@@ -6,6 +6,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod control;
+pub mod cosim;
 pub mod design;
 pub mod environment;
 mod error;

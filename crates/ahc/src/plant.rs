@@ -129,6 +129,11 @@ impl Plant {
         self.command.set(u);
     }
 
+    /// The held valve command.
+    pub fn command(&self) -> f64 {
+        self.command.get()
+    }
+
     /// Take the rig motion from outside from now on, starting at rest (FMU input, HIL client).
     pub fn use_external_motion(&mut self) {
         self.motion = RigMotion::external();

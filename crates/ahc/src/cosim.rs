@@ -1,0 +1,186 @@
+//! The plant advanced by its caller in steps, with explicit inputs (SPEC §12; docs/interfaces.md):
+//! the one engine behind the FMU's DoStep and the HIL server's ticks, so both give the numbers
+//! of the offline run on the same inputs.
+
+use crate::control::cascade::{Cascade, Output};
+use crate::control::sensors::Sensors;
+use crate::environment::MotionSample;
+use crate::params::Params;
+use crate::plant::{Plant, Sample};
+use crate::scenario::closed_loop::truth;
+use crate::sim::{self, OdeSystem, Stepper};
+use crate::{Error, Result};
+
+/// Who computes the valve command.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Control {
+    /// The project's cascade P-PI, sampled at `controller.sample_period_s`, tracking the payload
+    /// reference set with [`Session::set_payload_reference`].
+    Internal,
+    /// The caller sets `valve_command` ([`Session::set_valve_command`]); held between calls.
+    External,
+}
+
+/// One plant instance with its integrator and, for [`Control::Internal`], its controller.
+pub struct Session {
+    plant: Plant,
+    stepper: Box<dyn Stepper>,
+    control: Control,
+    cascade: Option<Cascade>,
+    sensors: Sensors,
+    period_s: f64,
+    next_sample_s: f64,
+    payload_ref_m: f64,
+    last: Output,
+}
+
+impl Session {
+    /// A session on the drive of `p` (apply the sizing first when `rig.drive = "sized"`:
+    /// [`crate::pipeline::drive`]) starting from the compensated steady state at `t = 0`. With
+    /// `external_motion = Some(start)` the rig heave comes from [`Session::set_motion`],
+    /// starting at `start`; with `None`, from the environment `p` configures.
+    pub fn new(
+        p: &Params,
+        sheaves: u32,
+        control: Control,
+        external_motion: Option<MotionSample>,
+    ) -> Result<Self> {
+        Params::check_sheaves("sheaves", sheaves)?;
+        let mut plant = Plant::hydraulic(p, sheaves)?;
+        if let Some(start) = external_motion {
+            plant.use_external_motion();
+            plant.set_motion(start);
+        }
+        let cascade = Cascade::new(&plant, &p.controller)
+            .ok_or_else(|| Error::invalid("drive", "not hydraulic", "the hydraulic drive"))?;
+        let mut y0 = plant.steady_state(0.0);
+        let mut s = Session {
+            plant,
+            stepper: sim::stepper(&p.solver),
+            control,
+            cascade: (control == Control::Internal).then_some(cascade),
+            sensors: Sensors::new(&p.sensors, p.controller.sample_period_s),
+            period_s: p.controller.sample_period_s,
+            next_sample_s: 0.0,
+            payload_ref_m: 0.0,
+            last: Output::default(),
+        };
+        // As the offline run (closed_loop::run): the spool starts where the controller puts it,
+        // and the first sample is taken before the integrator starts.
+        if let (Some(c), Some(h)) = (&s.cascade, s.plant.hydraulic_index()) {
+            y0[h + 2] = c.law(0.0, 0.0, &truth(&s.plant, 0.0, &y0), 0.0).command;
+        }
+        s.control_at(0.0, &y0);
+        s.stepper.init(&s.plant, 0.0, &y0);
+        Ok(s)
+    }
+
+    /// Simulated time reached [s].
+    pub fn time(&self) -> f64 {
+        self.stepper.t()
+    }
+
+    /// The plant (parameters, state layout).
+    pub fn plant(&self) -> &Plant {
+        &self.plant
+    }
+
+    /// Plant state reached.
+    pub fn state(&self) -> &[f64] {
+        self.stepper.y()
+    }
+
+    /// Valve command of [`Control::External`], clamped to ±1 (ignored under the internal
+    /// controller, which sets its own).
+    pub fn set_valve_command(&mut self, u: f64) {
+        if self.control == Control::External && u.is_finite() {
+            self.plant.set_command(u.clamp(-1.0, 1.0));
+            self.stepper.restart(&self.plant);
+        }
+    }
+
+    /// Payload position the internal controller holds, relative to the start [m].
+    pub fn set_payload_reference(&mut self, x_ref_m: f64) {
+        if x_ref_m.is_finite() {
+            self.payload_ref_m = x_ref_m;
+        }
+    }
+
+    /// Rig heave from outside; `false` when the session was not made with external motion.
+    pub fn set_motion(&mut self, m: MotionSample) -> bool {
+        let set = self.plant.set_motion(m);
+        if set {
+            self.stepper.restart(&self.plant);
+        }
+        set
+    }
+
+    /// The command and references of the last controller sample.
+    pub fn controller_output(&self) -> Output {
+        self.last
+    }
+
+    /// Read the sensors at `(t, y)` and set the command, when the internal controller runs.
+    fn control_at(&mut self, t: f64, y: &[f64]) -> bool {
+        let Some(cascade) = self.cascade.as_mut() else {
+            return false;
+        };
+        let m = self.sensors.read(truth(&self.plant, t, y));
+        self.last = cascade.step(self.payload_ref_m, 0.0, &m, self.period_s);
+        self.plant.set_command(self.last.command);
+        // The offline run's event grid (closed_loop::Sampled), so both sample at the same times.
+        self.next_sample_s = ((t / self.period_s + 1e-9).floor() + 1.0) * self.period_s;
+        true
+    }
+
+    /// A controller sample at the time reached, then a warm restart of the integrator.
+    fn sample_controller(&mut self) {
+        let (t, y) = (self.stepper.t(), self.stepper.y().to_vec());
+        if self.control_at(t, &y) {
+            self.stepper.restart(&self.plant);
+        }
+    }
+
+    /// Integrate to `t_end` (warm restarts at every controller sample); stops with the time
+    /// and reason when the solver fails or the state stops being finite.
+    pub fn advance(&mut self, t_end: f64) -> Result<()> {
+        if !t_end.is_finite() {
+            return Err(Error::invalid("t_end", t_end, "a finite time"));
+        }
+        while self.stepper.t() < t_end - 1e-12 {
+            let stop = match self.cascade {
+                Some(_) => t_end.min(self.next_sample_s),
+                None => t_end,
+            };
+            while self.stepper.t() < stop - 1e-12 {
+                self.stepper.step(&self.plant, stop)?;
+            }
+            sim::check_finite(self.stepper.t(), self.stepper.y())?;
+            if self.cascade.is_some() && self.stepper.t() >= self.next_sample_s - 1e-12 {
+                self.sample_controller();
+            }
+        }
+        Ok(())
+    }
+
+    /// Everything the plant reports at the time reached (SI).
+    pub fn sample(&self) -> Sample {
+        let mut s = self.plant.sample(self.stepper.t(), self.stepper.y());
+        if let Some(h) = s.hydraulic.as_mut() {
+            h.valve_command = self.plant_command();
+        }
+        s
+    }
+
+    fn plant_command(&self) -> f64 {
+        match self.control {
+            Control::Internal => self.last.command,
+            Control::External => self.plant.command(),
+        }
+    }
+
+    /// Dimension of the plant state.
+    pub fn dim(&self) -> usize {
+        self.plant.dim()
+    }
+}

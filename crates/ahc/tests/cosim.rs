@@ -1,0 +1,103 @@
+//! The stepped session (FMU, HIL) gives the offline run's numbers on the same inputs
+//! (SPEC §12: "must give the same numbers as the offline run").
+
+use ahc::cosim::{Control, Session};
+use ahc::design::catalog::Catalog;
+use ahc::environment::MotionSample;
+use ahc::params::Params;
+use ahc::pipeline::{self, Scenario};
+
+const SHEAVES: u32 = 7;
+
+fn drive() -> Params {
+    pipeline::drive(&Params::default(), &Catalog::embedded(), SHEAVES)
+        .unwrap()
+        .0
+}
+
+/// Payload of the session advanced in 10 ms communication steps for `duration_s`.
+fn stepped(
+    session: &mut Session,
+    duration_s: f64,
+    mut before: impl FnMut(&mut Session, f64),
+) -> Vec<f64> {
+    let n = (duration_s / 0.01).round() as usize;
+    (0..=n)
+        .map(|k| {
+            let t = k as f64 * 0.01;
+            before(session, t);
+            session.advance(t).unwrap();
+            session.sample().payload
+        })
+        .collect()
+}
+
+/// LC1 through the session (internal sampled cascade) against `ahc simulate --scenario heave`:
+/// the same controller samples at the same times, so the payloads agree to the integrator's
+/// tolerance (payload accuracy ≈ 1e-6 m at the default tolerances, README "Integrator").
+#[test]
+fn internal_controller_matches_the_offline_load_case_1() {
+    let p = drive();
+    let offline = pipeline::simulate(
+        &p,
+        &Catalog::embedded(),
+        Scenario::Heave,
+        SHEAVES,
+        Some(30.0),
+        None,
+    )
+    .unwrap();
+    let mut s = Session::new(&p, SHEAVES, Control::Internal, None).unwrap();
+    let online = stepped(&mut s, 30.0, |_, _| {});
+    let mut worst: f64 = 0.0;
+    for (k, x) in online.iter().enumerate() {
+        let reference = offline
+            .samples
+            .iter()
+            .find(|o| (o.t - k as f64 * 0.01).abs() < 1e-9)
+            .unwrap();
+        worst = worst.max((x - reference.payload).abs());
+    }
+    assert!(worst < 2e-5, "largest payload difference {worst:e} m");
+}
+
+/// The paper's sinusoid fed in from outside as explicit motion samples at every 10 ms
+/// (held between them) reproduces the built-in sinusoid to within the hold's error.
+#[test]
+fn external_motion_reproduces_the_built_in_sinusoid() {
+    let p = drive();
+    let mut inside = Session::new(&p, SHEAVES, Control::Internal, None).unwrap();
+    let a = stepped(&mut inside, 20.0, |_, _| {});
+    let w = 2.0 * std::f64::consts::PI * p.heave.frequency_hz;
+    let amp = p.heave.amplitude_m;
+    let sine = |t: f64| MotionSample {
+        z: amp * (w * t).sin(),
+        zd: amp * w * (w * t).cos(),
+        zdd: -amp * w * w * (w * t).sin(),
+    };
+    let mut outside = Session::new(&p, SHEAVES, Control::Internal, Some(sine(0.0))).unwrap();
+    // The motion over the next interval, sampled at its midpoint.
+    let b = stepped(&mut outside, 20.0, |s, t| {
+        assert!(s.set_motion(sine(t - 0.005)));
+    });
+    let worst = a
+        .iter()
+        .zip(&b)
+        .skip(1)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max);
+    // Holding z for 10 ms: error ≈ A ω (Δt/2)²ω/2 ≪ 1 mm of payload.
+    assert!(worst < 1e-3, "largest payload difference {worst:e} m");
+}
+
+/// The external valve command drives the plant: a command of zero holds the drum (payload
+/// follows the heave), the internal controller's command compensates it.
+#[test]
+fn external_command_is_the_plant_input() {
+    let p = drive();
+    let mut open = Session::new(&p, SHEAVES, Control::External, None).unwrap();
+    let x = stepped(&mut open, 20.0, |s, _| s.set_valve_command(0.0));
+    let swing =
+        x.iter().cloned().fold(f64::MIN, f64::max) - x.iter().cloned().fold(f64::MAX, f64::min);
+    assert!(swing > 1.0, "uncompensated payload swing {swing} m");
+}
