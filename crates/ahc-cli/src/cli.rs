@@ -93,8 +93,8 @@ pub enum Command {
         /// Scenario to run.
         #[arg(long, value_enum)]
         scenario: Scenario,
-        /// Simulated time [s] (default: static-hold and heave 100 s, landing 60 s, drive-step 8 s;
-        /// the load-case lengths are config keys).
+        /// Simulated time [s] (default: static-hold and heave 100 s, landing 60 s, drive-step 8 s,
+        /// sea 60 s settling + 1200 s record; the load-case lengths are config keys).
         #[arg(long, value_name = "S", allow_negative_numbers = true)]
         duration: Option<f64>,
         /// drive-step: valve command of the steps, −1..1 (default 0.5).
@@ -144,4 +144,6 @@ pub enum Scenario {
     Heave,
     /// Load case 2: lower the payload 5 m onto the seabed and keep compensating.
     Landing,
+    /// Load case 3: hold the payload in the configured sea (`[sea]`, e.g. `--set sea.kind=jonswap`).
+    Sea,
 }

@@ -3,6 +3,7 @@
 //! to files, the Python module hands them over as dicts and arrays; neither computes physics.
 
 use crate::design::catalog::Catalog;
+use crate::design::operability::{self as operability_grid, Grid, Operability, Scatter};
 use crate::design::optimize::{Optimization, grid_points, optimize, sheave_points};
 use crate::design::sizing::{HydraulicSizing, drive_params, size};
 use crate::design::statics::{StaticDesign, static_design};
@@ -36,14 +37,17 @@ pub enum Scenario {
     Heave,
     /// Load case 2: lower the payload onto the seabed and keep compensating.
     Landing,
+    /// Load case 3: hold the payload in the configured (irregular) sea (docs/seas.md §7).
+    Sea,
 }
 
 impl Scenario {
-    pub const ALL: [Scenario; 4] = [
+    pub const ALL: [Scenario; 5] = [
         Scenario::StaticHold,
         Scenario::DriveStep,
         Scenario::Heave,
         Scenario::Landing,
+        Scenario::Sea,
     ];
 
     /// The name the CLI and Python use (`static-hold`, `drive-step`, `heave`, `landing`).
@@ -53,6 +57,7 @@ impl Scenario {
             Scenario::DriveStep => "drive-step",
             Scenario::Heave => "heave",
             Scenario::Landing => "landing",
+            Scenario::Sea => "sea",
         }
     }
 
@@ -65,7 +70,7 @@ impl Scenario {
                 Error::invalid(
                     "scenario",
                     format!("\"{name}\""),
-                    "one of static-hold, drive-step, heave, landing",
+                    "one of static-hold, drive-step, heave, landing, sea",
                 )
             })
     }
@@ -178,7 +183,7 @@ pub fn simulate(
             let (rec, s) = drive_step::run(&drive, sheaves, duration, &CommandProfile::step(u))?;
             run(drive, sizing, rec.samples, Summary::DriveStep(s), None)
         }
-        Scenario::Heave | Scenario::Landing => {
+        Scenario::Heave | Scenario::Landing | Scenario::Sea => {
             let (drive, sizing) = drive(params, catalog, sheaves)?;
             load_case_run(drive, sizing, sheaves, scenario, duration_s)?
         }
@@ -195,6 +200,7 @@ fn load_case_run(
 ) -> Result<ScenarioRun> {
     let case = match scenario {
         Scenario::Landing => LoadCase::Landing,
+        Scenario::Sea => LoadCase::Sea,
         _ => LoadCase::Heave,
     };
     let (rec, s, reference) = load_case::run_with_reference(&drive, sheaves, case, duration_s)?;
@@ -266,6 +272,40 @@ pub struct StudyResult {
     pub sizings: Vec<(u32, Result<HydraulicSizing>)>,
     pub optimization: Optimization,
     pub chosen: Option<Chosen>,
+    /// Operability of the chosen design on [`STUDY_OPERABILITY_GRID`] (short records: an
+    /// overview, not a certification; `ahc operability` runs the full 20 min cells).
+    pub operability: Option<Result<Operability>>,
+}
+
+/// The study's operability overview: Hs 1…4 m × Tp 6…12 s (16 cells) of
+/// [`STUDY_OPERABILITY_DURATION_S`] each, after the configured settling.
+pub fn study_operability_grid() -> Grid {
+    Grid {
+        hs_m: vec![1.0, 2.0, 3.0, 4.0],
+        tp_s: vec![6.0, 8.0, 10.0, 12.0],
+    }
+}
+
+/// Record of every cell of the study's operability overview [s].
+pub const STUDY_OPERABILITY_DURATION_S: f64 = 120.0;
+
+/// Operability of design `sheaves` on the drive `rig.drive` selects (SPEC §11): every cell of
+/// `grid` an LC3 run with `duration_s` of record (default `load_cases.sea_duration_s`).
+#[allow(clippy::too_many_arguments)]
+pub fn operability(
+    params: &Params,
+    catalog: &Catalog,
+    sheaves: u32,
+    grid: &Grid,
+    duration_s: Option<f64>,
+    mode: ControlMode,
+    scatter: Option<&Scatter>,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Operability> {
+    Params::check_sheaves("sheaves", sheaves)?;
+    let duration_s = checked_duration(duration_s)?.unwrap_or(params.load_cases.sea_duration_s);
+    let (drive, _) = drive(params, catalog, sheaves)?;
+    operability_grid::operability(&drive, sheaves, grid, duration_s, mode, scatter, progress)
 }
 
 impl StudyResult {
@@ -334,11 +374,24 @@ pub fn study(
         Some(i) => Some(chosen_runs(params, catalog, &optimization, i)?),
         None => None,
     };
+    // On the chosen run's own drive (a catalogue drum or gear ratio of a space search included).
+    let operability = chosen.as_ref().map(|c| {
+        operability_grid::operability(
+            &c.lc1.params,
+            c.lc1.sheaves,
+            &study_operability_grid(),
+            STUDY_OPERABILITY_DURATION_S,
+            ControlMode::Continuous,
+            None,
+            &|| {},
+        )
+    });
     Ok(StudyResult {
         statics,
         sizings,
         optimization,
         chosen,
+        operability,
     })
 }
 

@@ -22,6 +22,7 @@ fn scenario_of(s: Scenario) -> pipeline::Scenario {
         Scenario::DriveStep => pipeline::Scenario::DriveStep,
         Scenario::Heave => pipeline::Scenario::Heave,
         Scenario::Landing => pipeline::Scenario::Landing,
+        Scenario::Sea => pipeline::Scenario::Sea,
     }
 }
 
@@ -228,6 +229,7 @@ fn print_load_case(s: &load_case::Summary) {
     let name = match s.scenario {
         LoadCase::Heave => "heave (LC1)",
         LoadCase::Landing => "landing (LC2)",
+        LoadCase::Sea => "sea (LC3)",
     };
     let w = &s.window;
     println!(
@@ -275,6 +277,28 @@ fn print_load_case(s: &load_case::Summary) {
         println!(
             "  peak seabed force         {:.1} kN",
             s.peak_seabed_force_n / 1e3
+        );
+    }
+    if let Some(m) = &s.sea {
+        println!(
+            "  irregular sea             η_rms {} over the record from {:.0} s; crane-tip Hs {:.2} m",
+            measured(&m.rms_efficiency, 100.0, 2, " %"),
+            m.record_start_s,
+            m.heave_significant_m
+        );
+        println!(
+            "  residual                  max {:.1} mm, significant (4σ) {:.1} mm; lead tension range {:.1} kN",
+            m.max_residual_m * 1e3,
+            m.significant_residual_m * 1e3,
+            m.lead_tension_range_n / 1e3
+        );
+        println!(
+            "  valve saturated           {:.2} s, cavitating {:.2} s; HPU mean {} / peak {}, {} per hour",
+            m.saturation_time_s,
+            m.cavitation_time_s,
+            measured(&m.hpu_mean_power_w, 1e-3, 1, " kW"),
+            measured(&m.hpu_peak_power_w, 1e-3, 1, " kW"),
+            measured(&m.energy_per_hour_j, 1.0 / 3.6e6, 1, " kWh")
         );
     }
     println!(

@@ -3,6 +3,7 @@
 
 pub mod catalog;
 pub mod cost;
+pub mod operability;
 pub mod optimize;
 pub mod paper;
 pub mod sizing;

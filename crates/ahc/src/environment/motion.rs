@@ -38,30 +38,21 @@ impl RigMotion {
     /// The motion `p` configures (`[sea]`, `[vessel]`, `[heave]`).
     pub fn from_params(p: &Params) -> Result<RigMotion> {
         let sea = &p.sea;
-        let spectrum = match sea.kind {
-            SeaKind::Sinusoid => return Ok(RigMotion::Sinusoid(Sinusoid::new(&p.heave))),
-            SeaKind::TimeSeries => {
-                let record = p.files.record.as_ref().ok_or_else(|| {
-                    Error::invalid(
-                        "sea.file",
-                        format!("\"{}\"", sea.file),
-                        "a record loaded by the front end (environment::load_files)",
-                    )
-                })?;
-                let table = MotionTable::of_nodes(record.step_s, record.nodes.clone());
-                let period_s = mean_up_crossing_period(record.step_s, &record.nodes)
-                    .unwrap_or(record.duration_s());
-                return Ok(RigMotion::Table { table, period_s });
-            }
-            SeaKind::PiersonMoskowitz => Spectrum::PiersonMoskowitz {
-                hs_m: sea.significant_wave_height_m,
-                tp_s: sea.peak_period_s,
-            },
-            SeaKind::Jonswap => Spectrum::Jonswap {
-                hs_m: sea.significant_wave_height_m,
-                tp_s: sea.peak_period_s,
-                gamma: jonswap_gamma(p),
-            },
+        if sea.kind == SeaKind::Sinusoid {
+            return Ok(RigMotion::Sinusoid(Sinusoid::new(&p.heave)));
+        }
+        let Some(spectrum) = spectrum(p) else {
+            let record = p.files.record.as_ref().ok_or_else(|| {
+                Error::invalid(
+                    "sea.file",
+                    format!("\"{}\"", sea.file),
+                    "a record loaded by the front end (environment::load_files)",
+                )
+            })?;
+            let table = MotionTable::of_nodes(record.step_s, record.nodes.clone());
+            let period_s = mean_up_crossing_period(record.step_s, &record.nodes)
+                .unwrap_or(record.duration_s());
+            return Ok(RigMotion::Table { table, period_s });
         };
         let harmonics = Arc::new(crane_tip_harmonics(p, &spectrum)?);
         Ok(RigMotion::Table {
@@ -117,6 +108,40 @@ impl RigMotion {
     }
 }
 
+/// The wave spectrum of a spectral `[sea]` (`None` for the sinusoid and a measured record).
+pub fn spectrum(p: &Params) -> Option<Spectrum> {
+    let (hs_m, tp_s) = (p.sea.significant_wave_height_m, p.sea.peak_period_s);
+    match p.sea.kind {
+        SeaKind::PiersonMoskowitz => Some(Spectrum::PiersonMoskowitz { hs_m, tp_s }),
+        SeaKind::Jonswap => Some(Spectrum::Jonswap {
+            hs_m,
+            tp_s,
+            gamma: jonswap_gamma(p),
+        }),
+        SeaKind::Sinusoid | SeaKind::TimeSeries => None,
+    }
+}
+
+/// Crane-tip heave spectrum `S(ω) |H(ω)|²` of a spectral sea at `omega` [m² s/rad].
+pub fn crane_tip_spectrum(p: &Params, omega: &[f64]) -> Option<Result<Vec<f64>>> {
+    let s = spectrum(p)?;
+    let tip = crane_tip(p);
+    Some(rao(p).map(|rao| {
+        omega
+            .iter()
+            .map(|w| s.density(*w) * crane_tip_transfer(&rao, &tip, *w).0.powi(2))
+            .collect()
+    }))
+}
+
+fn crane_tip(p: &Params) -> CraneTip {
+    CraneTip {
+        x_m: p.vessel.crane_tip_x_m,
+        y_m: p.vessel.crane_tip_y_m,
+        heading_rad: p.vessel.heading_deg.to_radians(),
+    }
+}
+
 /// `sea.gamma`, or DNV-RP-C205's rule when it is 0.
 pub fn jonswap_gamma(p: &Params) -> f64 {
     match p.sea.gamma {
@@ -143,11 +168,7 @@ pub fn rao(p: &Params) -> Result<Rao> {
 /// The wave of `spectrum` (seeded by `sea.seed`) as crane-tip heave harmonics.
 pub fn crane_tip_harmonics(p: &Params, spectrum: &Spectrum) -> Result<Harmonics> {
     let rao = rao(p)?;
-    let tip = CraneTip {
-        x_m: p.vessel.crane_tip_x_m,
-        y_m: p.vessel.crane_tip_y_m,
-        heading_rad: p.vessel.heading_deg.to_radians(),
-    };
+    let tip = crane_tip(p);
     let wave = Harmonics::discretize(spectrum, p.sea.components as usize, p.sea.seed);
     Ok(wave.through(|w| crane_tip_transfer(&rao, &tip, w)))
 }

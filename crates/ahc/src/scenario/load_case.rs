@@ -5,6 +5,7 @@ use super::Recording;
 use super::closed_loop;
 use super::metrics::{Range, RunMetrics, Window, WindowMetrics, first_contact};
 use super::requirement::{self, Measured, Requirement, serialize_measured};
+use super::sea::SeaMetrics;
 use super::static_hold::{self, WireRequirements};
 use crate::Result;
 use crate::control::cascade::{Cascade, Gains};
@@ -20,6 +21,8 @@ use serde::Serialize;
 pub enum LoadCase {
     Heave,
     Landing,
+    /// LC3: hold the payload in an irregular sea (docs/seas.md §7).
+    Sea,
 }
 
 /// Position band of the paper's Fig 16 (±1 cm): LC1 reports when the payload settles into it.
@@ -31,6 +34,9 @@ pub struct Requirements {
     /// LC1: η ≥ the configured minimum.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub compensation_efficiency: Option<Requirement>,
+    /// LC3: η_rms ≥ the configured minimum.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rms_efficiency: Option<Requirement>,
     /// LC2: from lowering start to first contact.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub lowering_time_s: Option<Requirement>,
@@ -60,6 +66,7 @@ impl Requirements {
     pub fn entries(&self) -> Vec<(&'static str, &Requirement)> {
         let optional = [
             ("compensation_efficiency", &self.compensation_efficiency),
+            ("rms_efficiency", &self.rms_efficiency),
             ("lowering_time_s", &self.lowering_time_s),
             ("landing_speed_m_s", &self.landing_speed_m_s),
             ("peak_seabed_force_n", &self.peak_seabed_force_n),
@@ -198,6 +205,9 @@ pub struct Summary {
     pub start: Option<StartTransient>,
     #[serde(flatten, skip_serializing_if = "Option::is_none")]
     pub landing: Option<Landing>,
+    /// LC3's irregular-sea metrics of the record after settling.
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub sea: Option<SeaMetrics>,
     pub peak_seabed_force_n: f64,
     /// Upper-end tension of every section, section 0 = lead line at the drum (SPEC §6a).
     pub wire_tension_n: Vec<Range>,
@@ -266,12 +276,26 @@ pub fn run_with_reference(
             Reference::lowering(&p.lowering, &p.seabed)?,
             p.load_cases.landing_duration_s,
         ),
+        LoadCase::Sea => (
+            Reference::hold(),
+            p.load_cases.sea_settling_s + p.load_cases.sea_duration_s,
+        ),
     };
+    if let Some(end) = plant.motion.end_s() {
+        let needed = duration_s.unwrap_or(default_duration);
+        if needed > end + 1e-9 {
+            return Err(crate::Error::invalid(
+                "sea.file",
+                format!("a record of {end} s"),
+                format!("a record covering the run's {needed} s"),
+            ));
+        }
+    }
     let duration_s = duration_s.unwrap_or(default_duration);
     let rec = closed_loop::run(p, &plant, &reference, &plant.steady_state(0.0), duration_s)?;
     let held = match case {
         LoadCase::Heave => Some(static_hold::run(p, sheaves, duration_s)?),
-        LoadCase::Landing => None,
+        LoadCase::Landing | LoadCase::Sea => None,
     };
     let uncompensated = held.as_ref().map(|(_, s)| Uncompensated {
         payload_peak_to_peak_m: s.window.payload_peak_to_peak_m.clone(),
@@ -293,9 +317,16 @@ pub fn summarize(
 ) -> Result<Summary> {
     let samples = &rec.samples;
     let window = match case {
-        LoadCase::Heave => Window::LastPeriods,
+        LoadCase::Heave | LoadCase::Sea => Window::LastPeriods,
         LoadCase::Landing => Window::AfterContact,
     };
+    let sea = (case == LoadCase::Sea).then(|| {
+        SeaMetrics::of(
+            samples,
+            p.load_cases.sea_settling_s,
+            p.solver.output_interval_s,
+        )
+    });
     let m = RunMetrics::of(
         samples,
         duration_s,
@@ -329,6 +360,9 @@ pub fn summarize(
                 lc.min_compensation_efficiency,
             )
         }),
+        rms_efficiency: sea
+            .as_ref()
+            .map(|s| Requirement::at_least(&s.rms_efficiency, lc.min_rms_efficiency)),
         lowering_time_s: landing
             .as_ref()
             .map(|l| Requirement::below(&l.lowering_time_s, lc.max_lowering_time_s)),
@@ -368,6 +402,7 @@ pub fn summarize(
         uncompensated,
         start,
         landing,
+        sea,
         peak_seabed_force_n: m.peak_seabed_force_n,
         max_wire_force_n: m.max_wire_force_n,
         min_wire_force_n: m.min_wire_force_n,

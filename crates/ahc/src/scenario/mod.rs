@@ -6,6 +6,7 @@ pub mod load_case;
 pub mod metrics;
 pub mod requirement;
 mod run;
+pub mod sea;
 pub mod static_hold;
 pub mod timeseries;
 
