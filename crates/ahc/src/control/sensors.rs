@@ -1,5 +1,6 @@
-//! Sensors (SPEC §5): motor encoder (angle, speed), motion reference unit (heave position and
-//! velocity), chamber pressure transducers; with white noise, bias and a common delay.
+//! Sensors (SPEC §5, §11): motor encoder (angle, speed), motion reference unit (heave position
+//! and velocity, optionally high-pass filtered as real MRUs do), chamber pressure transducers;
+//! with white noise, bias and a common delay.
 
 use crate::params;
 use std::collections::VecDeque;
@@ -15,13 +16,66 @@ pub struct Measurement {
     pub pressure_b: f64,
 }
 
-/// Sensor chain sampled at the controller period: delay line, then bias and noise.
+/// Second-order Butterworth high-pass `H(s) = s² / (s² + √2 ω_c s + ω_c²)` by the bilinear
+/// transform with prewarping at the corner (docs/seas.md §6): an MRU integrates acceleration
+/// twice and filters the drift out, at the price of a phase lead `≈ √2 ω_c/ω` well above the
+/// corner.
+#[derive(Debug, Clone)]
+pub struct HighPass {
+    b: [f64; 3],
+    a: [f64; 2],
+    x: [f64; 2],
+    y: [f64; 2],
+    started: bool,
+}
+
+impl HighPass {
+    pub fn new(corner_hz: f64, sample_period_s: f64) -> Self {
+        let k = (std::f64::consts::PI * corner_hz * sample_period_s).tan();
+        let q_inv = std::f64::consts::SQRT_2;
+        let norm = 1.0 / (1.0 + k * q_inv + k * k);
+        HighPass {
+            b: [norm, -2.0 * norm, norm],
+            a: [2.0 * (k * k - 1.0) * norm, (1.0 - k * q_inv + k * k) * norm],
+            x: [0.0; 2],
+            y: [0.0; 2],
+            started: false,
+        }
+    }
+
+    /// Filter one sample. The first sample is taken as the value the input always had (the
+    /// filter starts settled, output 0).
+    pub fn filter(&mut self, x: f64) -> f64 {
+        if !self.started {
+            self.x = [x, x];
+            self.started = true;
+        }
+        let y = self.b[0] * x + self.b[1] * self.x[0] + self.b[2] * self.x[1]
+            - self.a[0] * self.y[0]
+            - self.a[1] * self.y[1];
+        self.x = [x, self.x[0]];
+        self.y = [y, self.y[0]];
+        y
+    }
+
+    /// Gain and phase lead of the continuous filter at `omega` [rad/s], corner `omega_c`.
+    pub fn response(omega: f64, omega_c: f64) -> (f64, f64) {
+        let re = omega_c * omega_c - omega * omega;
+        let im = std::f64::consts::SQRT_2 * omega_c * omega;
+        let gain = omega * omega / re.hypot(im);
+        (gain, im.atan2(-re))
+    }
+}
+
+/// Sensor chain sampled at the controller period: delay line, MRU filter, then bias and noise.
 #[derive(Debug, Clone)]
 pub struct Sensors {
     cfg: params::Sensors,
     delay_samples: usize,
     history: VecDeque<Measurement>,
     rng: fastrand::Rng,
+    /// Heave position and velocity filters, when `mru_highpass_hz > 0`.
+    highpass: Option<(HighPass, HighPass)>,
 }
 
 impl Sensors {
@@ -31,6 +85,10 @@ impl Sensors {
             delay_samples: (cfg.delay_s / sample_period_s).round() as usize,
             history: VecDeque::new(),
             rng: fastrand::Rng::with_seed(cfg.seed),
+            highpass: (cfg.mru_highpass_hz > 0.0).then(|| {
+                let f = || HighPass::new(cfg.mru_highpass_hz, sample_period_s);
+                (f(), f())
+            }),
         }
     }
 
@@ -48,6 +106,10 @@ impl Sensors {
             self.history.pop_front();
         }
         let mut m = *self.history.front().expect("just pushed");
+        if let Some((z, v)) = self.highpass.as_mut() {
+            m.heave = z.filter(m.heave);
+            m.heave_velocity = v.filter(m.heave_velocity);
+        }
         let c = self.cfg.clone();
         m.heave += c.mru_bias_m + c.mru_noise_m * self.gauss();
         m.heave_velocity += c.mru_velocity_noise_m_s * self.gauss();
@@ -79,6 +141,35 @@ mod tests {
             })
             .collect();
         assert_eq!(out, vec![0.0, 0.0, 0.0, 0.0, 1.0, 2.0]);
+    }
+
+    /// The discrete filter follows the continuous one: at 0.1 Hz with a 0.01 Hz corner, gain
+    /// 0.99995 and a lead of 8.1° (`atan2(√2 ω ω_c, ω² − ω_c²)`), within 0.1 % and 0.05°.
+    #[test]
+    fn highpass_has_the_butterworth_gain_and_phase() {
+        let (fc, f, dt) = (0.01, 0.1, 1e-3);
+        let w = 2.0 * std::f64::consts::PI * f;
+        let (gain, lead) = HighPass::response(w, 2.0 * std::f64::consts::PI * fc);
+        let mut hp = HighPass::new(fc, dt);
+        let n = 600_000;
+        let (mut c, mut s) = (0.0, 0.0);
+        for k in 0..n {
+            let t = k as f64 * dt;
+            let y = hp.filter((w * t).sin());
+            if k >= n / 2 {
+                c += y * (w * t).cos();
+                s += y * (w * t).sin();
+            }
+        }
+        let m = (n / 2) as f64 / 2.0;
+        let (g, ph) = ((c / m).hypot(s / m), (c / m).atan2(s / m));
+        assert!((g / gain - 1.0).abs() < 1e-3, "{g} vs {gain}");
+        assert!((ph - lead).abs() < 1e-3, "{ph} vs {lead}");
+        assert!(
+            (lead.to_degrees() - 8.1).abs() < 0.05,
+            "{}",
+            lead.to_degrees()
+        );
     }
 
     #[test]

@@ -3,7 +3,6 @@
 
 use super::catalog::{Catalog, GearboxEntry, HpuEntry, MotorEntry, ValveEntry};
 use super::statics::static_design;
-use crate::environment::heave::Sinusoid;
 use crate::mechanics::Rig;
 use crate::params::Params;
 use crate::{Error, Result};
@@ -167,9 +166,8 @@ pub fn size(p: &Params, catalog: &Catalog, sheaves: u32) -> Result<HydraulicSizi
     let rig = Rig::new(p, sheaves)?;
     let n_f = rig.reeving.falls() as f64;
     let r = rig.drum_radius;
-    let heave = Sinusoid::new(&p.heave);
-    let w = 2.0 * PI * p.heave.frequency_hz;
-    let v_heave = heave.max_speed();
+    let design = crate::environment::design::design_heave(p)?;
+    let v_heave = design.speed_m_s;
     let s = &p.sizing;
     let lowering = if s.include_lowering {
         p.lowering.max_speed_m_s
@@ -177,7 +175,7 @@ pub fn size(p: &Params, catalog: &Catalog, sheaves: u32) -> Result<HydraulicSizi
         0.0
     };
     let v_duty = v_heave + lowering;
-    let a_duty = w * w * p.heave.amplitude_m
+    let a_duty = design.accel_m_s2
         + if s.include_lowering {
             p.lowering.max_accel_m_s2
         } else {

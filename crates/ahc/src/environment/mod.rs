@@ -1,6 +1,7 @@
 //! The rig's surroundings (docs/seas.md; SPEC §11): the paper's sinusoid, irregular seas from
 //! wave spectra through a vessel's RAOs, measured records, or motion set from outside.
 
+pub mod design;
 pub mod heave;
 pub mod motion;
 pub mod record;

@@ -315,7 +315,15 @@ pub fn summarize(
     duration_s: f64,
     uncompensated: Option<Uncompensated>,
 ) -> Result<Summary> {
-    let samples = &rec.samples;
+    // LC3 judges the record after its run-in (docs/seas.md §7): the start from rest in a sea
+    // already moving is not part of the sea state.
+    let samples: &[Sample] = match case {
+        LoadCase::Sea => {
+            let start = p.load_cases.sea_settling_s - 1e-9;
+            &rec.samples[rec.samples.partition_point(|s| s.t < start)..]
+        }
+        _ => &rec.samples,
+    };
     let window = match case {
         LoadCase::Heave | LoadCase::Sea => Window::LastPeriods,
         LoadCase::Landing => Window::AfterContact,

@@ -1,0 +1,188 @@
+//! Irregular seas, vessel motion, MRU filter and operability (docs/seas.md; SPEC §11).
+
+use ahc::control::sensors::HighPass;
+use ahc::design::catalog::Catalog;
+use ahc::design::operability::{Grid, operability};
+use ahc::environment::{RigMotion, load_files};
+use ahc::params::{ControlMode, Params, SeaKind, from_sources};
+use ahc::pipeline::{self, Scenario, Summary};
+use ahc::scenario::sea::welch;
+use std::f64::consts::PI;
+
+fn jonswap(hs: f64, tp: f64, seed: u64) -> Params {
+    let mut p = Params::default();
+    p.sea.kind = SeaKind::Jonswap;
+    p.sea.significant_wave_height_m = hs;
+    p.sea.peak_period_s = tp;
+    p.sea.seed = seed;
+    p
+}
+
+/// The rig heave of `p` sampled every `dt` for `duration_s`.
+fn record(p: &Params, dt: f64, duration_s: f64) -> Vec<f64> {
+    let m = RigMotion::from_params(p).unwrap();
+    (0..(duration_s / dt) as usize)
+        .map(|k| m.at(k as f64 * dt).z)
+        .collect()
+}
+
+fn std(x: &[f64]) -> f64 {
+    let mean = x.iter().sum::<f64>() / x.len() as f64;
+    (x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / x.len() as f64).sqrt()
+}
+
+/// A realized 20 min record (unit RAO): `4·std(η)` within 3 % of Hs (the definition of Hm0;
+/// sampling variability of a 20 min record is ≈ 2–3 %), the Welch peak within 10 % of Tp.
+#[test]
+fn a_20_minute_record_has_the_sea_states_height_and_period() {
+    for (hs, tp, seed) in [(2.5, 8.0, 1), (1.0, 6.0, 2), (4.0, 12.0, 3)] {
+        let z = record(&jonswap(hs, tp, seed), 0.1, 1200.0);
+        let hm0 = 4.0 * std(&z);
+        assert!((hm0 / hs - 1.0).abs() < 0.03, "Hs {hs}: 4σ = {hm0}");
+        // 102 s segments: 22 averages, 0.06 rad/s bins (a raw periodogram peak is too noisy).
+        let (omega, s) = welch(&z, 0.1, 1024);
+        let k = (0..s.len()).max_by(|a, b| s[*a].total_cmp(&s[*b])).unwrap();
+        let tp_est = 2.0 * PI / omega[k];
+        assert!(
+            (tp_est / tp - 1.0).abs() < 0.10,
+            "Tp {tp}: Welch peak at {tp_est} s"
+        );
+    }
+}
+
+/// Same seed, same record; another seed, another record with the same statistics (σ within 5 %).
+#[test]
+fn the_seed_fixes_the_record() {
+    let a = record(&jonswap(2.5, 8.0, 11), 0.1, 1200.0);
+    assert_eq!(a, record(&jonswap(2.5, 8.0, 11), 0.1, 1200.0));
+    let b = record(&jonswap(2.5, 8.0, 12), 0.1, 1200.0);
+    assert_ne!(a, b);
+    assert!((std(&a) / std(&b) - 1.0).abs() < 0.05);
+}
+
+/// The record does not repeat: the second 10 min are not the first 10 min shifted by any
+/// whole number of samples (correlation below 0.5 at every lag of the first 600 s).
+#[test]
+fn the_record_does_not_repeat() {
+    let z = record(&jonswap(2.5, 8.0, 5), 0.5, 1200.0);
+    let (first, second) = z.split_at(1200);
+    let norm = (first.iter().map(|v| v * v).sum::<f64>()
+        * second.iter().map(|v| v * v).sum::<f64>())
+    .sqrt();
+    for lag in 0..600 {
+        let c: f64 = (0..600).map(|i| first[i + lag] * second[i]).sum::<f64>() / norm * 2.0;
+        assert!(c.abs() < 0.5, "lag {lag}: correlation {c}");
+    }
+}
+
+fn lc1_efficiency(p: &Params) -> f64 {
+    let run = pipeline::simulate(p, &Catalog::embedded(), Scenario::Heave, 7, None, None).unwrap();
+    match run.summary {
+        Summary::LoadCase(s) => s.window.compensation_efficiency.unwrap(),
+        _ => unreachable!(),
+    }
+}
+
+/// `sea.kind = "sinusoid"` is the paper's run whatever the spectral keys say: bit-identical η.
+#[test]
+fn the_sinusoid_ignores_the_spectral_keys() {
+    let mut q = Params::default();
+    q.sea.significant_wave_height_m = 4.0;
+    q.sea.seed = 99;
+    q.vessel.rao = "example-supply".into();
+    assert_eq!(
+        lc1_efficiency(&q).to_bits(),
+        lc1_efficiency(&Params::default()).to_bits()
+    );
+}
+
+/// A measured record that is the paper's sinusoid (positions only, 10 ms apart, derivatives by
+/// central differences) gives the sinusoid's LC1 efficiency within 1e-3.
+#[test]
+fn a_measured_sinusoid_gives_the_sinusoids_load_case_1() {
+    let w = 2.0 * PI * 0.1;
+    let csv: String = std::iter::once("t_s,heave_m".to_string())
+        .chain((0..=10_500).map(|i| {
+            let t = i as f64 * 0.01;
+            format!("{t:.2},{:.9}", (w * t).sin())
+        }))
+        .collect::<Vec<_>>()
+        .join("\n");
+    let mut p = from_sources(
+        None,
+        &[
+            ("sea.kind".into(), "time-series".into()),
+            ("sea.file".into(), "sine.csv".into()),
+        ],
+    )
+    .unwrap();
+    load_files(&mut p, |name| {
+        assert_eq!(name, "sine.csv");
+        Ok(csv.clone())
+    })
+    .unwrap();
+    let (measured, exact) = (lc1_efficiency(&p), lc1_efficiency(&Params::default()));
+    assert!((measured - exact).abs() < 1e-3, "{measured} vs {exact}");
+}
+
+/// A record shorter than the run is refused, naming `sea.file`.
+#[test]
+fn a_short_record_is_refused() {
+    let csv = "t_s,heave_m\n0,0\n0.5,0.1\n1,0";
+    let mut p = Params::default();
+    p.sea.kind = SeaKind::TimeSeries;
+    p.sea.file = "short.csv".into();
+    load_files(&mut p, |_| Ok(csv.to_string())).unwrap();
+    let e =
+        pipeline::simulate(&p, &Catalog::embedded(), Scenario::Heave, 7, None, None).unwrap_err();
+    assert!(e.to_string().contains("sea.file"), "{e}");
+}
+
+/// The MRU's high-pass filter leads the heave by `φ`: the controller then compensates `H z`
+/// and the payload keeps `(1 − H) z`, so η ≈ 1 − |1 − H(jω)| (0.859 for a 0.01 Hz corner under
+/// the 0.1 Hz heave; the compensation's own 0.24 % loss adds) — within 1 %.
+#[test]
+fn the_mru_filter_costs_its_phase_error() {
+    let mut p = Params::default();
+    p.sensors.mru_highpass_hz = 0.01;
+    p.load_cases.heave_duration_s = 200.0;
+    let eta = lc1_efficiency(&p);
+    let (g, lead) = HighPass::response(2.0 * PI * 0.1, 2.0 * PI * 0.01);
+    let expected = 1.0 - (1.0 - 2.0 * g * lead.cos() + g * g).sqrt();
+    assert!((eta - expected).abs() < 0.01, "η {eta} vs {expected}");
+}
+
+/// The grid is deterministic and thread-count independent, and η_rms falls as Hs rises: flat
+/// while the drive is linear (residual ∝ Hs), then down once the valves saturate (Hs 4 m at
+/// Tp 9 s asks ≈ 2 m/s of the 7-sheave drive sized for the paper's 0.63 m/s + lowering).
+#[test]
+fn operability_is_deterministic_and_falls_with_wave_height() {
+    let p = pipeline::drive(&Params::default(), &Catalog::embedded(), 7)
+        .unwrap()
+        .0;
+    let grid = Grid {
+        hs_m: vec![1.0, 4.0],
+        tp_s: vec![9.0],
+    };
+    let run = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| operability(&p, 7, &grid, 60.0, ControlMode::Continuous, None, &|| {}))
+            .unwrap()
+    };
+    let (one, two) = (run(1), run(2));
+    assert_eq!(one, two);
+    let eta: Vec<f64> = one
+        .cells
+        .iter()
+        .map(|c| c.rms_efficiency.clone().unwrap())
+        .collect();
+    assert!(eta[0] > eta[1] + 0.01, "η_rms {eta:?}");
+    assert!(
+        one.cells[0].pass && !one.cells[1].pass,
+        "{:?}",
+        one.cells.iter().map(|c| &c.failing).collect::<Vec<_>>()
+    );
+}
