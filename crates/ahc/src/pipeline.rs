@@ -4,7 +4,8 @@
 
 use crate::design::catalog::Catalog;
 use crate::design::operability::{self as operability_grid, Grid, Operability, Scatter};
-use crate::design::optimize::{Optimization, grid_points, optimize, sheave_points};
+use crate::design::optimize::{DesignPoint, Optimization, grid_points, optimize, sheave_points};
+use crate::design::shard::Shard;
 use crate::design::sizing::{HydraulicSizing, drive_params, size};
 use crate::design::statics::{StaticDesign, static_design};
 use crate::params::{ControlMode, DriveSource, Params};
@@ -300,12 +301,15 @@ pub fn operability(
     duration_s: Option<f64>,
     mode: ControlMode,
     scatter: Option<&Scatter>,
+    shard: Option<Shard>,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Operability> {
     Params::check_sheaves("sheaves", sheaves)?;
     let duration_s = checked_duration(duration_s)?.unwrap_or(params.load_cases.sea_duration_s);
     let (drive, _) = drive(params, catalog, sheaves)?;
-    operability_grid::operability(&drive, sheaves, grid, duration_s, mode, scatter, progress)
+    operability_grid::operability(
+        &drive, sheaves, grid, duration_s, mode, scatter, shard, progress,
+    )
 }
 
 impl StudyResult {
@@ -345,12 +349,22 @@ pub fn design_sweep(
     mode: ControlMode,
     progress: &(dyn Fn() + Sync),
 ) -> Optimization {
-    let points = if space {
+    optimize(
+        params,
+        catalog,
+        &design_points(sheaves, space, catalog),
+        mode,
+        progress,
+    )
+}
+
+/// The points of a sweep: sheave counts, or with `space` × catalogue drums × gear ratios.
+pub fn design_points(sheaves: &[u32], space: bool, catalog: &Catalog) -> Vec<DesignPoint> {
+    if space {
         grid_points(sheaves, catalog)
     } else {
         sheave_points(sheaves)
-    };
-    optimize(params, catalog, &points, mode, progress)
+    }
 }
 
 /// Run the study for `sheaves` (`progress` is called once per finished candidate).
@@ -382,6 +396,7 @@ pub fn study(
             &study_operability_grid(),
             STUDY_OPERABILITY_DURATION_S,
             ControlMode::Continuous,
+            None,
             None,
             &|| {},
         )

@@ -169,7 +169,18 @@ fn operability_is_deterministic_and_falls_with_wave_height() {
             .num_threads(threads)
             .build()
             .unwrap()
-            .install(|| operability(&p, 7, &grid, 60.0, ControlMode::Continuous, None, &|| {}))
+            .install(|| {
+                operability(
+                    &p,
+                    7,
+                    &grid,
+                    60.0,
+                    ControlMode::Continuous,
+                    None,
+                    None,
+                    &|| {},
+                )
+            })
             .unwrap()
     };
     let (one, two) = (run(1), run(2));
@@ -185,4 +196,74 @@ fn operability_is_deterministic_and_falls_with_wave_height() {
         "{:?}",
         one.cells.iter().map(|c| &c.failing).collect::<Vec<_>>()
     );
+}
+
+/// Shards of a sweep, merged in index order, are the single-machine result (SPEC §12).
+#[test]
+fn shards_merge_into_the_single_machine_result() {
+    use ahc::design::optimize::{decide, evaluate_points};
+    use ahc::design::shard::Shard;
+    let catalog = Catalog::embedded();
+    let p = Params::default();
+    let points = pipeline::design_points(&[3, 5, 7], false, &catalog);
+    let whole = pipeline::design_sweep(
+        &p,
+        &catalog,
+        &[3, 5, 7],
+        false,
+        ControlMode::Continuous,
+        &|| {},
+    );
+    let mut parts: Vec<(usize, ahc::design::optimize::Candidate)> = Vec::new();
+    for k in 1..=2 {
+        let shard = Some(Shard { index: k, count: 2 });
+        let c = evaluate_points(
+            &p,
+            &catalog,
+            &points,
+            ControlMode::Continuous,
+            shard,
+            &|| {},
+        );
+        parts.extend(Shard::indices(shard, points.len()).into_iter().zip(c));
+    }
+    parts.sort_by_key(|(i, _)| *i);
+    let merged = decide(parts.into_iter().map(|(_, c)| c).collect());
+    assert_eq!(merged, whole);
+    let grid = Grid {
+        hs_m: vec![1.0, 4.0],
+        tp_s: vec![9.0],
+    };
+    let drive = pipeline::drive(&p, &catalog, 7).unwrap().0;
+    let one = operability(
+        &drive,
+        7,
+        &grid,
+        30.0,
+        ControlMode::Continuous,
+        None,
+        None,
+        &|| {},
+    )
+    .unwrap();
+    let mut cells = Vec::new();
+    for k in 1..=2 {
+        let s = Some(Shard { index: k, count: 2 });
+        cells.extend(
+            operability(
+                &drive,
+                7,
+                &grid,
+                30.0,
+                ControlMode::Continuous,
+                None,
+                s,
+                &|| {},
+            )
+            .unwrap()
+            .cells,
+        );
+    }
+    cells.sort_by_key(|c| c.index);
+    assert_eq!(cells, one.cells);
 }

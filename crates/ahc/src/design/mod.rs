@@ -6,5 +6,6 @@ pub mod cost;
 pub mod operability;
 pub mod optimize;
 pub mod paper;
+pub mod shard;
 pub mod sizing;
 pub mod statics;

@@ -3,6 +3,7 @@
 //! diagram, the passing share of the probability is the design's operability. Cells run in
 //! parallel (rayon) and keep the grid's order, so results do not depend on thread count.
 
+use super::shard::Shard;
 use crate::params::{ControlMode, Params, SeaKind};
 use crate::scenario::load_case::{self, LoadCase};
 use crate::scenario::requirement::{Measured, serialize_measured};
@@ -116,6 +117,8 @@ impl Scatter {
 /// One sea state's result.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Cell {
+    /// Position in the grid, Hs-major (`i * tp.len() + j`).
+    pub index: usize,
     pub hs_m: f64,
     pub tp_s: f64,
     /// `2π Hs / (g Tp²)`.
@@ -136,6 +139,7 @@ impl Serialize for Cell {
     fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
         use serde::ser::SerializeMap;
         let mut m = s.serialize_map(None)?;
+        m.serialize_entry("index", &self.index)?;
         m.serialize_entry("hs_m", &self.hs_m)?;
         m.serialize_entry("tp_s", &self.tp_s)?;
         m.serialize_entry("steepness", &self.steepness)?;
@@ -177,7 +181,11 @@ pub struct Operability {
     pub seed: u64,
     pub spectrum: &'static str,
     pub controller: &'static str,
-    /// Cells Hs-major: `cells[i * tp.len() + j]` is `(hs[i], tp[j])`.
+    /// The part of the grid this run holds, when it is one shard of a split run.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shard: Option<Shard>,
+    /// Cells Hs-major: without a shard `cells[i * tp.len() + j]` is `(hs[i], tp[j])`; a
+    /// shard holds its cells only, each with its grid `index`.
     pub cells: Vec<Cell>,
     /// Passing share of the scatter's probability [%], when a scatter was given.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -197,9 +205,10 @@ pub fn cell_params(p: &Params, hs_m: f64, tp_s: f64, duration_s: f64) -> Params 
     q
 }
 
-fn run_cell(p: &Params, sheaves: u32, hs_m: f64, tp_s: f64, duration_s: f64) -> Cell {
+fn run_cell(p: &Params, sheaves: u32, index: usize, hs_m: f64, tp_s: f64, duration_s: f64) -> Cell {
     let steepness = 2.0 * std::f64::consts::PI * hs_m / (p.environment.gravity_m_s2 * tp_s * tp_s);
     let mut cell = Cell {
+        index,
         hs_m,
         tp_s,
         steepness,
@@ -244,8 +253,23 @@ fn run_cell(p: &Params, sheaves: u32, hs_m: f64, tp_s: f64, duration_s: f64) -> 
     cell
 }
 
-/// Run every cell of `grid` for design `p` (its drive already applied) with `mode`; with a
-/// `scatter`, weight the passing cells by it (`progress` is called once per finished cell).
+/// Passing share of the probability [%] of a complete set of cells in index order, when each
+/// carries a probability (one expression for single runs and merged shards: same bytes).
+pub fn operability_percent(cells: &[Cell]) -> Option<f64> {
+    let mut passing = 0.0;
+    for c in cells {
+        if c.pass {
+            passing += c.probability?;
+        }
+        c.probability?;
+    }
+    Some(100.0 * passing)
+}
+
+/// Run every cell of `grid` (those `shard` picks, when given) for design `p` (its drive
+/// already applied) with `mode`; with a `scatter`, weight the passing cells by it (`progress`
+/// is called once per finished cell).
+#[allow(clippy::too_many_arguments)]
 pub fn operability(
     p: &Params,
     sheaves: u32,
@@ -253,6 +277,7 @@ pub fn operability(
     duration_s: f64,
     mode: ControlMode,
     scatter: Option<&Scatter>,
+    shard: Option<Shard>,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Operability> {
     Params::check_sheaves("sheaves", sheaves)?;
@@ -270,25 +295,24 @@ pub fn operability(
         .iter()
         .flat_map(|h| grid.tp_s.iter().map(move |t| (*h, *t)))
         .collect();
-    let mut cells: Vec<Cell> = points
+    let mut cells: Vec<Cell> = Shard::indices(shard, points.len())
         .par_iter()
-        .map(|(hs, tp)| {
-            let c = run_cell(&q, sheaves, *hs, *tp, duration_s);
+        .map(|&i| {
+            let (hs, tp) = points[i];
+            let c = run_cell(&q, sheaves, i, hs, tp, duration_s);
             progress();
             c
         })
         .collect();
-    let operability_percent = scatter.map(|s| {
-        let mut passing = 0.0;
+    if let Some(s) = scatter {
         for c in &mut cells {
-            let pr = s.probability(c.hs_m, c.tp_s);
-            c.probability = Some(pr);
-            if c.pass {
-                passing += pr;
-            }
+            c.probability = Some(s.probability(c.hs_m, c.tp_s));
         }
-        100.0 * passing
-    });
+    }
+    let operability_percent = match shard {
+        None => operability_percent(&cells),
+        Some(_) => None,
+    };
     Ok(Operability {
         sheaves,
         grid: grid.clone(),
@@ -303,6 +327,7 @@ pub fn operability(
             ControlMode::Sampled => "sampled",
             ControlMode::Continuous => "continuous",
         },
+        shard,
         cells,
         operability_percent,
     })

@@ -5,6 +5,7 @@
 
 use super::catalog::Catalog;
 use super::cost::{Cost, cost};
+use super::shard::Shard;
 use super::sizing::{HydraulicSizing, size};
 use super::statics::static_design;
 use crate::params::{ControlMode, Params};
@@ -237,27 +238,95 @@ pub fn optimize(
     mode: ControlMode,
     progress: &(dyn Fn() + Sync),
 ) -> Optimization {
-    let mut candidates: Vec<Candidate> = points
+    decide(evaluate_points(p, catalog, points, mode, None, progress))
+}
+
+/// Evaluate the points `shard` picks (all without one), in parallel, in index order; each
+/// candidate's verdict is left for [`decide`], which needs them all.
+pub fn evaluate_points(
+    p: &Params,
+    catalog: &Catalog,
+    points: &[DesignPoint],
+    mode: ControlMode,
+    shard: Option<Shard>,
+    progress: &(dyn Fn() + Sync),
+) -> Vec<Candidate> {
+    Shard::indices(shard, points.len())
         .par_iter()
-        .map(|pt| {
-            let c = evaluate(p, catalog, pt, mode);
+        .map(|&i| {
+            let c = evaluate(p, catalog, &points[i], mode);
             progress();
             c
         })
+        .collect()
+}
+
+/// What ranking needs of a candidate: total cost (∞ when not sizable), feasibility, LC1 η
+/// (−∞ when absent).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Standing {
+    pub total_cost: f64,
+    pub feasible: bool,
+    pub efficiency: f64,
+}
+
+impl Standing {
+    pub fn of(c: &Candidate) -> Standing {
+        Standing {
+            total_cost: c.cost.as_ref().map_or(f64::INFINITY, |k| k.total),
+            feasible: c.feasible,
+            efficiency: c
+                .lc1
+                .as_ref()
+                .and_then(|r| r.window.compensation_efficiency.clone().ok())
+                .unwrap_or(f64::NEG_INFINITY),
+        }
+    }
+}
+
+/// The cheapest feasible candidate (ties: the lower index) and the feasible candidates no other
+/// beats in both cost and efficiency, by ascending cost.
+pub fn rank(s: &[Standing]) -> (Option<usize>, Vec<usize>) {
+    let by_cost =
+        |a: &usize, b: &usize| s[*a].total_cost.total_cmp(&s[*b].total_cost).then(a.cmp(b));
+    let feasible: Vec<usize> = (0..s.len()).filter(|&i| s[i].feasible).collect();
+    let best = feasible.iter().copied().min_by(by_cost);
+    let mut pareto: Vec<usize> = feasible
+        .iter()
+        .copied()
+        .filter(|&i| {
+            !feasible.iter().any(|&j| {
+                let (ci, cj) = (&s[i], &s[j]);
+                j != i
+                    && cj.total_cost <= ci.total_cost
+                    && cj.efficiency >= ci.efficiency
+                    && (cj.total_cost < ci.total_cost || cj.efficiency > ci.efficiency)
+            })
+        })
         .collect();
-    let total = |c: &Candidate| c.cost.as_ref().map_or(f64::INFINITY, |k| k.total);
-    let best = (0..candidates.len())
-        .filter(|&i| candidates[i].feasible)
-        .min_by(|&a, &b| {
-            total(&candidates[a])
-                .total_cmp(&total(&candidates[b]))
-                .then(a.cmp(&b))
-        });
-    let best_cost = best.map(|i| total(&candidates[i]));
+    pareto.sort_by(by_cost);
+    (best, pareto)
+}
+
+/// The verdict of a feasible candidate, given the best one's cost.
+pub fn feasible_verdict(is_best: bool, total_cost: f64, best_cost: f64) -> String {
+    if is_best {
+        "best: the cheapest design that passes every requirement".into()
+    } else {
+        format!(
+            "passes, but costs {:+.2} more than the best",
+            total_cost - best_cost
+        )
+    }
+}
+
+/// Rank evaluated candidates and give each its verdict.
+pub fn decide(mut candidates: Vec<Candidate>) -> Optimization {
+    let standings: Vec<Standing> = candidates.iter().map(Standing::of).collect();
+    let (best, pareto) = rank(&standings);
+    let best_cost = best.map_or(0.0, |i| standings[i].total_cost);
     for (i, c) in candidates.iter_mut().enumerate() {
-        c.verdict = if Some(i) == best {
-            "best: the cheapest design that passes every requirement".into()
-        } else if let Some(f) = &c.failure {
+        c.verdict = if let Some(f) = c.failure.as_ref().filter(|_| Some(i) != best) {
             f.clone()
         } else if !c.feasible {
             let failed = crate::scenario::requirement::failures(
@@ -265,39 +334,9 @@ pub fn optimize(
             );
             format!("fails {}", failed.join(", "))
         } else {
-            format!(
-                "passes, but costs {:+.2} more than the best",
-                total(c) - best_cost.unwrap_or(0.0)
-            )
+            feasible_verdict(Some(i) == best, standings[i].total_cost, best_cost)
         };
     }
-    let eff = |c: &Candidate| {
-        c.lc1
-            .as_ref()
-            .and_then(|r| r.window.compensation_efficiency.clone().ok())
-            .unwrap_or(f64::NEG_INFINITY)
-    };
-    let feasible: Vec<usize> = (0..candidates.len())
-        .filter(|&i| candidates[i].feasible)
-        .collect();
-    let mut pareto: Vec<usize> = feasible
-        .iter()
-        .copied()
-        .filter(|&i| {
-            !feasible.iter().any(|&j| {
-                let (ci, cj) = (&candidates[i], &candidates[j]);
-                j != i
-                    && total(cj) <= total(ci)
-                    && eff(cj) >= eff(ci)
-                    && (total(cj) < total(ci) || eff(cj) > eff(ci))
-            })
-        })
-        .collect();
-    pareto.sort_by(|&a, &b| {
-        total(&candidates[a])
-            .total_cmp(&total(&candidates[b]))
-            .then(a.cmp(&b))
-    });
     Optimization {
         candidates,
         best,
