@@ -1,0 +1,45 @@
+//! Irregular-sea benchmarks (run: `cargo bench -p ahc --bench sea`): load case 3 — a 20 min
+//! JONSWAP record (Hs 2.5 m, Tp 8 s, after 60 s of run-in), 7 sheaves, the continuous
+//! controller of sweeps and the sampled 1 kHz one. Before timing, each case prints its
+//! real-time factor and solver counters.
+
+use ahc::design::catalog::Catalog;
+use ahc::design::sizing::drive_params;
+use ahc::params::{ControlMode, Params, SeaKind};
+use ahc::scenario::load_case::{self, LoadCase};
+
+fn sea_state_7(mode: ControlMode) -> load_case::Summary {
+    let mut p = drive_params(&Params::default(), &Catalog::embedded(), 7).expect("7 sheaves size");
+    p.controller.mode = mode;
+    p.sea.kind = SeaKind::Jonswap;
+    p.sea.significant_wave_height_m = 2.5;
+    p.sea.peak_period_s = 8.0;
+    load_case::run(&p, 7, LoadCase::Sea, None).expect("LC3 runs").1
+}
+
+fn main() {
+    for (name, mode) in [
+        ("LC3 n=7 continuous", ControlMode::Continuous),
+        ("LC3 n=7 sampled", ControlMode::Sampled),
+    ] {
+        let s = sea_state_7(mode).solver;
+        eprintln!(
+            "{name}: {:.0}x real time over {:.0} s, {} steps ({} rejected), {} rhs, {} Jacobians",
+            s.real_time_factor,
+            s.simulated_time_s,
+            s.solver.steps,
+            s.solver.rejected_steps,
+            s.solver.rhs_evaluations,
+            s.solver.jacobian_evaluations
+        );
+    }
+    divan::main();
+}
+
+#[divan::bench(sample_count = 3)]
+fn lc3_20min_continuous() -> f64 {
+    sea_state_7(ControlMode::Continuous)
+        .sea
+        .and_then(|s| s.rms_efficiency.ok())
+        .unwrap_or(0.0)
+}
