@@ -309,6 +309,68 @@ fn optimize(
     py_of(py, &Document::of(&o, start.elapsed().as_secs_f64()))
 }
 
+/// Operability (docs/seas.md §9): every (Hs, Tp) cell an LC3 run; the document of
+/// `operability.json` as a dict. `sheaves` one count (default `rig.sheaves`); `hs`, `tp` lists
+/// (default Hs 0.5…4 by 0.5, Tp 4…16 by 2, or the scatter's); `scatter` a CSV path.
+#[pyfunction]
+#[pyo3(signature = (sheaves=None, config=None, set=None, catalog=None, hs=None, tp=None, duration=None, scatter=None, sampled=false))]
+#[allow(clippy::too_many_arguments)]
+fn operability(
+    py: Python<'_>,
+    sheaves: Option<u32>,
+    config: Option<&Bound<'_, PyAny>>,
+    set: Option<&Bound<'_, PyAny>>,
+    catalog: Option<std::path::PathBuf>,
+    hs: Option<Vec<f64>>,
+    tp: Option<Vec<f64>>,
+    duration: Option<f64>,
+    scatter: Option<std::path::PathBuf>,
+    sampled: bool,
+) -> PyResult<Py<PyAny>> {
+    use ahc::design::operability::{Grid, Scatter};
+    let i = inputs(py, config, set, catalog)?;
+    let n = sheaves.unwrap_or(i.params.rig.sheaves);
+    let scatter = scatter
+        .map(|path| {
+            let text = std::fs::read_to_string(&path).map_err(|e| {
+                bad_argument(
+                    py,
+                    "scatter",
+                    path.display().to_string(),
+                    &format!("a readable CSV ({e})"),
+                )
+            })?;
+            Scatter::from_csv(&text, "scatter").map_err(|e| py_err(py, e))
+        })
+        .transpose()?;
+    let base = scatter.as_ref().map_or_else(Grid::default, Scatter::grid);
+    let grid = Grid {
+        hs_m: hs.unwrap_or(base.hs_m),
+        tp_s: tp.unwrap_or(base.tp_s),
+    };
+    let mode = if sampled {
+        ControlMode::Sampled
+    } else {
+        ControlMode::Continuous
+    };
+    let o = py
+        .detach(|| {
+            pipeline::operability(
+                &i.params,
+                &i.catalog,
+                n,
+                &grid,
+                duration,
+                mode,
+                scatter.as_ref(),
+                None,
+                &|| {},
+            )
+        })
+        .map_err(|e| py_err(py, e))?;
+    py_of(py, &o)
+}
+
 /// A failure of the CLI's writers as a Python exception (bad input keeps its fields).
 fn cli_err(py: Python<'_>, e: anyhow::Error) -> PyErr {
     let message = format!("{e:#}");
@@ -403,6 +465,7 @@ fn _ahc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(static_, m)?)?;
     m.add_function(wrap_pyfunction!(size, m)?)?;
     m.add_function(wrap_pyfunction!(optimize, m)?)?;
+    m.add_function(wrap_pyfunction!(operability, m)?)?;
     m.add_function(wrap_pyfunction!(study, m)?)?;
     m.add_function(wrap_pyfunction!(default_config, m)?)?;
     Ok(())

@@ -172,3 +172,14 @@ def test_study_writes_the_clis_files(tmp_path):
     with pytest.raises(ahc.BadInput) as e:
         ahc.study(sheaves=[3], out=mine)
     assert e.value.key == "--out" and mine.read_text() == "keep"
+
+
+def test_operability_runs_the_grid_and_eta_falls_with_wave_height():
+    doc = ahc.operability(sheaves=7, hs=[1.0, 4.0], tp=[9.0], duration=60.0)
+    assert [(c["hs_m"], c["tp_s"]) for c in doc["cells"]] == [(1.0, 9.0), (4.0, 9.0)]
+    eta = [c["measured"]["rms_efficiency"] for c in doc["cells"]]
+    assert eta[0] > eta[1] + 0.01
+    assert doc["cells"][0]["pass"] and not doc["cells"][1]["pass"]
+    with pytest.raises(ahc.BadInput) as e:
+        ahc.operability(sheaves=4)
+    assert e.value.key == "sheaves"

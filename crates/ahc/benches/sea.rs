@@ -14,7 +14,9 @@ fn sea_state_7(mode: ControlMode) -> load_case::Summary {
     p.sea.kind = SeaKind::Jonswap;
     p.sea.significant_wave_height_m = 2.5;
     p.sea.peak_period_s = 8.0;
-    load_case::run(&p, 7, LoadCase::Sea, None).expect("LC3 runs").1
+    load_case::run(&p, 7, LoadCase::Sea, None)
+        .expect("LC3 runs")
+        .1
 }
 
 fn main() {

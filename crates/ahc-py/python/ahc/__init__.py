@@ -2,9 +2,9 @@
 
 The functions run the same pipelines as the ``ahc`` command line and return its documents as
 dicts (and time series as numpy arrays): ``simulate``, ``static``, ``size``, ``optimize``,
-``study``, ``default_config``. Bad input raises :class:`BadInput` (a ``ValueError`` with
+``operability``, ``study``, ``default_config``. Bad input raises :class:`BadInput` (a ``ValueError`` with
 ``.key``, ``.value``, ``.allowed``); a failed run raises :class:`SolverFailed` (a
-``RuntimeError`` with ``.t`` and ``.reason``). The model is described in docs/model.md.
+``RuntimeError`` with ``.t`` and ``.reason``). The model is described in docs/model.md, the seas in docs/seas.md.
 """
 
 from ._ahc import (
@@ -13,6 +13,7 @@ from ._ahc import (
     SolverFailed,
     __version__,
     default_config,
+    operability,
     optimize,
     simulate,
     size,
@@ -26,6 +27,7 @@ __all__ = [
     "SolverFailed",
     "__version__",
     "default_config",
+    "operability",
     "optimize",
     "simulate",
     "size",

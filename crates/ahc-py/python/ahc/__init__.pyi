@@ -74,6 +74,20 @@ def optimize(
 ) -> dict[str, Any]:
     """Design optimization (paper §6.2): the document of ``optimize.json``."""
 
+def operability(
+    sheaves: int | None = None,
+    config: Config = None,
+    set: Set = None,
+    catalog: "str | PathLike[str] | None" = None,
+    hs: "list[float] | None" = None,
+    tp: "list[float] | None" = None,
+    duration: float | None = None,
+    scatter: "str | PathLike[str] | None" = None,
+    sampled: bool = False,
+) -> dict[str, Any]:
+    """Operability (docs/seas.md §9): each (Hs, Tp) cell a load-case-3 run of ``duration`` s
+    (default ``load_cases.sea_duration_s``); the document of ``operability.json``."""
+
 def study(
     sheaves: Sheaves = None,
     config: Config = None,
