@@ -267,3 +267,26 @@ fn shards_merge_into_the_single_machine_result() {
     cells.sort_by_key(|c| c.index);
     assert_eq!(cells, one.cells);
 }
+
+/// An MRU latency τ on the heave alone costs `2 sin(ωτ/2)` of η (the compensated heave lags the
+/// true one: 3.1 % for 50 ms at 0.1 Hz); the predictor, extrapolating over τ with the velocity
+/// and the acceleration over τ, recovers at least 95 % of that loss.
+#[test]
+fn the_heave_predictor_recovers_the_mru_latency() {
+    let base = lc1_efficiency(&Params::default());
+    let mut p = Params::default();
+    p.sensors.mru_delay_s = 0.05;
+    let late = lc1_efficiency(&p);
+    let loss = 2.0 * (PI * 0.1 * 0.05).sin();
+    assert!(
+        ((base - late) - loss).abs() < 0.003,
+        "loss {} vs {loss}",
+        base - late
+    );
+    p.sensors.mru_prediction = true;
+    let predicted = lc1_efficiency(&p);
+    assert!(
+        base - predicted < 0.05 * (base - late),
+        "{predicted} vs {base}"
+    );
+}

@@ -76,6 +76,12 @@ pub struct Sensors {
     rng: fastrand::Rng,
     /// Heave position and velocity filters, when `mru_highpass_hz > 0`.
     highpass: Option<(HighPass, HighPass)>,
+    /// Samples of the MRU's own latency `mru_delay_s`, on top of the common delay.
+    mru_delay_samples: usize,
+    /// Heave position and velocity over the MRU latency (its delay line).
+    mru_history: VecDeque<(f64, f64)>,
+    /// The heave velocities read over the last MRU latency, for the predictor.
+    read_velocities: VecDeque<f64>,
 }
 
 impl Sensors {
@@ -89,6 +95,9 @@ impl Sensors {
                 let f = || HighPass::new(cfg.mru_highpass_hz, sample_period_s);
                 (f(), f())
             }),
+            mru_delay_samples: (cfg.mru_delay_s / sample_period_s).round() as usize,
+            mru_history: VecDeque::new(),
+            read_velocities: VecDeque::new(),
         }
     }
 
@@ -106,6 +115,11 @@ impl Sensors {
             self.history.pop_front();
         }
         let mut m = *self.history.front().expect("just pushed");
+        self.mru_history.push_back((m.heave, m.heave_velocity));
+        while self.mru_history.len() > self.mru_delay_samples + 1 {
+            self.mru_history.pop_front();
+        }
+        (m.heave, m.heave_velocity) = *self.mru_history.front().expect("just pushed");
         if let Some((z, v)) = self.highpass.as_mut() {
             m.heave = z.filter(m.heave);
             m.heave_velocity = v.filter(m.heave_velocity);
@@ -116,7 +130,30 @@ impl Sensors {
         m.motor_angle += c.encoder_noise_rad * self.gauss();
         m.pressure_a += c.pressure_noise_bar * 1e5 * self.gauss();
         m.pressure_b += c.pressure_noise_bar * 1e5 * self.gauss();
+        if c.mru_prediction && self.mru_delay_samples > 0 {
+            self.predict(&mut m);
+        }
         m
+    }
+
+    /// Extrapolate the heave over the MRU's known latency `τ` (docs/seas.md §6): the
+    /// acceleration from the velocity readings one latency apart (a difference over `τ`, not
+    /// over one sample, so noise is not amplified), then `z + τ v + τ² a/2` and `v + τ a`.
+    fn predict(&mut self, m: &mut Measurement) {
+        self.read_velocities.push_back(m.heave_velocity);
+        if self.read_velocities.len() > self.mru_delay_samples + 1 {
+            self.read_velocities.pop_front();
+        }
+        let tau = self.cfg.mru_delay_s;
+        let oldest = *self.read_velocities.front().expect("just pushed");
+        let span = (self.read_velocities.len() - 1) as f64 * tau / self.mru_delay_samples as f64;
+        let a = if span > 0.0 {
+            (m.heave_velocity - oldest) / span
+        } else {
+            0.0
+        };
+        m.heave += tau * m.heave_velocity + 0.5 * tau * tau * a;
+        m.heave_velocity += tau * a;
     }
 }
 

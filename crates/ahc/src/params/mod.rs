@@ -89,6 +89,10 @@ pub struct Sensors {
     pub seed: u64,
     /// Corner of the MRU's second-order high-pass heave filter [Hz]; 0 = off.
     pub mru_highpass_hz: f64,
+    /// The MRU's own latency on top of `delay_s` [s] (heave readings only).
+    pub mru_delay_s: f64,
+    /// Extrapolate the MRU heave over `mru_delay_s` (docs/seas.md §6).
+    pub mru_prediction: bool,
 }
 
 /// Load cases and their requirements (paper §2, §6.3; SPEC §6).
@@ -630,6 +634,8 @@ impl Default for Sensors {
             pressure_noise_bar: 0.0,
             seed: 1,
             mru_highpass_hz: 0.0,
+            mru_delay_s: 0.0,
+            mru_prediction: false,
         }
     }
 }

@@ -427,6 +427,8 @@ pub const SCHEMA: &[KeyDoc] = &[
     doc("sensors.pressure_noise_bar", "white noise on the chamber pressures [bar]", "off", closed(0.0, 100.0)),
     doc("sensors.seed", "seed of the noise generator (runs are reproducible)", "any", Rule::Int { min: 0, max: i64::MAX }),
     doc("sensors.mru_highpass_hz", "corner of the MRU's second-order high-pass heave filter (sampled controller) [Hz]; 0 = off", "docs/seas.md §6: real MRUs filter drift, typically 0.01–0.03 Hz", closed(0.0, 0.5)),
+    doc("sensors.mru_delay_s", "the MRU's own latency on the heave readings, on top of sensors.delay_s [s]", "docs/seas.md §6: off (MRUs quote 5–50 ms)", closed(0.0, 1.0)),
+    doc("sensors.mru_prediction", "extrapolate the MRU heave over sensors.mru_delay_s (position, velocity and the acceleration over the latency) to recover its loss", "docs/seas.md §6: off", Rule::Bool),
     doc("load_cases.heave_duration_s", "load case 1 length: ≥ 6 heave periods [s]", "docs/model.md §9", closed(1.0, 2e4)),
     doc("load_cases.landing_duration_s", "load case 2 length [s]", "assumed: lowering plus settling on the seabed", closed(1.0, 2e4)),
     doc("load_cases.min_compensation_efficiency", "LC1 requirement η ≥ [-]", "paper §2: 95 %", closed(0.0, 1.0)),
