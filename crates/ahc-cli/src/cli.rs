@@ -132,6 +132,18 @@ pub enum Command {
         #[arg(long, value_name = "DIR", default_value = "out/study")]
         out: PathBuf,
     },
+    /// Export the plant as an FMI 2.0 FMU (Model Exchange and Co-Simulation in one file) for
+    /// Simulink, OpenModelica, OSP, FMPy …; the drive is chosen as `simulate` chooses it
+    /// (docs/interfaces.md).
+    ExportFmu {
+        #[command(flatten)]
+        common: Common,
+        #[command(flatten)]
+        sheaves: OneSheave,
+        /// The FMU file to write (a path ending in `.fmu`; an existing `.fmu` is replaced).
+        #[arg(long, value_name = "FILE.fmu", default_value = "out/ahc.fmu")]
+        out: PathBuf,
+    },
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

@@ -223,9 +223,9 @@ fn simulate(
         .map_err(|e| py_err(py, e))?;
     let columns = ahc::scenario::timeseries::columns(&run.samples);
     let timeseries = PyDict::new(py);
-    for (name, f) in &columns {
-        let values: Vec<f64> = run.samples.iter().map(f).collect();
-        timeseries.set_item(name, PyArray1::from_vec(py, values))?;
+    for c in &columns {
+        let values: Vec<f64> = run.samples.iter().map(|s| c.of(s)).collect();
+        timeseries.set_item(&c.name, PyArray1::from_vec(py, values))?;
     }
     let manifest = ahc_cli::output::manifest::manifest(
         &format!("ahc.simulate(\"{}\", sheaves={n})", scenario.name()),
@@ -237,7 +237,7 @@ fn simulate(
         summary: json_to_py(py, &serde_json::to_value(&run.summary).map_err(json_err)?)?,
         timeseries: timeseries.into_any().unbind(),
         manifest: json_to_py(py, &manifest)?,
-        columns: columns.into_iter().map(|(name, _)| name).collect(),
+        columns: columns.into_iter().map(|c| c.name).collect(),
     })
 }
 

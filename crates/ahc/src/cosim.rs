@@ -7,7 +7,7 @@ use crate::control::sensors::Sensors;
 use crate::environment::MotionSample;
 use crate::params::Params;
 use crate::plant::{Plant, Sample};
-use crate::scenario::closed_loop::truth;
+use crate::scenario::closed_loop::{start_state, truth};
 use crate::sim::{self, OdeSystem, Stepper};
 use crate::{Error, Result};
 
@@ -54,6 +54,9 @@ impl Session {
         let cascade = Cascade::new(&plant, &p.controller)
             .ok_or_else(|| Error::invalid("drive", "not hydraulic", "the hydraulic drive"))?;
         let mut y0 = plant.steady_state(0.0);
+        if control == Control::Internal {
+            y0 = start_state(&plant, &cascade, (0.0, 0.0), &y0);
+        }
         let mut s = Session {
             plant,
             stepper: sim::stepper(&p.solver),
@@ -65,11 +68,9 @@ impl Session {
             payload_ref_m: 0.0,
             last: Output::default(),
         };
-        // As the offline run (closed_loop::run): the spool starts where the controller puts it,
-        // and the first sample is taken before the integrator starts.
-        if let (Some(c), Some(h)) = (&s.cascade, s.plant.hydraulic_index()) {
-            y0[h + 2] = c.law(0.0, 0.0, &truth(&s.plant, 0.0, &y0), 0.0).command;
-        }
+        // As the offline run (closed_loop::run): the spool starts where the controller puts it
+        // under the internal controller, and the first sample is taken before the integrator
+        // starts.
         s.control_at(0.0, &y0);
         s.stepper.init(&s.plant, 0.0, &y0);
         Ok(s)

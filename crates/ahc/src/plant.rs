@@ -109,6 +109,15 @@ struct DriveState {
     rates: [f64; 5],
 }
 
+/// One component of the state vector: its name, unit and meaning (the layout above).
+#[derive(Debug, Clone, PartialEq)]
+pub struct StateInfo {
+    pub name: String,
+    /// SI unit (`m`, `m/s`, `Pa`, `1/s`); empty for the spool stroke (dimensionless).
+    pub unit: &'static str,
+    pub description: String,
+}
+
 impl Plant {
     pub fn new(p: &Params, sheaves: u32, drive: DrumDrive) -> Result<Plant> {
         Ok(Plant {
@@ -142,6 +151,44 @@ impl Plant {
     /// Set the held rig motion of external motion; `false` (no effect) for any other source.
     pub fn set_motion(&self, sample: MotionSample) -> bool {
         self.motion.set(sample)
+    }
+
+    /// Every state component in order (docs/model.md §12): the one description of the layout
+    /// the FMU's state variables and anything else that names states are made from.
+    pub fn state_layout(&self) -> Vec<StateInfo> {
+        let n = self.rig.reeving.sheaves;
+        let info = |name: String, unit, description: String| StateInfo {
+            name,
+            unit,
+            description,
+        };
+        let coordinate = |j: usize| match j {
+            0 => "drum".to_string(),
+            j => format!("sheave {j}"),
+        };
+        let mut v: Vec<StateInfo> = (0..=n)
+            .map(|j| {
+                let what = format!("wire transport s_{j} over the {}", coordinate(j));
+                info(format!("s_{j}"), "m", what)
+            })
+            .collect();
+        v.push(info("x".into(), "m", "payload position x".into()));
+        for j in 0..=n {
+            let what = format!("wire speed ds_{j}/dt over the {}", coordinate(j));
+            v.push(info(format!("v_{j}"), "m/s", what));
+        }
+        v.push(info("xd".into(), "m/s", "payload velocity dx/dt".into()));
+        if self.hydraulic_index().is_some() {
+            v.extend([
+                info("p_a".into(), "Pa", "motor chamber pressure p_A".into()),
+                info("p_b".into(), "Pa", "motor chamber pressure p_B".into()),
+                info("y_v".into(), "", "valve spool stroke y_v".into()),
+                info("yd_v".into(), "1/s", "valve spool rate dy_v/dt".into()),
+                info("p_s".into(), "Pa", "supply line pressure p_s".into()),
+            ]);
+        }
+        debug_assert_eq!(v.len(), self.dim());
+        v
     }
 
     /// Number of position coordinates: drum, n sheaves, payload.

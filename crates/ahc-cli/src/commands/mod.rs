@@ -1,5 +1,6 @@
 //! One module per command; each turns parsed flags into library calls and output.
 
+mod export_fmu;
 mod init;
 mod optimize;
 pub mod simulate;
@@ -15,6 +16,11 @@ use anyhow::Result;
 pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Init { file, force } => init::run(file.as_deref(), force),
+        Command::ExportFmu {
+            common,
+            sheaves,
+            out,
+        } => export_fmu::run(&common, &sheaves, &out),
         Command::Static { common, sheaves } => statics::run(&common, &sheaves),
         Command::Size { common, sheaves } => size::run(&common, &sheaves),
         Command::Simulate {

@@ -3,6 +3,7 @@
 mod atomic;
 pub mod display;
 pub mod figures;
+pub mod fmu;
 pub mod manifest;
 pub mod plots;
 pub mod progress;

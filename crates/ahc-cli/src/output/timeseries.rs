@@ -15,13 +15,13 @@ fn float(v: f64) -> Option<String> {
 pub fn timeseries_csv(samples: &[Sample]) -> Result<Vec<u8>> {
     let columns = columns(samples);
     let mut w = csv::Writer::from_writer(Vec::new());
-    w.write_record(columns.iter().map(|(name, _)| name))?;
+    w.write_record(columns.iter().map(|c| &c.name))?;
     for s in samples {
         let mut row = Vec::with_capacity(columns.len());
-        for (name, f) in &columns {
-            row.push(float(f(s)).ok_or_else(|| ahc::Error::SolverFailed {
+        for c in &columns {
+            row.push(float(c.of(s)).ok_or_else(|| ahc::Error::SolverFailed {
                 t: s.t,
-                reason: format!("`{name}` is not a number ({})", f(s)),
+                reason: format!("`{}` is not a number ({})", c.name, c.of(s)),
             })?);
         }
         w.write_record(&row)?;

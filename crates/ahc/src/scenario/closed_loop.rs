@@ -81,10 +81,7 @@ struct Continuous<'a> {
 
 impl Continuous<'_> {
     fn output(&self, t: f64, y: &[f64]) -> Output {
-        let n = self.plant.dim();
-        let (x_ref, x_ref_rate) = self.reference.at(t);
-        self.cascade
-            .law(x_ref, x_ref_rate, &truth(self.plant, t, &y[..n]), y[n])
+        continuous_output(self.plant, &self.cascade, self.reference.at(t), t, y)
     }
 }
 
@@ -99,11 +96,58 @@ impl OdeSystem for Continuous<'_> {
         self.plant.second_order()
     }
     fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
-        let n = self.plant.dim();
-        let out = self.output(t, y);
-        self.plant.rhs_with(t, &y[..n], out.command, &mut dy[..n]);
-        dy[n] = out.integral_rate;
+        continuous_rhs(self.plant, &self.cascade, self.reference.at(t), t, y, dy);
     }
+}
+
+/// The continuous controller's law (docs/model.md §7, `controller.mode = "continuous"`) on the
+/// true readings of `y = [plant state, I]`, tracking the drum-side `reference = (x_ref, ẋ_ref)`.
+pub fn continuous_output(
+    plant: &Plant,
+    cascade: &Cascade,
+    reference: (f64, f64),
+    t: f64,
+    y: &[f64],
+) -> Output {
+    let n = plant.dim();
+    let (x_ref, x_ref_rate) = reference;
+    cascade.law(x_ref, x_ref_rate, &truth(plant, t, &y[..n]), y[n])
+}
+
+/// The equations of plant and continuous controller, `y = [plant state, I]` (dimension
+/// `plant.dim() + 1`): the plant driven by the law's command, then `İ`. Returns the law's output.
+pub fn continuous_rhs(
+    plant: &Plant,
+    cascade: &Cascade,
+    reference: (f64, f64),
+    t: f64,
+    y: &[f64],
+    dy: &mut [f64],
+) -> Output {
+    let n = plant.dim();
+    let out = continuous_output(plant, cascade, reference, t, y);
+    plant.rhs_with(t, &y[..n], out.command, &mut dy[..n]);
+    dy[n] = out.integral_rate;
+    out
+}
+
+/// Where a closed-loop run starts: `y0` with the spool where the controller puts it for the
+/// reference `(x_ref, ẋ_ref)` at `t = 0`, so the valve already passes the flow of the initial
+/// drum speed (no start-up pressure spike).
+pub fn start_state(
+    plant: &Plant,
+    cascade: &Cascade,
+    reference: (f64, f64),
+    y0: &[f64],
+) -> Vec<f64> {
+    let mut y0 = y0.to_vec();
+    if let Some(h) = plant.hydraulic_index() {
+        let (x_ref, x_ref_rate) = reference;
+        y0[h + 2] = cascade
+            .law(x_ref, x_ref_rate, &truth(plant, 0.0, &y0), 0.0)
+            .command;
+    }
+    y0
 }
 
 /// Run `plant` under the cascade from `y0` for `duration_s`, recording every output sample
@@ -118,15 +162,7 @@ pub fn run(
     let cascade = Cascade::new(plant, &p.controller)
         .ok_or_else(|| Error::invalid("drive", "not hydraulic", "the hydraulic drive"))?;
     let drum_side = DrumSide::new(plant, reference);
-    // Start with the spool where the controller puts it, so the valve already passes the flow
-    // of the initial drum speed (no start-up pressure spike).
-    let mut y0 = y0.to_vec();
-    if let Some(h) = plant.hydraulic_index() {
-        let (x_ref, x_ref_rate) = drum_side.at(0.0);
-        y0[h + 2] = cascade
-            .law(x_ref, x_ref_rate, &truth(plant, 0.0, &y0), 0.0)
-            .command;
-    }
+    let y0 = start_state(plant, &cascade, drum_side.at(0.0), y0);
     let y0 = y0.as_slice();
     let mut stepper = sim::stepper(&p.solver);
     let output = p.solver.output(duration_s);

@@ -1,0 +1,102 @@
+//! The `.fmu` archive: where the FMU's shared library is found, and the zip written whole
+//! (a temporary file renamed into place, so a failed export leaves an earlier FMU as it was).
+
+use crate::BadInput;
+use ahc_fmu::package::{Contents, binary_path};
+use anyhow::{Context, Result};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// Environment variable naming the FMU's shared library (overrides the search).
+pub const LIBRARY_ENV: &str = "AHC_FMU_LIBRARY";
+
+/// File name cargo gives the `ahc-fmu` cdylib.
+const LIBRARY: &str = "libahc_fmu.so";
+
+/// `--out` must end in `.fmu` and must not be a directory.
+pub fn check_out(out: &Path) -> Result<()> {
+    let allowed = "a file path ending in .fmu (an existing .fmu is replaced)";
+    if out.extension().is_none_or(|e| e != "fmu") || out.is_dir() {
+        return Err(BadInput::value("--out", out.display(), allowed).into());
+    }
+    Ok(())
+}
+
+/// The shared library of the FMU: `$AHC_FMU_LIBRARY`, or `libahc_fmu.so` next to the `ahc`
+/// executable or in its `deps/` directory (where `cargo build -p ahc-cli` puts it: the CLI
+/// depends on `ahc-fmu`, whose cdylib cargo builds with it).
+pub fn locate_binary() -> Result<PathBuf> {
+    if let Some(p) = std::env::var_os(LIBRARY_ENV) {
+        let p = PathBuf::from(p);
+        return if p.is_file() {
+            Ok(p)
+        } else {
+            Err(BadInput::value(LIBRARY_ENV, p.display(), "the path of libahc_fmu.so").into())
+        };
+    }
+    let exe = std::env::current_exe().context("cannot locate the ahc executable")?;
+    let dir = exe.parent().map(Path::to_path_buf).unwrap_or_default();
+    let candidates = [dir.join(LIBRARY), dir.join("deps").join(LIBRARY)];
+    candidates
+        .iter()
+        .find(|p| p.is_file())
+        .cloned()
+        .ok_or_else(|| {
+            BadInput::message(format!(
+                "the FMU binary {LIBRARY} is not next to {} (looked in {} and {}): build it with \
+             `cargo build --release -p ahc-cli` (or `-p ahc-fmu`), or set {LIBRARY_ENV}",
+                exe.display(),
+                candidates[0].display(),
+                candidates[1].display()
+            ))
+            .into()
+        })
+}
+
+/// Write the FMU to `out`; returns its size in bytes.
+pub fn write(out: &Path, contents: &Contents, binary: &Path) -> Result<u64> {
+    let library = std::fs::read(binary)
+        .map_err(|e| BadInput::message(format!("cannot read {}: {e}", binary.display())))?;
+    let dir = out
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    std::fs::create_dir_all(dir)
+        .map_err(|e| BadInput::message(format!("cannot create {}: {e}", dir.display())))?;
+    let tmp = dir.join(format!(
+        ".{}.{}.tmp",
+        out.file_name().unwrap_or_default().to_string_lossy(),
+        std::process::id()
+    ));
+    let result = (|| -> Result<()> {
+        let file = std::fs::File::create(&tmp)
+            .map_err(|e| BadInput::message(format!("cannot write {}: {e}", tmp.display())))?;
+        let mut zip = zip::ZipWriter::new(file);
+        let deflated = zip::write::SimpleFileOptions::default()
+            .compression_method(zip::CompressionMethod::Deflated);
+        let mut entries: Vec<(String, &[u8])> = contents
+            .files
+            .iter()
+            .map(|(name, bytes)| (name.clone(), bytes.as_slice()))
+            .collect();
+        entries.push((binary_path(), &library));
+        for (name, bytes) in entries {
+            let options = if name == binary_path() {
+                deflated.unix_permissions(0o755)
+            } else {
+                deflated
+            };
+            zip.start_file(name, options)?;
+            zip.write_all(bytes)?;
+        }
+        zip.finish()?.sync_all()?;
+        std::fs::rename(&tmp, out)
+            .map_err(|e| BadInput::message(format!("cannot write {}: {e}", out.display())))?;
+        Ok(())
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result?;
+    Ok(std::fs::metadata(out)?.len())
+}

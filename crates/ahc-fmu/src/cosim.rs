@@ -1,0 +1,82 @@
+//! Co-Simulation: [`ahc::cosim::Session`] advanced from one communication point to the next,
+//! with the inputs applied at each (a warm restart of ahc's integrator).
+
+use crate::inputs::{Inputs, report};
+use ahc::Result;
+use ahc::cosim::{Control, Session};
+use ahc::params::Params;
+use ahc::plant::Sample;
+
+pub struct CoSim {
+    session: Session,
+    internal: bool,
+    external_heave: bool,
+    /// The inputs the session has (a warm restart only when they change).
+    applied: Option<Inputs>,
+}
+
+impl CoSim {
+    pub fn new(
+        p: &Params,
+        sheaves: u32,
+        internal: bool,
+        inputs: &Inputs,
+        external_heave: bool,
+    ) -> Result<Self> {
+        let control = if internal {
+            Control::Internal
+        } else {
+            Control::External
+        };
+        let motion = external_heave.then_some(inputs.heave);
+        let mut s = CoSim {
+            session: Session::new(p, sheaves, control, motion)?,
+            internal,
+            external_heave,
+            applied: None,
+        };
+        s.apply(inputs);
+        Ok(s)
+    }
+
+    /// Model time reached [s] (0 at the start).
+    pub fn time(&self) -> f64 {
+        self.session.time()
+    }
+
+    fn apply(&mut self, inputs: &Inputs) {
+        let last = self.applied;
+        let changed = |f: fn(&Inputs) -> f64| last.is_none_or(|l| f(&l) != f(inputs));
+        if self.internal {
+            self.session
+                .set_payload_reference(inputs.payload_reference_m);
+        } else if changed(|i| i.valve_command) {
+            self.session.set_valve_command(inputs.valve_command);
+        }
+        if self.external_heave && last.is_none_or(|l| l.heave != inputs.heave) {
+            self.session.set_motion(inputs.heave);
+        }
+        self.applied = Some(*inputs);
+    }
+
+    /// Advance to model time `t_end` with `inputs` held.
+    pub fn step(&mut self, inputs: &Inputs, t_end: f64) -> Result<()> {
+        self.apply(inputs);
+        self.session.advance(t_end)
+    }
+
+    /// Everything the outputs report now.
+    pub fn sample(&self, inputs: &Inputs) -> Sample {
+        let s = self.session.sample();
+        let command = s.hydraulic.as_ref().map_or(0.0, |h| h.valve_command);
+        let out = self.internal.then(|| self.session.controller_output());
+        report(
+            s,
+            self.session.plant(),
+            self.session.state(),
+            command,
+            inputs.payload_reference_m,
+            out,
+        )
+    }
+}

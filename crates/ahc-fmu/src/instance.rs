@@ -1,0 +1,470 @@
+//! One FMU instance without the C types: its phase (FMI 2.0 §4.2.4, §3.2.3), parameter values,
+//! inputs and model. The C API (`ffi.rs`) only converts arguments and reports [`Fail`]s.
+
+use crate::cosim::CoSim;
+use crate::exchange::Exchange;
+use crate::inputs::Inputs;
+use crate::resources::{self, CONFIG_FILE};
+use crate::variables::{Causality, Role, Switch, Table, Type};
+use ahc::params::{self, Params};
+use ahc::plant::Sample;
+use std::path::Path;
+use toml::Value;
+
+/// FMI 2.0 status codes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[repr(i32)]
+pub enum Status {
+    Ok = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+}
+
+/// A refused call: its status and the message for the logger.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fail {
+    pub status: Status,
+    pub message: String,
+}
+
+impl Fail {
+    pub fn error(message: impl Into<String>) -> Fail {
+        Fail {
+            status: Status::Error,
+            message: message.into(),
+        }
+    }
+}
+
+type Outcome<T = ()> = Result<T, Fail>;
+
+/// Model Exchange or Co-Simulation (`fmi2Type`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    ModelExchange,
+    CoSimulation,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Phase {
+    Instantiated,
+    Initialization,
+    Running,
+    Terminated,
+    Failed,
+}
+
+enum Model {
+    Exchange(Exchange),
+    CoSim(CoSim),
+}
+
+pub struct Instance {
+    pub kind: Kind,
+    pub table: Table,
+    config_text: String,
+    /// Current values of the parameters (`Role::Key`, `Role::Switch`, `Role::Sheaves`), by vr.
+    values: Vec<Option<Value>>,
+    inputs: Inputs,
+    start_time: f64,
+    phase: Phase,
+    model: Option<Model>,
+}
+
+fn real_of(v: &Value) -> f64 {
+    match v {
+        Value::Float(f) => *f,
+        Value::Integer(i) => *i as f64,
+        Value::Boolean(b) => f64::from(u8::from(*b)),
+        _ => f64::NAN,
+    }
+}
+
+impl Instance {
+    /// The instance of the FMU whose resources are in `resources`; `guid` must be its own.
+    pub fn new(kind: Kind, guid: &str, resources: &Path) -> Outcome<Instance> {
+        let file = resources.join(CONFIG_FILE);
+        let config_text = std::fs::read_to_string(&file)
+            .map_err(|e| Fail::error(format!("cannot read {}: {e}", file.display())))?;
+        Instance::from_config(kind, guid, config_text)
+    }
+
+    /// The instance of an FMU exported with `config_text` (its `resources/config.toml`).
+    pub fn from_config(kind: Kind, guid: &str, config_text: String) -> Outcome<Instance> {
+        let own = resources::guid(&config_text);
+        if guid != own {
+            return Err(Fail::error(format!(
+                "GUID {guid} is not this FMU's ({own}): the binary and modelDescription.xml come from different exports"
+            )));
+        }
+        let params = params::from_toml_str(&config_text)
+            .map_err(|e| Fail::error(format!("resources/{CONFIG_FILE}: {e}")))?;
+        let table = Table::new(&params).map_err(|e| Fail::error(e.to_string()))?;
+        let values = table.variables.iter().map(|v| v.start.clone()).collect();
+        Ok(Instance {
+            kind,
+            table,
+            config_text,
+            values,
+            inputs: Inputs::default(),
+            start_time: 0.0,
+            phase: Phase::Instantiated,
+            model: None,
+        })
+    }
+
+    /// Back to the state after instantiation (`fmi2Reset`).
+    pub fn reset(&mut self) {
+        self.values = self
+            .table
+            .variables
+            .iter()
+            .map(|v| v.start.clone())
+            .collect();
+        self.inputs = Inputs::default();
+        self.start_time = 0.0;
+        self.phase = Phase::Instantiated;
+        self.model = None;
+    }
+
+    pub fn setup_experiment(&mut self, start_time: f64) -> Outcome {
+        self.expect(&[Phase::Instantiated], "fmi2SetupExperiment")?;
+        if !start_time.is_finite() {
+            return Err(Fail::error(format!(
+                "start time {start_time} is not finite"
+            )));
+        }
+        self.start_time = start_time;
+        Ok(())
+    }
+
+    pub fn enter_initialization(&mut self) -> Outcome {
+        self.expect(&[Phase::Instantiated], "fmi2EnterInitializationMode")?;
+        self.phase = Phase::Initialization;
+        Ok(())
+    }
+
+    pub fn exit_initialization(&mut self) -> Outcome {
+        self.expect(&[Phase::Initialization], "fmi2ExitInitializationMode")?;
+        self.build()?;
+        self.phase = Phase::Running;
+        Ok(())
+    }
+
+    pub fn terminate(&mut self) -> Outcome {
+        self.expect(&[Phase::Running, Phase::Initialization], "fmi2Terminate")?;
+        self.phase = Phase::Terminated;
+        Ok(())
+    }
+
+    fn expect(&self, phases: &[Phase], call: &str) -> Outcome {
+        if phases.contains(&self.phase) {
+            Ok(())
+        } else {
+            Err(Fail::error(format!(
+                "{call} is not allowed now (state: {:?})",
+                self.phase
+            )))
+        }
+    }
+
+    fn switch(&self, s: Switch) -> bool {
+        self.table
+            .index(Role::Switch(s))
+            .and_then(|i| self.values[i - 1].as_ref())
+            .is_some_and(|v| matches!(v, Value::Boolean(true)))
+    }
+
+    /// The parameters with every value set through the API laid over the exported config.
+    pub fn params(&self) -> Outcome<Params> {
+        let sets: Vec<(String, String)> = self
+            .table
+            .variables
+            .iter()
+            .zip(&self.values)
+            .filter_map(|(var, val)| match (var.role, val) {
+                (Role::Key(doc), Some(v)) if var.start.as_ref() != Some(v) => {
+                    Some((doc.key.to_string(), v.to_string()))
+                }
+                _ => None,
+            })
+            .collect();
+        params::from_sources(Some(&self.config_text), &sets).map_err(|e| Fail::error(e.to_string()))
+    }
+
+    /// Build the model from the parameters (at the end of initialization, or earlier when an
+    /// output is read in initialization mode).
+    fn build(&mut self) -> Outcome {
+        if self.model.is_some() {
+            return Ok(());
+        }
+        let p = self.params()?;
+        let internal = self.switch(Switch::InternalController);
+        let heave = self.switch(Switch::ExternalHeave);
+        let n = self.table.sheaves;
+        let model = match self.kind {
+            Kind::ModelExchange => {
+                Exchange::new(&p, n, internal, &self.inputs, heave).map(Model::Exchange)
+            }
+            Kind::CoSimulation => {
+                CoSim::new(&p, n, internal, &self.inputs, heave).map(Model::CoSim)
+            }
+        };
+        self.model = Some(model.map_err(|e| Fail::error(e.to_string()))?);
+        Ok(())
+    }
+
+    fn model(&mut self) -> Outcome<&mut Model> {
+        if self.phase == Phase::Initialization {
+            self.build()?;
+        }
+        match (self.phase, self.model.as_mut()) {
+            (Phase::Initialization | Phase::Running | Phase::Terminated, Some(m)) => Ok(m),
+            _ => Err(Fail::error(format!(
+                "the model is not available (state: {:?}); it is built by fmi2ExitInitializationMode",
+                self.phase
+            ))),
+        }
+    }
+
+    fn exchange(&mut self) -> Outcome<&mut Exchange> {
+        match self.model()? {
+            Model::Exchange(e) => Ok(e),
+            Model::CoSim(_) => Err(Fail::error(
+                "a Model Exchange call on a Co-Simulation instance",
+            )),
+        }
+    }
+
+    fn sample(&mut self) -> Outcome<Sample> {
+        let inputs = self.inputs;
+        Ok(match self.model()? {
+            Model::Exchange(e) => e.sample(&inputs),
+            Model::CoSim(c) => c.sample(&inputs),
+        })
+    }
+
+    fn variable(&self, vr: u32, ty: Type) -> Outcome<&crate::variables::Variable> {
+        match self.table.get(vr) {
+            Some(v) if v.ty == ty => Ok(v),
+            Some(v) => Err(Fail::error(format!(
+                "variable `{}` (vr {vr}) is not of type {ty:?}",
+                v.name
+            ))),
+            None => Err(Fail::error(format!(
+                "no variable has value reference {vr} ({ty:?})"
+            ))),
+        }
+    }
+
+    /// `fmi2GetReal` of several variables (one sample for all the outputs).
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Outcome {
+        let mut sample: Option<Sample> = None;
+        let mut dy: Option<Vec<f64>> = None;
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            let role = self.variable(*vr, Type::Real)?.role;
+            *o = match role {
+                Role::Key(_) => self.values[*vr as usize].as_ref().map_or(f64::NAN, real_of),
+                Role::Input(i) => self.inputs.get(i),
+                Role::Output(c) => {
+                    if sample.is_none() {
+                        sample = Some(self.sample()?);
+                    }
+                    let s = sample.as_ref().expect("just set");
+                    self.table.columns[c].of(s)
+                }
+                Role::State(i) => self.exchange()?.y[i],
+                Role::Derivative(i) => {
+                    if dy.is_none() {
+                        let inputs = self.inputs;
+                        let e = self.exchange()?;
+                        let mut d = vec![0.0; e.dim()];
+                        e.derivatives(&inputs, &mut d);
+                        dy = Some(d);
+                    }
+                    dy.as_ref().expect("just set")[i]
+                }
+                Role::Switch(_) | Role::Sheaves => f64::NAN,
+            };
+        }
+        Ok(())
+    }
+
+    /// Store `value` for parameter `vr` after checking its range.
+    fn set_parameter(&mut self, vr: u32, value: Value) -> Outcome {
+        let v = &self.table.variables[vr as usize];
+        if !matches!(self.phase, Phase::Instantiated | Phase::Initialization) {
+            return Err(Fail::error(format!(
+                "parameter `{}` is fixed: it can be set only before fmi2ExitInitializationMode",
+                v.name
+            )));
+        }
+        if let Role::Key(doc) = v.role {
+            doc.rule
+                .check(doc.key, &value)
+                .map_err(|e| Fail::error(e.to_string()))?;
+        }
+        self.model = None;
+        self.values[vr as usize] = Some(value);
+        Ok(())
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Outcome {
+        for (vr, x) in vrs.iter().zip(values) {
+            let v = self.variable(*vr, Type::Real)?;
+            match v.role {
+                Role::Key(_) => self.set_parameter(*vr, Value::Float(*x))?,
+                Role::Input(i) => {
+                    if !x.is_finite() {
+                        return Err(Fail::error(format!(
+                            "input `{}` = {x} is not finite",
+                            v.name
+                        )));
+                    }
+                    self.expect(
+                        &[Phase::Instantiated, Phase::Initialization, Phase::Running],
+                        "setting an input",
+                    )?;
+                    self.inputs.set(i, *x);
+                    if let Some(Model::Exchange(e)) = &self.model {
+                        e.apply(&self.inputs);
+                    }
+                }
+                _ => {
+                    return Err(Fail::error(format!(
+                        "variable `{}` is {}: it cannot be set",
+                        v.name,
+                        if v.causality == Causality::Output {
+                            "an output"
+                        } else {
+                            "computed"
+                        }
+                    )));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// `fmi2GetInteger`, `fmi2GetBoolean`, `fmi2GetString`: parameters and the constant.
+    pub fn get_value(&self, vr: u32, ty: Type) -> Outcome<Value> {
+        let v = self.variable(vr, ty)?;
+        self.values[vr as usize]
+            .clone()
+            .ok_or_else(|| Fail::error(format!("variable `{}` has no value", v.name)))
+    }
+
+    /// `fmi2SetInteger`, `fmi2SetBoolean`, `fmi2SetString`: parameters only.
+    pub fn set_value(&mut self, vr: u32, ty: Type, value: Value) -> Outcome {
+        let v = self.variable(vr, ty)?;
+        match v.role {
+            Role::Key(_) | Role::Switch(_) => self.set_parameter(vr, value),
+            _ => Err(Fail::error(format!("variable `{}` cannot be set", v.name))),
+        }
+    }
+
+    // Model Exchange.
+
+    pub fn set_time(&mut self, t: f64) -> Outcome {
+        let t = t - self.start_time;
+        self.exchange()?.t = t;
+        Ok(())
+    }
+
+    pub fn set_states(&mut self, x: &[f64]) -> Outcome {
+        let e = self.exchange()?;
+        if x.len() != e.dim() {
+            return Err(Fail::error(format!(
+                "{} states given, the model has {}",
+                x.len(),
+                e.dim()
+            )));
+        }
+        e.y.copy_from_slice(x);
+        Ok(())
+    }
+
+    pub fn states(&mut self, x: &mut [f64]) -> Outcome {
+        let e = self.exchange()?;
+        let n = x.len().min(e.dim());
+        x[..n].copy_from_slice(&e.y[..n]);
+        Ok(())
+    }
+
+    pub fn derivatives(&mut self, dx: &mut [f64]) -> Outcome {
+        let inputs = self.inputs;
+        let e = self.exchange()?;
+        if dx.len() != e.dim() {
+            return Err(Fail::error(format!(
+                "{} derivatives asked for, the model has {}",
+                dx.len(),
+                e.dim()
+            )));
+        }
+        e.derivatives(&inputs, dx);
+        if let Some(i) = dx.iter().position(|d| !d.is_finite()) {
+            return Err(Fail::error(format!(
+                "derivative {i} is {} at t = {}",
+                dx[i], e.t
+            )));
+        }
+        Ok(())
+    }
+
+    pub fn event_indicators(&mut self, z: &mut [f64]) -> Outcome {
+        let values = self.exchange()?.event_indicators();
+        let n = z.len().min(values.len());
+        z[..n].copy_from_slice(&values[..n]);
+        Ok(())
+    }
+
+    pub fn nominals(&mut self, x: &mut [f64]) -> Outcome {
+        let values = match &self.model {
+            Some(Model::Exchange(e)) => e.nominals(),
+            _ => vec![1.0; self.table.states],
+        };
+        let n = x.len().min(values.len());
+        x[..n].copy_from_slice(&values[..n]);
+        Ok(())
+    }
+
+    // Co-Simulation.
+
+    /// `fmi2DoStep` from communication point `t` over `h`.
+    pub fn do_step(&mut self, t: f64, h: f64) -> Outcome {
+        self.expect(&[Phase::Running], "fmi2DoStep")?;
+        if !(h.is_finite() && h >= 0.0) {
+            return Err(Fail::error(format!(
+                "communication step size {h} is not a finite h >= 0"
+            )));
+        }
+        let inputs = self.inputs;
+        let start = self.start_time;
+        let Some(Model::CoSim(c)) = self.model.as_mut() else {
+            return Err(Fail::error("fmi2DoStep on a Model Exchange instance"));
+        };
+        let (at, reached) = (t - start, c.time());
+        if (at - reached).abs() > 1e-9 * at.abs().max(1.0) {
+            return Err(Fail::error(format!(
+                "fmi2DoStep from t = {t} but the FMU is at t = {} (it cannot go back)",
+                reached + start
+            )));
+        }
+        if let Err(e) = c.step(&inputs, at + h) {
+            self.phase = Phase::Failed;
+            return Err(Fail::error(e.to_string()));
+        }
+        Ok(())
+    }
+
+    /// Model time reached [s] of Co-Simulation, in the experiment's time.
+    pub fn time(&self) -> Option<f64> {
+        match &self.model {
+            Some(Model::CoSim(c)) => Some(c.time() + self.start_time),
+            Some(Model::Exchange(e)) => Some(e.t + self.start_time),
+            None => None,
+        }
+    }
+}
