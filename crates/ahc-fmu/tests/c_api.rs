@@ -1,0 +1,222 @@
+//! The FMI 2.0 C API called as an importer calls it (docs/interfaces.md §2): instantiation
+//! against the exported resources, parameters with their ranges, several instances, Model
+//! Exchange derivatives, and refusals that come back as fmi2Error with a logged message.
+
+use ahc::design::catalog::Catalog;
+use ahc::params::Params;
+use ahc_fmu::ffi::*;
+use ahc_fmu::package::contents;
+use std::ffi::{CStr, CString, c_char, c_int, c_void};
+use std::sync::Mutex;
+
+const SHEAVES: u32 = 7;
+const OK: c_int = 0;
+const ERROR: c_int = 3;
+
+/// Every message the logger received.
+static LOG: Mutex<Vec<String>> = Mutex::new(Vec::new());
+
+/// The logger as the FMU calls it, `logger(env, name, status, category, "%s", message)`. Stable
+/// Rust cannot define a C-variadic function; on the x86-64 and AArch64 Linux ABIs the one
+/// variadic pointer argument arrives where a sixth fixed argument would.
+unsafe extern "C" fn record(
+    _env: *mut c_void,
+    _name: *const c_char,
+    status: c_int,
+    _category: *const c_char,
+    _format: *const c_char,
+    message: *const c_char,
+) {
+    let text = unsafe { CStr::from_ptr(message) }.to_string_lossy().into_owned();
+    LOG.lock().unwrap().push(format!("[{status}] {text}"));
+}
+
+fn callbacks() -> CallbackFunctions {
+    CallbackFunctions {
+        // SAFETY: see `record`.
+        logger: Some(unsafe { std::mem::transmute::<*const (), Logger>(record as *const ()) }),
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: std::ptr::null_mut(),
+    }
+}
+
+/// The exported FMU's resources in a temporary directory, its GUID and variable table.
+struct Exported {
+    dir: std::path::PathBuf,
+    guid: CString,
+    table: ahc_fmu::Table,
+}
+
+fn exported(name: &str) -> Exported {
+    let drive = ahc::pipeline::drive(&Params::default(), &Catalog::embedded(), SHEAVES)
+        .unwrap()
+        .0;
+    let c = contents(&drive, SHEAVES).unwrap();
+    let dir = std::env::temp_dir().join(format!("ahc-fmu-test-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("resources")).unwrap();
+    for (path, bytes) in &c.files {
+        if let Some(file) = path.strip_prefix("resources/") {
+            std::fs::write(dir.join("resources").join(file), bytes).unwrap();
+        }
+    }
+    let config = std::fs::read_to_string(dir.join("resources/config.toml")).unwrap();
+    let table = ahc_fmu::Table::new(&ahc::params::from_toml_str(&config).unwrap()).unwrap();
+    Exported {
+        dir,
+        guid: CString::new(c.guid).unwrap(),
+        table,
+    }
+}
+
+fn instantiate(e: &Exported, kind: c_int, guid: &CStr) -> Fmi2Component {
+    let uri = CString::new(format!("file://{}/resources", e.dir.display())).unwrap();
+    let cb = callbacks();
+    unsafe {
+        fmi2Instantiate(c"test".as_ptr(), kind, guid.as_ptr(), uri.as_ptr(), &cb, 0, 0)
+    }
+}
+
+fn vr(e: &Exported, name: &str) -> u32 {
+    e.table.vr(name).unwrap_or_else(|| panic!("no variable {name}"))
+}
+
+fn get(c: Fmi2Component, vr: u32) -> f64 {
+    let mut v = f64::NAN;
+    assert_eq!(unsafe { fmi2GetReal(c, &vr, 1, &mut v) }, OK);
+    v
+}
+
+fn initialize(c: Fmi2Component) {
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
+        assert_eq!(fmi2EnterInitializationMode(c), OK);
+        assert_eq!(fmi2ExitInitializationMode(c), OK);
+    }
+}
+
+fn logged(part: &str) -> bool {
+    LOG.lock().unwrap().iter().any(|m| m.contains(part))
+}
+
+#[test]
+fn parameters_are_checked_against_their_range() {
+    let e = exported("range");
+    let c = instantiate(&e, 1, &e.guid);
+    assert!(!c.is_null());
+    let mass = vr(&e, "payload.mass_kg");
+    assert_eq!(get(c, mass), Params::default().payload.mass_kg);
+    let bad = 1e9;
+    assert_eq!(unsafe { fmi2SetReal(c, &mass, 1, &bad) }, ERROR);
+    assert!(logged("`payload.mass_kg`") && logged("allowed: 1 <= value <= 1000000"));
+    assert_eq!(get(c, mass), Params::default().payload.mass_kg, "refused value not kept");
+    let good = 9000.0;
+    assert_eq!(unsafe { fmi2SetReal(c, &mass, 1, &good) }, OK);
+    assert_eq!(get(c, mass), good);
+    // A string parameter outside its choices, an output that cannot be set.
+    let method = vr(&e, "solver.method");
+    let rk = c"rk4".as_ptr();
+    assert_eq!(unsafe { fmi2SetString(c, &method, 1, &rk) }, ERROR);
+    assert!(logged("`solver.method`"));
+    let out = vr(&e, "payload_m");
+    assert_eq!(unsafe { fmi2SetReal(c, &out, 1, &0.0) }, ERROR);
+    // A value reference nobody has, null arrays: refused, no crash.
+    assert_eq!(unsafe { fmi2GetReal(c, &99_999, 1, &mut 0.0) }, ERROR);
+    assert_eq!(unsafe { fmi2GetReal(c, std::ptr::null(), 0, std::ptr::null_mut()) }, OK);
+    assert_eq!(unsafe { fmi2DoStep(c, 0.0, 0.01, 1) }, ERROR, "DoStep before initialization");
+    unsafe { fmi2FreeInstance(c) };
+}
+
+#[test]
+fn a_foreign_guid_or_a_missing_resource_is_refused() {
+    let e = exported("guid");
+    assert!(instantiate(&e, 1, c"{not-this-fmu}").is_null());
+    assert!(logged("is not this FMU's"));
+    let cb = callbacks();
+    let c = unsafe {
+        fmi2Instantiate(c"x".as_ptr(), 1, e.guid.as_ptr(), c"file:///nonexistent".as_ptr(), &cb, 0, 0)
+    };
+    assert!(c.is_null());
+    assert!(logged("cannot read /nonexistent/config.toml"));
+}
+
+#[test]
+fn several_instances_run_side_by_side() {
+    let e = exported("many");
+    let (a, b) = (instantiate(&e, 1, &e.guid), instantiate(&e, 1, &e.guid));
+    let (internal, command) = (vr(&e, "internal_controller"), vr(&e, "valve_command"));
+    unsafe { assert_eq!(fmi2SetBoolean(b, &internal, 1, &0), OK) };
+    initialize(a);
+    initialize(b);
+    let payload = vr(&e, "payload_m");
+    for k in 0..500 {
+        let t = k as f64 * 0.01;
+        unsafe {
+            assert_eq!(fmi2SetReal(b, &command, 1, &0.0), OK);
+            assert_eq!(fmi2DoStep(a, t, 0.01, 1), OK);
+            assert_eq!(fmi2DoStep(b, t, 0.01, 1), OK);
+        }
+    }
+    // The compensated one holds the payload within millimetres, the held valve lets it heave.
+    let (xa, xb) = (get(a, payload), get(b, payload));
+    assert!(xa.abs() < 5e-3, "compensated payload {xa}");
+    assert!(xb.abs() > 0.1, "uncompensated payload {xb}");
+    // A fresh instance after others reproduces the first exactly.
+    let c = instantiate(&e, 1, &e.guid);
+    initialize(c);
+    for k in 0..500 {
+        unsafe { assert_eq!(fmi2DoStep(c, k as f64 * 0.01, 0.01, 1), OK) };
+    }
+    assert_eq!(get(c, payload), xa);
+    assert_eq!(unsafe { fmi2DoStep(c, 1.0, 0.01, 1) }, ERROR, "going back in time");
+    assert!(logged("it cannot go back"));
+    for x in [a, b, c] {
+        unsafe {
+            assert_eq!(fmi2Terminate(x), OK);
+            fmi2FreeInstance(x);
+        }
+    }
+}
+
+#[test]
+fn model_exchange_gives_states_derivatives_and_the_seabed_gap() {
+    let e = exported("me");
+    let c = instantiate(&e, 0, &e.guid);
+    initialize(c);
+    let n = e.table.states;
+    let (mut x, mut dx, mut nominal, mut z) = (vec![0.0; n], vec![0.0; n], vec![0.0; n], [0.0]);
+    unsafe {
+        assert_eq!(fmi2SetTime(c, 0.0), OK);
+        assert_eq!(fmi2GetContinuousStates(c, x.as_mut_ptr(), n), OK);
+        assert_eq!(fmi2GetDerivatives(c, dx.as_mut_ptr(), n), OK);
+        assert_eq!(fmi2GetNominalsOfContinuousStates(c, nominal.as_mut_ptr(), n), OK);
+        assert_eq!(fmi2GetEventIndicators(c, z.as_mut_ptr(), 1), OK);
+        assert_eq!(fmi2GetDerivatives(c, dx.as_mut_ptr(), n - 1), ERROR);
+    }
+    assert!(dx.iter().all(|d| d.is_finite()));
+    assert!(nominal.iter().all(|v| *v >= 1.0));
+    // Payload at 0, seabed 5 m below (docs/model.md §3).
+    assert_eq!(z[0], -Params::default().seabed.position_m);
+    // The starting steady state: the payload at rest, the drum paying out at the heave speed.
+    assert_eq!(x[SHEAVES as usize + 1], 0.0);
+    unsafe { fmi2FreeInstance(c) };
+}
+
+#[test]
+fn a_cross_field_conflict_fails_initialization_with_its_message() {
+    let e = exported("validate");
+    let c = instantiate(&e, 1, &e.guid);
+    // Bore larger than the sheave: each value in range, together invalid.
+    let bore = vr(&e, "sheave.bore_diameter_m");
+    let outer = vr(&e, "sheave.outer_diameter_m");
+    unsafe {
+        assert_eq!(fmi2SetReal(c, &outer, 1, &0.2), OK);
+        assert_eq!(fmi2SetReal(c, &bore, 1, &0.3), OK);
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
+        assert_eq!(fmi2EnterInitializationMode(c), OK);
+        assert_eq!(fmi2ExitInitializationMode(c), ERROR);
+        fmi2FreeInstance(c);
+    }
+    assert!(logged("sheave."));
+}
