@@ -27,7 +27,9 @@ unsafe extern "C" fn record(
     _format: *const c_char,
     message: *const c_char,
 ) {
-    let text = unsafe { CStr::from_ptr(message) }.to_string_lossy().into_owned();
+    let text = unsafe { CStr::from_ptr(message) }
+        .to_string_lossy()
+        .into_owned();
     LOG.lock().unwrap().push(format!("[{status}] {text}"));
 }
 
@@ -74,12 +76,22 @@ fn instantiate(e: &Exported, kind: c_int, guid: &CStr) -> Fmi2Component {
     let uri = CString::new(format!("file://{}/resources", e.dir.display())).unwrap();
     let cb = callbacks();
     unsafe {
-        fmi2Instantiate(c"test".as_ptr(), kind, guid.as_ptr(), uri.as_ptr(), &cb, 0, 0)
+        fmi2Instantiate(
+            c"test".as_ptr(),
+            kind,
+            guid.as_ptr(),
+            uri.as_ptr(),
+            &cb,
+            0,
+            0,
+        )
     }
 }
 
 fn vr(e: &Exported, name: &str) -> u32 {
-    e.table.vr(name).unwrap_or_else(|| panic!("no variable {name}"))
+    e.table
+        .vr(name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
 }
 
 fn get(c: Fmi2Component, vr: u32) -> f64 {
@@ -110,7 +122,11 @@ fn parameters_are_checked_against_their_range() {
     let bad = 1e9;
     assert_eq!(unsafe { fmi2SetReal(c, &mass, 1, &bad) }, ERROR);
     assert!(logged("`payload.mass_kg`") && logged("allowed: 1 <= value <= 1000000"));
-    assert_eq!(get(c, mass), Params::default().payload.mass_kg, "refused value not kept");
+    assert_eq!(
+        get(c, mass),
+        Params::default().payload.mass_kg,
+        "refused value not kept"
+    );
     let good = 9000.0;
     assert_eq!(unsafe { fmi2SetReal(c, &mass, 1, &good) }, OK);
     assert_eq!(get(c, mass), good);
@@ -123,8 +139,15 @@ fn parameters_are_checked_against_their_range() {
     assert_eq!(unsafe { fmi2SetReal(c, &out, 1, &0.0) }, ERROR);
     // A value reference nobody has, null arrays: refused, no crash.
     assert_eq!(unsafe { fmi2GetReal(c, &99_999, 1, &mut 0.0) }, ERROR);
-    assert_eq!(unsafe { fmi2GetReal(c, std::ptr::null(), 0, std::ptr::null_mut()) }, OK);
-    assert_eq!(unsafe { fmi2DoStep(c, 0.0, 0.01, 1) }, ERROR, "DoStep before initialization");
+    assert_eq!(
+        unsafe { fmi2GetReal(c, std::ptr::null(), 0, std::ptr::null_mut()) },
+        OK
+    );
+    assert_eq!(
+        unsafe { fmi2DoStep(c, 0.0, 0.01, 1) },
+        ERROR,
+        "DoStep before initialization"
+    );
     unsafe { fmi2FreeInstance(c) };
 }
 
@@ -135,7 +158,15 @@ fn a_foreign_guid_or_a_missing_resource_is_refused() {
     assert!(logged("is not this FMU's"));
     let cb = callbacks();
     let c = unsafe {
-        fmi2Instantiate(c"x".as_ptr(), 1, e.guid.as_ptr(), c"file:///nonexistent".as_ptr(), &cb, 0, 0)
+        fmi2Instantiate(
+            c"x".as_ptr(),
+            1,
+            e.guid.as_ptr(),
+            c"file:///nonexistent".as_ptr(),
+            &cb,
+            0,
+            0,
+        )
     };
     assert!(c.is_null());
     assert!(logged("cannot read /nonexistent/config.toml"));
@@ -169,7 +200,11 @@ fn several_instances_run_side_by_side() {
         unsafe { assert_eq!(fmi2DoStep(c, k as f64 * 0.01, 0.01, 1), OK) };
     }
     assert_eq!(get(c, payload), xa);
-    assert_eq!(unsafe { fmi2DoStep(c, 1.0, 0.01, 1) }, ERROR, "going back in time");
+    assert_eq!(
+        unsafe { fmi2DoStep(c, 1.0, 0.01, 1) },
+        ERROR,
+        "going back in time"
+    );
     assert!(logged("it cannot go back"));
     for x in [a, b, c] {
         unsafe {
@@ -190,7 +225,10 @@ fn model_exchange_gives_states_derivatives_and_the_seabed_gap() {
         assert_eq!(fmi2SetTime(c, 0.0), OK);
         assert_eq!(fmi2GetContinuousStates(c, x.as_mut_ptr(), n), OK);
         assert_eq!(fmi2GetDerivatives(c, dx.as_mut_ptr(), n), OK);
-        assert_eq!(fmi2GetNominalsOfContinuousStates(c, nominal.as_mut_ptr(), n), OK);
+        assert_eq!(
+            fmi2GetNominalsOfContinuousStates(c, nominal.as_mut_ptr(), n),
+            OK
+        );
         assert_eq!(fmi2GetEventIndicators(c, z.as_mut_ptr(), 1), OK);
         assert_eq!(fmi2GetDerivatives(c, dx.as_mut_ptr(), n - 1), ERROR);
     }
