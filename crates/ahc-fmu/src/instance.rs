@@ -57,8 +57,8 @@ enum Phase {
 }
 
 enum Model {
-    Exchange(Exchange),
-    CoSim(CoSim),
+    Exchange(Box<Exchange>),
+    CoSim(Box<CoSim>),
 }
 
 pub struct Instance {
@@ -205,11 +205,10 @@ impl Instance {
         let heave = self.switch(Switch::ExternalHeave);
         let n = self.table.sheaves;
         let model = match self.kind {
-            Kind::ModelExchange => {
-                Exchange::new(&p, n, internal, &self.inputs, heave).map(Model::Exchange)
-            }
+            Kind::ModelExchange => Exchange::new(&p, n, internal, &self.inputs, heave)
+                .map(|e| Model::Exchange(Box::new(e))),
             Kind::CoSimulation => {
-                CoSim::new(&p, n, internal, &self.inputs, heave).map(Model::CoSim)
+                CoSim::new(&p, n, internal, &self.inputs, heave).map(|c| Model::CoSim(Box::new(c)))
             }
         };
         self.model = Some(model.map_err(|e| Fail::error(e.to_string()))?);
