@@ -3,7 +3,7 @@
 //! of the offline run on the same inputs.
 
 use crate::control::cascade::{Cascade, Output};
-use crate::control::sensors::Sensors;
+use crate::control::sensors::{Measurement, Sensors};
 use crate::environment::MotionSample;
 use crate::params::Params;
 use crate::plant::{Plant, Sample};
@@ -177,6 +177,14 @@ impl Session {
             Control::Internal => self.last.command,
             Control::External => self.plant.command(),
         }
+    }
+
+    /// What ideal sensors read at the time reached: motor encoder (angle, speed), MRU (heave
+    /// position and velocity) and the chamber pressures — the inputs of an outside controller
+    /// (the HIL server publishes them). No sensor model: `[sensors]` delay and noise apply to
+    /// the internal controller only.
+    pub fn readings(&self) -> Measurement {
+        truth(&self.plant, self.stepper.t(), self.stepper.y())
     }
 
     /// Dimension of the plant state.

@@ -101,3 +101,26 @@ fn external_command_is_the_plant_input() {
         x.iter().cloned().fold(f64::MIN, f64::max) - x.iter().cloned().fold(f64::MAX, f64::min);
     assert!(swing > 1.0, "uncompensated payload swing {swing} m");
 }
+
+/// The readings an outside controller gets are the plant's: MRU heave equals the sample's
+/// heave, the encoder's motor speed the hydraulic sample's, the pressures its chambers'.
+#[test]
+fn readings_are_the_plant_sensors() {
+    let p = drive();
+    let mut s = Session::new(&p, SHEAVES, Control::External, None).unwrap();
+    s.set_valve_command(0.1);
+    s.advance(2.5).unwrap();
+    let (m, sample) = (s.readings(), s.sample());
+    let h = sample.hydraulic.unwrap();
+    assert_eq!(m.heave, sample.heave);
+    assert_eq!(m.motor_speed, h.motor_speed);
+    assert_eq!((m.pressure_a, m.pressure_b), (h.pressure_a, h.pressure_b));
+    let w = 2.0 * std::f64::consts::PI * p.heave.frequency_hz;
+    let zd = p.heave.amplitude_m * w * (w * 2.5).cos();
+    assert!(
+        (m.heave_velocity - zd).abs() < 1e-9,
+        "{} vs {zd}",
+        m.heave_velocity
+    );
+    assert!(m.motor_angle.abs() > 0.0);
+}

@@ -35,6 +35,7 @@ pub struct Params {
     pub sensors: Sensors,
     pub load_cases: LoadCases,
     pub solver: Solver,
+    pub hil: Hil,
     /// Data files the config names (`sea.file`, `vessel.rao`), parsed by
     /// [`crate::environment::load_files`]: front ends read them, the library never opens a file.
     #[serde(skip)]
@@ -89,6 +90,14 @@ pub struct Sensors {
     pub seed: u64,
     /// Corner of the MRU's second-order high-pass heave filter [Hz]; 0 = off.
     pub mru_highpass_hz: f64,
+}
+
+/// The real-time plant server `ahc serve` (docs/interfaces.md, HIL).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Hil {
+    /// No valve command within this time puts the valve to 0 and latches a fault [ms].
+    pub watchdog_ms: u64,
 }
 
 /// Load cases and their requirements (paper §2, §6.3; SPEC §6).
@@ -631,6 +640,12 @@ impl Default for Sensors {
             seed: 1,
             mru_highpass_hz: 0.0,
         }
+    }
+}
+
+impl Default for Hil {
+    fn default() -> Self {
+        Hil { watchdog_ms: 100 }
     }
 }
 

@@ -477,4 +477,10 @@ pub const SCHEMA: &[KeyDoc] = &[
         "assumed: 20× the sampled controller's 1 kHz",
         closed(100.0, 1e7),
     ),
+    doc(
+        "hil.watchdog_ms",
+        "ahc serve: no valve command (holding register) within this time sets the valve to 0 and latches the watchdog fault until the reset coil [ms]",
+        "assumed: 10 periods of a 100 Hz PLC",
+        Rule::Int { min: 1, max: 60_000 },
+    ),
 ];
