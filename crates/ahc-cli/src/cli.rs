@@ -121,6 +121,10 @@ pub enum Command {
         #[arg(long)]
         sampled: bool,
     },
+    /// Serve the plant in real time over Modbus TCP for hardware-in-the-loop tests of an outside
+    /// controller; Ctrl-C (SIGINT) or SIGTERM stops it and writes DIR/timeseries.csv,
+    /// summary.json and manifest.json.
+    Serve(Serve),
     /// The paper's whole study in one run: static table, slip check, sizing, optimization, LC1
     /// and LC2 of the chosen design with the uncompensated reference, figures, DIR/report.html.
     Study {
@@ -146,4 +150,44 @@ pub enum Scenario {
     Landing,
     /// Load case 3: hold the payload in the configured sea (`[sea]`, e.g. `--set sea.kind=jonswap`).
     Sea,
+}
+
+/// `ahc serve` (docs/interfaces.md, "HIL").
+#[derive(Debug, Args, Clone)]
+pub struct Serve {
+    #[command(flatten)]
+    pub common: Common,
+    #[command(flatten)]
+    pub sheaves: OneSheave,
+    /// Address to listen on (port 0: any free port, printed on stderr).
+    #[arg(long, value_name = "ADDR", default_value = "127.0.0.1:5020")]
+    pub bind: String,
+    /// Plant step [s], 1e-4..0.01: simulated time per real-time tick.
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 0.001,
+        allow_negative_numbers = true
+    )]
+    pub step: f64,
+    /// Pace K times faster than real time, 0.01..100 (tests).
+    #[arg(
+        long,
+        value_name = "K",
+        default_value_t = 1.0,
+        allow_negative_numbers = true
+    )]
+    pub speed: f64,
+    /// Stop after this simulated time [s] (default: run until SIGINT/SIGTERM).
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub duration: Option<f64>,
+    /// The rig heave comes from the heave holding registers, not from the config.
+    #[arg(long)]
+    pub external_heave: bool,
+    /// Print the register map (address, type, word order, scale, unit, direction) and exit.
+    #[arg(long)]
+    pub print_register_map: bool,
+    /// Output directory; written whole when the server stops, or left as it was.
+    #[arg(long, value_name = "DIR", default_value = "out/serve")]
+    pub out: PathBuf,
 }

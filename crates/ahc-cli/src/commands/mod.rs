@@ -2,6 +2,7 @@
 
 mod init;
 mod optimize;
+mod serve;
 pub mod simulate;
 mod size;
 mod statics;
@@ -32,6 +33,7 @@ pub fn run(cli: Cli) -> Result<()> {
             command,
             out.as_deref(),
         ),
+        Command::Serve(args) => serve::run(&args),
         Command::Study {
             common,
             sheaves,

@@ -56,10 +56,21 @@ pub fn write_scenario(dir: &Path, run: &ScenarioRun) -> Result<()> {
 
 /// The catalogue entries a run used, for its manifest.
 pub fn entries_used(run: &ScenarioRun) -> serde_json::Value {
-    match (&run.sizing, run.scenario) {
+    entries_used_by(
+        run.sizing.as_ref(),
+        run.scenario != pipeline::Scenario::StaticHold,
+    )
+}
+
+/// The catalogue entries of a run on `sizing` (`None`: the config's drive keys, or no drive).
+pub fn entries_used_by(
+    sizing: Option<&ahc::design::sizing::HydraulicSizing>,
+    driven: bool,
+) -> serde_json::Value {
+    match (sizing, driven) {
         (Some(s), _) => sizing_entries(s),
-        (None, pipeline::Scenario::StaticHold) => json!({ "none": "the drum is held" }),
-        (None, _) => json!({ "none": "rig.drive = \"config\": the config's drive keys" }),
+        (None, false) => json!({ "none": "the drum is held" }),
+        (None, true) => json!({ "none": "rig.drive = \"config\": the config's drive keys" }),
     }
 }
 

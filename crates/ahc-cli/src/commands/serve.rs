@@ -1,0 +1,140 @@
+//! `ahc serve`: the plant in real time behind a Modbus TCP server (crates/ahc-hil), until the
+//! duration or SIGINT/SIGTERM; then its time series, summary and manifest under `--out`.
+
+use super::simulate::entries_used_by;
+use super::text::measured;
+use crate::cli::Serve;
+use crate::config;
+use crate::failure::{BadInput, Internal, print_json};
+use crate::output::manifest::manifest;
+use crate::output::{RunDir, timeseries_csv, write_atomic, write_json};
+use ahc_hil::report::Summary;
+use ahc_hil::{Options, Server, render};
+use anyhow::Result;
+use std::net::SocketAddr;
+
+/// A flag outside its range is bad input naming it.
+fn in_range(flag: &str, v: f64, lo: f64, hi: f64) -> Result<f64> {
+    if v.is_finite() && (lo..=hi).contains(&v) {
+        Ok(v)
+    } else {
+        Err(BadInput::value(flag, v, format!("{lo}..={hi}")).into())
+    }
+}
+
+/// The server's options from the flags, checked before any work.
+fn options(args: &Serve) -> Result<Options> {
+    let bind: SocketAddr = args.bind.parse().map_err(|_| {
+        BadInput::value(
+            "--bind",
+            &args.bind,
+            "IP:PORT, e.g. 127.0.0.1:5020 or 0.0.0.0:502",
+        )
+    })?;
+    Ok(Options {
+        bind,
+        step_s: in_range("--step", args.step, 1e-4, 0.01)?,
+        speed: in_range("--speed", args.speed, 0.01, 100.0)?,
+        duration_s: args
+            .duration
+            .map(|d| in_range("--duration", d, args.step, 1e6))
+            .transpose()?,
+        external_heave: args.external_heave,
+        signals: true,
+    })
+}
+
+/// The server's failures as the CLI's: an address it cannot bind is bad input (exit 2).
+fn failure(e: ahc_hil::Error) -> anyhow::Error {
+    match e {
+        ahc_hil::Error::Bind { addr, source } => BadInput::value(
+            "--bind",
+            addr,
+            format!("an address this machine can listen on ({source})"),
+        )
+        .into(),
+        ahc_hil::Error::Plant(e) => e.into(),
+        ahc_hil::Error::Io(e) => e.into(),
+        e @ ahc_hil::Error::Thread(_) => Internal(e.to_string()).into(),
+    }
+}
+
+pub fn run(args: &Serve) -> Result<()> {
+    let common = &args.common;
+    if args.print_register_map {
+        if common.json {
+            print_json(&render::rows())?;
+        } else {
+            print!("{}", render::text());
+        }
+        return Ok(());
+    }
+    let params = config::load(common)?;
+    let sheaves = config::single_sheave(args.sheaves.sheaves.as_deref(), &params)?;
+    let catalog = config::load_catalog(common.catalog.as_deref())?;
+    let options = options(args)?;
+    let dir = RunDir::prepare(&args.out)?;
+    let (params, sizing) = ahc::pipeline::drive(&params, &catalog, sheaves)?;
+    let server = Server::start(&params, sheaves, options).map_err(failure)?;
+    eprintln!(
+        "ahc serve: {sheaves} sheaves, step {} s at {}× real time, Modbus TCP on {} \
+         (unit id 0, 1 or 255); SIGINT/SIGTERM stops and writes {}",
+        args.step,
+        args.speed,
+        server.local_addr(),
+        args.out.display()
+    );
+    let outcome = server.wait().map_err(failure)?;
+    write_atomic(
+        &dir.path().join("timeseries.csv"),
+        &timeseries_csv(&outcome.run.samples)?,
+    )?;
+    write_json(&dir.path().join("summary.json"), &outcome.summary)?;
+    let target = dir.target().to_path_buf();
+    dir.commit(manifest(
+        "serve",
+        common,
+        &params,
+        entries_used_by(sizing.as_ref(), true),
+    ))?;
+    if common.json {
+        print_json(&outcome.summary)?;
+    } else {
+        print_summary(&outcome.summary);
+    }
+    eprintln!(
+        "wrote {}/ (timeseries.csv, summary.json, manifest.json)",
+        target.display()
+    );
+    Ok(())
+}
+
+fn print_summary(s: &Summary) {
+    let l = &s.lateness;
+    println!(
+        "serve — {} sheaves, {} steps of {} s ({:.1} s simulated in {:.1} s wall, {}×)",
+        s.sheaves, s.steps, s.step_s, s.simulated_time_s, s.wall_time_s, s.speed
+    );
+    println!(
+        "  step lateness p50 / p99 / max   {:.0} / {:.0} / {:.0} µs, {} overruns",
+        l.p50_us, l.p99_us, l.max_us, s.overruns
+    );
+    println!(
+        "  CPU (share of one core)         plant thread {:.1} %, process {:.1} %",
+        100.0 * s.cpu_share_of_one_core.plant_thread,
+        100.0 * s.cpu_share_of_one_core.process
+    );
+    let m = &s.modbus;
+    println!(
+        "  Modbus                          {} connections ({} refused), {} requests, {} exceptions",
+        m.connections_accepted, m.connections_rejected, m.requests, m.exceptions
+    );
+    println!(
+        "  watchdog trips                  {} ({} valve commands)",
+        s.watchdog_trips, s.valve_command_writes
+    );
+    println!(
+        "  compensation efficiency         {}",
+        measured(&s.window.compensation_efficiency, 100.0, 2, " %")
+    );
+}

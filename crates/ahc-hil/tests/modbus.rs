@@ -1,0 +1,265 @@
+//! The server over real TCP on loopback with a Rust Modbus client (tokio-modbus): the map's
+//! values, exceptions, the watchdog, the loop closed by the project's cascade running outside
+//! at 100 Hz, and garbage from misbehaving clients.
+
+use ahc::control::cascade::Cascade;
+use ahc::control::sensors::Measurement;
+use ahc::design::catalog::Catalog;
+use ahc::params::Params;
+use ahc::plant::Plant;
+use ahc_hil::codec::Encoding;
+use ahc_hil::map::{self, Table};
+use ahc_hil::{Options, Outcome, Server};
+use std::io::{Read, Write};
+use std::net::{SocketAddr, TcpStream};
+use std::time::{Duration, Instant};
+use tokio_modbus::client::sync::{self, Context, Reader, Writer};
+use tokio_modbus::{ExceptionCode, Slave};
+
+const SHEAVES: u32 = 7;
+
+/// The sized 7-sheave drive under heave at 0.25 Hz (so the 6 periods η needs take 24 s) with
+/// 0.4 m amplitude (the paper's heave speed, which the drive is sized for).
+fn params() -> Params {
+    let mut p = ahc::pipeline::drive(&Params::default(), &Catalog::embedded(), SHEAVES)
+        .unwrap()
+        .0;
+    p.heave.frequency_hz = 0.25;
+    p.heave.amplitude_m = 0.4;
+    p
+}
+
+fn serve(p: &Params, speed: f64, duration_s: Option<f64>) -> Server {
+    Server::start(
+        p,
+        SHEAVES,
+        Options {
+            bind: "127.0.0.1:0".parse().unwrap(),
+            step_s: 1e-3,
+            speed,
+            duration_s,
+            external_heave: false,
+            signals: false,
+        },
+    )
+    .unwrap()
+}
+
+fn connect(addr: SocketAddr) -> Context {
+    let mut c = sync::tcp::connect_slave(addr, Slave(1)).unwrap();
+    c.set_timeout(Some(Duration::from_secs(5)));
+    c
+}
+
+/// The input registers by name.
+struct Inputs(Vec<u16>);
+
+impl Inputs {
+    fn read(c: &mut Context) -> Inputs {
+        let n = map::size(Table::InputRegister);
+        Inputs(c.read_input_registers(0, n).unwrap().unwrap())
+    }
+    fn get(&self, name: &str) -> f64 {
+        let e = map::by_name(name).unwrap();
+        let a = usize::from(e.address);
+        e.encoding
+            .decode(&self.0[a..a + usize::from(e.encoding.width())])
+    }
+    fn measurement(&self) -> Measurement {
+        Measurement {
+            motor_angle: self.get("motor_angle_rad"),
+            motor_speed: self.get("motor_speed_rad_s"),
+            heave: self.get("mru_heave_m"),
+            heave_velocity: self.get("mru_heave_velocity_m_s"),
+            pressure_a: self.get("pressure_a_pa"),
+            pressure_b: self.get("pressure_b_pa"),
+        }
+    }
+}
+
+fn f32_words(v: f64) -> Vec<u16> {
+    let mut w = vec![0; 2];
+    Encoding::Float32.encode(v, &mut w);
+    w
+}
+
+fn wait_until(mut f: impl FnMut() -> bool) {
+    let t0 = Instant::now();
+    while !f() {
+        assert!(t0.elapsed() < Duration::from_secs(20), "timed out");
+        std::thread::sleep(Duration::from_millis(2));
+    }
+}
+
+fn stop(server: Server) -> Outcome {
+    server.stop();
+    server.wait().unwrap()
+}
+
+/// The project's cascade outside the plant, over TCP at 100 Hz simulated: LC1 η ≥ 0.9.
+#[test]
+fn cascade_over_tcp_holds_the_payload() {
+    let p = params();
+    let speed = 4.0;
+    let server = serve(&p, speed, Some(24.5));
+    let mut c = connect(server.local_addr());
+    let plant = Plant::hydraulic(&p, SHEAVES).unwrap();
+    let mut cascade = Cascade::new(&plant, &p.controller).unwrap();
+    c.write_multiple_registers(2, &f32_words(0.0))
+        .unwrap()
+        .unwrap();
+    c.write_single_coil(0, true).unwrap().unwrap();
+    let period = Duration::from_secs_f64(0.01 / speed);
+    let t0 = Instant::now();
+    let mut last_t = 0.0;
+    for k in 1.. {
+        // The server closes when the plant reaches the duration.
+        let Ok(Ok(words)) = c.read_input_registers(0, map::size(Table::InputRegister)) else {
+            break;
+        };
+        let i = Inputs(words);
+        let t = i.get("time_s");
+        let out = cascade.step(0.0, 0.0, &i.measurement(), (t - last_t).max(0.0));
+        last_t = t;
+        if c.write_multiple_registers(0, &f32_words(out.command))
+            .is_err()
+            || server.finished()
+        {
+            break;
+        }
+        let next = t0 + period * k;
+        if let Some(d) = next.checked_duration_since(Instant::now()) {
+            std::thread::sleep(d);
+        }
+    }
+    let o = server.wait().unwrap();
+    assert_eq!(o.summary.steps, 24_500);
+    let eta = o.summary.window.compensation_efficiency.clone().unwrap();
+    eprintln!(
+        "η over TCP at 100 Hz: {eta:.4}; lateness p50/p99/max {:.0}/{:.0}/{:.0} µs; {} commands",
+        o.summary.lateness.p50_us,
+        o.summary.lateness.p99_us,
+        o.summary.lateness.max_us,
+        o.summary.valve_command_writes
+    );
+    assert!(eta >= 0.9, "η {eta}");
+    assert_eq!(o.summary.watchdog_trips, 0);
+}
+
+/// Exceptions for bad addresses, counts and functions; the heave registers need
+/// `--external-heave`; the readings are the plant's.
+#[test]
+fn exceptions_and_values() {
+    let server = serve(&params(), 1.0, None);
+    let mut c = connect(server.local_addr());
+    let n = map::size(Table::InputRegister);
+    use ExceptionCode::*;
+    assert_eq!(
+        c.read_input_registers(n, 1).unwrap(),
+        Err(IllegalDataAddress)
+    );
+    assert_eq!(
+        c.read_input_registers(0, 126).unwrap(),
+        Err(IllegalDataValue)
+    );
+    assert_eq!(
+        c.read_holding_registers(9, 2).unwrap(),
+        Err(IllegalDataAddress)
+    );
+    assert_eq!(
+        c.write_multiple_registers(1, &[0, 0]).unwrap(),
+        Err(IllegalDataAddress)
+    );
+    assert_eq!(
+        c.write_multiple_registers(4, &f32_words(1.0)).unwrap(),
+        Err(IllegalDataAddress)
+    );
+    assert_eq!(c.read_coils(0, 3).unwrap(), Err(IllegalDataAddress));
+    assert_eq!(c.read_discrete_inputs(0, 4).unwrap().unwrap().len(), 4);
+    assert_eq!(
+        c.masked_write_register(0, 0, 0).unwrap(),
+        Err(IllegalFunction)
+    );
+    wait_until(|| Inputs::read(&mut c).get("step_count") > 50.0);
+    let i = Inputs::read(&mut c);
+    assert!((i.get("step_s") - 1e-3).abs() < 1e-9);
+    assert_eq!(i.get("watchdog_ms"), 100.0);
+    assert!(i.get("pressure_a_pa") > 1e6 && i.get("ratio_rad_m") > 1.0);
+    let mut other = sync::tcp::connect_slave(server.local_addr(), Slave(7)).unwrap();
+    other.set_timeout(Some(Duration::from_secs(5)));
+    assert_eq!(
+        other.read_input_registers(0, 2).unwrap(),
+        Err(GatewayTargetDevice)
+    );
+    stop(server);
+}
+
+/// Enabled and silent for longer than the watchdog: valve 0, fault latched until reset.
+#[test]
+fn watchdog_trips_and_resets() {
+    let server = serve(&params(), 1.0, None);
+    let mut c = connect(server.local_addr());
+    c.write_multiple_registers(0, &f32_words(0.2))
+        .unwrap()
+        .unwrap();
+    c.write_single_coil(0, true).unwrap().unwrap();
+    wait_until(|| c.read_discrete_inputs(0, 1).unwrap().unwrap()[0]);
+    let i = Inputs::read(&mut c);
+    assert_eq!(i.get("valve_command_applied"), 0.0);
+    assert_eq!(i.get("watchdog_trips"), 1.0);
+    assert_eq!(i.get("fault_flags") as u16 & 1, 1);
+    c.write_single_coil(1, true).unwrap().unwrap();
+    c.write_multiple_registers(0, &f32_words(0.2))
+        .unwrap()
+        .unwrap();
+    wait_until(|| (Inputs::read(&mut c).get("valve_command_applied") - 0.2).abs() < 1e-6);
+    c.write_single_coil(0, false).unwrap().unwrap();
+    let o = stop(server);
+    assert_eq!(o.summary.watchdog_trips, 1);
+}
+
+/// Send `bytes` on a fresh connection, read whatever comes back for a moment, drop it.
+fn garbage(addr: SocketAddr, bytes: &[u8]) {
+    let Ok(mut s) = TcpStream::connect(addr) else {
+        return;
+    };
+    let _ = s.set_read_timeout(Some(Duration::from_millis(20)));
+    let _ = s.write_all(bytes);
+    let _ = s.read(&mut [0u8; 512]);
+}
+
+/// Random bytes, truncated and oversized frames, wrong unit ids, 20 clients connecting and
+/// dropping: nothing panics, the plant keeps stepping, a good client is still answered.
+#[test]
+fn misbehaving_clients_do_not_disturb_the_plant() {
+    let server = serve(&params(), 1.0, None);
+    let addr = server.local_addr();
+    let mut rng = fastrand::Rng::with_seed(12);
+    // A read of 2 input registers: MBAP (transaction, protocol 0, length 6, unit 1) + PDU.
+    let good = [0u8, 1, 0, 0, 0, 6, 1, 4, 0, 0, 0, 2];
+    for k in 0..60 {
+        let bytes: Vec<u8> = match k % 6 {
+            0 => (0..rng.usize(1..300)).map(|_| rng.u8(..)).collect(),
+            1 => good[..rng.usize(1..good.len())].to_vec(),
+            2 => [&[0u8, 1, 0, 0, 0xFF, 0xFF, 1, 3][..], &[0u8; 64][..]].concat(),
+            3 => [&good[..6], &[rng.u8(2..=254)], &good[7..]].concat(),
+            4 => [&[0u8, 1, 0, 0, 0, 2][..], &[1, rng.u8(..)]].concat(),
+            _ => [&good[..], &good[..], &[0u8, 9, 0, 7, 0, 3, 1, 0x2B, 0][..]].concat(),
+        };
+        garbage(addr, &bytes);
+    }
+    let clients: Vec<Context> = (0..20).map(|_| connect(addr)).collect();
+    drop(clients);
+    let mut c = connect(addr);
+    let before = Inputs::read(&mut c).get("step_count");
+    wait_until(|| Inputs::read(&mut c).get("step_count") > before + 100.0);
+    let o = stop(server);
+    assert!(o.summary.modbus.connections_accepted >= 80);
+    eprintln!(
+        "after garbage: lateness p50/p99/max {:.0}/{:.0}/{:.0} µs, {:?}",
+        o.summary.lateness.p50_us,
+        o.summary.lateness.p99_us,
+        o.summary.lateness.max_us,
+        o.summary.modbus
+    );
+}
