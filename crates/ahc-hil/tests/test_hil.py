@@ -1,0 +1,98 @@
+"""`ahc serve` from Python: the register map, the example controller closing the loop over
+Modbus TCP (pymodbus) on loopback, SIGINT writing the outputs, exceptions (pymodbus itself refuses
+out-of-range counts; the Rust test sends them).
+
+`AHC_CLI` names the binary (default: target/release/ahc, else target/debug/ahc).
+"""
+
+import json
+import os
+import pathlib
+import re
+import signal
+import subprocess
+import sys
+
+import pytest
+from pymodbus.client import ModbusTcpClient
+
+ROOT = pathlib.Path(__file__).resolve().parents[3]
+sys.path.insert(0, str(ROOT / "examples"))
+import hil_controller  # noqa: E402
+
+SPEED = 4.0
+# 0.25 Hz heave, 0.4 m: the paper's heave speed; the 6 periods η needs take 24 s simulated.
+SETS = ["--set", "heave.frequency_hz=0.25", "--set", "heave.amplitude_m=0.4"]
+
+
+def cli():
+    for candidate in [os.environ.get("AHC_CLI"), ROOT / "target/release/ahc", ROOT / "target/debug/ahc"]:
+        if candidate and pathlib.Path(candidate).is_file():
+            return str(candidate)
+    pytest.skip("the ahc binary is not built")
+
+
+def start(out, *args):
+    """`ahc serve` on a free port; returns the process and the port."""
+    p = subprocess.Popen(
+        [cli(), "serve", "--bind", "127.0.0.1:0", "--out", str(out), *args],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    line = p.stderr.readline()
+    m = re.search(r"Modbus TCP on 127\.0\.0\.1:(\d+)", line)
+    assert m, line
+    return p, int(m.group(1))
+
+
+def test_example_addresses_are_the_map():
+    rows = json.loads(subprocess.run([cli(), "serve", "--print-register-map", "--json"], capture_output=True, check=True).stdout)
+    inputs = {r["name"]: r for r in rows if r["table"] == "input_register"}
+    for name, address in hil_controller.INPUTS.items():
+        assert inputs[name]["address"] == address and inputs[name]["type"] == "float32", name
+    assert hil_controller.INPUT_COUNT == max(r["address"] + r["width"] for r in inputs.values())
+    holding = {r["name"]: r["address"] for r in rows if r["table"] == "holding_register"}
+    assert holding["valve_command"] == hil_controller.VALVE_COMMAND
+    assert holding["payload_reference_m"] == hil_controller.PAYLOAD_REFERENCE
+    for r in rows:
+        assert set(r) >= {"address", "type", "scale", "unit", "direction"}
+
+
+def test_example_controller_holds_the_payload_over_tcp(tmp_path):
+    out = tmp_path / "serve"
+    p, port = start(out, "--speed", str(SPEED), *SETS)
+    try:
+        commands = hil_controller.run("127.0.0.1", port, rate_hz=100.0, speed=SPEED, duration_s=24.2)
+    finally:
+        p.send_signal(signal.SIGINT)
+        stdout, stderr = p.communicate(timeout=60)
+    assert p.returncode == 0, stderr
+    assert commands > 2000
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["compensation_efficiency"] >= 0.9, summary
+    assert summary["watchdog_trips"] == 0
+    assert {"p50_us", "p99_us", "max_us"} <= set(summary["lateness"])
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert set(manifest["outputs"]) == {"timeseries.csv", "summary.json"}
+    print("η over TCP (pymodbus, 100 Hz):", summary["compensation_efficiency"], file=sys.stderr)
+
+
+def test_exceptions_for_bad_addresses_and_counts(tmp_path):
+    p, port = start(tmp_path / "serve")
+    try:
+        c = ModbusTcpClient("127.0.0.1", port=port, timeout=5)
+        assert c.connect()
+        assert c.read_input_registers(0, count=hil_controller.INPUT_COUNT).registers
+        bad = c.read_input_registers(hil_controller.INPUT_COUNT, count=1)
+        assert bad.isError() and bad.exception_code == 2
+        bad = c.read_coils(0, count=3)
+        assert bad.isError() and bad.exception_code == 2
+        bad = c.write_registers(1, [0, 0])
+        assert bad.isError() and bad.exception_code == 2
+        c.close()
+    finally:
+        p.send_signal(signal.SIGTERM)
+        p.communicate(timeout=60)
+    assert p.returncode == 0
+    assert (tmp_path / "serve" / "summary.json").is_file()
