@@ -194,12 +194,14 @@ mod tests {
     #[test]
     fn bindings_match_tables() {
         for e in MAP {
-            let ok = match (e.table, e.binding) {
-                (Table::InputRegister | Table::DiscreteInput, Binding::Read(_)) => true,
-                (Table::HoldingRegister, Binding::Setpoint(_)) => true,
-                (Table::Coil, Binding::Command(_)) => true,
-                _ => false,
-            };
+            let ok = matches!(
+                (e.table, e.binding),
+                (
+                    Table::InputRegister | Table::DiscreteInput,
+                    Binding::Read(_)
+                ) | (Table::HoldingRegister, Binding::Setpoint(_))
+                    | (Table::Coil, Binding::Command(_))
+            );
             assert!(ok, "{}", e.name);
             assert_eq!(
                 e.table == Table::Coil || e.table == Table::DiscreteInput,

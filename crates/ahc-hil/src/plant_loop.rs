@@ -34,8 +34,9 @@ pub struct LoopConfig {
 #[derive(Debug, Clone)]
 pub struct Run {
     pub samples: Vec<Sample>,
-    /// The payload reference register at each recorded sample.
-    pub references: Vec<f64>,
+    /// The payload reference register at each recorded sample, and whether the valve followed
+    /// the controller's command there (enabled, watchdog not tripped).
+    pub references: Vec<(f64, bool)>,
     pub steps: u64,
     pub lateness: Histogram,
     pub overruns: u64,
@@ -85,7 +86,7 @@ pub fn run(
     let mut watchdog = Watchdog::new(cfg.watchdog_s);
     let mut run = Run {
         samples: vec![session.sample()],
-        references: vec![0.0],
+        references: vec![(0.0, false)],
         steps: 0,
         lateness: Histogram::default(),
         overruns: 0,
@@ -168,7 +169,7 @@ pub fn run(
             next_record += cfg.record_interval_s;
             if run.samples.len() < cfg.max_samples {
                 run.samples.push(snapshot.sample);
-                run.references.push(inputs.payload_reference_m);
+                run.references.push((inputs.payload_reference_m, follow));
             } else {
                 run.dropped_samples += 1;
             }

@@ -42,12 +42,14 @@ pub struct Summary {
     pub recorded_samples: usize,
     pub dropped_samples: u64,
     /// η over the last 3 heave periods (after 3 to settle) when the payload reference stayed
-    /// constant in that window; else `null` with the reason.
+    /// constant and the valve followed the controller in that window; else `null` with the
+    /// reason.
     #[serde(flatten)]
     pub window: WindowMetrics,
 }
 
-/// η of the run when the payload was held: the reference register constant in the window.
+/// η of the run when the payload was held: the reference register constant and the valve
+/// following the controller throughout the window.
 pub fn window(run: &Run, heave_period_s: f64, static_tension_n: &[f64]) -> WindowMetrics {
     let duration = run.samples.last().map_or(0.0, |s| s.t);
     let m = RunMetrics::of(
@@ -60,19 +62,25 @@ pub fn window(run: &Run, heave_period_s: f64, static_tension_n: &[f64]) -> Windo
     let Ok(t0) = m.window.window_start_s.clone() else {
         return m.window;
     };
-    let refs = run
+    let window: Vec<(f64, bool)> = run
         .samples
         .iter()
         .zip(&run.references)
         .filter(|(s, _)| s.t >= t0 - 1e-9)
-        .map(|(_, r)| *r);
-    let spread = ahc::scenario::metrics::peak_to_peak(refs);
-    if spread == 0.0 {
+        .map(|(_, r)| *r)
+        .collect();
+    let spread = ahc::scenario::metrics::peak_to_peak(window.iter().map(|r| r.0));
+    let why = if window.iter().any(|r| !r.1) {
+        "the valve did not follow the controller in the whole window (enable coil off or \
+         watchdog tripped): the payload was not held"
+            .to_string()
+    } else if spread != 0.0 {
+        format!(
+            "the payload reference moved by {spread:.3e} m in the window: the payload was not held"
+        )
+    } else {
         return m.window;
-    }
-    let why = format!(
-        "the payload reference moved by {spread:.3e} m in the window: the payload was not held"
-    );
+    };
     WindowMetrics {
         heave_peak_to_peak_m: m.window.heave_peak_to_peak_m,
         payload_peak_to_peak_m: m.window.payload_peak_to_peak_m,
