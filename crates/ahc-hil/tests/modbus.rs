@@ -99,7 +99,9 @@ fn stop(server: Server) -> Outcome {
 /// The project's cascade outside the plant, over TCP at 100 Hz simulated: LC1 η ≥ 0.9.
 #[test]
 fn cascade_over_tcp_holds_the_payload() {
-    let p = params();
+    let mut p = params();
+    // A client preempted on a loaded machine must not trip the watchdog (its own test below).
+    p.hil.watchdog_ms = 1000;
     let speed = 4.0;
     let server = serve(&p, speed, Some(24.5));
     let mut c = connect(server.local_addr());

@@ -22,7 +22,8 @@ import hil_controller  # noqa: E402
 
 SPEED = 4.0
 # 0.25 Hz heave, 0.4 m: the paper's heave speed; the 6 periods η needs take 24 s simulated.
-SETS = ["--set", "heave.frequency_hz=0.25", "--set", "heave.amplitude_m=0.4"]
+# A client preempted on a loaded machine must not trip the watchdog (tested in modbus.rs).
+SETS = ["--set", "heave.frequency_hz=0.25", "--set", "heave.amplitude_m=0.4", "--set", "hil.watchdog_ms=1000"]
 
 
 def cli():
@@ -61,11 +62,11 @@ def test_example_addresses_are_the_map():
 
 def test_example_controller_holds_the_payload_over_tcp(tmp_path):
     out = tmp_path / "serve"
-    p, port = start(out, "--speed", str(SPEED), *SETS)
+    # The server stops at --duration; the controller runs until it closes the connection.
+    p, port = start(out, "--speed", str(SPEED), "--duration", "24.5", *SETS)
     try:
-        commands = hil_controller.run("127.0.0.1", port, rate_hz=100.0, speed=SPEED, duration_s=24.2)
+        commands = hil_controller.run("127.0.0.1", port, rate_hz=100.0, speed=SPEED)
     finally:
-        p.send_signal(signal.SIGINT)
         stdout, stderr = p.communicate(timeout=60)
     assert p.returncode == 0, stderr
     assert commands > 2000
@@ -78,7 +79,8 @@ def test_example_controller_holds_the_payload_over_tcp(tmp_path):
     print("η over TCP (pymodbus, 100 Hz):", summary["compensation_efficiency"], file=sys.stderr)
 
 
-def test_exceptions_for_bad_addresses_and_counts(tmp_path):
+@pytest.mark.parametrize("stop", [signal.SIGINT, signal.SIGTERM])
+def test_exceptions_then_a_signal_writes_the_outputs(tmp_path, stop):
     p, port = start(tmp_path / "serve")
     try:
         c = ModbusTcpClient("127.0.0.1", port=port, timeout=5)
@@ -92,7 +94,7 @@ def test_exceptions_for_bad_addresses_and_counts(tmp_path):
         assert bad.isError() and bad.exception_code == 2
         c.close()
     finally:
-        p.send_signal(signal.SIGTERM)
+        p.send_signal(stop)
         p.communicate(timeout=60)
     assert p.returncode == 0
     assert (tmp_path / "serve" / "summary.json").is_file()
