@@ -3,6 +3,7 @@
 mod export_fmu;
 mod init;
 mod optimize;
+mod serve;
 pub mod simulate;
 mod size;
 mod statics;
@@ -38,6 +39,7 @@ pub fn run(cli: Cli) -> Result<()> {
             command,
             out.as_deref(),
         ),
+        Command::Serve(args) => serve::run(&args),
         Command::Study {
             common,
             sheaves,

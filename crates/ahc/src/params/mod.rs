@@ -35,6 +35,7 @@ pub struct Params {
     pub sensors: Sensors,
     pub load_cases: LoadCases,
     pub solver: Solver,
+    pub hil: Hil,
     /// Data files the config names (`sea.file`, `vessel.rao`), parsed by
     /// [`crate::environment::load_files`]: front ends read them, the library never opens a file.
     #[serde(skip)]
@@ -93,6 +94,14 @@ pub struct Sensors {
     pub mru_delay_s: f64,
     /// Extrapolate the MRU heave over `mru_delay_s` (docs/seas.md §6).
     pub mru_prediction: bool,
+}
+
+/// The real-time plant server `ahc serve` (docs/interfaces.md, HIL).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Hil {
+    /// No valve command within this time puts the valve to 0 and latches a fault [ms].
+    pub watchdog_ms: u64,
 }
 
 /// Load cases and their requirements (paper §2, §6.3; SPEC §6).
@@ -637,6 +646,12 @@ impl Default for Sensors {
             mru_delay_s: 0.0,
             mru_prediction: false,
         }
+    }
+}
+
+impl Default for Hil {
+    fn default() -> Self {
+        Hil { watchdog_ms: 100 }
     }
 }
 
