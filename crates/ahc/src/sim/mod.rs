@@ -4,6 +4,8 @@
 
 mod dopri5;
 mod driver;
+mod iteration_matrix;
+mod lu;
 mod norm;
 mod sdirk3;
 

@@ -14,10 +14,10 @@
 //! through `(I − γhJ)⁻¹` so stiff components do not inflate it. The Jacobian (finite
 //! differences) is kept across steps until Newton says it no longer fits.
 
+use super::iteration_matrix::IterationMatrix;
 use super::norm::{Tolerance, next_step};
 use super::{Knot, OdeSystem, SolverStats, Stepper, check_finite, hermite};
 use crate::{Error, Result};
-use nalgebra::{DMatrix, DVector, Dyn, LU};
 
 const GAMMA: f64 = 0.435_866_521_508_459;
 const C2: f64 = (1.0 + GAMMA) / 2.0;
@@ -42,10 +42,10 @@ pub struct Sdirk3 {
     t_prev: f64,
     y_prev: Vec<f64>,
     f_prev: Vec<f64>,
-    jac: DMatrix<f64>,
+    /// Jacobian and the LU of `I − γhJ` for step `lu_h` (NaN: not factored).
+    mat: IterationMatrix,
     jac_fresh: bool,
     jac_valid: bool,
-    lu: Option<LU<f64, Dyn, Dyn>>,
     lu_h: f64,
     /// Largest Newton contraction rate of the step's stage solves.
     step_rate: f64,
@@ -56,9 +56,6 @@ pub struct Sdirk3 {
     fs: [Vec<f64>; 3],
     a: Vec<f64>,
     delta: Vec<f64>,
-    rhs: DVector<f64>,
-    /// Leading position states whose derivatives are the next ones (`OdeSystem::second_order`).
-    second_order: usize,
 }
 
 impl Sdirk3 {
@@ -85,10 +82,9 @@ impl Sdirk3 {
             t_prev: 0.0,
             y_prev: Vec::new(),
             f_prev: Vec::new(),
-            jac: DMatrix::zeros(0, 0),
+            mat: IterationMatrix::default(),
             jac_fresh: false,
             jac_valid: false,
-            lu: None,
             lu_h: f64::NAN,
             step_rate: 0.0,
             last_rate: 1.0,
@@ -97,8 +93,6 @@ impl Sdirk3 {
             fs: Default::default(),
             a: Vec::new(),
             delta: Vec::new(),
-            rhs: DVector::zeros(0),
-            second_order: 0,
         }
     }
 
@@ -107,71 +101,25 @@ impl Sdirk3 {
         sys.rhs(t, y, dy);
     }
 
-    /// Forward-difference Jacobian at the current point. The base value is evaluated afresh:
-    /// the stored `f` is the stage relation's derivative, which differs from `f(t, y)` by the
-    /// Newton residual, and that difference divided by a tiny increment would wreck J.
+    /// Finite-difference Jacobian at the current point ([`IterationMatrix::update`]).
     fn update_jacobian(&mut self, sys: &dyn OdeSystem) {
-        let n = self.y.len();
-        let mut yp = self.y.clone();
-        let mut f0 = vec![0.0; n];
-        let mut fp = vec![0.0; n];
-        sys.rhs(self.t, &self.y, &mut f0);
-        self.stats.rhs_evaluations += 1;
-        for j in 0..n {
-            let dy = f64::EPSILON.sqrt() * self.y[j].abs().max(1e-3);
-            yp[j] = self.y[j] + dy;
-            sys.rhs(self.t, &yp, &mut fp);
-            for i in 0..n {
-                self.jac[(i, j)] = (fp[i] - f0[i]) / dy;
-            }
-            yp[j] = self.y[j];
-        }
-        self.stats.rhs_evaluations += n as u64;
+        self.stats.rhs_evaluations += self.mat.update(sys, self.t, &self.y);
         self.stats.jacobian_evaluations += 1;
         self.jac_fresh = true;
         self.jac_valid = true;
         self.last_rate = 1.0;
-        self.lu = None;
     }
 
-    /// Factor the iteration matrix `I − γhJ`. With `m` second-order pairs (`q̇ = v` exactly for
-    /// the first `m` states) the position rows are eliminated (`Δq = r_q + γh Δv`) and only the
-    /// Schur complement over the other `N − m` states is factored:
-    /// `R = I − γh J_rr − (γh)² J_rq` on the velocity columns (Hairer & Wanner II, IV.8).
+    /// Factor the iteration matrix `I − γhJ` (reduced over the position rows).
     fn factor(&mut self, h: f64) {
-        let (n, m, g) = (self.y.len(), self.second_order, GAMMA * h);
-        let r = n - m;
-        let reduced = DMatrix::from_fn(r, r, |i, j| {
-            let (gi, gj) = (m + i, m + j);
-            let q_term = if j < m {
-                g * g * self.jac[(gi, j)]
-            } else {
-                0.0
-            };
-            f64::from(u8::from(i == j)) - g * self.jac[(gi, gj)] - q_term
-        });
-        self.lu = Some(reduced.lu());
+        self.mat.factor(GAMMA * h);
         self.lu_h = h;
         self.stats.lu_decompositions += 1;
     }
 
-    /// Overwrite `v` with `(I − γhJ)⁻¹ v` through the reduced factorization.
+    /// Overwrite `v` with `(I − γhJ)⁻¹ v`.
     fn solve_in_place(&mut self, v: &mut [f64]) -> bool {
-        let Some(lu) = &self.lu else { return false };
-        let (n, m, g) = (self.y.len(), self.second_order, GAMMA * self.lu_h);
-        for i in 0..n - m {
-            let row = m + i;
-            let coupling: f64 = (0..m).map(|k| self.jac[(row, k)] * v[k]).sum();
-            self.rhs[i] = v[row] + g * coupling;
-        }
-        if !lu.solve_mut(&mut self.rhs) {
-            return false;
-        }
-        for k in 0..m {
-            v[k] += g * self.rhs[k];
-        }
-        v[m..].copy_from_slice(self.rhs.as_slice());
-        true
+        self.mat.solve(v)
     }
 
     /// Solve `Y = a + γ h f(ts, Y)` for stage `k` by simplified Newton from the guess in
@@ -290,15 +238,12 @@ impl Stepper for Sdirk3 {
         self.t_prev = t0;
         self.y_prev = self.y.clone();
         self.f_prev = self.f.clone();
-        self.jac = DMatrix::zeros(n, n);
+        self.mat = IterationMatrix::new(n, sys.second_order().min(n / 2));
         self.jac_valid = false;
-        self.lu = None;
         self.ys = std::array::from_fn(|_| vec![0.0; n]);
         self.fs = std::array::from_fn(|_| vec![0.0; n]);
         self.a = vec![0.0; n];
         self.delta = vec![0.0; n];
-        self.second_order = sys.second_order().min(n / 2);
-        self.rhs = DVector::zeros(n - self.second_order);
     }
 
     fn step(&mut self, sys: &dyn OdeSystem, t_stop: f64) -> Result<()> {
@@ -331,7 +276,7 @@ impl Stepper for Sdirk3 {
             }
             // The iteration matrix only steers Newton and filters the error estimate: one
             // within 0.1 % of the step serves (steps clipped to sample times differ by round-off).
-            if self.lu.is_none() || (h - self.lu_h).abs() > 1e-3 * h {
+            if self.mat.factored_for().is_none() || (h - self.lu_h).abs() > 1e-3 * h {
                 self.factor(h);
             }
             let converged = self.stages(sys, h);

@@ -1,0 +1,105 @@
+//! The Jacobian of a system and the iteration matrix `I − g J` of the implicit methods
+//! (`g = γh`), factored over the non-position rows only (Hairer & Wanner II, IV.8).
+//!
+//! With `m` second-order pairs (`ẏ_i = y_{m+i}` exactly for `i < m`, [`OdeSystem::second_order`])
+//! the position rows of `(I − gJ) Δ = v` read `Δ_q = v_q + g Δ_v`; eliminating them leaves
+//! `R = I − g J_rr − g² J_rq` on the `N − m` other states, half the rows for the plant.
+
+use super::OdeSystem;
+use super::lu::{Lu, dot};
+
+/// Finite-difference Jacobian (row-major) and the LU of the reduced iteration matrix.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct IterationMatrix {
+    n: usize,
+    m: usize,
+    jac: Vec<f64>,
+    lu: Lu,
+    /// `g` of the current factorization (NaN: none).
+    g: f64,
+    reduced: Vec<f64>,
+    base: Vec<f64>,
+    probe: Vec<f64>,
+    shifted: Vec<f64>,
+}
+
+impl IterationMatrix {
+    /// Work space for `n` states of which the first `m` are positions.
+    pub fn new(n: usize, m: usize) -> Self {
+        IterationMatrix {
+            n,
+            m,
+            jac: vec![0.0; n * n],
+            lu: Lu::default(),
+            g: f64::NAN,
+            reduced: vec![0.0; n - m],
+            base: vec![0.0; n],
+            probe: vec![0.0; n],
+            shifted: vec![0.0; n],
+        }
+    }
+
+    /// Forward-difference Jacobian at `(t, y)`, increments `√ε · max(|y_j|, 1e-3)`; returns the
+    /// number of rhs evaluations. The base value is evaluated afresh: a stage derivative differs
+    /// from `f(t, y)` by the Newton residual, and that difference over a tiny increment would
+    /// wreck J. Drops the factorization.
+    pub fn update(&mut self, sys: &dyn OdeSystem, t: f64, y: &[f64]) -> u64 {
+        let n = self.n;
+        sys.rhs(t, y, &mut self.base);
+        self.shifted.copy_from_slice(y);
+        for j in 0..n {
+            let dy = f64::EPSILON.sqrt() * y[j].abs().max(1e-3);
+            self.shifted[j] = y[j] + dy;
+            sys.rhs(t, &self.shifted, &mut self.probe);
+            for i in 0..n {
+                self.jac[i * n + j] = (self.probe[i] - self.base[i]) / dy;
+            }
+            self.shifted[j] = y[j];
+        }
+        self.g = f64::NAN;
+        n as u64 + 1
+    }
+
+    /// `f(t, y)` of the last [`update`](Self::update).
+    pub fn base(&self) -> &[f64] {
+        &self.base
+    }
+
+    /// `g` of the current factorization, if any.
+    pub fn factored_for(&self) -> Option<f64> {
+        (!self.g.is_nan()).then_some(self.g)
+    }
+
+    /// Factor `R = I − g J_rr − g² J_rq` (module doc); false when it is singular.
+    pub fn factor(&mut self, g: f64) -> bool {
+        let (n, m) = (self.n, self.m);
+        let jac = &self.jac;
+        let ok = self.lu.factor(n - m, |i, j| {
+            let row = &jac[(m + i) * n..(m + i + 1) * n];
+            let q_term = if j < m { g * g * row[j] } else { 0.0 };
+            f64::from(u8::from(i == j)) - g * row[m + j] - q_term
+        });
+        self.g = if ok { g } else { f64::NAN };
+        ok
+    }
+
+    /// Overwrite `v` with `(I − gJ)⁻¹ v` through the reduced factorization; false without one.
+    pub fn solve(&mut self, v: &mut [f64]) -> bool {
+        let (n, m, g) = (self.n, self.m, self.g);
+        if g.is_nan() {
+            return false;
+        }
+        for (i, r) in self.reduced.iter_mut().enumerate() {
+            let row = &self.jac[(m + i) * n..(m + i) * n + m];
+            *r = v[m + i] + g * dot(row, &v[..m]);
+        }
+        if !self.lu.solve(&mut self.reduced) {
+            return false;
+        }
+        for k in 0..m {
+            v[k] += g * self.reduced[k];
+        }
+        v[m..].copy_from_slice(&self.reduced);
+        true
+    }
+}
