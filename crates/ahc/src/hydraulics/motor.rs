@@ -72,8 +72,13 @@ impl Motor {
     /// Effective bulk modulus `β (1 − e^{−(p − p_v)/Δ})`: released air and vapour make the oil
     /// soft near the vapour pressure `p_v`, and at `p_v` it no longer resists emptying, so a
     /// chamber that is drained stops losing pressure there instead of crossing it.
+    /// Beyond 40 zone widths `e^{−x} < 2⁻⁵⁷` and `1 − e^{−x}` rounds to exactly 1, so the
+    /// exponential is skipped there (the same bits, a third of the plant's libm time).
     pub fn bulk_modulus_at(&self, p: f64) -> f64 {
         let x = (p - self.vapour_pressure) / self.cavitation_zone;
+        if x >= 40.0 {
+            return self.bulk_modulus;
+        }
         self.bulk_modulus * (-(-x).exp_m1()).max(0.0)
     }
 
@@ -158,6 +163,20 @@ mod tests {
         let expect = 1e9 * q / 1.5e-3;
         assert!((r.p_a / expect - 1.0).abs() < 0.01, "{} vs {expect}", r.p_a);
         assert_eq!(r.p_b, 0.0);
+    }
+
+    /// The shortcut above 40 zone widths gives the formula's bits.
+    #[test]
+    fn bulk_modulus_shortcut_is_exact() {
+        let m = paper_motor();
+        for zones in [39.0, 40.0, 40.5, 100.0, 5e3] {
+            let p = m.vapour_pressure + zones * m.cavitation_zone;
+            let x = (p - m.vapour_pressure) / m.cavitation_zone;
+            assert_eq!(
+                m.bulk_modulus_at(p),
+                m.bulk_modulus * (-(-x).exp_m1()).max(0.0)
+            );
+        }
     }
 
     /// Relief opens only beyond cracking; the bulk modulus vanishes at the vapour pressure.

@@ -16,7 +16,17 @@ pub fn friction_force(
     radius: f64,
     v_eps: f64,
 ) -> f64 {
-    (tread_speed / v_eps).tanh() * mu * normal_force.abs() * bearing_radius / radius
+    smooth_sign(tread_speed / v_eps) * mu * normal_force.abs() * bearing_radius / radius
+}
+
+/// `tanh z`, which is exactly ±1 in f64 for `|z| ≥ 22` (`1 − tanh z < 2e-19`): a sheave turning
+/// faster than 22 `v_ε` skips the libm call and gets the same bits.
+fn smooth_sign(z: f64) -> f64 {
+    if z.abs() >= 22.0 {
+        z.signum()
+    } else {
+        z.tanh()
+    }
 }
 
 /// Eytelwein's limit (paper eq 33): the high-side tension at which the wire starts to slip,
@@ -34,6 +44,14 @@ mod tests {
     fn eytelwein_reproduces_table_3() {
         let limit = slip_limit(40_940.0, 0.25, std::f64::consts::PI);
         assert!((limit / 89_793.0 - 1.0).abs() < 1e-3, "{limit}");
+    }
+
+    #[test]
+    fn smooth_sign_is_tanh_bit_for_bit() {
+        for z in [0.0, 1e-3, 0.5, 3.0, 19.0, 21.99, 22.0, 30.0, 1e6] {
+            assert_eq!(smooth_sign(z), z.tanh(), "{z}");
+            assert_eq!(smooth_sign(-z), (-z).tanh(), "{z}");
+        }
     }
 
     #[test]
