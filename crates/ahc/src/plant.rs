@@ -279,7 +279,9 @@ impl Plant {
         (&y[..m - 1], y[m - 1], &y[m..2 * m - 1], y[2 * m - 1])
     }
 
-    fn evaluate(&self, t: f64, y: &[f64], u: f64) -> Evaluation {
+    /// The equations of one instant; `for_jacobian` takes the supply law without the pump's
+    /// lower stop ([`Hpu::supply_rate_for_jacobian`](crate::hydraulics::hpu::Hpu::supply_rate_for_jacobian)).
+    fn evaluate(&self, t: f64, y: &[f64], u: f64, for_jacobian: bool) -> Evaluation {
         let (s, x, v, xd) = self.split(y);
         let heave = self.motion.at(t);
         let forces = self.rig.forces(s, v, x, xd, heave.z, heave.zd);
@@ -299,7 +301,11 @@ impl Plant {
                     chambers.p_b,
                     spool_rate,
                     d.valve.spool_accel(u, spool, spool_rate),
-                    d.hpu.supply_rate(p_s, q.supply, beta_supply),
+                    if for_jacobian {
+                        d.hpu.supply_rate_for_jacobian(p_s, q.supply, beta_supply)
+                    } else {
+                        d.hpu.supply_rate(p_s, q.supply, beta_supply)
+                    },
                 ];
                 let motor_torque = d.motor.torque(p_a, p_b, omega);
                 let state = DriveState {
@@ -327,7 +333,7 @@ impl Plant {
     /// What a recorder stores at `(t, y)`.
     pub fn sample(&self, t: f64, y: &[f64]) -> Sample {
         let (_, x, _, xd) = self.split(y);
-        let e = self.evaluate(t, y, self.command.get());
+        let e = self.evaluate(t, y, self.command.get(), false);
         let f = &e.forces;
         let n = self.rig.reeving.sheaves;
         let slip_margin = (1..=n)
@@ -450,13 +456,37 @@ impl OdeSystem for Plant {
     fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
         self.rhs_with(t, y, self.command.get(), dy);
     }
+
+    fn jacobian_rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
+        self.jacobian_rhs_with(t, y, self.command.get(), dy);
+    }
+
+    /// Chamber and supply pressures at least the vapour pressure (SPEC §4: the bulk modulus
+    /// fades to zero there, so the exact flow never crosses it).
+    fn project(&self, y: &mut [f64]) {
+        if let (DrumDrive::Hydraulic(d), Some(h)) = (&self.drive, self.hydraulic_index()) {
+            for i in [h, h + 1, h + 4] {
+                y[i] = y[i].max(d.motor.vapour_pressure);
+            }
+        }
+    }
 }
 
 impl Plant {
     /// The equations of motion with valve command `u` (the continuous controller calls this).
     pub fn rhs_with(&self, t: f64, y: &[f64], u: f64, dy: &mut [f64]) {
+        self.equations(t, y, u, false, dy);
+    }
+
+    /// [`OdeSystem::jacobian_rhs`] with valve command `u`: the supply law without the pump's
+    /// lower stop, for the implicit methods' iteration matrix.
+    pub fn jacobian_rhs_with(&self, t: f64, y: &[f64], u: f64, dy: &mut [f64]) {
+        self.equations(t, y, u, true, dy);
+    }
+
+    fn equations(&self, t: f64, y: &[f64], u: f64, for_jacobian: bool, dy: &mut [f64]) {
         let m = self.dof();
-        let e = self.evaluate(t, y, u);
+        let e = self.evaluate(t, y, u, for_jacobian);
         let f = &e.forces;
         let rig = &self.rig;
         dy[..m].copy_from_slice(&y[m..2 * m]);

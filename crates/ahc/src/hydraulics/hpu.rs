@@ -47,6 +47,21 @@ impl Hpu {
         bulk_modulus / self.line_volume * (self.pump_flow(supply_pressure) - valve_flow)
     }
 
+    /// The supply line's law for the iteration matrix of the implicit methods: the compensator
+    /// without its lower stop, `(β/V) (G (p_set − p_s) − Q_valves)` up to `Q_max`. Above the
+    /// setting the pump delivers nothing, but a matrix without the compensator's stiffness
+    /// `β G / V` (≈ 3,000 1/s) lets a 1 ms step overshoot below the setting, where it acts, and
+    /// back: Newton diverges, a Rosenbrock step cycles (README "Integrator").
+    pub fn supply_rate_for_jacobian(
+        &self,
+        supply_pressure: f64,
+        valve_flow: f64,
+        bulk_modulus: f64,
+    ) -> f64 {
+        let pump = (self.gain * (self.set_pressure - supply_pressure)).min(self.max_flow);
+        bulk_modulus / self.line_volume * (pump - valve_flow)
+    }
+
     /// Hydraulic power delivered, `(p_s − p_T) Q_pump` [W].
     pub fn power(&self, supply_pressure: f64) -> f64 {
         (supply_pressure - self.tank_pressure) * self.pump_flow(supply_pressure)

@@ -392,8 +392,18 @@ pub enum Method {
     Sdirk3,
     /// Adaptive Dormand–Prince 5(4) (explicit): only for non-stiff variants (damping off).
     Dopri5,
-    /// SDIRK3 at a fixed step (`fixed_step_s`): for real-time use.
+    /// SDIRK3 at a fixed step (`fixed_step_s`); Newton may fail to converge at 1 ms.
     Sdirk3Fixed,
+    /// Linearly implicit ROS2 at a fixed step (`fixed_step_s`): for real-time use (no Newton
+    /// iteration, so no convergence failure; README "Integrator").
+    RosenbrockFixed,
+}
+
+impl Method {
+    /// Whether the method steps at `solver.fixed_step_s`.
+    pub fn is_fixed(self) -> bool {
+        matches!(self, Method::Sdirk3Fixed | Method::RosenbrockFixed)
+    }
 }
 
 /// Integrator settings.
@@ -783,7 +793,7 @@ impl Params {
                 ),
             ));
         }
-        if self.solver.method == Method::Sdirk3Fixed
+        if self.solver.method.is_fixed()
             && 1.0 / self.solver.fixed_step_s > self.solver.max_steps_per_s
         {
             return Err(Error::invalid(
@@ -825,8 +835,7 @@ impl Params {
                 ),
             ));
         }
-        if self.solver.output_interval_s < self.solver.fixed_step_s
-            && self.solver.method == Method::Sdirk3Fixed
+        if self.solver.output_interval_s < self.solver.fixed_step_s && self.solver.method.is_fixed()
         {
             return Err(Error::invalid(
                 "solver.output_interval_s",

@@ -439,9 +439,9 @@ pub const SCHEMA: &[KeyDoc] = &[
     doc("load_cases.min_rms_efficiency", "LC3 requirement η_rms ≥ [-]", "docs/seas.md §7: 95 %", closed(0.0, 1.0)),
     doc(
         "solver.method",
-        "integrator: sdirk3 (adaptive implicit), dopri5 (adaptive explicit, non-stiff only), sdirk3-fixed (fixed step)",
+        "integrator: sdirk3 (adaptive implicit), dopri5 (adaptive explicit, non-stiff only), rosenbrock-fixed (fixed step, linearly implicit: real time), sdirk3-fixed (fixed step, implicit)",
         "README 'Integrator'",
-        Rule::Choice(&["sdirk3", "dopri5", "sdirk3-fixed"]),
+        Rule::Choice(&["sdirk3", "dopri5", "sdirk3-fixed", "rosenbrock-fixed"]),
     ),
     doc(
         "solver.rel_tol",
@@ -463,7 +463,7 @@ pub const SCHEMA: &[KeyDoc] = &[
     ),
     doc(
         "solver.fixed_step_s",
-        "step of sdirk3-fixed [s]",
+        "step of sdirk3-fixed and rosenbrock-fixed [s]",
         "1 kHz controller period",
         closed(1e-6, 0.01),
     ),

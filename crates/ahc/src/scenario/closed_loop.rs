@@ -98,6 +98,17 @@ impl OdeSystem for Continuous<'_> {
     fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
         continuous_rhs(self.plant, &self.cascade, self.reference.at(t), t, y, dy);
     }
+    fn project(&self, y: &mut [f64]) {
+        let n = self.plant.dim();
+        self.plant.project(&mut y[..n]);
+    }
+    fn jacobian_rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
+        let n = self.plant.dim();
+        let out = self.output(t, y);
+        self.plant
+            .jacobian_rhs_with(t, &y[..n], out.command, &mut dy[..n]);
+        dy[n] = out.integral_rate;
+    }
 }
 
 /// The continuous controller's law (docs/model.md §7, `controller.mode = "continuous"`) on the

@@ -39,18 +39,18 @@ impl IterationMatrix {
         }
     }
 
-    /// Forward-difference Jacobian at `(t, y)`, increments `√ε · max(|y_j|, 1e-3)`; returns the
+    /// Forward-difference Jacobian of [`OdeSystem::jacobian_rhs`] at `(t, y)`, increments `√ε · max(|y_j|, 1e-3)`; returns the
     /// number of rhs evaluations. The base value is evaluated afresh: a stage derivative differs
     /// from `f(t, y)` by the Newton residual, and that difference over a tiny increment would
     /// wreck J. Drops the factorization.
     pub fn update(&mut self, sys: &dyn OdeSystem, t: f64, y: &[f64]) -> u64 {
         let n = self.n;
-        sys.rhs(t, y, &mut self.base);
+        sys.jacobian_rhs(t, y, &mut self.base);
         self.shifted.copy_from_slice(y);
         for j in 0..n {
             let dy = f64::EPSILON.sqrt() * y[j].abs().max(1e-3);
             self.shifted[j] = y[j] + dy;
-            sys.rhs(t, &self.shifted, &mut self.probe);
+            sys.jacobian_rhs(t, &self.shifted, &mut self.probe);
             for i in 0..n {
                 self.jac[i * n + j] = (self.probe[i] - self.base[i]) / dy;
             }

@@ -7,10 +7,12 @@ mod driver;
 mod iteration_matrix;
 mod lu;
 mod norm;
+mod rosenbrock;
 mod sdirk3;
 
 pub use dopri5::Dopri5;
 pub use driver::{MAX_SAMPLES, NoEvents, Output, RunStats, Schedule, run};
+pub use rosenbrock::Ros2;
 pub use sdirk3::Sdirk3;
 
 use crate::Result;
@@ -22,6 +24,15 @@ pub trait OdeSystem {
     fn dim(&self) -> usize;
     /// Write `f(t, y)` into `dy`.
     fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]);
+    /// The `f` whose finite-difference Jacobian builds the implicit methods' iteration matrix:
+    /// `f` itself unless the system has a stop whose other side is stiff, which it may extend
+    /// (the iteration matrix only steers Newton, and any matrix keeps a W-method's order).
+    fn jacobian_rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
+        self.rhs(t, y, dy);
+    }
+    /// Put a state that a linearly implicit step carried out of the system's domain back on its
+    /// boundary (e.g. a pressure below the vapour pressure, which the exact flow never crosses).
+    fn project(&self, _y: &mut [f64]) {}
     /// Tolerance multiplier of component `i` (1 = the configured tolerances).
     fn tolerance_scale(&self, _i: usize) -> f64 {
         1.0
@@ -73,6 +84,7 @@ pub fn stepper(settings: &Solver) -> Box<dyn Stepper> {
             settings.max_step_s,
         )),
         Method::Sdirk3Fixed => Box::new(Sdirk3::fixed(settings.fixed_step_s)),
+        Method::RosenbrockFixed => Box::new(Ros2::fixed(settings.fixed_step_s)),
         Method::Dopri5 => Box::new(Dopri5::new(
             settings.rel_tol,
             settings.abs_tol,

@@ -37,6 +37,23 @@ impl Tolerance {
     }
 }
 
+impl Tolerance {
+    /// `1 / (s_i (atol + rtol·|y_i|))` into `w`: the weights of [`weighted_rms`] at `y`.
+    pub fn inverse_weights(&self, y: &[f64], w: &mut [f64]) {
+        for (i, (wi, yi)) in w.iter_mut().zip(y).enumerate() {
+            let s = self.scale.get(i).copied().unwrap_or(1.0);
+            *wi = 1.0 / (s * (self.atol + self.rtol * yi.abs()));
+        }
+    }
+}
+
+/// `√(mean((e_i w_i)²))`: the WRMS norm of [`Tolerance::wrms`] with precomputed inverse
+/// weights (one division per component per step instead of one per norm).
+pub(crate) fn weighted_rms(e: &[f64], w: &[f64]) -> f64 {
+    let sum: f64 = e.iter().zip(w).map(|(e, w)| (e * w) * (e * w)).sum();
+    (sum / e.len().max(1) as f64).sqrt()
+}
+
 /// Next step size from the error ratio `err` (≤ 1 accepted) of an estimate of order `q`
 /// (the error behaves like `h^(q+1)`), with the usual safety factor and growth limits.
 pub(crate) fn next_step(h: f64, err: f64, q: f64) -> f64 {

@@ -298,7 +298,7 @@ impl Stepper for Sdirk3 {
                                 if self.adaptive {
                                     ": the model jumps or runs away here"
                                 } else {
-                                    ": lower solver.fixed_step_s or use solver.method = \"sdirk3\""
+                                    ": lower solver.fixed_step_s or use solver.method = \"rosenbrock-fixed\" or \"sdirk3\""
                                 }
                             ),
                         });

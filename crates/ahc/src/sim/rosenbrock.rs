@@ -1,0 +1,308 @@
+//! Fixed-step ROS2, a two-stage, second-order, L-stable Rosenbrock-W method (Verwer, Spee,
+//! Blom & Hundsdorfer 1999, *SIAM J. Sci. Comput.* 20, eq 2.2), `γ = 1 + 1/√2`:
+//!
+//! ```text
+//! (I − γhW) k1 = h f(t, y)               + γh² f_t
+//! (I − γhW) k2 = h f(t + h, y + k1) − 2 k1 − γh² f_t
+//! y(t + h) = y + 3/2 k1 + 1/2 k2,        embedded first order: y + k1, error ½ (k1 + k2)
+//! ```
+//!
+//! Linearly implicit: each stage is one linear solve, never a Newton iteration, so a step cannot
+//! fail to converge — SDIRK3 at a fixed 1 ms step did at the start of LC1 and LC2 (README
+//! "Integrator"). It is second order for *any* matrix `W` (a W-method), so `W` — the
+//! finite-difference Jacobian and `f_t`, its column for time — is refreshed every
+//! [`JACOBIAN_EVERY`] steps, or sooner when it no longer fits ([`Ros2::misfit`]), and one LU
+//! serves the steps in between. A step costs two evaluations and two solves: `f(t, y)` is
+//! evaluated when the step starts, not when the previous one ends, so a sampled controller's
+//! new command ([`Stepper::restart`]) does not waste one.
+//!
+//! Where the plant jumps within a millisecond — a valve reversing at full stroke into the relief
+//! and cavitation (drive-step), a landing — one step of 1 ms misses the payload's speed by
+//! centimetres per second, and nothing corrects a speed error while the wire is near slack.
+//! There the step is split in halves (at most [`MAX_HALVINGS`] times) while the embedded error
+//! exceeds [`MAX_ERROR`]; the caller still sees one step of `h`. Dense output is the quadratic
+//! through `y(t)` with slope `f(t, y)` and `y(t + h)`, second order like the method.
+
+use super::iteration_matrix::IterationMatrix;
+use super::norm::{Tolerance, weighted_rms};
+use super::{OdeSystem, SolverStats, Stepper, check_finite};
+use crate::{Error, Result};
+
+const GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
+/// Largest misfit of `W` a step may keep, relative to its first stage (see [`Ros2::misfit`]).
+const MAX_MISFIT: f64 = 1.0;
+/// Largest local error of the embedded first-order solution a sub-step may keep, in units of
+/// the default tolerances (`rtol = atol = 1e-6` with the system's component scales). Chosen by
+/// measurement (every scenario, 3..13 sheaves, against the adaptive reference): 10 keeps
+/// drive-step within 0.53 mm, 100 let it reach 3.6 mm; LC1 and LC2 stay within 2e-5 m either way.
+const MAX_ERROR: f64 = 10.0;
+/// Most halvings of one step (a step of 1 ms then takes at most 32 sub-steps).
+pub const MAX_HALVINGS: u32 = 5;
+/// Steps between Jacobian refreshes when `W` still fits (0.1 s at 1 ms). The plant's stiff
+/// parts (wire, oil, compensator) are nearly linear: on LC1 (7 sheaves, sampled) the payload
+/// stayed within 2e-6 m of the adaptive reference with a fresh `W` every step and within 2e-5 m
+/// with a single `W` for the whole run; the misfit test refreshes it where that fails.
+pub const JACOBIAN_EVERY: u64 = 100;
+
+/// ROS2 at a fixed step.
+pub struct Ros2 {
+    h: f64,
+    t: f64,
+    y: Vec<f64>,
+    f: Vec<f64>,
+    /// Whether `f` is `f(t, y)` (the step evaluates it when not).
+    f_current: bool,
+    t_prev: f64,
+    y_prev: Vec<f64>,
+    /// `f(t_prev, y_prev)`.
+    f_prev: Vec<f64>,
+    mat: IterationMatrix,
+    /// `∂f/∂t` at the last refresh.
+    f_t: Vec<f64>,
+    k1: Vec<f64>,
+    k2: Vec<f64>,
+    stage: Vec<f64>,
+    /// Steps since the last Jacobian (`u64::MAX`: none yet).
+    since_jacobian: u64,
+    /// Weights of the misfit and error norms (the adaptive methods' default tolerances).
+    tol: Tolerance,
+    /// Their inverse weights at the current point.
+    weights: Vec<f64>,
+    scratch: Vec<f64>,
+    stats: SolverStats,
+}
+
+impl Ros2 {
+    /// Steps of exactly `h` (the last one may be shorter to hit a stop time).
+    pub fn fixed(h: f64) -> Self {
+        Ros2 {
+            h,
+            t: 0.0,
+            y: Vec::new(),
+            f: Vec::new(),
+            f_current: false,
+            t_prev: 0.0,
+            y_prev: Vec::new(),
+            f_prev: Vec::new(),
+            mat: IterationMatrix::default(),
+            f_t: Vec::new(),
+            k1: Vec::new(),
+            k2: Vec::new(),
+            stage: Vec::new(),
+            since_jacobian: u64::MAX,
+            tol: Tolerance::new(1e-6, 1e-6),
+            weights: Vec::new(),
+            scratch: Vec::new(),
+            stats: SolverStats::default(),
+        }
+    }
+
+    /// How far `W` is from the Jacobian along the first stage, relative to that stage:
+    /// `m = h (f(t + h, y + k1) − f(t, y)) − h W k1 − h² f_t`, with `h W k1` read off the
+    /// first stage's equation, `(k1 − h f − γh² f_t)/γ`. For the true Jacobian `m` is the
+    /// curvature term `O(h |k1|²)`; a stale `W` adds `h (J − W) k1`, and once that is no
+    /// longer small against `k1` the linear solve misjudges the stiff part (a chamber draining
+    /// into the vapour pressure, where its bulk modulus fades, overshot it with the `W` from
+    /// before). Returns `‖m‖ / max(‖k1‖, 1)` in the tolerance-weighted norm.
+    fn misfit(&mut self, h: f64) -> f64 {
+        let gh = GAMMA * h * h;
+        for i in 0..self.y.len() {
+            let w_k1 = (self.k1[i] - h * self.f[i] - gh * self.f_t[i]) / GAMMA;
+            self.scratch[i] = h * (self.stage[i] - self.f[i]) - w_k1 - h * h * self.f_t[i];
+        }
+        weighted_rms(&self.scratch, &self.weights) / weighted_rms(&self.k1, &self.weights).max(1.0)
+    }
+
+    /// `W` and `f_t` at the current point, by forward differences.
+    fn refresh(&mut self, sys: &dyn OdeSystem) {
+        self.stats.rhs_evaluations += self.mat.update(sys, self.t, &self.y) + 1;
+        self.stats.jacobian_evaluations += 1;
+        let dt = f64::EPSILON.sqrt() * self.t.abs().max(1e-3);
+        sys.jacobian_rhs(self.t + dt, &self.y, &mut self.stage);
+        for ((ft, shifted), base) in self.f_t.iter_mut().zip(&self.stage).zip(self.mat.base()) {
+            *ft = (shifted - base) / dt;
+        }
+        self.since_jacobian = 0;
+    }
+
+    /// Factor `I − γhW` if needed, solve for `k1`, evaluate `f(t + h, y + k1)` into `stage`.
+    fn first_stage(&mut self, sys: &dyn OdeSystem, h: f64) -> Result<()> {
+        let g = GAMMA * h;
+        // One LU per refresh; a step clipped to a stop time by round-off keeps it.
+        if self
+            .mat
+            .factored_for()
+            .is_none_or(|f| (f - g).abs() > 1e-3 * g)
+        {
+            if !self.mat.factor(g) {
+                return Err(self.singular());
+            }
+            self.stats.lu_decompositions += 1;
+        }
+        for i in 0..self.y.len() {
+            self.k1[i] = h * self.f[i] + g * h * self.f_t[i];
+        }
+        if !self.mat.solve(&mut self.k1) {
+            return Err(self.singular());
+        }
+        for i in 0..self.y.len() {
+            self.k2[i] = self.y[i] + self.k1[i];
+        }
+        self.stats.rhs_evaluations += 1;
+        sys.rhs(self.t + h, &self.k2, &mut self.stage);
+        Ok(())
+    }
+
+    /// One ROS2 step of `h` from the current point. A stale `W` that misjudges it
+    /// ([`Ros2::misfit`]) is refreshed and the step retried; a step that a fresh `W` still
+    /// misjudges, or whose embedded error exceeds [`MAX_ERROR`], is refused (`Ok(false)`: the
+    /// caller halves it) unless `accept` says it must be taken anyway.
+    fn advance(&mut self, sys: &dyn OdeSystem, h: f64, accept: bool) -> Result<bool> {
+        self.tol.inverse_weights(&self.y, &mut self.weights);
+        loop {
+            if self.since_jacobian >= JACOBIAN_EVERY {
+                self.refresh(sys);
+            }
+            self.first_stage(sys, h)?;
+            if accept || self.misfit(h) <= MAX_MISFIT {
+                break;
+            }
+            if self.since_jacobian == 0 {
+                return Ok(false);
+            }
+            self.since_jacobian = JACOBIAN_EVERY;
+        }
+        let gh = GAMMA * h * h;
+        for i in 0..self.y.len() {
+            self.k2[i] = h * self.stage[i] - 2.0 * self.k1[i] - gh * self.f_t[i];
+        }
+        if !self.mat.solve(&mut self.k2) {
+            return Err(self.singular());
+        }
+        if !accept {
+            // The embedded first-order solution is y + k1 (linearly implicit Euler); their
+            // difference ½ (k1 + k2) estimates the local error.
+            for i in 0..self.y.len() {
+                self.scratch[i] = 0.5 * (self.k1[i] + self.k2[i]);
+            }
+            if weighted_rms(&self.scratch, &self.weights) > MAX_ERROR {
+                return Ok(false);
+            }
+        }
+        for i in 0..self.y.len() {
+            self.y[i] += 1.5 * self.k1[i] + 0.5 * self.k2[i];
+        }
+        sys.project(&mut self.y);
+        check_finite(self.t + h, &self.y)?;
+        self.t += h;
+        self.f_current = false;
+        self.since_jacobian = self.since_jacobian.saturating_add(1);
+        Ok(true)
+    }
+
+    /// `f` at the current point, into `self.f`.
+    fn eval_here(&mut self, sys: &dyn OdeSystem) {
+        self.stats.rhs_evaluations += 1;
+        sys.rhs(self.t, &self.y, &mut self.f);
+        self.f_current = true;
+    }
+
+    fn singular(&self) -> Error {
+        Error::SolverFailed {
+            t: self.t,
+            reason: "the Rosenbrock iteration matrix is singular".into(),
+        }
+    }
+}
+
+impl Stepper for Ros2 {
+    fn init(&mut self, sys: &dyn OdeSystem, t0: f64, y0: &[f64]) {
+        let n = y0.len();
+        self.t = t0;
+        self.y = y0.to_vec();
+        self.f = vec![0.0; n];
+        self.eval_here(sys);
+        self.t_prev = t0;
+        self.y_prev = self.y.clone();
+        self.f_prev = self.f.clone();
+        self.mat = IterationMatrix::new(n, sys.second_order().min(n / 2));
+        self.f_t = vec![0.0; n];
+        self.k1 = vec![0.0; n];
+        self.k2 = vec![0.0; n];
+        self.stage = vec![0.0; n];
+        self.since_jacobian = u64::MAX;
+        self.tol.bind(sys);
+        self.scratch = vec![0.0; n];
+        self.weights = vec![0.0; n];
+    }
+
+    fn step(&mut self, sys: &dyn OdeSystem, t_stop: f64) -> Result<()> {
+        let remaining = t_stop - self.t;
+        if remaining <= 0.0 {
+            return Err(Error::SolverFailed {
+                t: self.t,
+                reason: "step requested past the stop time".into(),
+            });
+        }
+        let t_end = if self.h >= remaining * (1.0 - 1e-9) {
+            t_stop
+        } else {
+            self.t + self.h
+        };
+        if !self.f_current {
+            self.eval_here(sys);
+        }
+        self.t_prev = self.t;
+        self.y_prev.copy_from_slice(&self.y);
+        self.f_prev.copy_from_slice(&self.f);
+        let mut h = t_end - self.t;
+        let mut halvings = 0;
+        let span = t_end - self.t;
+        while t_end - self.t > 1e-9 * span {
+            if !self.f_current {
+                self.eval_here(sys);
+            }
+            let h_sub = h.min(t_end - self.t);
+            let last = halvings == MAX_HALVINGS;
+            if self.advance(sys, h_sub, last)? {
+                continue;
+            }
+            halvings += 1;
+            h *= 0.5;
+            self.stats.rejected_steps += 1;
+        }
+        self.t = t_end;
+        self.stats.steps += 1;
+        Ok(())
+    }
+
+    fn t(&self) -> f64 {
+        self.t
+    }
+
+    fn y(&self) -> &[f64] {
+        &self.y
+    }
+
+    fn interpolate(&self, t: f64, out: &mut [f64]) {
+        let h = self.t - self.t_prev;
+        if h <= 0.0 {
+            out.copy_from_slice(&self.y);
+            return;
+        }
+        let s = ((t - self.t_prev) / h).clamp(0.0, 1.0);
+        for (i, o) in out.iter_mut().enumerate() {
+            let (y0, f0) = (self.y_prev[i], self.f_prev[i]);
+            *o = y0 + s * h * f0 + s * s * (self.y[i] - y0 - h * f0);
+        }
+    }
+
+    /// The next step evaluates `f` with the new inputs; `W` is kept.
+    fn restart(&mut self, _sys: &dyn OdeSystem) {
+        self.f_current = false;
+    }
+
+    fn stats(&self) -> SolverStats {
+        self.stats
+    }
+}
