@@ -264,7 +264,9 @@ mod tests {
         }
     }
 
-    /// The reduced (Schur-complement) Newton solve gives the same solution as the full one.
+    /// The reduced (Schur-complement) Newton solve gives the same solution as the full one, up
+    /// to the rounding of the two solves steering Newton differently: the error moves by less
+    /// than 1e-4 of itself (3e-12 here, at `atol` 1e-10); a wrong reduction moves it by its size.
     #[test]
     fn second_order_reduction_changes_nothing() {
         let exact = |t: f64| (2.0 * std::f64::consts::PI * t).cos();
@@ -283,7 +285,7 @@ mod tests {
             exact,
         );
         assert!(
-            (full - reduced).abs() < 1e-9 * full.max(1e-12) + 1e-13,
+            (full - reduced).abs() < 1e-4 * full.max(1e-12) + 1e-13,
             "{full} vs {reduced}"
         );
     }

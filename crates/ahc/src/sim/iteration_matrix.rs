@@ -3,7 +3,17 @@
 //!
 //! With `m` second-order pairs (`ẏ_i = y_{m+i}` exactly for `i < m`, [`OdeSystem::second_order`])
 //! the position rows of `(I − gJ) Δ = v` read `Δ_q = v_q + g Δ_v`; eliminating them leaves
-//! `R = I − g J_rr − g² J_rq` on the `N − m` other states, half the rows for the plant.
+//! `R = I − g J_rr − g² J_rq` on the `N − m` other states, half the rows for the plant:
+//!
+//! ```text
+//! Δ_r = R⁻¹ (v_r + g J_rq v_q) = M v,   M = R⁻¹ [g J_rq | I],   Δ_q = v_q + g Δ_v
+//! ```
+//!
+//! `M` is formed once per factorization, so a solve is one matrix-vector product whose rows are
+//! independent: the triangular solves it replaces were bound by each unknown waiting for the
+//! previous one (a third of a step, profile in README "Integrator"). The methods only need the
+//! solve to steer Newton or, in a W-method, to be exact for *some* matrix near `I − gJ`, which
+//! the rounding of `M` keeps.
 
 use super::OdeSystem;
 use super::lu::{Lu, dot};
@@ -17,6 +27,10 @@ pub(crate) struct IterationMatrix {
     lu: Lu,
     /// `g` of the current factorization (NaN: none).
     g: f64,
+    /// `M` (module doc), `(N − m) × N` row-major.
+    solver: Vec<f64>,
+    /// `R⁻¹`, `(N − m) × (N − m)`.
+    inverse: Vec<f64>,
     reduced: Vec<f64>,
     base: Vec<f64>,
     probe: Vec<f64>,
@@ -32,6 +46,8 @@ impl IterationMatrix {
             jac: vec![0.0; n * n],
             lu: Lu::default(),
             g: f64::NAN,
+            solver: vec![0.0; (n - m) * n],
+            inverse: vec![0.0; (n - m) * (n - m)],
             reduced: vec![0.0; n - m],
             base: vec![0.0; n],
             probe: vec![0.0; n],
@@ -70,31 +86,49 @@ impl IterationMatrix {
         (!self.g.is_nan()).then_some(self.g)
     }
 
-    /// Factor `R = I − g J_rr − g² J_rq` (module doc); false when it is singular.
+    /// Factor `R = I − g J_rr − g² J_rq` and form `M` (module doc); false when `R` is singular.
     pub fn factor(&mut self, g: f64) -> bool {
         let (n, m) = (self.n, self.m);
+        let r = n - m;
         let jac = &self.jac;
-        let ok = self.lu.factor(n - m, |i, j| {
+        let ok = self.lu.factor(r, |i, j| {
             let row = &jac[(m + i) * n..(m + i + 1) * n];
             let q_term = if j < m { g * g * row[j] } else { 0.0 };
             f64::from(u8::from(i == j)) - g * row[m + j] - q_term
         });
-        self.g = if ok { g } else { f64::NAN };
-        ok
+        self.g = f64::NAN;
+        if !ok {
+            return false;
+        }
+        // The right block of M is R⁻¹, the left block R⁻¹ times g J_rq.
+        if !self.lu.inverse(&mut self.inverse) {
+            return false;
+        }
+        for (i, row) in self.inverse.chunks_exact(r).enumerate() {
+            self.solver[i * n + m..(i + 1) * n].copy_from_slice(row);
+        }
+        for i in 0..r {
+            let (left, inverse) = self.solver[i * n..(i + 1) * n].split_at_mut(m);
+            left.fill(0.0);
+            for (k, rinv) in inverse.iter().enumerate() {
+                let coupling = &self.jac[(m + k) * n..(m + k) * n + m];
+                for (l, j) in left.iter_mut().zip(coupling) {
+                    *l += g * rinv * j;
+                }
+            }
+        }
+        self.g = g;
+        true
     }
 
-    /// Overwrite `v` with `(I − gJ)⁻¹ v` through the reduced factorization; false without one.
+    /// Overwrite `v` with `(I − gJ)⁻¹ v` through `M`; false without a factorization.
     pub fn solve(&mut self, v: &mut [f64]) -> bool {
         let (n, m, g) = (self.n, self.m, self.g);
         if g.is_nan() {
             return false;
         }
-        for (i, r) in self.reduced.iter_mut().enumerate() {
-            let row = &self.jac[(m + i) * n..(m + i) * n + m];
-            *r = v[m + i] + g * dot(row, &v[..m]);
-        }
-        if !self.lu.solve(&mut self.reduced) {
-            return false;
+        for (i, x) in self.reduced.iter_mut().enumerate() {
+            *x = dot(&self.solver[i * n..(i + 1) * n], v);
         }
         for k in 0..m {
             v[k] += g * self.reduced[k];

@@ -1,17 +1,14 @@
-//! Dense LU factorization with partial pivoting for the small iteration matrices of the
-//! implicit methods (Golub & Van Loan, *Matrix Computations*, Alg. 3.4.1).
-//!
-//! Row-major and allocation-free after the first factorization: the Newton matrices here have
-//! 10–30 rows, where a general library's column-major solve with its permutation bookkeeping
-//! cost more than the arithmetic (README "Integrator", profile).
+//! Dense LU factorization with partial pivoting and the inverse from it, for the small
+//! iteration matrices of the implicit methods (Golub & Van Loan, *Matrix Computations*,
+//! Alg. 3.4.1 and §3.1). Row-major and allocation-free after the first factorization: the
+//! matrices have 10–30 rows, where nalgebra's general column-major LU solve cost more than the
+//! arithmetic (README "Integrator", profile).
 
 /// `P A = L U` of a square matrix, factored in place (unit lower `L` below the diagonal).
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Lu {
     n: usize,
     a: Vec<f64>,
-    /// The factors column by column, for the solve (see [`Lu::solve`]).
-    columns: Vec<f64>,
     /// `1 / U_kk`.
     inv_diag: Vec<f64>,
     pivot: Vec<usize>,
@@ -30,13 +27,9 @@ impl Lu {
             }
         }
         self.ok = self.eliminate();
-        self.columns.resize(n * n, 0.0);
         self.inv_diag.resize(n, 0.0);
         for i in 0..n {
             self.inv_diag[i] = 1.0 / self.a[i * n + i];
-            for j in 0..n {
-                self.columns[j * n + i] = self.a[i * n + j];
-            }
         }
         self.ok
     }
@@ -73,30 +66,49 @@ impl Lu {
         }
         true
     }
+}
 
-    /// Overwrite `b` with `A⁻¹ b`; false when the factorization failed. Column-oriented
-    /// substitution: once `x_k` is known it is subtracted from all later rows at once, so the
-    /// chain from one unknown to the next is one multiply-add (a row-wise dot product waits for
-    /// the whole sum, and that latency bounded the solve).
-    pub fn solve(&self, b: &mut [f64]) -> bool {
+impl Lu {
+    /// `A⁻¹` into `x` (`n × n`, row-major): forward and back substitution applied to all
+    /// columns of the permuted identity at once, as row operations the compiler vectorizes;
+    /// false when the factorization failed.
+    pub fn inverse(&self, x: &mut [f64]) -> bool {
         if !self.ok {
             return false;
         }
         let n = self.n;
+        let mut order: Vec<usize> = (0..n).collect();
         for k in 0..n {
-            b.swap(k, self.pivot[k]);
+            order.swap(k, self.pivot[k]);
+        }
+        x[..n * n].fill(0.0);
+        for (row, &col) in order.iter().enumerate() {
+            x[row * n + col] = 1.0;
         }
         for k in 0..n {
-            let (x, col) = (b[k], &self.columns[k * n..(k + 1) * n]);
-            for (bi, l) in b[k + 1..].iter_mut().zip(&col[k + 1..]) {
-                *bi -= l * x;
+            let (done, rest) = x.split_at_mut((k + 1) * n);
+            let pivot_row = &done[k * n..];
+            for (i, row) in rest[..(n - k - 1) * n].chunks_exact_mut(n).enumerate() {
+                let l = self.a[(k + 1 + i) * n + k];
+                if l != 0.0 {
+                    for (v, p) in row.iter_mut().zip(pivot_row) {
+                        *v -= l * p;
+                    }
+                }
             }
         }
         for k in (0..n).rev() {
-            b[k] *= self.inv_diag[k];
-            let (x, col) = (b[k], &self.columns[k * n..k * n + k]);
-            for (bi, u) in b[..k].iter_mut().zip(col) {
-                *bi -= u * x;
+            let (before, from_k) = x.split_at_mut(k * n);
+            let pivot_row = &mut from_k[..n];
+            let d = self.inv_diag[k];
+            pivot_row.iter_mut().for_each(|v| *v *= d);
+            for (i, row) in before.chunks_exact_mut(n).enumerate() {
+                let u = self.a[i * n + k];
+                if u != 0.0 {
+                    for (v, p) in row.iter_mut().zip(pivot_row.iter()) {
+                        *v -= u * p;
+                    }
+                }
             }
         }
         true
@@ -104,7 +116,7 @@ impl Lu {
 }
 
 /// `Σ a_i b_i` with four independent partial sums: a single running sum waits for every add
-/// (its latency, not the arithmetic, bounded the solve), four let the adds overlap.
+/// (its latency, not the arithmetic, bounds the sum), four let the adds overlap.
 pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
     let (a4, b4) = (a.chunks_exact(4), b.chunks_exact(4));
     let tail: f64 = a4
@@ -126,21 +138,21 @@ pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
 mod tests {
     use super::*;
 
-    /// Source: `A x = b` for a matrix that needs pivoting (zero leading entry); the residual
-    /// is at round-off.
+    /// Source: `A A⁻¹ = I` (to round-off) for a matrix that needs pivoting (zero leading
+    /// entry).
     #[test]
-    fn solves_a_system_that_needs_pivoting() {
+    fn inverse_times_matrix_is_identity() {
         let a = [[0.0, 2.0, 1.0], [1.0, 1.0, 0.0], [4.0, -1.0, 3.0]];
-        let x = [1.0, -2.0, 0.5];
-        let mut b: Vec<f64> = a
-            .iter()
-            .map(|r| r.iter().zip(&x).map(|(p, q)| p * q).sum())
-            .collect();
         let mut lu = Lu::default();
         assert!(lu.factor(3, |i, j| a[i][j]));
-        assert!(lu.solve(&mut b));
-        for (got, want) in b.iter().zip(&x) {
-            assert!((got - want).abs() < 1e-14, "{got} vs {want}");
+        let mut inv = [0.0; 9];
+        assert!(lu.inverse(&mut inv));
+        for i in 0..3 {
+            for j in 0..3 {
+                let p: f64 = (0..3).map(|k| a[i][k] * inv[k * 3 + j]).sum();
+                let want = if i == j { 1.0 } else { 0.0 };
+                assert!((p - want).abs() < 1e-14, "({i}, {j}): {p}");
+            }
         }
     }
 
@@ -148,6 +160,6 @@ mod tests {
     fn refuses_a_singular_matrix() {
         let mut lu = Lu::default();
         assert!(!lu.factor(2, |i, _| if i == 0 { 1.0 } else { 0.0 }));
-        assert!(!lu.solve(&mut [1.0, 1.0]));
+        assert!(!lu.inverse(&mut [0.0; 4]));
     }
 }
