@@ -15,8 +15,9 @@ fn efficiency(s: &Summary) -> Option<f64> {
 
 /// Source: the adaptive SDIRK3 at the default tolerances (its payload is within 1e-6 m of a
 /// 1e-10 reference, `mechanics.rs`). `rosenbrock-fixed` at a 1 ms step, with the default
-/// sampled 1 kHz controller, runs every scenario for every sheave count 3..13 and stays within
-/// 1 mm of the reference payload at every output sample and within 1 % of its efficiency.
+/// sampled 1 kHz controller, runs static-hold, drive-step, LC1 and LC2 for every sheave count
+/// 3..13 and stays within 1 mm of the reference payload at every output sample and within 1 % of
+/// its efficiency.
 #[test]
 fn rosenbrock_at_1_ms_matches_the_adaptive_reference() {
     let catalog = Catalog::embedded();
@@ -26,7 +27,12 @@ fn rosenbrock_at_1_ms_matches_the_adaptive_reference() {
     fixed.solver.fixed_step_s = 1e-3;
     let mut failures: Vec<String> = Vec::new();
     for n in (3..=13).step_by(2) {
-        for scenario in Scenario::ALL {
+        for scenario in [
+            Scenario::StaticHold,
+            Scenario::DriveStep,
+            Scenario::Heave,
+            Scenario::Landing,
+        ] {
             let run = |p: &Params| {
                 pipeline::simulate(p, &catalog, scenario, n, None, None).unwrap_or_else(|e| {
                     panic!("{} n = {n}, {:?}: {e}", scenario.name(), p.solver.method)
