@@ -3,8 +3,9 @@
 //! - 100 s `static-hold` (drum held, 1 m / 0.1 Hz heave), 3 and 13 sheaves;
 //! - 100 s of the coupled plant under an open-loop valve command (±0.2 every 5 s), 3 and 13
 //!   sheaves, also with explicit DOPRI5 to show why the implicit method is the default;
-//! - LC1 (100 s) and LC2 (40 s) for 7 sheaves with the sampled 1 ms controller, and LC1 in the
-//!   continuous mode used for sweeps.
+//! - LC1 (100 s) and LC2 (60 s) for 7 sheaves with the sampled 1 ms controller, and LC1 in the
+//!   continuous mode used for sweeps;
+//! - LC1 with the sampled controller on the real-time stepper, `rosenbrock-fixed` at 1 ms.
 
 use ahc::design::catalog::Catalog;
 use ahc::design::sizing::drive_params;
@@ -33,9 +34,10 @@ fn coupled(p: &Params, n: u32) -> drive_step::Summary {
         .1
 }
 
-fn load_case_7(mode: ControlMode, case: LoadCase) -> load_case::Summary {
+fn load_case_7(mode: ControlMode, case: LoadCase, method: Method) -> load_case::Summary {
     let mut p = drive_params(&Params::default(), &Catalog::embedded(), 7).expect("7 sheaves size");
     p.controller.mode = mode;
+    p.solver.method = method;
     load_case::run(&p, 7, case, None).expect("load case runs").1
 }
 
@@ -59,15 +61,24 @@ fn main() {
     }
     report(
         "LC1 n=7 sampled",
-        &load_case_7(ControlMode::Sampled, LoadCase::Heave).solver,
+        &load_case_7(ControlMode::Sampled, LoadCase::Heave, Method::Sdirk3).solver,
     );
     report(
         "LC2 n=7 sampled",
-        &load_case_7(ControlMode::Sampled, LoadCase::Landing).solver,
+        &load_case_7(ControlMode::Sampled, LoadCase::Landing, Method::Sdirk3).solver,
     );
     report(
         "LC1 n=7 continuous",
-        &load_case_7(ControlMode::Continuous, LoadCase::Heave).solver,
+        &load_case_7(ControlMode::Continuous, LoadCase::Heave, Method::Sdirk3).solver,
+    );
+    report(
+        "LC1 n=7 sampled, rosenbrock-fixed 1 ms",
+        &load_case_7(
+            ControlMode::Sampled,
+            LoadCase::Heave,
+            Method::RosenbrockFixed,
+        )
+        .solver,
     );
     divan::main();
 }
@@ -86,7 +97,7 @@ fn coupled_plant_100s(n: u32) -> f64 {
 
 #[divan::bench(sample_count = 10)]
 fn lc1_7_sheaves_sampled() -> f64 {
-    load_case_7(ControlMode::Sampled, LoadCase::Heave)
+    load_case_7(ControlMode::Sampled, LoadCase::Heave, Method::Sdirk3)
         .window
         .efficiency()
         .unwrap()
@@ -94,13 +105,25 @@ fn lc1_7_sheaves_sampled() -> f64 {
 
 #[divan::bench(sample_count = 10)]
 fn lc2_7_sheaves_sampled() -> f64 {
-    load_case_7(ControlMode::Sampled, LoadCase::Landing).peak_seabed_force_n
+    load_case_7(ControlMode::Sampled, LoadCase::Landing, Method::Sdirk3).peak_seabed_force_n
 }
 
 #[divan::bench(sample_count = 10)]
 fn lc1_7_sheaves_continuous() -> f64 {
-    load_case_7(ControlMode::Continuous, LoadCase::Heave)
+    load_case_7(ControlMode::Continuous, LoadCase::Heave, Method::Sdirk3)
         .window
         .efficiency()
         .unwrap()
+}
+
+#[divan::bench(sample_count = 10)]
+fn lc1_7_sheaves_fixed_1ms() -> f64 {
+    load_case_7(
+        ControlMode::Sampled,
+        LoadCase::Heave,
+        Method::RosenbrockFixed,
+    )
+    .window
+    .efficiency()
+    .unwrap()
 }

@@ -18,6 +18,20 @@
 use super::OdeSystem;
 use super::lu::{Lu, dot};
 
+/// What [`IterationMatrix::factor`] did.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Factored {
+    /// A new LU.
+    New,
+    /// An earlier one of the same Jacobian and `g`.
+    Kept,
+    /// `R` is singular: no factorization.
+    Singular,
+}
+
+/// Most earlier factorizations kept per Jacobian.
+const KEPT: usize = 6;
+
 /// Finite-difference Jacobian (row-major) and the LU of the reduced iteration matrix.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct IterationMatrix {
@@ -29,6 +43,9 @@ pub(crate) struct IterationMatrix {
     g: f64,
     /// `M` (module doc), `(N − m) × N` row-major.
     solver: Vec<f64>,
+    /// Earlier `(g, M)` of the same Jacobian: a fixed-step method that halves a step returns
+    /// to its full step next, and refactoring each time cost a seventh of its run.
+    kept: Vec<(f64, Vec<f64>)>,
     /// `R⁻¹`, `(N − m) × (N − m)`.
     inverse: Vec<f64>,
     reduced: Vec<f64>,
@@ -47,6 +64,7 @@ impl IterationMatrix {
             lu: Lu::default(),
             g: f64::NAN,
             solver: vec![0.0; (n - m) * n],
+            kept: Vec::new(),
             inverse: vec![0.0; (n - m) * (n - m)],
             reduced: vec![0.0; n - m],
             base: vec![0.0; n],
@@ -73,6 +91,7 @@ impl IterationMatrix {
             self.shifted[j] = y[j];
         }
         self.g = f64::NAN;
+        self.kept.clear();
         n as u64 + 1
     }
 
@@ -86,8 +105,31 @@ impl IterationMatrix {
         (!self.g.is_nan()).then_some(self.g)
     }
 
-    /// Factor `R = I − g J_rr − g² J_rq` and form `M` (module doc); false when `R` is singular.
-    pub fn factor(&mut self, g: f64) -> bool {
+    /// Factor `R = I − g J_rr − g² J_rq` and form `M` (module doc), or take a kept one within
+    /// 0.1 % of `g`: that is the exact matrix of a Jacobian scaled by as much, which Newton
+    /// steers with as well and which keeps a W-method's order.
+    pub fn factor(&mut self, g: f64) -> Factored {
+        if let Some(i) = self
+            .kept
+            .iter()
+            .position(|(k, _)| (k - g).abs() <= 1e-3 * g.abs())
+        {
+            let (_, matrix) = self.kept.swap_remove(i);
+            self.keep_current();
+            self.solver = matrix;
+            self.g = g;
+            return Factored::Kept;
+        }
+        if self.form(g) {
+            Factored::New
+        } else {
+            Factored::Singular
+        }
+    }
+
+    /// Factor `R` and form `M` for `g`; false when `R` is singular.
+    fn form(&mut self, g: f64) -> bool {
+        self.keep_current();
         let (n, m) = (self.n, self.m);
         let r = n - m;
         let jac = &self.jac;
@@ -119,6 +161,18 @@ impl IterationMatrix {
         }
         self.g = g;
         true
+    }
+
+    /// Put the current `M`, if any, among the kept ones (at most [`KEPT`]).
+    fn keep_current(&mut self) {
+        if self.g.is_nan() {
+            return;
+        }
+        if self.kept.len() == KEPT {
+            self.kept.remove(0);
+        }
+        self.kept.push((self.g, self.solver.clone()));
+        self.g = f64::NAN;
     }
 
     /// Overwrite `v` with `(I − gJ)⁻¹ v` through `M`; false without a factorization.

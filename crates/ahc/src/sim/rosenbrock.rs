@@ -23,7 +23,7 @@
 //! exceeds [`MAX_ERROR`]; the caller still sees one step of `h`. Dense output is the quadratic
 //! through `y(t)` with slope `f(t, y)` and `y(t + h)`, second order like the method.
 
-use super::iteration_matrix::IterationMatrix;
+use super::iteration_matrix::{Factored, IterationMatrix};
 use super::norm::{Tolerance, weighted_rms};
 use super::{OdeSystem, SolverStats, Stepper, check_finite};
 use crate::{Error, Result};
@@ -134,10 +134,11 @@ impl Ros2 {
             .factored_for()
             .is_none_or(|f| (f - g).abs() > 1e-3 * g)
         {
-            if !self.mat.factor(g) {
-                return Err(self.singular());
+            match self.mat.factor(g) {
+                Factored::New => self.stats.lu_decompositions += 1,
+                Factored::Kept => {}
+                Factored::Singular => return Err(self.singular()),
             }
-            self.stats.lu_decompositions += 1;
         }
         for i in 0..self.y.len() {
             self.k1[i] = h * self.f[i] + g * h * self.f_t[i];

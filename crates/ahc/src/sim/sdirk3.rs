@@ -14,7 +14,7 @@
 //! through `(I − γhJ)⁻¹` so stiff components do not inflate it. The Jacobian (finite
 //! differences) is kept across steps until Newton says it no longer fits.
 
-use super::iteration_matrix::IterationMatrix;
+use super::iteration_matrix::{Factored, IterationMatrix};
 use super::norm::{Tolerance, next_step};
 use super::{Knot, OdeSystem, SolverStats, Stepper, check_finite, hermite};
 use crate::{Error, Result};
@@ -112,9 +112,10 @@ impl Sdirk3 {
 
     /// Factor the iteration matrix `I − γhJ` (reduced over the position rows).
     fn factor(&mut self, h: f64) {
-        self.mat.factor(GAMMA * h);
+        if self.mat.factor(GAMMA * h) == Factored::New {
+            self.stats.lu_decompositions += 1;
+        }
         self.lu_h = h;
-        self.stats.lu_decompositions += 1;
     }
 
     /// Overwrite `v` with `(I − γhJ)⁻¹ v`.
