@@ -34,7 +34,7 @@ const MAX_MISFIT: f64 = 1.0;
 /// Largest local error of the embedded first-order solution a sub-step may keep, in units of
 /// the default tolerances (`rtol = atol = 1e-6` with the system's component scales). Chosen by
 /// measurement (every scenario, 3..13 sheaves, against the adaptive reference): 10 keeps
-/// drive-step within 0.53 mm, 100 let it reach 3.6 mm; LC1 and LC2 stay within 2e-5 m either way.
+/// drive-step within 0.55 mm, 100 let it reach 3.6 mm; LC1 and LC2 stay within 3e-5 m either way.
 const MAX_ERROR: f64 = 10.0;
 /// Most halvings of one step (a step of 1 ms then takes at most 32 sub-steps).
 pub const MAX_HALVINGS: u32 = 5;
