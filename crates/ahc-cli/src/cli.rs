@@ -125,6 +125,12 @@ pub enum Command {
     /// controller; Ctrl-C (SIGINT) or SIGTERM stops it and writes DIR/timeseries.csv,
     /// summary.json and manifest.json.
     Serve(Serve),
+    /// Operability: a grid of irregular sea states (JONSWAP), each an LC3 run of a stated
+    /// duration and seed, on one design; per cell η_rms and the failing requirement, with a wave
+    /// scatter diagram the operability in %. Writes DIR/operability.json, operability.csv,
+    /// plots/operability_eta.{svg,png} and manifest.json. Exits 0 also when cells fail (they are
+    /// the result); 2 for bad input, 3 when a run itself failed.
+    Operability(OperabilityArgs),
     /// The paper's whole study in one run: static table, slip check, sizing, optimization, LC1
     /// and LC2 of the chosen design with the uncompensated reference, figures, DIR/report.html.
     Study {
@@ -148,6 +154,39 @@ pub enum Command {
         #[arg(long, value_name = "FILE.fmu", default_value = "out/ahc.fmu")]
         out: PathBuf,
     },
+}
+
+/// The flags of `ahc operability`.
+#[derive(Debug, Args, Clone)]
+pub struct OperabilityArgs {
+    #[command(flatten)]
+    pub common: Common,
+    #[command(flatten)]
+    pub sheaves: OneSheave,
+    /// Significant wave heights [m]: a list (`1,2,3`) or a range `a..b:step` (`0.5..4:0.5`);
+    /// each 0.05..20 m. Default 0.5..4:0.5, or the scatter's Hs values with `--scatter`.
+    #[arg(long, value_name = "LIST", allow_hyphen_values = true)]
+    pub hs: Option<String>,
+    /// Peak periods [s]: a list (`6,8,10`) or a range `a..b:step` (`4..16:2`); each 2..30 s.
+    /// Default 4..16:2, or the scatter's Tp values with `--scatter`.
+    #[arg(long, value_name = "LIST", allow_hyphen_values = true)]
+    pub tp: Option<String>,
+    /// Wave scatter diagram, CSV `hs_m,tp_s,probability` (`#` comments; probabilities are
+    /// normalized; see data/seas/example-scatter.csv): weights the passing cells into the
+    /// operability in %. Without --hs/--tp the grid is the scatter's.
+    #[arg(long, value_name = "CSV")]
+    pub scatter: Option<PathBuf>,
+    /// Evaluated record of every cell after settling [s], 0 < S <= 2e4 (default
+    /// `load_cases.sea_duration_s`, 1200 s; settling `load_cases.sea_settling_s` comes first).
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub duration: Option<f64>,
+    /// Simulate the cells with the sampled 1 kHz controller (default: the faster continuous mode,
+    /// as `optimize`).
+    #[arg(long)]
+    pub sampled: bool,
+    /// Output directory; written whole, or left as it was.
+    #[arg(long, value_name = "DIR", default_value = "out/operability")]
+    pub out: PathBuf,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

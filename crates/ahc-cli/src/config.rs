@@ -1,4 +1,5 @@
-//! Config files and the `--sheaves` flag, turned into validated library inputs.
+//! Config files and the `--sheaves`, `--hs` and `--tp` flags, turned into validated library
+//! inputs.
 
 use crate::BadInput;
 use crate::cli::Common;
@@ -49,7 +50,7 @@ pub fn load(common: &Common) -> Result<Params> {
 }
 
 /// A text file, or bad input naming the path and, for invalid UTF-8, where it breaks.
-fn read_text(path: &Path, what: &str) -> Result<String> {
+pub fn read_text(path: &Path, what: &str) -> Result<String> {
     let bytes = std::fs::read(path)
         .map_err(|e| BadInput::message(format!("cannot read {what} {}: {e}", path.display())))?;
     String::from_utf8(bytes).map_err(|e| {
@@ -135,6 +136,67 @@ pub fn single_sheave(spec: Option<&str>, params: &Params) -> Result<u32> {
     }
 }
 
+/// Most values one `--hs` or `--tp` list may hold.
+const MAX_LIST: usize = 100;
+
+/// Parse `--hs`/`--tp` (`flag`): comma-separated numbers (`1,2,3`) or a range `a..b:step`
+/// (`0.5..4:0.5`, both ends included), each within the range of config key `key`
+/// (`sea.significant_wave_height_m`), no value twice.
+pub fn parse_list(flag: &str, spec: &str, key: &str) -> Result<Vec<f64>> {
+    let rule = ahc::params::SCHEMA
+        .iter()
+        .find(|d| d.key == key)
+        .map(|d| d.rule)
+        .ok_or_else(|| crate::failure::Internal(format!("no schema entry {key}")))?;
+    let allowed = format!(
+        "numbers with {} ({key}): a list (1,2,3) or a range a..b:step (0.5..4:0.5), at most {MAX_LIST}",
+        rule.allowed()
+    );
+    let bad = |why: String| BadInput::value(flag, format!("\"{spec}\" ({why})"), allowed.clone());
+    let number = |s: &str| {
+        let s = s.trim();
+        s.parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| bad(format!("\"{s}\" is not a number")))
+    };
+    let values: Vec<f64> = match spec.split_once("..") {
+        Some((a, rest)) => {
+            let (b, step) = rest
+                .split_once(':')
+                .ok_or_else(|| bad("a range needs its step: a..b:step".into()))?;
+            let (a, b, step) = (number(a)?, number(b)?, number(step)?);
+            if step <= 0.0 {
+                return Err(bad("the step must be positive".into()).into());
+            }
+            if a > b {
+                return Err(bad("range start above its end".into()).into());
+            }
+            let n = ((b - a) / step + 1e-9).floor() as usize + 1;
+            if n > MAX_LIST {
+                return Err(bad(format!("{n} values")).into());
+            }
+            // a + i·step rounded to 1e-9, so 0.1 steps give 0.3 and not 0.30000000000000004.
+            (0..n)
+                .map(|i| ((a + i as f64 * step) * 1e9).round() / 1e9)
+                .collect()
+        }
+        None => spec.split(',').map(number).collect::<Result<_, _>>()?,
+    };
+    if values.len() > MAX_LIST {
+        return Err(bad(format!("{} values", values.len())).into());
+    }
+    for (i, v) in values.iter().enumerate() {
+        if rule.check(flag, &toml::Value::Float(*v)).is_err() {
+            return Err(bad(format!("{v} is out of range")).into());
+        }
+        if values[..i].contains(v) {
+            return Err(bad(format!("{v} appears twice")).into());
+        }
+    }
+    Ok(values)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -146,6 +208,32 @@ mod tests {
         assert_eq!(parse_sheaves("3..13").unwrap(), vec![3, 5, 7, 9, 11, 13]);
         for bad in ["4", "3..12", "x", "", "13..3", "1", "-3", "3,3,5"] {
             assert!(parse_sheaves(bad).is_err(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn sea_lists() {
+        let hs = |s| parse_list("--hs", s, "sea.significant_wave_height_m");
+        assert_eq!(hs("1, 2,3").unwrap(), vec![1.0, 2.0, 3.0]);
+        assert_eq!(hs("0.5..2:0.5").unwrap(), vec![0.5, 1.0, 1.5, 2.0]);
+        assert_eq!(hs("0.1..0.3:0.1").unwrap(), vec![0.1, 0.2, 0.3]);
+        assert_eq!(hs("1..1.9:0.5").unwrap(), vec![1.0, 1.5]);
+        for bad in [
+            "",
+            "x",
+            "1,,2",
+            "0",
+            "25",
+            "-1",
+            "1..4",
+            "1..4:0",
+            "4..1:1",
+            "1,1",
+            "0.05..20:0.01",
+            "nan",
+        ] {
+            let e = hs(bad).unwrap_err().downcast::<BadInput>().expect(bad);
+            assert_eq!(e.key.as_deref(), Some("--hs"), "{bad}");
         }
     }
 }

@@ -2,6 +2,7 @@
 
 mod export_fmu;
 mod init;
+mod operability;
 mod optimize;
 mod serve;
 pub mod simulate;
@@ -52,6 +53,7 @@ pub fn run(cli: Cli) -> Result<()> {
             space,
             sampled,
         } => optimize::run(&common, &sheaves, &out, space, sampled),
+        Command::Operability(args) => operability::run(&args),
         Command::Tune {
             common,
             sheaves,

@@ -6,6 +6,7 @@ use crate::cli::{Common, OneSheave, Scenario};
 use crate::config;
 use crate::output::figures::{self, write_figures};
 use crate::output::manifest::{manifest, sizing_entries};
+use crate::output::sea_figures;
 use crate::output::{RunDir, timeseries_csv, write_atomic, write_json};
 use ahc::pipeline::{self, ScenarioRun, Summary};
 use ahc::scenario::drive_step;
@@ -30,7 +31,12 @@ fn scenario_of(s: Scenario) -> pipeline::Scenario {
 pub fn write_scenario(dir: &Path, run: &ScenarioRun) -> Result<()> {
     write_atomic(&dir.join("timeseries.csv"), &timeseries_csv(&run.samples)?)?;
     write_json(&dir.join("summary.json"), &run.summary)?;
+    let sea = match &run.summary {
+        Summary::LoadCase(s) if run.scenario == pipeline::Scenario::Sea => s.sea.as_ref(),
+        _ => None,
+    };
     let kind = match (&run.summary, run.scenario) {
+        _ if let Some(m) = sea => sea_figures::run_kind(&run.params, &run.samples, m),
         (Summary::LoadCase(s), pipeline::Scenario::Landing) => figures::Run::Landing {
             touchdown_s: s
                 .landing
@@ -51,6 +57,9 @@ pub fn write_scenario(dir: &Path, run: &ScenarioRun) -> Result<()> {
         &run.samples,
         run.reference.as_ref().map(|(r, _)| r.as_slice()),
     )?;
+    if let Some(m) = sea {
+        sea_figures::write_sea_figures(dir, kind, &run.params, &run.samples, m)?;
+    }
     Ok(())
 }
 
@@ -122,7 +131,11 @@ pub fn run(
 }
 
 /// The library names the run's `duration` and `command`; on the command line they are flags.
-fn flag_names(e: ahc::Error, duration: Option<f64>, command: Option<f64>) -> anyhow::Error {
+pub(super) fn flag_names(
+    e: ahc::Error,
+    duration: Option<f64>,
+    command: Option<f64>,
+) -> anyhow::Error {
     match e {
         ahc::Error::InvalidParameter {
             key,

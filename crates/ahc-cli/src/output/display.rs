@@ -143,6 +143,7 @@ pub fn in_unit(u: Unit, si_value: f64) -> String {
 pub fn label(key: &str) -> &str {
     match key {
         "compensation_efficiency" => "compensation efficiency",
+        "rms_efficiency" => "RMS compensation efficiency η_rms",
         "lowering_time_s" => "lowering time",
         "landing_speed_m_s" => "landing speed",
         "peak_seabed_force_n" => "peak seabed force",
@@ -168,6 +169,26 @@ pub fn label(key: &str) -> &str {
         "max_motor_speed_rad_s" => "largest motor speed",
         other => other,
     }
+}
+
+/// A name of requirement `key` short enough for a heat-map cell (`slack`, `relief`), when
+/// there is one.
+pub fn short_label(key: &str) -> Option<&'static str> {
+    Some(match bare(key) {
+        "rms_efficiency" => "η_rms",
+        "compensation_efficiency" => "η",
+        "min_tension_ratio" => "slack",
+        "max_wire_force_n" => "wire MBL",
+        "min_slip_margin" => "slip",
+        "max_valve_stroke" => "saturated",
+        "max_pressure_difference_pa" => "relief",
+        "cavitation_time_s" => "cavitation",
+        "lowering_time_s" => "lowering",
+        "landing_speed_m_s" => "landing",
+        "peak_seabed_force_n" => "seabed",
+        "lift_offs" => "lift-off",
+        _ => return None,
+    })
 }
 
 /// [`label`] of a key that may carry a load-case prefix: `lc2.max_valve_stroke` → `LC2 largest
@@ -269,6 +290,8 @@ mod tests {
             "LC2 largest valve stroke"
         );
         assert_eq!(label("something_new_n"), "something_new_n");
+        assert_eq!(short_label("max_pressure_difference_pa"), Some("relief"));
+        assert_eq!(short_label("something_new_n"), None);
     }
 
     #[test]

@@ -6,7 +6,7 @@
 use super::display::{self, BAR, KN, KNM, M, MM, PERCENT, Unit};
 use super::plots::{Band, Chart, Level, PALETTE, Series, Stroke, write_chart};
 use ahc::design::paper;
-use ahc::params::Params;
+use ahc::params::{Params, SeaKind};
 use ahc::plant::{HydraulicSample, Sample};
 use anyhow::Result;
 use plotters::style::RGBColor;
@@ -31,10 +31,25 @@ pub enum Run {
     DriveStep { command: f64 },
     /// Drum held, rig heaving: the uncompensated reference.
     StaticHold,
+    /// LC3: holding in the sea `kind` (Hs, Tp for a spectral one); the zoom shows 60 s,
+    /// the residual figure marks ±`significant_residual_m`.
+    Sea {
+        kind: SeaKind,
+        hs_m: f64,
+        tp_s: f64,
+        zoom_s: (f64, f64),
+        significant_residual_m: f64,
+        /// Start of the evaluated record; the settling before it is shaded.
+        record_start_s: f64,
+    },
 }
 
 impl Run {
     /// The run as a title prefix.
+    pub fn title(&self) -> String {
+        self.name()
+    }
+
     fn name(&self) -> String {
         match self {
             Run::Heave => "LC1 heave, AHC on".into(),
@@ -45,13 +60,40 @@ impl Run {
                 display::in_unit(PERCENT, command.abs())
             ),
             Run::StaticHold => "Static hold, drum held".into(),
+            Run::Sea {
+                kind, hs_m, tp_s, ..
+            } => format!(
+                "LC3 sea, AHC on ({})",
+                match kind {
+                    SeaKind::Sinusoid => "the [heave] sinusoid".to_string(),
+                    SeaKind::TimeSeries => "measured record".to_string(),
+                    SeaKind::Jonswap | SeaKind::PiersonMoskowitz => format!(
+                        "{} Hs {} m, Tp {} s",
+                        if *kind == SeaKind::Jonswap {
+                            "JONSWAP"
+                        } else {
+                            "PM"
+                        },
+                        display::tick(*hs_m),
+                        display::tick(*tp_s)
+                    ),
+                }
+            ),
+        }
+    }
+
+    /// Name of the rig-motion curve of this run.
+    fn heave(&self) -> &'static str {
+        match self {
+            Run::Sea { .. } => "crane-tip heave z",
+            _ => "rig heave z",
         }
     }
 
     /// Name of the payload curve of this run.
     fn payload(&self) -> &'static str {
         match self {
-            Run::Heave | Run::Landing { .. } => "payload x (AHC)",
+            Run::Heave | Run::Landing { .. } | Run::Sea { .. } => "payload x (AHC)",
             Run::DriveStep { .. } => "payload x",
             Run::StaticHold => "payload x (drum held)",
         }
@@ -98,9 +140,7 @@ fn chart(title: String, quantity: &str, u: Unit, series: Vec<Series>) -> Chart {
         x_label: "time [s]".into(),
         y_label: format!("{quantity}{}", u.bracket()),
         series,
-        levels: vec![],
-        bands: vec![],
-        x_range: None,
+        ..Chart::default()
     }
 }
 
@@ -178,42 +218,15 @@ pub fn write_figures(
         Ok(())
     };
 
-    // Heave wide and pale underneath: the drum-held payload follows it and would hide it.
     let heaving = samples.iter().any(|s| s.heave != 0.0);
-    let mut position = Vec::new();
-    if heaving {
-        position.push(series("rig heave z", samples, GREY, Stroke::Wide, |s| {
-            Some(s.heave)
-        }));
-    }
-    if let Some(r) = reference {
-        position.push(series(
-            "payload x (drum held)",
-            r,
-            PALETTE[1],
-            Stroke::Solid,
-            |s| Some(s.payload),
-        ));
-    }
-    position.push(series(
-        run.payload(),
-        samples,
-        PALETTE[0],
-        Stroke::Solid,
-        |s| Some(s.payload),
-    ));
+    let position = position_series(run, samples, reference);
     let payload_ref = |s: &Sample| s.control.map(|c| c.payload_ref);
-    if samples.iter().any(|s| s.control.is_some()) {
-        position.push(series(
-            "payload reference",
-            samples,
-            PALETTE[2],
-            Stroke::Dashed,
-            payload_ref,
-        ));
-    }
     let what = if heaving {
-        "payload position and rig heave"
+        if matches!(run, Run::Sea { .. }) {
+            "payload position and crane-tip heave"
+        } else {
+            "payload position and rig heave"
+        }
     } else {
         "payload position"
     };
@@ -281,6 +294,59 @@ pub fn write_figures(
             }
             put("payload_residual", residual)?;
         }
+        Run::Sea {
+            zoom_s,
+            significant_residual_m,
+            record_start_s,
+            ..
+        } => {
+            let settling = || {
+                band(
+                    "settling (not evaluated)",
+                    vec![(0.0, record_start_s)],
+                    GREY,
+                )
+            };
+            pos.bands.push(settling());
+            let zoom = Chart {
+                title: title(&format!(
+                    "{} s around the largest residual",
+                    display::tick(zoom_s.1 - zoom_s.0)
+                )),
+                x_range: Some(zoom_s),
+                // The samples of the window alone, so the curves keep their full resolution.
+                series: position_series(run, within(samples, zoom_s), None),
+                ..chart(String::new(), "position", M, vec![])
+            };
+            put("payload_position", pos)?;
+            put("payload_position_zoom", zoom)?;
+            let mut residual = chart(
+                title("residual payload motion x − x_ref"),
+                "residual",
+                MM,
+                vec![series(
+                    "x − x_ref (AHC)",
+                    samples,
+                    PALETTE[0],
+                    Stroke::Solid,
+                    |s| Some(MM.scale * ahc::scenario::sea::residual(s)),
+                )],
+            );
+            let band_mm = MM.scale * significant_residual_m;
+            let name = format!(
+                "± significant residual (4σ) {} mm",
+                display::number(band_mm)
+            );
+            for y in [band_mm, -band_mm] {
+                residual.levels.push(Level {
+                    name: name.clone(),
+                    y,
+                    color: GREY,
+                });
+            }
+            residual.bands.push(settling());
+            put("payload_residual", residual)?;
+        }
         Run::DriveStep { .. } | Run::StaticHold => put("payload_position", pos)?,
     }
 
@@ -330,6 +396,51 @@ pub fn write_figures(
         hydraulic_figures(&mut put, &title, params, samples)?;
     }
     Ok(names)
+}
+
+/// The curves of the position chart: heave (when the rig moves), the drum-held payload of
+/// `reference`, the payload and its reference (with a controller).
+fn position_series(run: Run, samples: &[Sample], reference: Option<&[Sample]>) -> Vec<Series> {
+    let mut position = Vec::new();
+    // Heave wide and pale underneath: the drum-held payload follows it and would hide it.
+    if samples.iter().any(|s| s.heave != 0.0) {
+        position.push(series(run.heave(), samples, GREY, Stroke::Wide, |s| {
+            Some(s.heave)
+        }));
+    }
+    if let Some(r) = reference {
+        position.push(series(
+            "payload x (drum held)",
+            r,
+            PALETTE[1],
+            Stroke::Solid,
+            |s| Some(s.payload),
+        ));
+    }
+    position.push(series(
+        run.payload(),
+        samples,
+        PALETTE[0],
+        Stroke::Solid,
+        |s| Some(s.payload),
+    ));
+    if samples.iter().any(|s| s.control.is_some()) {
+        position.push(series(
+            "payload reference",
+            samples,
+            PALETTE[2],
+            Stroke::Dashed,
+            |s| s.control.map(|c| c.payload_ref),
+        ));
+    }
+    position
+}
+
+/// The samples with `window.0 <= t <= window.1` (samples are in time order).
+pub fn within(samples: &[Sample], window: (f64, f64)) -> &[Sample] {
+    let a = samples.partition_point(|s| s.t < window.0);
+    let b = samples.partition_point(|s| s.t <= window.1);
+    &samples[a..b.max(a)]
 }
 
 fn seabed_level(y: f64) -> Level {

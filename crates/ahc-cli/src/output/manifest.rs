@@ -22,7 +22,7 @@ pub fn manifest(command: &str, common: &Common, params: &Params, catalogue_used:
             "source": common.catalog.as_ref().map_or("(embedded)".into(), |p| p.display().to_string()),
             "used": catalogue_used,
         },
-        "seeds": { "sensors.seed": params.sensors.seed },
+        "seeds": { "sensors.seed": params.sensors.seed, "sea.seed": params.sea.seed },
     })
 }
 

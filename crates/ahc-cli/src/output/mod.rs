@@ -4,11 +4,14 @@ mod atomic;
 pub mod display;
 pub mod figures;
 pub mod fmu;
+pub mod heatmap;
 pub mod manifest;
+pub mod operability;
 pub mod plots;
 pub mod progress;
 pub mod report;
 mod run_dir;
+pub mod sea_figures;
 mod table;
 mod timeseries;
 

@@ -1,9 +1,14 @@
-//! Line charts as SVG and PNG (plotters) with an embedded font, so a bare machine renders the
-//! same text: the PNG is typeset here from the font's outlines, the SVG carries the font itself.
+//! Charts as SVG and PNG (plotters) with an embedded font, so a bare machine renders the same
+//! text: the PNG is typeset here from the font's outlines, the SVG carries the font itself.
+//! [`Chart`] draws curves (linear or log y), histograms and reference lines; any other
+//! [`Figure`] (the operability heat map) is written the same way by [`write_chart`].
 
 use super::display::tick;
 use ab_glyph::{Font, FontRef, Glyph, PxScale, ScaleFont, point};
 use anyhow::{Result, anyhow};
+use plotters::coord::Shift;
+use plotters::coord::ranged1d::ValueFormatter;
+use plotters::coord::types::RangedCoordf64;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
@@ -46,7 +51,22 @@ pub struct Band {
     pub color: RGBColor,
 }
 
+/// A vertical reference line: a value marked on the x axis (±significant residual).
+pub struct Marker {
+    pub name: String,
+    pub x: f64,
+    pub color: RGBColor,
+}
+
+/// Histogram bars `(from x, to x, height)`, drawn filled under the curves.
+pub struct Histogram {
+    pub name: String,
+    pub bins: Vec<(f64, f64, f64)>,
+    pub color: RGBColor,
+}
+
 /// A chart: title, axis labels with units, curves, reference lines and shaded spans.
+#[derive(Default)]
 pub struct Chart {
     pub title: String,
     pub x_label: String,
@@ -57,6 +77,20 @@ pub struct Chart {
     pub bands: Vec<Band>,
     /// Fixed x range (a zoom); the data range otherwise.
     pub x_range: Option<(f64, f64)>,
+    /// Fixed y range; the padded data range otherwise. Points outside it are drawn at its edge.
+    pub y_range: Option<(f64, f64)>,
+    /// Logarithmic y axis (spectra); needs a positive y range.
+    pub log_y: bool,
+    pub histogram: Option<Histogram>,
+    /// Vertical lines; several with one name get one legend entry (a ± pair).
+    pub markers: Vec<Marker>,
+}
+
+/// Anything [`write_chart`] can render on a 960 × 540 canvas with the embedded font.
+pub trait Figure {
+    fn draw<DB: DrawingBackend>(&self, root: DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static;
 }
 
 pub const PALETTE: [RGBColor; 8] = [
@@ -71,14 +105,14 @@ pub const PALETTE: [RGBColor; 8] = [
 ];
 
 /// Canvas of every chart [px].
-const SIZE: (u32, u32) = (960, 540);
+pub const SIZE: (u32, u32) = (960, 540);
 /// Font sizes [px]: title, axis titles, tick and legend labels.
-const TITLE_PX: u32 = 22;
-const AXIS_PX: u32 = 17;
-const LABEL_PX: u32 = 15;
+pub const TITLE_PX: u32 = 22;
+pub const AXIS_PX: u32 = 17;
+pub const LABEL_PX: u32 = 15;
 /// Family name the charts ask for; plotters (layout) and the SVG `@font-face` both resolve it to
 /// the embedded font.
-const FAMILY: &str = "sans-serif";
+pub const FAMILY: &str = "sans-serif";
 /// Name of the embedded font inside SVG and HTML.
 pub const FONT_NAME: &str = "ahc-ubuntu-light";
 
@@ -92,7 +126,12 @@ fn face() -> &'static FontRef<'static> {
     FACE.get_or_init(|| FontRef::try_from_slice(font_bytes()).expect("the embedded font parses"))
 }
 
-fn register_font() {
+/// Whether the embedded font draws `c` (else a chart must not use it).
+pub fn has_glyph(c: char) -> bool {
+    face().glyph_id(c).0 != 0
+}
+
+pub fn register_font() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
         // plotters measures text with it (tick-label widths, label areas) for both backends.
@@ -257,28 +296,37 @@ impl<B: DrawingBackend> DrawingBackend for Typeset<B> {
     }
 }
 
-fn err<E: std::fmt::Debug>(e: E) -> anyhow::Error {
+pub fn err<E: std::fmt::Debug>(e: E) -> anyhow::Error {
     anyhow!("{e:?}")
 }
 
 /// The x range shown and a padded y range holding every point in it, every level and zero
 /// when a level sits at zero.
 fn bounds(chart: &Chart) -> ((f64, f64), (f64, f64)) {
+    let bins = chart.histogram.iter().flat_map(|h| h.bins.iter());
     let (x0, x1) = chart.x_range.unwrap_or_else(|| {
         let xs = chart
             .series
             .iter()
-            .flat_map(|s| s.points.iter().map(|p| p.0));
+            .flat_map(|s| s.points.iter().map(|p| p.0))
+            .chain(bins.clone().flat_map(|b| [b.0, b.1]))
+            .chain(chart.markers.iter().map(|m| m.x));
         xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
             (a.min(x), b.max(x))
         })
     });
+    let x_range = (x0, x1.max(x0 + 1e-9));
+    if let Some(y) = chart.y_range {
+        return (x_range, y);
+    }
     let in_x = |p: &&(f64, f64)| p.0 >= x0 && p.0 <= x1;
     let ys = chart
         .series
         .iter()
         .flat_map(|s| s.points.iter().filter(in_x).map(|p| p.1))
-        .chain(chart.levels.iter().map(|h| h.y));
+        .chain(chart.levels.iter().map(|h| h.y))
+        // Bars stand on zero.
+        .chain(bins.flat_map(|b| [0.0, b.2]));
     let (mut y0, mut y1) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| {
         (a.min(y), b.max(y))
     });
@@ -286,7 +334,7 @@ fn bounds(chart: &Chart) -> ((f64, f64), (f64, f64)) {
         (y0, y1) = (0.0, 1.0);
     }
     let pad = ((y1 - y0) * 0.08).max(1e-9 * y1.abs().max(1.0));
-    ((x0, x1.max(x0 + 1e-9)), (y0 - pad, y1 + pad))
+    (x_range, (y0 - pad, y1 + pad))
 }
 
 /// What a legend entry shows before its name.
@@ -295,6 +343,7 @@ enum Mark {
     Curve(Stroke, RGBColor),
     Level(RGBColor),
     Band(RGBColor),
+    Bar(RGBColor),
 }
 
 /// Shape style of a curve of `stroke` (also its legend mark).
@@ -312,6 +361,11 @@ const LEVEL_DASH: (i32, i32) = (14, 6);
 /// Fill of a shaded band (also its legend mark).
 fn band_style(color: RGBColor) -> ShapeStyle {
     color.mix(0.18).filled()
+}
+
+/// Fill of a histogram bar (also its legend mark).
+fn bar_style(color: RGBColor) -> ShapeStyle {
+    color.mix(0.55).filled()
 }
 
 /// Draw a polyline of `points` (pixel or data coordinates alike) in `stroke`.
@@ -332,16 +386,24 @@ where
     .map_err(err)
 }
 
-/// Legend entries in drawing order: curves, levels (one per name), bands that have spans.
+/// Legend entries in drawing order: the histogram, curves, levels and markers (one per name),
+/// bands that have spans.
 fn legend_entries(chart: &Chart) -> Vec<(&str, Mark)> {
     let mut out: Vec<(&str, Mark)> = chart
-        .series
+        .histogram
         .iter()
-        .map(|s| (s.name.as_str(), Mark::Curve(s.stroke, s.color)))
+        .map(|h| (h.name.as_str(), Mark::Bar(h.color)))
         .collect();
-    for l in &chart.levels {
-        if !out.iter().any(|(n, _)| *n == l.name) {
-            out.push((l.name.as_str(), Mark::Level(l.color)));
+    out.extend(
+        chart
+            .series
+            .iter()
+            .map(|s| (s.name.as_str(), Mark::Curve(s.stroke, s.color))),
+    );
+    let lines = chart.levels.iter().map(|l| (l.name.as_str(), l.color));
+    for (name, color) in lines.chain(chart.markers.iter().map(|m| (m.name.as_str(), m.color))) {
+        if !out.iter().any(|(n, _)| *n == name) {
+            out.push((name, Mark::Level(color)));
         }
     }
     out.extend(
@@ -362,7 +424,7 @@ const SIDE: i32 = 16;
 /// The legend laid out in rows under the chart, where it never covers data: each entry's
 /// x offset and row, and the strip height needed.
 fn legend_layout<DB: DrawingBackend>(
-    root: &DrawingArea<DB, plotters::coord::Shift>,
+    root: &DrawingArea<DB, Shift>,
     entries: &[(&str, Mark)],
 ) -> Result<(Vec<(i32, i32)>, i32)> {
     let font = TextStyle::from((FAMILY, LABEL_PX).into_font());
@@ -382,7 +444,7 @@ fn legend_layout<DB: DrawingBackend>(
 }
 
 fn draw_legend<DB: DrawingBackend>(
-    area: &DrawingArea<DB, plotters::coord::Shift>,
+    area: &DrawingArea<DB, Shift>,
     entries: &[(&str, Mark)],
     at: &[(i32, i32)],
 ) -> Result<()>
@@ -402,12 +464,13 @@ where
                 (stroke == Stroke::Dashed).then_some((7, 4)),
             )?,
             Mark::Level(color) => polyline(area, line, color.stroke_width(2), Some((8, 4)))?,
-            Mark::Band(color) => {
-                area.draw(&Rectangle::new(
-                    [(x, y - 7), (x + MARK_W, y + 7)],
-                    band_style(color),
-                ))
-                .map_err(err)?;
+            Mark::Band(color) | Mark::Bar(color) => {
+                let fill = match *mark {
+                    Mark::Bar(_) => bar_style(color),
+                    _ => band_style(color),
+                };
+                area.draw(&Rectangle::new([(x, y - 7), (x + MARK_W, y + 7)], fill))
+                    .map_err(err)?;
             }
         }
         area.draw(&Text::new(
@@ -420,33 +483,68 @@ where
     Ok(())
 }
 
-fn draw<DB: DrawingBackend>(
-    root: DrawingArea<DB, plotters::coord::Shift>,
+impl Figure for Chart {
+    fn draw<DB: DrawingBackend>(&self, root: DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        root.fill(&WHITE).map_err(err)?;
+        let entries = legend_entries(self);
+        let (at, legend_h) = legend_layout(&root, &entries)?;
+        let (plot, legend) = root.split_vertically(SIZE.1 as i32 - legend_h);
+        let ((x0, x1), (y0, y1)) = bounds(self);
+        let mut builder = ChartBuilder::on(&plot);
+        builder
+            .caption(&self.title, (FAMILY, TITLE_PX))
+            .margin(10)
+            // Room for half of the last x tick label, which is centred on the right edge.
+            .margin_right(34)
+            .x_label_area_size(46)
+            .y_label_area_size(72);
+        if self.log_y {
+            let c = builder
+                .build_cartesian_2d(x0..x1, (y0..y1).log_scale())
+                .map_err(err)?;
+            plot_area(c, self, &log_tick)?;
+        } else {
+            let c = builder.build_cartesian_2d(x0..x1, y0..y1).map_err(err)?;
+            plot_area(c, self, &|v| tick(*v))?;
+        }
+        draw_legend(&legend, &entries, &at)?;
+        root.present().map_err(err)?;
+        Ok(())
+    }
+}
+
+/// A tick of a logarithmic axis: plain between 0.01 and 10,000, else `2e-5`.
+fn log_tick(v: &f64) -> String {
+    if (0.01..1e4).contains(&v.abs()) {
+        tick(*v)
+    } else {
+        format!("{v:e}")
+    }
+}
+
+/// The mesh, bands, histogram, levels, markers and curves of `chart` on `c`, whose y axis is
+/// linear or logarithmic.
+fn plot_area<DB, Y>(
+    mut c: ChartContext<'_, DB, Cartesian2d<RangedCoordf64, Y>>,
     chart: &Chart,
+    y_fmt: &dyn Fn(&f64) -> String,
 ) -> Result<()>
 where
+    DB: DrawingBackend,
     DB::ErrorType: 'static,
+    Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
 {
-    root.fill(&WHITE).map_err(err)?;
-    let entries = legend_entries(chart);
-    let (at, legend_h) = legend_layout(&root, &entries)?;
-    let (plot, legend) = root.split_vertically(SIZE.1 as i32 - legend_h);
-    let ((x0, x1), (y0, y1)) = bounds(chart);
-    let mut c = ChartBuilder::on(&plot)
-        .caption(&chart.title, (FAMILY, TITLE_PX))
-        .margin(10)
-        // Room for half of the last x tick label, which is centred on the right edge.
-        .margin_right(34)
-        .x_label_area_size(46)
-        .y_label_area_size(72)
-        .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(err)?;
+    let (x0, x1) = (c.x_range().start, c.x_range().end);
+    let (y0, y1) = (c.y_range().start, c.y_range().end);
     let fmt = |v: &f64| tick(*v);
     c.configure_mesh()
         .x_desc(&chart.x_label)
         .y_desc(&chart.y_label)
         .x_label_formatter(&fmt)
-        .y_label_formatter(&fmt)
+        .y_label_formatter(y_fmt)
         .label_style((FAMILY, LABEL_PX))
         .axis_desc_style((FAMILY, AXIS_PX))
         .light_line_style(RGBColor(238, 238, 238))
@@ -467,11 +565,32 @@ where
             .map_err(err)?;
         }
     }
+    let clamp_y = |y: f64| y.clamp(y0, y1);
+    if let Some(h) = &chart.histogram {
+        for &(a, b, v) in &h.bins {
+            let (a, b) = (a.max(x0), b.min(x1));
+            if b > a && v > 0.0 {
+                let corners = [(a, clamp_y(0.0)), (b, clamp_y(v))];
+                area.draw(&Rectangle::new(corners, bar_style(h.color)))
+                    .map_err(err)?;
+                area.draw(&Rectangle::new(corners, h.color.stroke_width(1)))
+                    .map_err(err)?;
+            }
+        }
+    }
     for l in &chart.levels {
         polyline(
             area,
             vec![(x0, l.y), (x1, l.y)],
             l.color.stroke_width(2),
+            Some(LEVEL_DASH),
+        )?;
+    }
+    for m in chart.markers.iter().filter(|m| m.x >= x0 && m.x <= x1) {
+        polyline(
+            area,
+            vec![(m.x, y0), (m.x, y1)],
+            m.color.stroke_width(2),
             Some(LEVEL_DASH),
         )?;
     }
@@ -481,14 +600,12 @@ where
         let pts: Vec<(f64, f64)> = s
             .points
             .iter()
-            .copied()
             .filter(|p| p.0 >= x0 && p.0 <= x1)
+            .map(|p| (p.0, clamp_y(p.1)))
             .collect();
         let dash = (s.stroke == Stroke::Dashed).then_some(CURVE_DASH);
         polyline(area, pts, curve_style(s.stroke, s.color), dash)?;
     }
-    draw_legend(&legend, &entries, &at)?;
-    root.present().map_err(err)?;
     Ok(())
 }
 
@@ -552,14 +669,11 @@ pub fn without_font(svg: &str) -> String {
 }
 
 /// Write `DIR/NAME.svg` and `DIR/NAME.png` (960 × 540).
-pub fn write_chart(dir: &Path, name: &str, chart: &Chart) -> Result<()> {
+pub fn write_chart(dir: &Path, name: &str, chart: &impl Figure) -> Result<()> {
     register_font();
     std::fs::create_dir_all(dir)?;
     let mut svg = String::new();
-    draw(
-        SVGBackend::with_string(&mut svg, SIZE).into_drawing_area(),
-        chart,
-    )?;
+    chart.draw(SVGBackend::with_string(&mut svg, SIZE).into_drawing_area())?;
     let open = svg
         .find("<svg")
         .and_then(|i| svg[i..].find('>').map(|j| i + j + 1));
@@ -568,10 +682,7 @@ pub fn write_chart(dir: &Path, name: &str, chart: &Chart) -> Result<()> {
     super::write_atomic(&dir.join(format!("{name}.svg")), svg.as_bytes())?;
     let png = dir.join(format!("{name}.png"));
     let tmp_png = dir.join(format!(".{name}.tmp.png"));
-    draw(
-        Typeset(BitMapBackend::new(&tmp_png, SIZE)).into_drawing_area(),
-        chart,
-    )?;
+    chart.draw(Typeset(BitMapBackend::new(&tmp_png, SIZE)).into_drawing_area())?;
     std::fs::rename(&tmp_png, &png)?;
     Ok(())
 }
@@ -579,6 +690,15 @@ pub fn write_chart(dir: &Path, name: &str, chart: &Chart) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn glyphs_the_charts_use() {
+        for c in "ηΔ±−–×σ²√·≤".chars() {
+            assert!(has_glyph(c), "{c}");
+        }
+        // Not in Ubuntu Light: charts write "FAIL" where the terminal table writes ✗.
+        assert!(!has_glyph('✗'));
+    }
 
     #[test]
     fn base64_matches_rfc4648() {

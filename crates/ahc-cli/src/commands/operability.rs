@@ -1,0 +1,149 @@
+//! `ahc operability`: the library's operability grid (`pipeline::operability`) on one design,
+//! written as `operability.json`, `operability.csv`, the η_rms heat map and a manifest, and
+//! shown as an Hs × Tp table. Failing cells are the result, not an error: exit 0.
+
+use super::simulate::flag_names;
+use crate::cli::OperabilityArgs;
+use crate::config::{self, parse_list, read_text};
+use crate::output::manifest::{manifest, sizing_entries};
+use crate::output::operability::{self, failure_name, settings, write_operability};
+use crate::output::progress::Progress;
+use crate::output::{RunDir, Table};
+use ahc::design::operability::{Grid, Operability, Scatter};
+use ahc::params::ControlMode;
+use ahc::pipeline;
+use anyhow::{Context, Result};
+use serde_json::json;
+use std::time::Instant;
+
+/// The grid of `--hs`/`--tp`; a flag left out takes the scatter's values with `--scatter`,
+/// otherwise the default (Hs 0.5…4 by 0.5, Tp 4…16 by 2).
+fn grid(a: &OperabilityArgs, scatter: Option<&Scatter>) -> Result<Grid> {
+    let fallback = scatter.map_or_else(Grid::default, Scatter::grid);
+    Ok(Grid {
+        hs_m: match &a.hs {
+            Some(s) => parse_list("--hs", s, "sea.significant_wave_height_m")?,
+            None => fallback.hs_m,
+        },
+        tp_s: match &a.tp {
+            Some(s) => parse_list("--tp", s, "sea.peak_period_s")?,
+            None => fallback.tp_s,
+        },
+    })
+}
+
+pub fn run(a: &OperabilityArgs) -> Result<()> {
+    let common = &a.common;
+    let params = config::load(common)?;
+    let sheaves = config::single_sheave(a.sheaves.sheaves.as_deref(), &params)?;
+    let catalog = config::load_catalog(common.catalog.as_deref())?;
+    let scatter = match &a.scatter {
+        Some(path) => Some(
+            Scatter::from_csv(&read_text(path, "scatter diagram")?, "--scatter")
+                .with_context(|| format!("in scatter diagram {}", path.display()))?,
+        ),
+        None => None,
+    };
+    let grid = grid(a, scatter.as_ref())?;
+    let dir = RunDir::prepare(&a.out)?;
+    // The catalogue drive the cells run on, for the manifest (the pipeline sizes it too).
+    let (_, sizing) = pipeline::drive(&params, &catalog, sheaves)?;
+    let mode = if a.sampled {
+        ControlMode::Sampled
+    } else {
+        ControlMode::Continuous
+    };
+    let cells = grid.hs_m.len() * grid.tp_s.len();
+    let progress = Progress::new("operability", cells as u64, "sea states");
+    let start = Instant::now();
+    let result = pipeline::operability(
+        &params,
+        &catalog,
+        sheaves,
+        &grid,
+        a.duration,
+        mode,
+        scatter.as_ref(),
+        &|| progress.inc(),
+    );
+    progress.finish();
+    let o = result.map_err(|e| flag_names(e, a.duration, None))?;
+    let wall = start.elapsed().as_secs_f64();
+    write_operability(dir.path(), &o, wall)?;
+    let used = sizing.as_ref().map_or_else(
+        || json!({ "none": "rig.drive = \"config\": the config's drive keys" }),
+        sizing_entries,
+    );
+    dir.commit(manifest("operability", common, &params, used))?;
+    if common.json {
+        crate::failure::print_json(&operability::document(&o, wall)?)?;
+    } else {
+        print!("{}", render(&o));
+    }
+    eprintln!(
+        "{cells} sea states in {wall:.1} s wall; wrote {}/ (operability.json, operability.csv, plots/{}.svg|png, manifest.json)",
+        a.out.display(),
+        operability::HEAT_MAP
+    );
+    Ok(())
+}
+
+/// The terminal text: settings, the Hs × Tp table of η_rms, what failed, the operability.
+fn render(o: &Operability) -> String {
+    let mut out = format!(
+        "Operability — {}\nη_rms [%] per sea state (✗ = fails a requirement; breaking = steeper than 0.1, not simulated)\n",
+        settings(o)
+    );
+    let (header, rows) = operability::table(o, "✗");
+    let mut t = Table::default();
+    t.row(header[0].clone(), header[1..].to_vec());
+    for (_, r) in rows {
+        t.row(r[0].clone(), r[1..].to_vec());
+    }
+    out.push_str(&t.render());
+    // What failed, by requirement, in the order first met.
+    let mut why: Vec<(String, Vec<String>)> = Vec::new();
+    for c in o.cells.iter().filter(|c| c.simulated && !c.pass) {
+        let name = failure_name(c).unwrap_or_default();
+        let at = format!(
+            "{}/{}",
+            crate::output::display::tick(c.hs_m),
+            crate::output::display::tick(c.tp_s)
+        );
+        match why.iter_mut().find(|(n, _)| *n == name) {
+            Some((_, cells)) => cells.push(at),
+            None => why.push((name, vec![at])),
+        }
+    }
+    for (name, cells) in &why {
+        out.push_str(&format!(
+            "  ✗ {name}: {} cell{} (Hs/Tp {})\n",
+            cells.len(),
+            if cells.len() == 1 { "" } else { "s" },
+            cells.join(", ")
+        ));
+    }
+    let simulated = o.cells.iter().filter(|c| c.simulated).count();
+    let passing = o.cells.iter().filter(|c| c.pass).count();
+    out.push_str(&format!(
+        "{passing} of {} sea states pass ({simulated} simulated)",
+        o.cells.len()
+    ));
+    match o.operability_percent {
+        Some(p) => {
+            let covered: f64 = o.cells.iter().filter_map(|c| c.probability).sum();
+            out.push_str(&format!(
+                "; operability {p:.1} % of the scatter diagram's probability"
+            ));
+            if covered < 1.0 - 1e-9 {
+                out.push_str(&format!(
+                    " ({:.1} % of it lies outside the grid and counts as not operable)",
+                    100.0 * (1.0 - covered)
+                ));
+            }
+            out.push_str(".\n");
+        }
+        None => out.push_str(" (give --scatter CSV for the operability in %).\n"),
+    }
+    out
+}

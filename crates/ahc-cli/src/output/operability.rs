@@ -1,0 +1,202 @@
+//! The files of an operability grid (docs/outputs.md §10) — `operability.json` (the library's
+//! document with the wall time), `operability.csv` (one row per cell) and the η_rms heat map
+//! `plots/operability_eta.{svg,png}` — and the Hs × Tp table the terminal and the report show.
+//! `ahc operability` and the study's overview write the same files.
+
+use super::display::{self, PERCENT};
+use super::heatmap::{HeatCell, HeatMap};
+use super::plots::write_chart;
+use super::{write_atomic, write_json};
+use ahc::design::operability::{Cell, Operability};
+use anyhow::Result;
+use serde_json::json;
+use std::path::Path;
+
+/// Name of the heat map under `plots/`.
+pub const HEAT_MAP: &str = "operability_eta";
+
+/// `operability.json`, `operability.csv` and `plots/operability_eta.*` of `o` into `dir`.
+pub fn write_operability(dir: &Path, o: &Operability, wall_time_s: f64) -> Result<()> {
+    write_json(&dir.join("operability.json"), &document(o, wall_time_s)?)?;
+    write_atomic(&dir.join("operability.csv"), &csv(o)?)?;
+    write_chart(&dir.join("plots"), HEAT_MAP, &heat_map(o))
+}
+
+/// The library's document plus `wall_time_s` (the only field that differs between two runs of
+/// the same inputs).
+pub fn document(o: &Operability, wall_time_s: f64) -> Result<serde_json::Value> {
+    let mut v = serde_json::to_value(o)?;
+    v["wall_time_s"] = json!(wall_time_s);
+    Ok(v)
+}
+
+/// Cells by row of the Hs × Tp grid (`o.cells` is Hs-major).
+fn rows(o: &Operability) -> impl DoubleEndedIterator<Item = (f64, &[Cell])> {
+    let n = o.grid.tp_s.len().max(1);
+    o.grid.hs_m.iter().copied().zip(o.cells.chunks(n))
+}
+
+/// What stopped a cell, short: the failed requirement's short name (`relief`), `breaking` for
+/// a sea state too steep to exist, `run failed` when its simulation failed; `None` when it
+/// passes.
+pub fn short_failure(c: &Cell) -> Option<String> {
+    if c.pass {
+        return None;
+    }
+    if !c.simulated {
+        return Some("breaking".into());
+    }
+    let key = c.failing.as_deref()?.split_whitespace().next()?;
+    Some(match display::short_label(key) {
+        Some(s) => s.to_string(),
+        None if c.rms_efficiency.is_err() => "run failed".into(),
+        None => key.to_string(),
+    })
+}
+
+/// The human name of what stopped a cell (`load pressure |p_A − p_B| (below relief)`).
+pub fn failure_name(c: &Cell) -> Option<String> {
+    let first = c.failing.as_deref()?.split_whitespace().next()?;
+    Some(match (c.simulated, display::short_label(first)) {
+        (false, _) => "breaking waves (steepness above 0.1): not simulated".into(),
+        (true, Some(_)) => display::label(first).to_string(),
+        (true, None) => c.failing.clone().unwrap_or_default(),
+    })
+}
+
+/// η_rms of a cell in %, one decimal.
+fn eta(c: &Cell) -> Option<String> {
+    c.rms_efficiency
+        .as_ref()
+        .ok()
+        .map(|v| format!("{:.1}", PERCENT.scale * v))
+}
+
+/// The Hs × Tp table, largest Hs on top as in the heat map: header, then `(fails in the row,
+/// cells)`, each cell η_rms in % with `mark` after a failing one, `breaking` for a cell not
+/// simulated.
+pub fn table(o: &Operability, mark: &str) -> (Vec<String>, Vec<(bool, Vec<String>)>) {
+    let mut header = vec!["Hs [m] \\ Tp [s]".to_string()];
+    header.extend(o.grid.tp_s.iter().map(|t| display::tick(*t)));
+    let body = rows(o)
+        .rev()
+        .map(|(hs, cells)| {
+            let mut row = vec![display::tick(hs)];
+            row.extend(cells.iter().map(|c| match (c.simulated, eta(c)) {
+                (false, _) => "breaking".into(),
+                (true, Some(v)) if c.pass => v,
+                (true, Some(v)) => format!("{v} {mark}"),
+                (true, None) => format!("– {mark}"),
+            }));
+            (cells.iter().any(|c| !c.pass), row)
+        })
+        .collect();
+    (header, body)
+}
+
+/// The settings of the run in one line: spectrum, record, settling, seed, controller.
+pub fn settings(o: &Operability) -> String {
+    format!(
+        "{} sheaves, {}, {} s record after {} s settling, seed {}, {} controller",
+        o.sheaves,
+        match o.spectrum {
+            "pierson-moskowitz" => "Pierson–Moskowitz",
+            _ => "JONSWAP",
+        },
+        display::tick(o.duration_s),
+        display::tick(o.settling_s),
+        o.seed,
+        o.controller
+    )
+}
+
+/// `operability.csv`: one row per cell, Hs-major; an empty metric cell when it was not
+/// computed (`failing` says why), an empty `probability` without a scatter diagram.
+pub fn csv(o: &Operability) -> Result<Vec<u8>> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    w.write_record([
+        "hs_m",
+        "tp_s",
+        "steepness",
+        "simulated",
+        "pass",
+        "rms_efficiency",
+        "significant_residual_m",
+        "failing",
+        "probability",
+        "steps",
+    ])?;
+    let num = |v: &Result<f64, String>| v.as_ref().map_or(String::new(), |v| format!("{v:?}"));
+    for c in &o.cells {
+        w.write_record([
+            format!("{:?}", c.hs_m),
+            format!("{:?}", c.tp_s),
+            format!("{:?}", c.steepness),
+            c.simulated.to_string(),
+            c.pass.to_string(),
+            num(&c.rms_efficiency),
+            num(&c.significant_residual_m),
+            c.failing.clone().unwrap_or_default(),
+            c.probability.map_or(String::new(), |p| format!("{p:?}")),
+            c.steps.to_string(),
+        ])?;
+    }
+    w.into_inner().map_err(|e| anyhow::anyhow!("csv: {e}"))
+}
+
+/// The colour scale of η_rms [%]: from the lowest value in the grid, rounded down to 5 %, to
+/// 100 %, but spanning 5 % at least and 20 % at most (lower cells take the end colour; their
+/// labels give the value), so the differences near the requirement stay visible.
+fn scale(o: &Operability) -> (f64, f64) {
+    let lowest = o
+        .cells
+        .iter()
+        .filter_map(|c| c.rms_efficiency.as_ref().ok())
+        .map(|v| PERCENT.scale * v)
+        .fold(f64::INFINITY, f64::min);
+    let lo = if lowest.is_finite() {
+        (lowest / 5.0).floor() * 5.0
+    } else {
+        90.0
+    };
+    (lo.clamp(80.0, 95.0), 100.0)
+}
+
+/// The η_rms heat map of `o`: Hs up, Tp across.
+pub fn heat_map(o: &Operability) -> HeatMap {
+    let mut title = "Operability: RMS compensation η_rms over Hs × Tp".to_string();
+    if let Some(p) = o.operability_percent {
+        title.push_str(&format!(" — operable {p:.1} % of the time"));
+    }
+    let cells = o
+        .cells
+        .iter()
+        .map(|c| {
+            let short = short_failure(c);
+            let mut text: Vec<String> = if c.simulated {
+                vec![eta(c).unwrap_or_else(|| "–".into())]
+            } else {
+                vec![]
+            };
+            text.extend(short.map(|s| if c.simulated { format!("FAIL {s}") } else { s }));
+            HeatCell {
+                value: c.rms_efficiency.as_ref().ok().map(|v| PERCENT.scale * v),
+                text,
+                fail: c.simulated && !c.pass,
+            }
+        })
+        .collect();
+    HeatMap {
+        title,
+        subtitle: settings(o),
+        x_label: "peak period Tp [s]".into(),
+        y_label: "significant wave height Hs [m]".into(),
+        columns: o.grid.tp_s.iter().map(|t| display::tick(*t)).collect(),
+        rows: o.grid.hs_m.iter().map(|h| display::tick(*h)).collect(),
+        cells,
+        scale: scale(o),
+        scale_label: "η_rms [%]".into(),
+        fail_legend: "fails a requirement (named)".into(),
+        blank_legend: "not simulated: steeper than 0.1, waves break".into(),
+    }
+}
