@@ -69,14 +69,14 @@ pub fn run(a: &OperabilityArgs) -> Result<()> {
     progress.finish();
     let o = result.map_err(|e| flag_names(e, a.duration, None))?;
     let wall = start.elapsed().as_secs_f64();
-    write_operability(dir.path(), &o, wall)?;
+    write_operability(dir.path(), &o, Some(wall))?;
     let used = sizing.as_ref().map_or_else(
         || json!({ "none": "rig.drive = \"config\": the config's drive keys" }),
         sizing_entries,
     );
     dir.commit(manifest("operability", common, &params, used))?;
     if common.json {
-        crate::failure::print_json(&operability::document(&o, wall)?)?;
+        crate::failure::print_json(&operability::document(&o, Some(wall))?)?;
     } else {
         print!("{}", render(&o));
     }

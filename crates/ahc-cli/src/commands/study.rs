@@ -10,6 +10,7 @@ use crate::RequirementFailed;
 use crate::cli::{Common, SheaveList};
 use crate::config;
 use crate::output::manifest::manifest;
+use crate::output::operability::write_operability;
 use crate::output::progress::Progress;
 use crate::output::report::{Chosen, Study, report};
 use crate::output::{RunDir, write_atomic, write_json};
@@ -78,7 +79,7 @@ pub fn run(common: &Common, sheaves: &SheaveList, target: &Path) -> Result<()> {
 }
 
 /// Every file of a study into `dir` — `static.json`, `optimize.json`, `heave/`, `landing/`,
-/// `report.html` — and the directory moved into place with its manifest (the CLI and Python's
+/// `operability/`, `report.html` — and the directory moved into place with its manifest (the CLI and Python's
 /// `ahc.study(out=...)` share it).
 pub fn write_files(
     dir: RunDir,
@@ -98,6 +99,9 @@ pub fn write_files(
         write_scenario(&out.join("heave"), &c.lc1)?;
         write_scenario(&out.join("landing"), &c.lc2)?;
     }
+    if let Some(Ok(o)) = &result.operability {
+        write_operability(&out.join("operability"), o, None)?;
+    }
     let study = Study {
         params,
         statics: &result.statics,
@@ -109,6 +113,7 @@ pub fn write_files(
             lc2: c.lc2(),
             reference: c.reference(),
         }),
+        operability: result.operability.as_ref(),
         plots: out,
         wall_time_s,
     };

@@ -248,10 +248,12 @@ impl HeatMap {
         DB::ErrorType: 'static,
     {
         let bw = 22;
+        // Strips of 2 px that overlap by 1: a browser's anti-aliasing leaves no seams.
         for y in y0..y1 {
             let t = f64::from(y1 - y) / f64::from((y1 - y0).max(1));
+            let bottom = (y + 2).min(y1);
             root.draw(&Rectangle::new(
-                [(x, y), (x + bw, y + 1)],
+                [(x, y), (x + bw, bottom)],
                 colour(t).filled(),
             ))
             .map_err(err)?;

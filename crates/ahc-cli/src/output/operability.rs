@@ -15,18 +15,21 @@ use std::path::Path;
 /// Name of the heat map under `plots/`.
 pub const HEAT_MAP: &str = "operability_eta";
 
-/// `operability.json`, `operability.csv` and `plots/operability_eta.*` of `o` into `dir`.
-pub fn write_operability(dir: &Path, o: &Operability, wall_time_s: f64) -> Result<()> {
+/// `operability.json`, `operability.csv` and `plots/operability_eta.*` of `o` into `dir`
+/// (`wall_time_s` when the grid ran alone, not inside a study).
+pub fn write_operability(dir: &Path, o: &Operability, wall_time_s: Option<f64>) -> Result<()> {
     write_json(&dir.join("operability.json"), &document(o, wall_time_s)?)?;
     write_atomic(&dir.join("operability.csv"), &csv(o)?)?;
     write_chart(&dir.join("plots"), HEAT_MAP, &heat_map(o))
 }
 
-/// The library's document plus `wall_time_s` (the only field that differs between two runs of
-/// the same inputs).
-pub fn document(o: &Operability, wall_time_s: f64) -> Result<serde_json::Value> {
+/// The library's document plus `wall_time_s` when given (the only field that differs between
+/// two runs of the same inputs).
+pub fn document(o: &Operability, wall_time_s: Option<f64>) -> Result<serde_json::Value> {
     let mut v = serde_json::to_value(o)?;
-    v["wall_time_s"] = json!(wall_time_s);
+    if let Some(w) = wall_time_s {
+        v["wall_time_s"] = json!(w);
+    }
     Ok(v)
 }
 

@@ -2,8 +2,10 @@
 //! numbers next to the paper's and says where and why they differ.
 
 use super::display;
+use super::operability;
 use super::plots;
 use crate::commands::grouped;
+use ahc::design::operability::Operability;
 use ahc::design::optimize::{Candidate, Optimization};
 use ahc::design::paper;
 use ahc::design::sizing::HydraulicSizing;
@@ -24,7 +26,9 @@ pub struct Study<'a> {
     /// The cheapest passing design and its sampled LC1/LC2 runs; `None` when no candidate
     /// passes (the report then says why each failed — when the user needs it most).
     pub chosen: Option<Chosen<'a>>,
-    /// Directory holding `heave/plots` and `landing/plots`.
+    /// The operability overview of the chosen design (`None` without one).
+    pub operability: Option<&'a Result<Operability, ahc::Error>>,
+    /// Directory holding `heave/plots`, `landing/plots` and `operability/plots`.
     pub plots: &'a Path,
     pub wall_time_s: f64,
 }
@@ -510,6 +514,69 @@ pub fn report(s: &Study) -> Result<String> {
     Ok(h)
 }
 
+/// The operability overview of the chosen design: the heat map, the Hs × Tp table and what the
+/// short cells are (and are not).
+fn operability_section(h: &mut String, s: &Study, o: &Result<Operability, ahc::Error>) {
+    h.push_str("<section id=\"operability\"><h2>Operability (overview)</h2>");
+    let o = match o {
+        Ok(o) => o,
+        Err(e) => {
+            let _ = write!(
+                h,
+                "<p>The operability grid could not be run: {}</p></section>",
+                esc(&e.to_string())
+            );
+            return;
+        }
+    };
+    let _ = write!(
+        h,
+        "<p>The chosen design in {} irregular sea states (JONSWAP, Hs × Tp below): each cell a load case 3 run with a \
+         <b>{} s record after {} s settling</b>, seed {} (<code>sea.seed</code>), {} controller, crane-tip motion through \
+         <code>vessel.rao</code> = \"{}\". A cell passes when η_rms ≥ {} and every LC1 limit holds. These short records are an \
+         overview, not a certification: <code>ahc operability</code> runs the full {} s cells (<code>load_cases.sea_duration_s</code>) \
+         on the default 8 × 7 grid and, with <code>--scatter</code>, gives the operability in % of a site's wave scatter diagram.</p>",
+        o.cells.len(),
+        display::tick(o.duration_s),
+        display::tick(o.settling_s),
+        o.seed,
+        o.controller,
+        esc(&s.params.vessel.rao),
+        display::quantity("rms_efficiency", s.params.load_cases.min_rms_efficiency),
+        display::tick(s.params.load_cases.sea_duration_s),
+    );
+    figure(
+        h,
+        &s.plots.join("operability/plots"),
+        operability::HEAT_MAP,
+        "η_rms per sea state; hatched, outlined cells fail the named requirement; grey cells are too steep to exist (breaking waves).",
+    );
+    let (header, rows) = operability::table(o, "✗");
+    let rows: Vec<(&str, Vec<String>)> = rows.into_iter().map(|(_, cells)| ("", cells)).collect();
+    table(h, &header, &rows);
+    let failed: Vec<String> = o
+        .cells
+        .iter()
+        .filter(|c| c.simulated && !c.pass)
+        .map(|c| {
+            format!(
+                "Hs {} m, Tp {} s: {}",
+                display::tick(c.hs_m),
+                display::tick(c.tp_s),
+                operability::failure_name(c).unwrap_or_default()
+            )
+        })
+        .collect();
+    if !failed.is_empty() {
+        h.push_str("<p>η_rms in %; ✗ marks a failing cell (the first failed requirement):</p><ul>");
+        for f in failed {
+            let _ = write!(h, "<li>{}</li>", esc(&f));
+        }
+        h.push_str("</ul>");
+    }
+    h.push_str("</section>");
+}
+
 /// The summary of a study with a chosen design.
 fn summary_section(h: &mut String, c: &Chosen) {
     let b = c.best;
@@ -562,7 +629,8 @@ fn no_design_section(h: &mut String, o: &Optimization) {
     h.push_str("</ul></section>");
 }
 
-/// LC1, LC2, the uncompensated reference and the solver statistics of the chosen design.
+/// LC1, LC2, the operability overview, the uncompensated reference and the solver statistics
+/// of the chosen design.
 fn load_case_sections(h: &mut String, s: &Study, c: &Chosen) {
     let heave_dir = s.plots.join("heave/plots");
     let landing_dir = s.plots.join("landing/plots");
@@ -677,6 +745,9 @@ fn load_case_sections(h: &mut String, s: &Study, c: &Chosen) {
         "Chamber pressures during LC2.",
     );
     h.push_str("</div></section>");
+    if let Some(o) = s.operability {
+        operability_section(h, s, o);
+    }
 
     let r = c.reference;
     let _ = write!(
