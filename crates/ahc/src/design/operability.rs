@@ -145,7 +145,10 @@ impl Serialize for Cell {
         m.serialize_entry("steepness", &self.steepness)?;
         m.serialize_entry("simulated", &self.simulated)?;
         m.serialize_entry("pass", &self.pass)?;
-        m.serialize_entry("failing", &self.failing)?;
+        // Absent when the cell passes: no output holds a bare `null`.
+        if let Some(f) = &self.failing {
+            m.serialize_entry("failing", f)?;
+        }
         if let Some(p) = self.probability {
             m.serialize_entry("probability", &p)?;
         }
