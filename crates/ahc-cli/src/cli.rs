@@ -125,11 +125,21 @@ pub enum Command {
     /// controller; Ctrl-C (SIGINT) or SIGTERM stops it and writes DIR/timeseries.csv,
     /// summary.json and manifest.json.
     Serve(Serve),
-    /// Operability: a grid of irregular sea states (JONSWAP), each an LC3 run of a stated
-    /// duration and seed, on one design; per cell η_rms and the failing requirement, with a wave
-    /// scatter diagram the operability in %. Writes DIR/operability.json, operability.csv,
-    /// plots/operability_eta.{svg,png} and manifest.json. Exits 0 also when cells fail (they are
-    /// the result); 2 for bad input, 3 when a run itself failed.
+    /// Operability: a grid of irregular sea states on one design, each an LC3 run; per cell
+    /// η_rms and the failing requirement, with a scatter diagram the operability in %.
+    ///
+    /// Every cell is `simulate --scenario sea` of the configured rig in a JONSWAP sea
+    /// (Pierson–Moskowitz with `--set sea.kind=pierson-moskowitz`) of its Hs and Tp:
+    /// `load_cases.sea_settling_s` (60 s) of settling, then `--duration` of record, seed
+    /// `sea.seed`, crane-tip motion through `vessel.rao`. A cell passes when η_rms ≥
+    /// `load_cases.min_rms_efficiency` (95 %) and every LC1 limit holds; a cell steeper than
+    /// 2π Hs / (g Tp²) = 0.1 is not run (the waves would break). Cells run in parallel and the
+    /// result does not depend on the thread count.
+    ///
+    /// Writes DIR/operability.json (settings and every cell's verdict), operability.csv (one
+    /// row per cell), plots/operability_eta.svg|png (heat map of η_rms over Hs × Tp) and
+    /// manifest.json, and prints the Hs × Tp table. Exit 0 also when cells fail (they are the
+    /// result), 2 for bad input, 3 when the run itself failed. See docs/outputs.md §10.
     Operability(OperabilityArgs),
     /// The paper's whole study in one run: static table, slip check, sizing, optimization, LC1
     /// and LC2 of the chosen design with the uncompensated reference, figures, DIR/report.html.
