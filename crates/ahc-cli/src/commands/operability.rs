@@ -64,6 +64,7 @@ pub fn run(a: &OperabilityArgs) -> Result<()> {
         a.duration,
         mode,
         scatter.as_ref(),
+        None,
         &|| progress.inc(),
     );
     progress.finish();

@@ -33,11 +33,32 @@ pub fn document(o: &Operability, wall_time_s: Option<f64>) -> Result<serde_json:
     Ok(v)
 }
 
-/// Cells by row of the Hs × Tp grid (`o.cells` is Hs-major).
-fn rows(o: &Operability) -> impl DoubleEndedIterator<Item = (f64, &[Cell])> {
-    let n = o.grid.tp_s.len().max(1);
-    o.grid.hs_m.iter().copied().zip(o.cells.chunks(n))
+/// Every position of the Hs × Tp grid, Hs-major, with its cell (`None` where a shard of a split
+/// run does not hold it).
+fn placed(o: &Operability) -> Vec<Option<&Cell>> {
+    let mut at = vec![None; o.grid.hs_m.len() * o.grid.tp_s.len()];
+    for c in &o.cells {
+        if let Some(slot) = at.get_mut(c.index) {
+            *slot = Some(c);
+        }
+    }
+    at
 }
+
+/// Cells by row of the Hs × Tp grid.
+fn rows(o: &Operability) -> Vec<(f64, Vec<Option<&Cell>>)> {
+    let n = o.grid.tp_s.len().max(1);
+    let at = placed(o);
+    o.grid
+        .hs_m
+        .iter()
+        .copied()
+        .zip(at.chunks(n).map(<[_]>::to_vec))
+        .collect()
+}
+
+/// Text of a grid position no cell of this run holds.
+const ABSENT: &str = "not run here";
 
 /// What stopped a cell, short: the failed requirement's short name (`relief`), `breaking` for
 /// a sea state too steep to exist, `run failed` when its simulation failed; `None` when it
@@ -82,16 +103,20 @@ pub fn table(o: &Operability, mark: &str) -> (Vec<String>, Vec<(bool, Vec<String
     let mut header = vec!["Hs [m] \\ Tp [s]".to_string()];
     header.extend(o.grid.tp_s.iter().map(|t| display::tick(*t)));
     let body = rows(o)
+        .into_iter()
         .rev()
         .map(|(hs, cells)| {
             let mut row = vec![display::tick(hs)];
-            row.extend(cells.iter().map(|c| match (c.simulated, eta(c)) {
-                (false, _) => "breaking".into(),
-                (true, Some(v)) if c.pass => v,
-                (true, Some(v)) => format!("{v} {mark}"),
-                (true, None) => format!("– {mark}"),
+            row.extend(cells.iter().map(|c| match c {
+                None => ABSENT.into(),
+                Some(c) => match (c.simulated, eta(c)) {
+                    (false, _) => "breaking".into(),
+                    (true, Some(v)) if c.pass => v,
+                    (true, Some(v)) => format!("{v} {mark}"),
+                    (true, None) => format!("– {mark}"),
+                },
             }));
-            (cells.iter().any(|c| !c.pass), row)
+            (cells.iter().flatten().any(|c| !c.pass), row)
         })
         .collect();
     (header, body)
@@ -171,10 +196,16 @@ pub fn heat_map(o: &Operability) -> HeatMap {
     if let Some(p) = o.operability_percent {
         title.push_str(&format!(" — operable {p:.1} % of the time"));
     }
-    let cells = o
-        .cells
-        .iter()
+    let cells = placed(o)
+        .into_iter()
         .map(|c| {
+            let Some(c) = c else {
+                return HeatCell {
+                    value: None,
+                    text: vec![ABSENT.into()],
+                    fail: false,
+                };
+            };
             let short = short_failure(c);
             let mut text: Vec<String> = if c.simulated {
                 vec![eta(c).unwrap_or_else(|| "–".into())]
