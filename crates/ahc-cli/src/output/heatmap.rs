@@ -146,8 +146,8 @@ impl Figure for HeatMap {
         let (px1, py0) = (px0 + cw * cols, py1 - ch * rows);
         let (lo, hi) = self.scale;
         let t = |v: f64| (v - lo) / (hi - lo).max(1e-12);
-        let value_px = if ch < 40 || cw < 70 {
-            LABEL_PX - 2
+        let value_px = if ch < 50 || cw < 90 {
+            LABEL_PX - 1
         } else {
             LABEL_PX + 1
         };
@@ -177,9 +177,16 @@ impl Figure for HeatMap {
                 .map_err(err)?;
                 // A white box keeps the label readable over the hatching.
                 let n = cell.text.len() as i32;
-                let bh = n * (value_px as i32 + 3) + 4;
+                let bh = n * (value_px as i32 + 3) + 2;
                 let (cx, cy) = ((x0 + x1) / 2, (y0 + y1) / 2);
-                let bw = (cw - 12).min(112);
+                let font = TextStyle::from((FAMILY, value_px).into_font());
+                let widest = cell
+                    .text
+                    .iter()
+                    .map(|t| root.estimate_text_size(t, &font).map_or(0, |s| s.0 as i32))
+                    .max()
+                    .unwrap_or(0);
+                let bw = (widest + 12).min(cw - 8);
                 root.draw(&Rectangle::new(
                     [(cx - bw / 2, cy - bh / 2), (cx + bw / 2, cy + bh / 2)],
                     WHITE.mix(0.85).filled(),

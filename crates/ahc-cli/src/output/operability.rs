@@ -212,7 +212,7 @@ pub fn heat_map(o: &Operability) -> HeatMap {
             } else {
                 vec![]
             };
-            text.extend(short.map(|s| if c.simulated { format!("FAIL {s}") } else { s }));
+            text.extend(short);
             HeatCell {
                 value: c.rms_efficiency.as_ref().ok().map(|v| PERCENT.scale * v),
                 text,

@@ -696,7 +696,7 @@ mod tests {
         for c in "ηΔ±−–×σ²√·≤".chars() {
             assert!(has_glyph(c), "{c}");
         }
-        // Not in Ubuntu Light: charts write "FAIL" where the terminal table writes ✗.
+        // Not in Ubuntu Light: charts outline a failing cell where the terminal table writes ✗.
         assert!(!has_glyph('✗'));
     }
 
