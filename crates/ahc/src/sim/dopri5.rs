@@ -104,7 +104,8 @@ impl Stepper for Dopri5 {
         loop {
             let remaining = t_stop - self.t;
             let mut h = self.h.min(self.max_step);
-            if h >= remaining * (1.0 - 1e-9) {
+            let reaches_stop = super::reaches_stop(h, self.t, t_stop);
+            if reaches_stop {
                 h = remaining;
             }
             if h <= 1e-14 * self.t.abs().max(1.0) {
@@ -150,7 +151,8 @@ impl Stepper for Dopri5 {
             self.y.copy_from_slice(&self.ytmp);
             let last = self.k[6].clone();
             self.k[0].copy_from_slice(&last);
-            self.t += h;
+            // Land on the stop exactly (one ulp short would leave a one-ulp step).
+            self.t = if reaches_stop { t_stop } else { self.t + h };
             self.stats.steps += 1;
             if h >= self.h.min(self.max_step) {
                 self.h = next_step(h, err, 4.0);

@@ -118,6 +118,14 @@ pub(crate) fn hermite(a: Knot, b: Knot, t: f64, out: &mut [f64]) {
     }
 }
 
+/// Whether a step of `planned` from `t` should end exactly on `t_stop` instead: when it would
+/// reach it, or leave less than a billionth of the way or a few ulps of `t` before it (a step
+/// that short would be refused as an underflow next; at t ≈ 1000 s one ulp is 2.3e-13 s).
+pub(crate) fn reaches_stop(planned: f64, t: f64, t_stop: f64) -> bool {
+    let remaining = t_stop - t;
+    planned >= remaining * (1.0 - 1e-9) || remaining - planned <= 1e-13 * t.abs().max(1.0)
+}
+
 /// Stop with the time and the reason when the state is no longer a number.
 pub(crate) fn check_finite(t: f64, y: &[f64]) -> Result<()> {
     match y.iter().position(|v| !v.is_finite()) {
@@ -126,5 +134,22 @@ pub(crate) fn check_finite(t: f64, y: &[f64]) -> Result<()> {
             reason: format!("state component {i} became {}", y[i]),
         }),
         None => Ok(()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::reaches_stop;
+
+    /// Found in a 20 min irregular-sea run: a step planned one ulp short of a controller sample
+    /// at t ≈ 1138 s left a 2.3e-13 s step, refused as an underflow. Such a step now ends on the
+    /// sample; ordinary steps do not.
+    #[test]
+    fn a_step_that_would_end_ulps_short_of_the_stop_ends_on_it() {
+        let (t, stop) = (1138.468_000_000_1, 1138.469);
+        let planned = (stop - t) - 2.0 * f64::EPSILON * stop;
+        assert!(t + planned < stop && reaches_stop(planned, t, stop));
+        assert!(!reaches_stop(0.5e-3, t, stop));
+        assert!(reaches_stop(2e-3, t, stop));
     }
 }

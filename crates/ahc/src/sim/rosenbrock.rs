@@ -245,7 +245,7 @@ impl Stepper for Ros2 {
                 reason: "step requested past the stop time".into(),
             });
         }
-        let t_end = if self.h >= remaining * (1.0 - 1e-9) {
+        let t_end = if super::reaches_stop(self.h, self.t, t_stop) {
             t_stop
         } else {
             self.t + self.h

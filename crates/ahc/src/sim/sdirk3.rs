@@ -258,11 +258,8 @@ impl Stepper for Sdirk3 {
                 });
             }
             let planned = self.h.min(self.max_step);
-            let h = if planned >= remaining * (1.0 - 1e-9) {
-                remaining
-            } else {
-                planned
-            };
+            let reaches_stop = super::reaches_stop(planned, self.t, t_stop);
+            let h = if reaches_stop { remaining } else { planned };
             if h <= 1e-14 * self.t.abs().max(1.0) {
                 return Err(Error::SolverFailed {
                     t: self.t,
@@ -321,7 +318,9 @@ impl Stepper for Sdirk3 {
             std::mem::swap(&mut self.f_prev, &mut self.f);
             self.y.copy_from_slice(&self.ys[2]);
             self.f.copy_from_slice(&self.fs[2]);
-            self.t += h;
+            // Land on the stop exactly: `t + (t_stop − t)` can round one ulp short, and the next
+            // step, one ulp long, would be refused as an underflow.
+            self.t = if reaches_stop { t_stop } else { self.t + h };
             self.stats.steps += 1;
             self.jac_fresh = false;
             if self.adaptive && h >= planned {
