@@ -146,7 +146,7 @@ mod tests {
     /// sample; ordinary steps do not.
     #[test]
     fn a_step_that_would_end_ulps_short_of_the_stop_ends_on_it() {
-        let (t, stop) = (1138.468_000_000_1, 1138.469);
+        let (t, stop) = (1_138.468_000_000_1, 1_138.469);
         let planned = (stop - t) - 2.0 * f64::EPSILON * stop;
         assert!(t + planned < stop && reaches_stop(planned, t, stop));
         assert!(!reaches_stop(0.5e-3, t, stop));
