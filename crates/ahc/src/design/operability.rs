@@ -42,39 +42,20 @@ impl Scatter {
     /// Parse a CSV `hs_m,tp_s,probability` (`#` lines are comments); probabilities ≥ 0 with a
     /// positive sum (they are normalized). `key` names the input in errors.
     pub fn from_csv(text: &str, key: &str) -> Result<Scatter> {
-        let mut lines = text
-            .lines()
-            .map(str::trim)
-            .filter(|l| !l.is_empty() && !l.starts_with('#'));
-        let header = lines.next().unwrap_or_default().replace(' ', "");
-        if header != "hs_m,tp_s,probability" {
-            return Err(Error::invalid(
-                key,
-                format!("header \"{header}\""),
-                "a CSV with the header hs_m,tp_s,probability",
-            ));
-        }
+        use crate::environment::numeric_csv;
+        let (header, rows) = numeric_csv::read(text, key)?;
+        numeric_csv::expect_header(&header, &["hs_m", "tp_s", "probability"], key)?;
         let mut cells = Vec::new();
-        for (n, line) in lines.enumerate() {
-            let v: Option<Vec<f64>> = line.split(',').map(|c| c.trim().parse().ok()).collect();
-            match v.as_deref() {
-                Some(&[hs, tp, pr])
-                    if hs > 0.0
-                        && hs <= 20.0
-                        && (2.0..=30.0).contains(&tp)
-                        && pr >= 0.0
-                        && pr.is_finite() =>
-                {
-                    cells.push((hs, tp, pr))
-                }
-                _ => {
-                    return Err(Error::invalid(
-                        key,
-                        format!("row {}: \"{line}\"", n + 1),
-                        "0 < hs_m <= 20, 2 <= tp_s <= 30, probability >= 0",
-                    ));
-                }
+        for (n, v) in rows.iter().enumerate() {
+            let (hs, tp, pr) = (v[0], v[1], v[2]);
+            if !(hs > 0.0 && hs <= 20.0 && (2.0..=30.0).contains(&tp) && pr >= 0.0) {
+                return Err(Error::invalid(
+                    key,
+                    format!("row {}: {hs},{tp},{pr}", n + 1),
+                    "0 < hs_m <= 20, 2 <= tp_s <= 30, probability >= 0",
+                ));
             }
+            cells.push((hs, tp, pr));
         }
         let total: f64 = cells.iter().map(|c| c.2).sum();
         if total <= 0.0 {

@@ -4,6 +4,7 @@
 pub mod design;
 pub mod heave;
 pub mod motion;
+pub mod numeric_csv;
 pub mod record;
 pub mod spectrum;
 pub mod table;

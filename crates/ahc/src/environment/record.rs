@@ -19,16 +19,7 @@ impl MotionRecord {
     /// lines are comments). Missing derivatives come from second-order central differences
     /// (one-sided at the ends). `key` names the config key in errors.
     pub fn from_csv(text: &str, key: &str) -> Result<MotionRecord> {
-        let mut lines = text
-            .lines()
-            .map(str::trim)
-            .filter(|l| !l.is_empty() && !l.starts_with('#'));
-        let header: Vec<&str> = lines
-            .next()
-            .unwrap_or_default()
-            .split(',')
-            .map(str::trim)
-            .collect();
+        let (header, rows) = super::numeric_csv::read(text, key)?;
         const COLUMNS: [&str; 4] = ["t_s", "heave_m", "heave_velocity_m_s", "heave_accel_m_s2"];
         let width = header.len();
         if !(2..=4).contains(&width) || header != COLUMNS[..width] {
@@ -37,23 +28,6 @@ impl MotionRecord {
                 format!("header \"{}\"", header.join(",")),
                 "a CSV with the header t_s,heave_m[,heave_velocity_m_s[,heave_accel_m_s2]]",
             ));
-        }
-        let mut rows: Vec<Vec<f64>> = Vec::new();
-        for (n, line) in lines.enumerate() {
-            let v: Vec<f64> = line
-                .split(',')
-                .map(|c| c.trim().parse::<f64>())
-                .collect::<std::result::Result<_, _>>()
-                .ok()
-                .filter(|v: &Vec<f64>| v.len() == width && v.iter().all(|x| x.is_finite()))
-                .ok_or_else(|| {
-                    Error::invalid(
-                        key,
-                        format!("row {}: \"{line}\"", n + 1),
-                        format!("{width} finite numbers per row"),
-                    )
-                })?;
-            rows.push(v);
         }
         if rows.len() < 3 {
             return Err(Error::invalid(

@@ -55,38 +55,10 @@ impl Rao {
 
     /// Parse a CSV table with the header [`RAO_COLUMNS`]; `key` names the config key in errors.
     pub fn from_csv(text: &str, key: &str) -> Result<Rao> {
-        let mut lines = text
-            .lines()
-            .map(str::trim)
-            .filter(|l| !l.is_empty() && !l.starts_with('#'));
-        let header: Vec<&str> = lines
-            .next()
-            .unwrap_or_default()
-            .split(',')
-            .map(str::trim)
-            .collect();
-        if header != RAO_COLUMNS {
-            return Err(Error::invalid(
-                key,
-                format!("header \"{}\"", header.join(",")),
-                format!("a CSV with the header {}", RAO_COLUMNS.join(",")),
-            ));
-        }
-        let mut rows = Vec::new();
-        for (n, line) in lines.enumerate() {
-            let v: Vec<f64> = line
-                .split(',')
-                .map(|c| c.trim().parse::<f64>())
-                .collect::<std::result::Result<_, _>>()
-                .ok()
-                .filter(|v: &Vec<f64>| v.len() == 7 && v.iter().all(|x| x.is_finite()))
-                .ok_or_else(|| {
-                    Error::invalid(
-                        key,
-                        format!("row {}: \"{line}\"", n + 1),
-                        "7 finite numbers per row",
-                    )
-                })?;
+        let (header, values) = super::numeric_csv::read(text, key)?;
+        super::numeric_csv::expect_header(&header, &RAO_COLUMNS, key)?;
+        let mut rows: Vec<RaoRow> = Vec::new();
+        for (n, v) in values.iter().enumerate() {
             let row = RaoRow {
                 omega_rad_s: v[0],
                 heave_m_m: v[1],
@@ -98,7 +70,7 @@ impl Rao {
             };
             if rows
                 .last()
-                .is_some_and(|p: &RaoRow| p.omega_rad_s >= row.omega_rad_s)
+                .is_some_and(|p| p.omega_rad_s >= row.omega_rad_s)
                 || row.omega_rad_s < 0.0
                 || row.heave_m_m < 0.0
                 || row.roll_deg_m < 0.0
@@ -106,7 +78,7 @@ impl Rao {
             {
                 return Err(Error::invalid(
                     key,
-                    format!("row {}: \"{line}\"", n + 1),
+                    format!("row {}: {v:?}", n + 1),
                     "frequencies ≥ 0 and strictly increasing, amplitudes ≥ 0",
                 ));
             }
