@@ -87,6 +87,9 @@ pub struct Optimization {
     pub pareto: Vec<usize>,
 }
 
+/// `best_reason` of a sweep without a feasible candidate.
+pub const NO_BEST_REASON: &str = "no candidate passes every requirement (see each verdict)";
+
 /// The document of a sweep (`optimize.json`, Python's `ahc.optimize`): candidates, the best one
 /// (or why there is none), the Pareto front, and the wall time.
 #[derive(Serialize)]
@@ -104,11 +107,52 @@ impl<'a> Document<'a> {
         Document {
             candidates: &o.candidates,
             best: o.best.map(|i| &o.candidates[i]),
-            best_reason: o
-                .best
-                .is_none()
-                .then_some("no candidate passes every requirement (see each verdict)"),
+            best_reason: o.best.is_none().then_some(NO_BEST_REASON),
             pareto: o.pareto.iter().map(|&i| &o.candidates[i]).collect(),
+            wall_time_s,
+        }
+    }
+}
+
+/// The verdict a shard gives a feasible candidate: its rank needs every shard's candidates.
+pub const PENDING_VERDICT: &str =
+    "passes every requirement; `ahc merge` ranks it against the other shards' candidates";
+
+/// The document of one shard of a sweep (`optimize.json` of `optimize --shard K/N`): the
+/// shard, the sweep's point count, the shard's candidates with their index in the sweep and
+/// the verdicts they have on their own ([`own_verdict`], else [`PENDING_VERDICT`]).
+#[derive(Serialize)]
+pub struct ShardDocument {
+    pub shard: Shard,
+    pub points: usize,
+    pub candidates: Vec<Indexed>,
+    pub wall_time_s: f64,
+}
+
+/// A candidate with its index among the sweep's points.
+#[derive(Serialize)]
+pub struct Indexed {
+    pub index: usize,
+    #[serde(flatten)]
+    pub candidate: Candidate,
+}
+
+impl ShardDocument {
+    /// `candidates` as [`evaluate_points`] returns them for `shard` of `points` points.
+    pub fn of(shard: Shard, points: usize, candidates: Vec<Candidate>, wall_time_s: f64) -> Self {
+        let candidates = Shard::indices(Some(shard), points)
+            .into_iter()
+            .zip(candidates)
+            .map(|(index, mut candidate)| {
+                candidate.verdict =
+                    own_verdict(&candidate).unwrap_or_else(|| PENDING_VERDICT.into());
+                Indexed { index, candidate }
+            })
+            .collect();
+        ShardDocument {
+            shard,
+            points,
+            candidates,
             wall_time_s,
         }
     }
@@ -320,22 +364,33 @@ pub fn feasible_verdict(is_best: bool, total_cost: f64, best_cost: f64) -> Strin
     }
 }
 
+/// The verdict of a candidate that fails (why the chain stopped, or which requirements fail),
+/// which the other candidates do not change; `None` for a feasible one, whose verdict needs the
+/// best ([`feasible_verdict`]). A shard writes these before the shards are merged.
+pub fn own_verdict(c: &Candidate) -> Option<String> {
+    if c.feasible {
+        return None;
+    }
+    Some(match &c.failure {
+        Some(f) => f.clone(),
+        None => {
+            let failed = crate::scenario::requirement::failures(
+                c.requirements.iter().map(|(k, r)| (k.as_str(), r)),
+            );
+            format!("fails {}", failed.join(", "))
+        }
+    })
+}
+
 /// Rank evaluated candidates and give each its verdict.
 pub fn decide(mut candidates: Vec<Candidate>) -> Optimization {
     let standings: Vec<Standing> = candidates.iter().map(Standing::of).collect();
     let (best, pareto) = rank(&standings);
     let best_cost = best.map_or(0.0, |i| standings[i].total_cost);
     for (i, c) in candidates.iter_mut().enumerate() {
-        c.verdict = if let Some(f) = c.failure.as_ref().filter(|_| Some(i) != best) {
-            f.clone()
-        } else if !c.feasible {
-            let failed = crate::scenario::requirement::failures(
-                c.requirements.iter().map(|(k, r)| (k.as_str(), r)),
-            );
-            format!("fails {}", failed.join(", "))
-        } else {
+        c.verdict = own_verdict(c).unwrap_or_else(|| {
             feasible_verdict(Some(i) == best, standings[i].total_cost, best_cost)
-        };
+        });
     }
     Optimization {
         candidates,
