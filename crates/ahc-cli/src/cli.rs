@@ -15,7 +15,7 @@ pub struct Cli {
 }
 
 /// Options every command shares.
-#[derive(Debug, Args, Clone)]
+#[derive(Debug, Args, Clone, PartialEq)]
 pub struct Common {
     /// TOML config; keys it names override the embedded default (the paper's rig).
     #[arg(long, value_name = "FILE")]
@@ -33,7 +33,7 @@ pub struct Common {
 }
 
 /// `--sheaves` of the commands that run several configurations.
-#[derive(Debug, Args, Clone)]
+#[derive(Debug, Args, Clone, PartialEq)]
 pub struct SheaveList {
     /// Sheave counts: one (`7`), a list (`3,5,7`) or an odd range (`3..13`); default 3..13.
     #[arg(long, value_name = "N", allow_hyphen_values = true)]
@@ -110,16 +110,27 @@ pub enum Command {
         #[command(flatten)]
         common: Common,
         #[command(flatten)]
-        sheaves: SheaveList,
+        sweep: OptimizeSweep,
         /// Output directory; written whole, or left as it was.
         #[arg(long, value_name = "DIR", default_value = "out/optimize")]
         out: PathBuf,
-        /// Search sheave count × catalogue drum × gear ratio, not only the sheave counts.
+        /// Run only shard K of N (candidates i with i mod N = K − 1); `ahc merge` joins the
+        /// shards' directories into the single-machine result.
+        #[arg(long, value_name = "K/N")]
+        shard: Option<String>,
+    },
+    /// Join the directories of every shard of one sweep (`--shard K/N`) into the result one
+    /// machine would have written; refuses shards of different inputs or an incomplete split.
+    Merge {
+        /// The shards' output directories, in any order.
+        #[arg(required = true, value_name = "DIR")]
+        dirs: Vec<PathBuf>,
+        /// Output directory; written whole, or left as it was.
+        #[arg(long, value_name = "DIR", default_value = "out/merged")]
+        out: PathBuf,
+        /// Print exactly one JSON document on stdout.
         #[arg(long)]
-        space: bool,
-        /// Simulate candidates with the sampled controller (default: the continuous mode).
-        #[arg(long)]
-        sampled: bool,
+        json: bool,
     },
     /// Serve the plant in real time over Modbus TCP for hardware-in-the-loop tests of an outside
     /// controller; Ctrl-C (SIGINT) or SIGTERM stops it and writes DIR/timeseries.csv,
@@ -197,6 +208,19 @@ pub struct OperabilityArgs {
     /// Output directory; written whole, or left as it was.
     #[arg(long, value_name = "DIR", default_value = "out/operability")]
     pub out: PathBuf,
+}
+
+/// What `optimize` sweeps; `ahc slurm optimize` passes the same flags to every shard.
+#[derive(Debug, Args, Clone, PartialEq)]
+pub struct OptimizeSweep {
+    #[command(flatten)]
+    pub sheaves: SheaveList,
+    /// Search sheave count × catalogue drum × gear ratio, not only the sheave counts.
+    #[arg(long)]
+    pub space: bool,
+    /// Simulate candidates with the sampled controller (default: the continuous mode).
+    #[arg(long)]
+    pub sampled: bool,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

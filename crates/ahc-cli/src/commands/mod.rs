@@ -2,6 +2,7 @@
 
 mod export_fmu;
 mod init;
+mod merge;
 mod operability;
 mod optimize;
 mod serve;
@@ -48,11 +49,11 @@ pub fn run(cli: Cli) -> Result<()> {
         } => study::run(&common, &sheaves, &out),
         Command::Optimize {
             common,
-            sheaves,
+            sweep,
             out,
-            space,
-            sampled,
-        } => optimize::run(&common, &sheaves, &out, space, sampled),
+            shard,
+        } => optimize::run(&common, &sweep, &out, shard.as_deref()),
+        Command::Merge { dirs, out, json } => merge::run(&dirs, &out, json),
         Command::Operability(args) => operability::run(&args),
         Command::Tune {
             common,

@@ -2,15 +2,16 @@
 
 use super::grouped;
 use crate::RequirementFailed;
-use crate::cli::{Common, SheaveList};
+use crate::cli::{Common, OptimizeSweep};
 use crate::config;
-use crate::output::manifest::{manifest, sizing_entries};
+use crate::output::manifest::{manifest, shard_manifest, sizing_entries};
 use crate::output::progress::Progress;
 use crate::output::{RunDir, Table, write_json};
 use ahc::design::catalog::Catalog;
 pub use ahc::design::optimize::Document;
-use ahc::design::optimize::{Optimization, grid_points};
+use ahc::design::optimize::{Candidate, Optimization, ShardDocument, evaluate_points, grid_points};
 use ahc::design::paper;
+use ahc::design::shard::Shard;
 use ahc::params::{ControlMode, Params};
 use ahc::pipeline;
 use anyhow::Result;
@@ -38,8 +39,8 @@ pub fn sweep(
 }
 
 /// The catalogue entries every sized candidate uses, keyed by candidate.
-pub fn candidates_entries(o: &Optimization) -> serde_json::Value {
-    o.candidates
+pub fn candidates_entries(candidates: &[Candidate]) -> serde_json::Value {
+    candidates
         .iter()
         .filter_map(|c| {
             let key = format!(
@@ -61,35 +62,42 @@ pub fn candidates_entries(o: &Optimization) -> serde_json::Value {
         .into()
 }
 
-pub fn run(
-    common: &Common,
-    sheaves: &SheaveList,
-    out: &Path,
-    space: bool,
-    sampled: bool,
-) -> Result<()> {
+pub fn run(common: &Common, sweep: &OptimizeSweep, out: &Path, shard: Option<&str>) -> Result<()> {
+    let shard = shard.map(|s| Shard::parse(s, "--shard")).transpose()?;
     let params = config::load(common)?;
     let catalog = config::load_catalog(common.catalog.as_deref())?;
-    let sheaves = config::sheave_list(sheaves.sheaves.as_deref())?;
+    let sheaves = config::sheave_list(sweep.sheaves.sheaves.as_deref())?;
     let dir = RunDir::prepare(out)?;
-    let mode = if sampled {
+    let mode = if sweep.sampled {
         ControlMode::Sampled
     } else {
         ControlMode::Continuous
     };
-    let (o, wall) = sweep(&params, &catalog, &sheaves, space, mode);
+    if let Some(shard) = shard {
+        return run_shard(
+            common,
+            &params,
+            &catalog,
+            &sheaves,
+            sweep.space,
+            mode,
+            shard,
+            dir,
+        );
+    }
+    let (o, wall) = self::sweep(&params, &catalog, &sheaves, sweep.space, mode);
     let doc = Document::of(&o, wall);
     write_json(&dir.path().join("optimize.json"), &doc)?;
     dir.commit(manifest(
         "optimize",
         common,
         &params,
-        candidates_entries(&o),
+        candidates_entries(&o.candidates),
     ))?;
     if common.json {
         crate::failure::print_json(&doc)?;
     } else {
-        print!("{}", render(&o, space));
+        print!("{}", render(&o, sweep.space));
         println!(
             "{} candidates in {wall:.2} s wall; wrote {}",
             o.candidates.len(),
@@ -100,6 +108,49 @@ pub fn run(
         Some(_) => Ok(()),
         None => Err(RequirementFailed("no candidate passes every requirement".into()).into()),
     }
+}
+
+/// One shard of the sweep: its candidates, unranked, and a manifest that says which shard of
+/// which inputs it is (`ahc merge` checks them). Exits 0: whether any candidate wins is the
+/// merge's to say.
+#[allow(clippy::too_many_arguments)]
+fn run_shard(
+    common: &Common,
+    params: &Params,
+    catalog: &Catalog,
+    sheaves: &[u32],
+    space: bool,
+    mode: ControlMode,
+    shard: Shard,
+    dir: RunDir,
+) -> Result<()> {
+    let points = pipeline::design_points(sheaves, space, catalog);
+    let picked = Shard::indices(Some(shard), points.len()).len();
+    let progress = Progress::new("optimize", picked as u64, "candidates");
+    let start = Instant::now();
+    let candidates = evaluate_points(params, catalog, &points, mode, Some(shard), &|| {
+        progress.inc()
+    });
+    progress.finish();
+    let wall = start.elapsed().as_secs_f64();
+    let mut m = manifest("optimize", common, params, candidates_entries(&candidates));
+    m["shard"] = shard_manifest(shard, points.len(), catalog)?;
+    let doc = ShardDocument::of(shard, points.len(), candidates, wall);
+    write_json(&dir.path().join("optimize.json"), &doc)?;
+    let written = dir.target().join("optimize.json");
+    dir.commit(m)?;
+    if common.json {
+        crate::failure::print_json(&doc)?;
+    } else {
+        println!(
+            "shard {}/{}: {picked} of {} candidates in {wall:.2} s wall; wrote {}",
+            shard.index,
+            shard.count,
+            points.len(),
+            written.display()
+        );
+    }
+    Ok(())
 }
 
 /// Table-4-like text: costs next to the paper's, simulated Table-3 quantities, the verdicts.

@@ -118,5 +118,10 @@ pub fn write_files(
         wall_time_s,
     };
     write_atomic(&out.join("report.html"), report(&study)?.as_bytes())?;
-    dir.commit(manifest("study", common, params, candidates_entries(opt)))
+    dir.commit(manifest(
+        "study",
+        common,
+        params,
+        candidates_entries(&opt.candidates),
+    ))
 }

@@ -3,6 +3,8 @@
 //! the catalogue entries used, the seeds; [`super::RunDir::commit`] adds the output hashes.
 
 use crate::cli::Common;
+use ahc::design::catalog::Catalog;
+use ahc::design::shard::Shard;
 use ahc::params::Params;
 use serde_json::{Value, json};
 
@@ -29,4 +31,16 @@ pub fn manifest(command: &str, common: &Common, params: &Params, catalogue_used:
 /// The catalogue entries a sized drive uses, by list.
 pub fn sizing_entries(s: &ahc::design::sizing::HydraulicSizing) -> Value {
     json!(s.entries())
+}
+
+/// The `shard` entry of a shard's manifest: which shard of how many points, and the sha256 of
+/// the whole resolved catalogue (shards must have searched the same one; `used` lists only
+/// their own candidates' entries).
+pub fn shard_manifest(shard: Shard, points: usize, catalog: &Catalog) -> anyhow::Result<Value> {
+    Ok(json!({
+        "index": shard.index,
+        "count": shard.count,
+        "points": points,
+        "catalogue_sha256": super::sha256(&serde_json::to_vec(catalog)?),
+    }))
 }

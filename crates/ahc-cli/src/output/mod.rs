@@ -16,6 +16,6 @@ mod table;
 mod timeseries;
 
 pub use atomic::{checked_json, write_atomic, write_json};
-pub use run_dir::RunDir;
+pub use run_dir::{RunDir, sha256};
 pub use table::Table;
 pub use timeseries::timeseries_csv;

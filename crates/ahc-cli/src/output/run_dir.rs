@@ -7,7 +7,6 @@
 use crate::BadInput;
 use anyhow::{Context, Result};
 use serde_json::{Value, json};
-use sha2::{Digest, Sha256};
 use std::path::{Path, PathBuf};
 
 /// The private directory of one run and where it goes when it is done.
@@ -200,15 +199,23 @@ fn hashes(dir: &Path) -> Result<std::collections::BTreeMap<String, String>> {
             if path.is_dir() {
                 stack.push(path);
             } else {
-                let digest = Sha256::digest(std::fs::read(&path)?);
-                let hex: String = digest.iter().map(|b| format!("{b:02x}")).collect();
                 let rel = path.strip_prefix(dir).unwrap_or(&path);
                 out.insert(
                     rel.to_string_lossy().replace('\\', "/"),
-                    format!("sha256:{hex}"),
+                    super::sha256(&std::fs::read(&path)?),
                 );
             }
         }
     }
     Ok(out)
+}
+
+/// `sha256:<hex>` of `bytes`.
+pub fn sha256(bytes: &[u8]) -> String {
+    use sha2::{Digest, Sha256};
+    let hex: String = Sha256::digest(bytes)
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect();
+    format!("sha256:{hex}")
 }
