@@ -152,6 +152,12 @@ pub enum Command {
     /// manifest.json, and prints the Hs × Tp table. Exit 0 also when cells fail (they are the
     /// result), 2 for bad input, 3 when the run itself failed. See docs/outputs.md §10.
     Operability(OperabilityArgs),
+    /// Write Slurm batch scripts that run a sweep as a job array of shards and merge them in a
+    /// job that depends on it; `--submit` also submits them with sbatch.
+    Slurm {
+        #[command(subcommand)]
+        sweep: SlurmSweep,
+    },
     /// The paper's whole study in one run: static table, slip check, sizing, optimization, LC1
     /// and LC2 of the chosen design with the uncompensated reference, figures, DIR/report.html.
     Study {
@@ -221,6 +227,46 @@ pub struct OptimizeSweep {
     /// Simulate candidates with the sampled controller (default: the continuous mode).
     #[arg(long)]
     pub sampled: bool,
+}
+
+/// The sweeps `ahc slurm` can spread over a cluster.
+#[derive(Debug, Subcommand)]
+pub enum SlurmSweep {
+    /// `ahc optimize` as a job array (its flags are passed to every shard).
+    Optimize {
+        #[command(flatten)]
+        common: Common,
+        #[command(flatten)]
+        sweep: OptimizeSweep,
+        #[command(flatten)]
+        slurm: SlurmFlags,
+    },
+}
+
+/// How `ahc slurm` lays out and submits the jobs.
+#[derive(Debug, Args, Clone, PartialEq)]
+pub struct SlurmFlags {
+    /// Number of shards, one array task each.
+    #[arg(long, value_name = "N", allow_negative_numbers = true,
+          value_parser = clap::value_parser!(u32).range(1..=10_000))]
+    pub shards: u32,
+    /// Directory of the scripts, the logs, the shards (`shard-K`) and the merged result
+    /// (`merged`); written whole, or left as it was.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Slurm partition of both jobs (default: the cluster's default partition).
+    #[arg(long, value_name = "P")]
+    pub partition: Option<String>,
+    /// Time limit of each shard, in a form sbatch takes (`30`, `2:00:00`, `1-12`).
+    #[arg(long, value_name = "T")]
+    pub time: Option<String>,
+    /// CPUs of each shard (its candidates run in parallel on them).
+    #[arg(long, value_name = "C", default_value_t = 1, allow_negative_numbers = true,
+          value_parser = clap::value_parser!(u32).range(1..=1024))]
+    pub cpus_per_task: u32,
+    /// Submit the jobs with sbatch after writing the scripts.
+    #[arg(long)]
+    pub submit: bool,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

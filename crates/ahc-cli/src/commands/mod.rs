@@ -8,6 +8,7 @@ mod optimize;
 mod serve;
 pub mod simulate;
 mod size;
+mod slurm;
 mod statics;
 pub mod study;
 mod text;
@@ -55,6 +56,7 @@ pub fn run(cli: Cli) -> Result<()> {
         } => optimize::run(&common, &sweep, &out, shard.as_deref()),
         Command::Merge { dirs, out, json } => merge::run(&dirs, &out, json),
         Command::Operability(args) => operability::run(&args),
+        Command::Slurm { sweep } => slurm::run(&sweep),
         Command::Tune {
             common,
             sheaves,

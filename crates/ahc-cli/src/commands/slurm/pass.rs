@@ -1,0 +1,79 @@
+//! The sweep's flags as the arguments every shard gets again: parsed flags turned back into a
+//! command line, with file paths made absolute (a batch job may start elsewhere).
+
+use crate::cli::{Common, OptimizeSweep};
+use anyhow::{Context, Result};
+use std::path::Path;
+
+fn absolute(p: &Path) -> Result<String> {
+    Ok(std::path::absolute(p)
+        .with_context(|| format!("cannot make {} absolute", p.display()))?
+        .display()
+        .to_string())
+}
+
+/// `--config`, `--set`, `--catalog` (not `--json`: the shards write files).
+pub fn common(c: &Common) -> Result<Vec<String>> {
+    let mut args = Vec::new();
+    if let Some(p) = &c.config {
+        args.extend(["--config".to_string(), absolute(p)?]);
+    }
+    for s in &c.set {
+        args.extend(["--set".to_string(), s.clone()]);
+    }
+    if let Some(p) = &c.catalog {
+        args.extend(["--catalog".to_string(), absolute(p)?]);
+    }
+    Ok(args)
+}
+
+/// `--sheaves`, `--space`, `--sampled`.
+pub fn optimize(s: &OptimizeSweep) -> Vec<String> {
+    let mut args = Vec::new();
+    if let Some(n) = &s.sheaves.sheaves {
+        args.extend(["--sheaves".to_string(), n.clone()]);
+    }
+    for (on, flag) in [(s.space, "--space"), (s.sampled, "--sampled")] {
+        if on {
+            args.push(flag.to_string());
+        }
+    }
+    args
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cli::{Cli, Command};
+    use clap::Parser;
+
+    /// Every flag survives the trip: parse, turn back into arguments, parse again.
+    #[test]
+    fn optimize_flags_round_trip() {
+        let given = [
+            "ahc",
+            "optimize",
+            "--config",
+            "/c.toml",
+            "--set",
+            "heave.amplitude_m=2",
+            "--set",
+            "rig.sheaves=5",
+            "--catalog",
+            "/k.toml",
+            "--sheaves",
+            "3..7",
+            "--space",
+            "--sampled",
+        ];
+        let parse = |args: &[String]| match Cli::try_parse_from(args).unwrap().command {
+            Command::Optimize { common, sweep, .. } => (common, sweep),
+            _ => unreachable!(),
+        };
+        let (common, sweep) = parse(&given.map(String::from));
+        let mut again = vec!["ahc".to_string(), "optimize".to_string()];
+        again.extend(super::common(&common).unwrap());
+        again.extend(optimize(&sweep));
+        assert_eq!(parse(&again), (common, sweep));
+    }
+}
