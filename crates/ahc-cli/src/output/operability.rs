@@ -127,7 +127,7 @@ pub fn settings(o: &Operability) -> String {
     format!(
         "{} sheaves, {}, {} s record after {} s settling, seed {}, {} controller",
         o.sheaves,
-        match o.spectrum {
+        match o.spectrum.as_str() {
             "pierson-moskowitz" => "Pierson–Moskowitz",
             _ => "JONSWAP",
         },

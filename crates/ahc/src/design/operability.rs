@@ -3,20 +3,20 @@
 //! diagram, the passing share of the probability is the design's operability. Cells run in
 //! parallel (rayon) and keep the grid's order, so results do not depend on thread count.
 
-use super::shard::Shard;
+use super::shard::{Shard, check_complete};
 use crate::params::{ControlMode, Params, SeaKind};
 use crate::scenario::load_case::{self, LoadCase};
-use crate::scenario::requirement::{Measured, serialize_measured};
+use crate::scenario::requirement::{Measured, measured_from, serialize_measured};
 use crate::{Error, Result};
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Steepest sea state simulated, `2π Hs / (g Tp²)`: steeper waves break (DNV-RP-C205 §3.5.5.4
 /// gives 1/15 for Tp ≥ 8 s and up to 1/10 for short waves; 1/10 keeps every state that can exist).
 pub const MAX_STEEPNESS: f64 = 0.1;
 
 /// The sea states to run.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Grid {
     pub hs_m: Vec<f64>,
     pub tp_s: Vec<f64>,
@@ -158,6 +158,56 @@ impl Serialize for Cell {
     }
 }
 
+/// A cell as its document holds it (the serialization above), for [`Cell`]'s `Deserialize`.
+#[derive(Deserialize)]
+struct CellDocument {
+    index: usize,
+    hs_m: f64,
+    tp_s: f64,
+    steepness: f64,
+    simulated: bool,
+    pass: bool,
+    #[serde(default)]
+    failing: Option<String>,
+    #[serde(default)]
+    probability: Option<f64>,
+    steps: u64,
+    measured: CellMetricsDocument,
+}
+
+#[derive(Deserialize)]
+struct CellMetricsDocument {
+    rms_efficiency: Option<f64>,
+    #[serde(default)]
+    rms_efficiency_reason: Option<String>,
+    significant_residual_m: Option<f64>,
+    #[serde(default)]
+    significant_residual_m_reason: Option<String>,
+}
+
+impl<'de> Deserialize<'de> for Cell {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        let c = CellDocument::deserialize(d)?;
+        let m = c.measured;
+        Ok(Cell {
+            index: c.index,
+            hs_m: c.hs_m,
+            tp_s: c.tp_s,
+            steepness: c.steepness,
+            simulated: c.simulated,
+            pass: c.pass,
+            rms_efficiency: measured_from(m.rms_efficiency, m.rms_efficiency_reason),
+            significant_residual_m: measured_from(
+                m.significant_residual_m,
+                m.significant_residual_m_reason,
+            ),
+            failing: c.failing,
+            probability: c.probability,
+            steps: c.steps,
+        })
+    }
+}
+
 struct CellMetrics<'a>(&'a Cell);
 
 impl Serialize for CellMetrics<'_> {
@@ -172,8 +222,8 @@ impl Serialize for CellMetrics<'_> {
     }
 }
 
-/// An operability study of one design.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+/// An operability study of one design (read back from its document by `ahc merge`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Operability {
     pub sheaves: u32,
     pub grid: Grid,
@@ -182,16 +232,16 @@ pub struct Operability {
     pub settling_s: f64,
     /// `sea.seed` of every cell.
     pub seed: u64,
-    pub spectrum: &'static str,
-    pub controller: &'static str,
+    pub spectrum: String,
+    pub controller: String,
     /// The part of the grid this run holds, when it is one shard of a split run.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub shard: Option<Shard>,
     /// Cells Hs-major: without a shard `cells[i * tp.len() + j]` is `(hs[i], tp[j])`; a
     /// shard holds its cells only, each with its grid `index`.
     pub cells: Vec<Cell>,
     /// Passing share of the scatter's probability [%], when a scatter was given.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub operability_percent: Option<f64>,
 }
 
@@ -269,6 +319,53 @@ pub fn operability_percent(cells: &[Cell]) -> Option<f64> {
     Some(100.0 * passing)
 }
 
+/// The shards of one split grid (each an [`operability`] run of the same inputs with its
+/// `shard`), joined into the single run's result: every cell in index order and the percent of
+/// [`operability_percent`], as one run computes it.
+pub fn merge(parts: Vec<Operability>) -> Result<Operability> {
+    let shards = parts
+        .iter()
+        .map(|p| {
+            p.shard
+                .ok_or_else(|| Error::invalid("shards", "a whole grid", "shards of one grid"))
+        })
+        .collect::<Result<Vec<Shard>>>()?;
+    check_complete(&shards)?;
+    let mut parts = parts.into_iter();
+    let mut whole = parts.next().expect("check_complete refuses no shards");
+    for p in parts {
+        let same = (p.sheaves, &p.grid, p.duration_s, p.settling_s, p.seed)
+            == (
+                whole.sheaves,
+                &whole.grid,
+                whole.duration_s,
+                whole.settling_s,
+                whole.seed,
+            )
+            && (&p.spectrum, &p.controller) == (&whole.spectrum, &whole.controller);
+        if !same {
+            return Err(Error::invalid(
+                "shards",
+                format!("shard {}/{}", p.shard.map_or(0, |s| s.index), shards.len()),
+                "shards of one grid: the same design, grid, record, settling, seed, spectrum and controller",
+            ));
+        }
+        whole.cells.extend(p.cells);
+    }
+    whole.cells.sort_by_key(|c| c.index);
+    let n = whole.grid.hs_m.len() * whole.grid.tp_s.len();
+    if whole.cells.len() != n || whole.cells.iter().enumerate().any(|(i, c)| c.index != i) {
+        return Err(Error::invalid(
+            "shards",
+            format!("{} cells", whole.cells.len()),
+            format!("each of the grid's {n} cells once"),
+        ));
+    }
+    whole.shard = None;
+    whole.operability_percent = operability_percent(&whole.cells);
+    Ok(whole)
+}
+
 /// Run every cell of `grid` (those `shard` picks, when given) for design `p` (its drive
 /// already applied) with `mode`; with a `scatter`, weight the passing cells by it (`progress`
 /// is called once per finished cell).
@@ -325,13 +422,82 @@ pub fn operability(
         spectrum: match p.sea.kind {
             SeaKind::PiersonMoskowitz => "pierson-moskowitz",
             _ => "jonswap",
-        },
+        }
+        .into(),
         controller: match mode {
             ControlMode::Sampled => "sampled",
             ControlMode::Continuous => "continuous",
-        },
+        }
+        .into(),
         shard,
         cells,
         operability_percent,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cell(index: usize, pass: bool) -> Cell {
+        Cell {
+            index,
+            hs_m: 1.0 + index as f64,
+            tp_s: 8.0,
+            steepness: 0.01,
+            simulated: index != 2,
+            pass,
+            rms_efficiency: if index == 2 {
+                Err("not simulated".into())
+            } else {
+                Ok(0.97 + 1e-17 * index as f64)
+            },
+            significant_residual_m: Ok(f64::INFINITY),
+            failing: (!pass).then(|| "lc3.rms_efficiency".into()),
+            probability: Some(0.1 * (index + 1) as f64),
+            steps: 10 * index as u64,
+        }
+    }
+
+    fn study(shard: Option<Shard>, cells: Vec<Cell>) -> Operability {
+        Operability {
+            sheaves: 7,
+            grid: Grid {
+                hs_m: vec![1.0, 2.0, 3.0],
+                tp_s: vec![8.0],
+            },
+            duration_s: 30.0,
+            settling_s: 60.0,
+            seed: 7,
+            spectrum: "jonswap".into(),
+            controller: "continuous".into(),
+            operability_percent: shard
+                .is_none()
+                .then(|| operability_percent(&cells))
+                .flatten(),
+            shard,
+            cells,
+        }
+    }
+
+    /// A document read back is the study it was written from, and writes the same bytes (a
+    /// non-finite metric comes back as its reason).
+    #[test]
+    fn documents_read_back_and_shards_merge() {
+        let one = study(None, vec![cell(0, true), cell(1, false), cell(2, false)]);
+        let text = serde_json::to_string(&one).unwrap();
+        let back: Operability = serde_json::from_str(&text).unwrap();
+        assert_eq!(serde_json::to_string(&back).unwrap(), text);
+        let s = |index| Some(Shard { index, count: 2 });
+        let parts = vec![
+            study(s(2), vec![cell(1, false)]),
+            study(s(1), vec![cell(0, true), cell(2, false)]),
+        ];
+        let merged = merge(parts.clone()).unwrap();
+        assert_eq!(serde_json::to_string(&merged).unwrap(), text);
+        assert!(merge(parts[..1].to_vec()).is_err());
+        let mut other = parts.clone();
+        other[0].seed = 8;
+        assert!(merge(other).is_err());
+    }
 }

@@ -122,6 +122,13 @@ pub fn serialize_measured<S: serde::Serializer>(
     map.end()
 }
 
+/// A metric read back from a document: its value, or the reason written next to its `null`
+/// (the inverse of [`serialize_measured`], which writes a non-finite value as `null` with a
+/// reason too, so a value read back serializes to the same bytes).
+pub fn measured_from(value: Option<f64>, reason: Option<String>) -> Measured {
+    value.ok_or_else(|| reason.unwrap_or_else(|| "not computed (no reason given)".into()))
+}
+
 /// Names of the failed requirements of `entries`, each as [`Requirement::failure_text`].
 pub fn failures<'a>(entries: impl IntoIterator<Item = (&'a str, &'a Requirement)>) -> Vec<String> {
     entries
