@@ -41,7 +41,7 @@ pub struct SheaveList {
 }
 
 /// `--sheaves` of the commands that run one configuration.
-#[derive(Debug, Args, Clone)]
+#[derive(Debug, Args, Clone, PartialEq)]
 pub struct OneSheave {
     /// One odd sheave count, 3..41 (default: `rig.sheaves` of the config, 7).
     #[arg(long, value_name = "N", allow_hyphen_values = true)]
@@ -189,6 +189,20 @@ pub struct OperabilityArgs {
     #[command(flatten)]
     pub common: Common,
     #[command(flatten)]
+    pub sweep: OperabilitySweep,
+    /// Output directory; written whole, or left as it was.
+    #[arg(long, value_name = "DIR", default_value = "out/operability")]
+    pub out: PathBuf,
+    /// Run only shard K of N (cells i, Hs-major, with i mod N = K − 1); `ahc merge` joins the
+    /// shards' directories into the single-machine result.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<String>,
+}
+
+/// What `operability` runs; `ahc slurm operability` passes the same flags to every shard.
+#[derive(Debug, Args, Clone, PartialEq)]
+pub struct OperabilitySweep {
+    #[command(flatten)]
     pub sheaves: OneSheave,
     /// Significant wave heights [m]: a list (`1,2,3`) or a range `a..b:step` (`0.5..4:0.5`);
     /// each 0.05..20 m. Default 0.5..4:0.5, or the scatter's Hs values with `--scatter`.
@@ -211,9 +225,6 @@ pub struct OperabilityArgs {
     /// as `optimize`).
     #[arg(long)]
     pub sampled: bool,
-    /// Output directory; written whole, or left as it was.
-    #[arg(long, value_name = "DIR", default_value = "out/operability")]
-    pub out: PathBuf,
 }
 
 /// What `optimize` sweeps; `ahc slurm optimize` passes the same flags to every shard.
@@ -238,6 +249,15 @@ pub enum SlurmSweep {
         common: Common,
         #[command(flatten)]
         sweep: OptimizeSweep,
+        #[command(flatten)]
+        slurm: SlurmFlags,
+    },
+    /// `ahc operability` as a job array (its flags are passed to every shard).
+    Operability {
+        #[command(flatten)]
+        common: Common,
+        #[command(flatten)]
+        sweep: OperabilitySweep,
         #[command(flatten)]
         slurm: SlurmFlags,
     },

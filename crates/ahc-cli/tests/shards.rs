@@ -3,7 +3,10 @@
 
 mod shared;
 
-use shared::{ahc, assert_single_machine_result, expect, path, read_json, temp_dir};
+use shared::{
+    OPERABILITY_FILES, ahc, assert_same_files, assert_single_machine_result, expect, path,
+    read_json, small_grid, temp_dir,
+};
 
 /// 3 and 5 sheaves simulate and pass; 41 cannot be sized (a candidate that fails on its own).
 const SHEAVES: &str = "3,41,5";
@@ -47,6 +50,46 @@ fn merged_shards_equal_the_single_machine_run() {
     let from = read_json(&merged.join("manifest.json"))["merged_from"].clone();
     assert_eq!(from[0]["shard"], "1/2");
     assert_eq!(from[1]["shard"], "2/2");
+}
+
+#[test]
+fn merged_operability_shards_equal_the_single_machine_run() {
+    let d = temp_dir("operability");
+    let run = |out: &std::path::Path, shard: Option<&str>| {
+        let mut args = vec!["operability".to_string()];
+        args.extend(small_grid());
+        args.extend(["--out".into(), path(out).into()]);
+        args.extend(
+            shard
+                .map(|s| ["--shard".to_string(), s.into()])
+                .into_iter()
+                .flatten(),
+        );
+        expect(
+            &ahc(&args.iter().map(String::as_str).collect::<Vec<_>>()),
+            0,
+            &[],
+        );
+    };
+    let whole = d.join("whole");
+    run(&whole, None);
+    let shards: Vec<_> = (1..=3).map(|k| d.join(format!("s{k}"))).collect();
+    for (k, s) in shards.iter().enumerate() {
+        run(s, Some(&format!("{}/3", k + 1)));
+    }
+    let doc = read_json(&shards[0].join("operability.json"));
+    assert_eq!(doc["shard"], serde_json::json!({"index": 1, "count": 3}));
+    assert!(doc["operability_percent"].is_null());
+    assert_eq!(doc["cells"].as_array().map(Vec::len), Some(2)); // cells 0 and 3
+    let merged = d.join("merged");
+    let mut args = vec!["merge"];
+    args.extend(shards.iter().rev().map(|s| path(s)));
+    args.extend(["--out", path(&merged)]);
+    expect(&ahc(&args), 0, &[]);
+    assert_single_machine_result(&whole, &merged, "operability.json");
+    assert_same_files(&whole, &merged, &OPERABILITY_FILES);
+    assert!(read_json(&merged.join("operability.json"))["operability_percent"].is_f64());
+    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]

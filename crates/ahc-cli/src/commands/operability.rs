@@ -3,14 +3,16 @@
 //! shown as an Hs × Tp table. Failing cells are the result, not an error: exit 0.
 
 use super::simulate::flag_names;
-use crate::cli::OperabilityArgs;
+use crate::cli::{Common, OperabilityArgs, OperabilitySweep};
 use crate::config::{self, parse_list, read_text};
-use crate::output::manifest::{manifest, sizing_entries};
+use crate::output::manifest::{manifest, shard_manifest, sizing_entries};
 use crate::output::operability::{self, failure_name, settings, write_operability};
 use crate::output::progress::Progress;
 use crate::output::{RunDir, Table};
+use ahc::design::catalog::Catalog;
 use ahc::design::operability::{Grid, Operability, Scatter};
-use ahc::params::ControlMode;
+use ahc::design::shard::Shard;
+use ahc::params::{ControlMode, Params};
 use ahc::pipeline;
 use anyhow::{Context, Result};
 use serde_json::json;
@@ -18,7 +20,7 @@ use std::time::Instant;
 
 /// The grid of `--hs`/`--tp`; a flag left out takes the scatter's values with `--scatter`,
 /// otherwise the default (Hs 0.5…4 by 0.5, Tp 4…16 by 2).
-fn grid(a: &OperabilityArgs, scatter: Option<&Scatter>) -> Result<Grid> {
+fn grid(a: &OperabilitySweep, scatter: Option<&Scatter>) -> Result<Grid> {
     let fallback = scatter.map_or_else(Grid::default, Scatter::grid);
     Ok(Grid {
         hs_m: match &a.hs {
@@ -32,50 +34,94 @@ fn grid(a: &OperabilityArgs, scatter: Option<&Scatter>) -> Result<Grid> {
     })
 }
 
+/// What the flags ask for, each checked (bad input names its flag): `ahc slurm operability`
+/// checks them the same way before it writes a script.
+pub struct Inputs {
+    pub params: Params,
+    pub catalog: Catalog,
+    pub sheaves: u32,
+    pub scatter: Option<Scatter>,
+    pub grid: Grid,
+}
+
+impl Inputs {
+    pub fn of(common: &Common, a: &OperabilitySweep) -> Result<Inputs> {
+        let params = config::load(common)?;
+        let sheaves = config::single_sheave(a.sheaves.sheaves.as_deref(), &params)?;
+        let catalog = config::load_catalog(common.catalog.as_deref())?;
+        let scatter = match &a.scatter {
+            Some(path) => Some(
+                Scatter::from_csv(&read_text(path, "scatter diagram")?, "--scatter")
+                    .with_context(|| format!("in scatter diagram {}", path.display()))?,
+            ),
+            None => None,
+        };
+        let grid = grid(a, scatter.as_ref())?;
+        Ok(Inputs {
+            params,
+            catalog,
+            sheaves,
+            scatter,
+            grid,
+        })
+    }
+
+    /// Cells of the grid.
+    pub fn cells(&self) -> usize {
+        self.grid.hs_m.len() * self.grid.tp_s.len()
+    }
+}
+
 pub fn run(a: &OperabilityArgs) -> Result<()> {
     let common = &a.common;
-    let params = config::load(common)?;
-    let sheaves = config::single_sheave(a.sheaves.sheaves.as_deref(), &params)?;
-    let catalog = config::load_catalog(common.catalog.as_deref())?;
-    let scatter = match &a.scatter {
-        Some(path) => Some(
-            Scatter::from_csv(&read_text(path, "scatter diagram")?, "--scatter")
-                .with_context(|| format!("in scatter diagram {}", path.display()))?,
-        ),
-        None => None,
-    };
-    let grid = grid(a, scatter.as_ref())?;
+    let shard = a
+        .shard
+        .as_deref()
+        .map(|s| Shard::parse(s, "--shard"))
+        .transpose()?;
+    let inputs = Inputs::of(common, &a.sweep)?;
+    let Inputs {
+        params,
+        catalog,
+        sheaves,
+        scatter,
+        grid,
+    } = &inputs;
     let dir = RunDir::prepare(&a.out)?;
     // The catalogue drive the cells run on, for the manifest (the pipeline sizes it too).
-    let (_, sizing) = pipeline::drive(&params, &catalog, sheaves)?;
-    let mode = if a.sampled {
+    let (_, sizing) = pipeline::drive(params, catalog, *sheaves)?;
+    let mode = if a.sweep.sampled {
         ControlMode::Sampled
     } else {
         ControlMode::Continuous
     };
-    let cells = grid.hs_m.len() * grid.tp_s.len();
+    let cells = Shard::indices(shard, inputs.cells()).len();
     let progress = Progress::new("operability", cells as u64, "sea states");
     let start = Instant::now();
     let result = pipeline::operability(
-        &params,
-        &catalog,
-        sheaves,
-        &grid,
-        a.duration,
+        params,
+        catalog,
+        *sheaves,
+        grid,
+        a.sweep.duration,
         mode,
         scatter.as_ref(),
-        None,
+        shard,
         &|| progress.inc(),
     );
     progress.finish();
-    let o = result.map_err(|e| flag_names(e, a.duration, None))?;
+    let o = result.map_err(|e| flag_names(e, a.sweep.duration, None))?;
     let wall = start.elapsed().as_secs_f64();
     write_operability(dir.path(), &o, Some(wall))?;
     let used = sizing.as_ref().map_or_else(
         || json!({ "none": "rig.drive = \"config\": the config's drive keys" }),
         sizing_entries,
     );
-    dir.commit(manifest("operability", common, &params, used))?;
+    let mut m = manifest("operability", common, params, used);
+    if let Some(shard) = shard {
+        m["shard"] = shard_manifest(shard, inputs.cells(), catalog)?;
+    }
+    dir.commit(m)?;
     if common.json {
         crate::failure::print_json(&operability::document(&o, Some(wall))?)?;
     } else {

@@ -85,3 +85,43 @@ pub fn assert_single_machine_result(whole: &Path, merged: &Path, file: &str) {
     assert!(b["shard"].is_null());
     assert!(b["outputs"][file].is_string());
 }
+
+/// The sea-state grid of the operability tests: 4 cells, one too steep to run (Hs 3 m at
+/// Tp 4 s), 30 s records, weighted by the example scatter diagram.
+pub fn small_grid() -> Vec<String> {
+    let scatter = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../data/seas/example-scatter.csv"
+    );
+    [
+        "--hs",
+        "1,3",
+        "--tp",
+        "4,9",
+        "--duration",
+        "30",
+        "--scatter",
+        scatter,
+    ]
+    .map(String::from)
+    .to_vec()
+}
+
+/// `files` of `merged` equal those of `whole` byte for byte.
+pub fn assert_same_files(whole: &Path, merged: &Path, files: &[&str]) {
+    for f in files {
+        assert!(
+            std::fs::read(whole.join(f)).unwrap() == std::fs::read(merged.join(f)).unwrap(),
+            "{f} of {} differs from {}",
+            merged.display(),
+            whole.display()
+        );
+    }
+}
+
+/// The files of an operability run besides its document.
+pub const OPERABILITY_FILES: [&str; 3] = [
+    "operability.csv",
+    "plots/operability_eta.svg",
+    "plots/operability_eta.png",
+];

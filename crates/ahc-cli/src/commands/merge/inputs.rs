@@ -22,6 +22,7 @@ pub struct ShardDir {
 pub fn document_file(command: &str) -> Option<&'static str> {
     match command {
         "optimize" => Some("optimize.json"),
+        "operability" => Some("operability.json"),
         _ => None,
     }
 }
@@ -59,7 +60,7 @@ pub fn read(dir: &Path) -> Result<ShardDir> {
     let file = document_file(command).ok_or_else(|| {
         bad(
             dir,
-            format!("a shard of a sweep that merges (optimize), not of `{command}`"),
+            format!("a shard of a sweep that merges (optimize, operability), not of `{command}`"),
         )
     })?;
     let (bytes, document) = read_json(&dir.join(file), dir)?;

@@ -3,6 +3,7 @@
 //! with a manifest that names the shards it came from.
 
 mod inputs;
+mod operability;
 mod optimize;
 
 use crate::output::{RunDir, write_json};
@@ -26,11 +27,15 @@ pub fn run(dirs: &[PathBuf], out: &Path, json: bool) -> Result<()> {
         .unwrap_or_default()
         .to_string();
     let (document, passed) = match command.as_str() {
-        "optimize" => optimize::merge(&shards)?,
+        "optimize" => {
+            let (doc, passed) = optimize::merge(&shards)?;
+            write_json(&dir.path().join("optimize.json"), &doc)?;
+            (doc, passed)
+        }
+        "operability" => (operability::merge(&shards, dir.path())?, true),
         other => return Err(BadInput::message(format!("cannot merge `{other}`")).into()),
     };
-    let file = inputs::document_file(&command).unwrap_or("result.json");
-    write_json(&dir.path().join(file), &document)?;
+    let file = inputs::document_file(&command).unwrap_or_default();
     dir.commit(merged_manifest(&shards))?;
     if json {
         crate::failure::print_json(&document)?;

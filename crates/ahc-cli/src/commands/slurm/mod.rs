@@ -1,4 +1,4 @@
-//! `ahc slurm optimize …`: a sweep as a Slurm job array of shards and a merge job that waits
+//! `ahc slurm optimize|operability …`: a sweep as a Slurm job array of shards and a merge job that waits
 //! for it (docs/interfaces.md, "Cluster"). Writes the scripts into `--out` (a run directory
 //! with its manifest); `--submit` submits them with sbatch.
 
@@ -30,6 +30,23 @@ pub fn run(sweep: &SlurmSweep) -> Result<()> {
             let mut args = pass::common(common)?;
             args.extend(pass::optimize(sweep));
             write(common, &params, "optimize", args, points, slurm)
+        }
+        SlurmSweep::Operability {
+            common,
+            sweep,
+            slurm,
+        } => {
+            let inputs = super::operability::Inputs::of(common, sweep)?;
+            let mut args = pass::common(common)?;
+            args.extend(pass::operability(sweep)?);
+            write(
+                common,
+                &inputs.params,
+                "operability",
+                args,
+                inputs.cells(),
+                slurm,
+            )
         }
     }
 }

@@ -1,7 +1,7 @@
 //! The sweep's flags as the arguments every shard gets again: parsed flags turned back into a
 //! command line, with file paths made absolute (a batch job may start elsewhere).
 
-use crate::cli::{Common, OptimizeSweep};
+use crate::cli::{Common, OperabilitySweep, OptimizeSweep};
 use anyhow::{Context, Result};
 use std::path::Path;
 
@@ -41,6 +41,31 @@ pub fn optimize(s: &OptimizeSweep) -> Vec<String> {
     args
 }
 
+/// `--sheaves`, `--hs`, `--tp`, `--scatter`, `--duration`, `--sampled`.
+pub fn operability(s: &OperabilitySweep) -> Result<Vec<String>> {
+    let mut args = Vec::new();
+    for (flag, value) in [
+        ("--sheaves", &s.sheaves.sheaves),
+        ("--hs", &s.hs),
+        ("--tp", &s.tp),
+    ] {
+        if let Some(v) = value {
+            args.extend([flag.to_string(), v.clone()]);
+        }
+    }
+    if let Some(p) = &s.scatter {
+        args.extend(["--scatter".to_string(), absolute(p)?]);
+    }
+    if let Some(d) = s.duration {
+        // `{:?}` is the shortest text that reads back to the same number.
+        args.extend(["--duration".to_string(), format!("{d:?}")]);
+    }
+    if s.sampled {
+        args.push("--sampled".into());
+    }
+    Ok(args)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -74,6 +99,36 @@ mod tests {
         let mut again = vec!["ahc".to_string(), "optimize".to_string()];
         again.extend(super::common(&common).unwrap());
         again.extend(optimize(&sweep));
+        assert_eq!(parse(&again), (common, sweep));
+    }
+
+    #[test]
+    fn operability_flags_round_trip() {
+        let given = [
+            "ahc",
+            "operability",
+            "--set",
+            "sea.seed=3",
+            "--sheaves",
+            "5",
+            "--hs",
+            "1,2",
+            "--tp",
+            "6..10:2",
+            "--scatter",
+            "/s.csv",
+            "--duration",
+            "0.1",
+            "--sampled",
+        ];
+        let parse = |args: &[String]| match Cli::try_parse_from(args).unwrap().command {
+            Command::Operability(a) => (a.common, a.sweep),
+            _ => unreachable!(),
+        };
+        let (common, sweep) = parse(&given.map(String::from));
+        let mut again = vec!["ahc".to_string(), "operability".to_string()];
+        again.extend(super::common(&common).unwrap());
+        again.extend(operability(&sweep).unwrap());
         assert_eq!(parse(&again), (common, sweep));
     }
 }
