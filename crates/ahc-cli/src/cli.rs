@@ -15,7 +15,7 @@ pub struct Cli {
 }
 
 /// Options every command shares.
-#[derive(Debug, Args, Clone)]
+#[derive(Debug, Args, Clone, PartialEq)]
 pub struct Common {
     /// TOML config; keys it names override the embedded default (the paper's rig).
     #[arg(long, value_name = "FILE")]
@@ -33,7 +33,7 @@ pub struct Common {
 }
 
 /// `--sheaves` of the commands that run several configurations.
-#[derive(Debug, Args, Clone)]
+#[derive(Debug, Args, Clone, PartialEq)]
 pub struct SheaveList {
     /// Sheave counts: one (`7`), a list (`3,5,7`) or an odd range (`3..13`); default 3..13.
     #[arg(long, value_name = "N", allow_hyphen_values = true)]
@@ -41,7 +41,7 @@ pub struct SheaveList {
 }
 
 /// `--sheaves` of the commands that run one configuration.
-#[derive(Debug, Args, Clone)]
+#[derive(Debug, Args, Clone, PartialEq)]
 pub struct OneSheave {
     /// One odd sheave count, 3..41 (default: `rig.sheaves` of the config, 7).
     #[arg(long, value_name = "N", allow_hyphen_values = true)]
@@ -110,16 +110,27 @@ pub enum Command {
         #[command(flatten)]
         common: Common,
         #[command(flatten)]
-        sheaves: SheaveList,
+        sweep: OptimizeSweep,
         /// Output directory; written whole, or left as it was.
         #[arg(long, value_name = "DIR", default_value = "out/optimize")]
         out: PathBuf,
-        /// Search sheave count × catalogue drum × gear ratio, not only the sheave counts.
+        /// Run only shard K of N (candidates i with i mod N = K − 1); `ahc merge` joins the
+        /// shards' directories into the single-machine result.
+        #[arg(long, value_name = "K/N")]
+        shard: Option<String>,
+    },
+    /// Join the directories of every shard of one sweep (`--shard K/N`) into the result one
+    /// machine would have written; refuses shards of different inputs or an incomplete split.
+    Merge {
+        /// The shards' output directories, in any order.
+        #[arg(required = true, value_name = "DIR")]
+        dirs: Vec<PathBuf>,
+        /// Output directory; written whole, or left as it was.
+        #[arg(long, value_name = "DIR", default_value = "out/merged")]
+        out: PathBuf,
+        /// Print exactly one JSON document on stdout.
         #[arg(long)]
-        space: bool,
-        /// Simulate candidates with the sampled controller (default: the continuous mode).
-        #[arg(long)]
-        sampled: bool,
+        json: bool,
     },
     /// Serve the plant in real time over Modbus TCP for hardware-in-the-loop tests of an outside
     /// controller; Ctrl-C (SIGINT) or SIGTERM stops it and writes DIR/timeseries.csv,
@@ -141,6 +152,12 @@ pub enum Command {
     /// manifest.json, and prints the Hs × Tp table. Exit 0 also when cells fail (they are the
     /// result), 2 for bad input, 3 when the run itself failed. See docs/outputs.md §10.
     Operability(OperabilityArgs),
+    /// Write Slurm batch scripts that run a sweep as a job array of shards and merge them in a
+    /// job that depends on it; `--submit` also submits them with sbatch.
+    Slurm {
+        #[command(subcommand)]
+        sweep: SlurmSweep,
+    },
     /// The paper's whole study in one run: static table, slip check, sizing, optimization, LC1
     /// and LC2 of the chosen design with the uncompensated reference, figures, DIR/report.html.
     Study {
@@ -172,6 +189,20 @@ pub struct OperabilityArgs {
     #[command(flatten)]
     pub common: Common,
     #[command(flatten)]
+    pub sweep: OperabilitySweep,
+    /// Output directory; written whole, or left as it was.
+    #[arg(long, value_name = "DIR", default_value = "out/operability")]
+    pub out: PathBuf,
+    /// Run only shard K of N (cells i, Hs-major, with i mod N = K − 1); `ahc merge` joins the
+    /// shards' directories into the single-machine result.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<String>,
+}
+
+/// What `operability` runs; `ahc slurm operability` passes the same flags to every shard.
+#[derive(Debug, Args, Clone, PartialEq)]
+pub struct OperabilitySweep {
+    #[command(flatten)]
     pub sheaves: OneSheave,
     /// Significant wave heights [m]: a list (`1,2,3`) or a range `a..b:step` (`0.5..4:0.5`);
     /// each 0.05..20 m. Default 0.5..4:0.5, or the scatter's Hs values with `--scatter`.
@@ -194,9 +225,68 @@ pub struct OperabilityArgs {
     /// as `optimize`).
     #[arg(long)]
     pub sampled: bool,
-    /// Output directory; written whole, or left as it was.
-    #[arg(long, value_name = "DIR", default_value = "out/operability")]
+}
+
+/// What `optimize` sweeps; `ahc slurm optimize` passes the same flags to every shard.
+#[derive(Debug, Args, Clone, PartialEq)]
+pub struct OptimizeSweep {
+    #[command(flatten)]
+    pub sheaves: SheaveList,
+    /// Search sheave count × catalogue drum × gear ratio, not only the sheave counts.
+    #[arg(long)]
+    pub space: bool,
+    /// Simulate candidates with the sampled controller (default: the continuous mode).
+    #[arg(long)]
+    pub sampled: bool,
+}
+
+/// The sweeps `ahc slurm` can spread over a cluster.
+#[derive(Debug, Subcommand)]
+pub enum SlurmSweep {
+    /// `ahc optimize` as a job array (its flags are passed to every shard).
+    Optimize {
+        #[command(flatten)]
+        common: Common,
+        #[command(flatten)]
+        sweep: OptimizeSweep,
+        #[command(flatten)]
+        slurm: SlurmFlags,
+    },
+    /// `ahc operability` as a job array (its flags are passed to every shard).
+    Operability {
+        #[command(flatten)]
+        common: Common,
+        #[command(flatten)]
+        sweep: OperabilitySweep,
+        #[command(flatten)]
+        slurm: SlurmFlags,
+    },
+}
+
+/// How `ahc slurm` lays out and submits the jobs.
+#[derive(Debug, Args, Clone, PartialEq)]
+pub struct SlurmFlags {
+    /// Number of shards, one array task each.
+    #[arg(long, value_name = "N", allow_negative_numbers = true,
+          value_parser = clap::value_parser!(u32).range(1..=10_000))]
+    pub shards: u32,
+    /// Directory of the scripts, the logs, the shards (`shard-K`) and the merged result
+    /// (`merged`); written whole, or left as it was.
+    #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
+    /// Slurm partition of both jobs (default: the cluster's default partition).
+    #[arg(long, value_name = "P")]
+    pub partition: Option<String>,
+    /// Time limit of each shard, in a form sbatch takes (`30`, `2:00:00`, `1-12`).
+    #[arg(long, value_name = "T")]
+    pub time: Option<String>,
+    /// CPUs of each shard (its candidates run in parallel on them).
+    #[arg(long, value_name = "C", default_value_t = 1, allow_negative_numbers = true,
+          value_parser = clap::value_parser!(u32).range(1..=1024))]
+    pub cpus_per_task: u32,
+    /// Submit the jobs with sbatch after writing the scripts.
+    #[arg(long)]
+    pub submit: bool,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

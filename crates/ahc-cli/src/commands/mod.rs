@@ -2,11 +2,13 @@
 
 mod export_fmu;
 mod init;
+mod merge;
 mod operability;
 mod optimize;
 mod serve;
 pub mod simulate;
 mod size;
+mod slurm;
 mod statics;
 pub mod study;
 mod text;
@@ -48,12 +50,13 @@ pub fn run(cli: Cli) -> Result<()> {
         } => study::run(&common, &sheaves, &out),
         Command::Optimize {
             common,
-            sheaves,
+            sweep,
             out,
-            space,
-            sampled,
-        } => optimize::run(&common, &sheaves, &out, space, sampled),
+            shard,
+        } => optimize::run(&common, &sweep, &out, shard.as_deref()),
+        Command::Merge { dirs, out, json } => merge::run(&dirs, &out, json),
         Command::Operability(args) => operability::run(&args),
+        Command::Slurm { sweep } => slurm::run(&sweep),
         Command::Tune {
             common,
             sheaves,
