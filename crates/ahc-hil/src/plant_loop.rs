@@ -72,6 +72,51 @@ fn flags(s: &Sample, static_tension_n: &[f64], watchdog: &Watchdog, enabled: boo
     }
 }
 
+/// What the registers show after step `k`.
+#[allow(clippy::too_many_arguments)]
+pub fn snapshot(
+    session: &Session,
+    cfg: &LoopConfig,
+    constants: &Constants,
+    k: u64,
+    watchdog: &Watchdog,
+    enabled: bool,
+    command: f64,
+    lateness: Lateness,
+) -> Snapshot {
+    let sample = session.sample();
+    Snapshot {
+        steps: k,
+        flags: flags(&sample, &constants.static_tension_n, watchdog, enabled),
+        readings: session.readings(),
+        applied_command: command,
+        lateness,
+        watchdog_trips: watchdog.trips(),
+        model: constants.model,
+        gains: constants.gains,
+        step_s: cfg.step_s,
+        watchdog_ms: cfg.watchdog_s * 1e3,
+        sample,
+    }
+}
+
+/// The state at `t = 0` into `bank`, before any client may connect: a client that reads at once
+/// gets the drive constants and gains, not zeros (a controller divided by T_i = 0 in CI).
+pub fn publish_start(session: &Session, cfg: &LoopConfig, constants: &Constants, bank: &Bank) {
+    let watchdog = Watchdog::new(cfg.watchdog_s);
+    let enabled = Inputs::default().enable;
+    bank.publish(&snapshot(
+        session,
+        cfg,
+        constants,
+        0,
+        &watchdog,
+        enabled,
+        0.0,
+        Lateness::default(),
+    ));
+}
+
 /// Run until the stop flag or the duration; publishes into `bank` after every step.
 pub fn run(
     session: &mut Session,
@@ -145,25 +190,16 @@ pub fn run(
         lateness.last_us = late;
         lateness.max_us = run.lateness.max_us();
         lateness.overruns = run.overruns;
-        let sample = session.sample();
-        let snapshot = Snapshot {
-            steps: k,
-            flags: flags(
-                &sample,
-                &constants.static_tension_n,
-                &watchdog,
-                inputs.enable,
-            ),
-            readings: session.readings(),
-            applied_command: command,
+        let snapshot = snapshot(
+            session,
+            cfg,
+            constants,
+            k,
+            &watchdog,
+            inputs.enable,
+            command,
             lateness,
-            watchdog_trips: watchdog.trips(),
-            model: constants.model,
-            gains: constants.gains,
-            step_s: cfg.step_s,
-            watchdog_ms: cfg.watchdog_s * 1e3,
-            sample,
-        };
+        );
         bank.publish(&snapshot);
         if snapshot.sample.t >= next_record - 1e-9 {
             next_record += cfg.record_interval_s;

@@ -210,6 +210,7 @@ fn plant_thread(
     })();
     let (mut session, constants) = match built {
         Ok(b) => {
+            plant_loop::publish_start(&b.0, cfg, &b.1, bank);
             let _ = ready.send(Ok(()));
             b
         }
