@@ -6,6 +6,7 @@ use clap::Parser;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
+    restore_default_sigpipe();
     // `--json` must shape the output even when the flags themselves are wrong.
     let json = std::env::args_os().any(|a| a == "--json");
     let args = match cli::Cli::try_parse() {
@@ -31,5 +32,15 @@ fn main() -> ExitCode {
             }
             ExitCode::from(failure::exit_code(&e))
         }
+    }
+}
+
+/// A reader that closes the pipe early (`ahc static --json | head -c 10`) ends `ahc` quietly, as
+/// it ends `cat`: Rust ignores SIGPIPE by default, so the next print would panic instead.
+fn restore_default_sigpipe() {
+    #[cfg(unix)]
+    // SAFETY: called first in main, before any other thread exists; SIG_DFL is a valid handler.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
 }

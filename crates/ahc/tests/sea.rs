@@ -65,6 +65,9 @@ fn the_seed_fixes_the_record() {
 #[test]
 fn the_record_does_not_repeat() {
     let z = record(&jonswap(2.5, 8.0, 5), 0.5, 1200.0);
+    // The rig's start is the datum (z(0) = 0): correlate deviations from the mean.
+    let mean = z.iter().sum::<f64>() / z.len() as f64;
+    let z: Vec<f64> = z.iter().map(|v| v - mean).collect();
     let (first, second) = z.split_at(1200);
     let norm = (first.iter().map(|v| v * v).sum::<f64>()
         * second.iter().map(|v| v * v).sum::<f64>())
@@ -289,4 +292,30 @@ fn the_heave_predictor_recovers_the_mru_latency() {
         base - predicted < 0.05 * (base - late),
         "{predicted} vs {base}"
     );
+}
+
+/// The sea's heave at `t = 0` is the datum of the rest state: without the run-in, a JONSWAP
+/// start (seed 1 starts at 0.195 m) no longer jerks the falls — the lead tension stays within
+/// ±40 % of static and the load pressure below relief from the first millisecond.
+#[test]
+fn a_sea_state_starts_without_a_jerk() {
+    let mut p = pipeline::drive(&jonswap(2.5, 8.0, 1), &Catalog::embedded(), 7)
+        .unwrap()
+        .0;
+    p.load_cases.sea_settling_s = 0.0;
+    p.load_cases.sea_duration_s = 30.0;
+    p.controller.mode = ControlMode::Continuous;
+    let run = pipeline::simulate(&p, &Catalog::embedded(), Scenario::Sea, 7, None, None).unwrap();
+    let Summary::LoadCase(s) = run.summary else {
+        unreachable!()
+    };
+    assert!(s.min_tension_ratio > 0.6, "{}", s.min_tension_ratio);
+    assert!(s.max_pressure_difference_pa < p.motor.relief_pressure_bar * 1e5);
+    let lead = &s.wire_tension_n[0];
+    let stat = ahc::plant::Plant::hydraulic(&p, 7)
+        .unwrap()
+        .rig
+        .static_tensions()
+        .unwrap()[0];
+    assert!(lead.max < 1.4 * stat, "{} vs static {stat}", lead.max);
 }

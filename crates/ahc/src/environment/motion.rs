@@ -29,6 +29,10 @@ pub enum RigMotion {
         table: MotionTable,
         /// The sea's peak period (records: the mean zero-up-crossing period) [s].
         period_s: f64,
+        /// The table's heave at `t = 0`, subtracted: the rig's start position is the datum
+        /// the plant's rest state assumes (without it, a sea starting at 0.2 m stretched the
+        /// falls by `n_f · 0.2 m` at `t = 0`: twice the static tension and a relief spike).
+        start_m: f64,
     },
     /// Set from outside between steps (an FMU input, a HIL client): held until set again.
     External(Cell<MotionSample>),
@@ -52,11 +56,18 @@ impl RigMotion {
             let table = MotionTable::of_nodes(record.step_s, record.nodes.clone());
             let period_s = mean_up_crossing_period(record.step_s, &record.nodes)
                 .unwrap_or(record.duration_s());
-            return Ok(RigMotion::Table { table, period_s });
+            let start_m = table.at(0.0).z;
+            return Ok(RigMotion::Table {
+                table,
+                period_s,
+                start_m,
+            });
         };
         let harmonics = Arc::new(crane_tip_harmonics(p, &spectrum)?);
+        let table = MotionTable::of_harmonics(harmonics);
         Ok(RigMotion::Table {
-            table: MotionTable::of_harmonics(harmonics),
+            start_m: table.at(0.0).z,
+            table,
             period_s: spectrum.peak_period_s(),
         })
     }
@@ -73,7 +84,13 @@ impl RigMotion {
                 let (z, zd, zdd) = s.at(t);
                 MotionSample { z, zd, zdd }
             }
-            RigMotion::Table { table, .. } => table.at(t),
+            RigMotion::Table { table, start_m, .. } => {
+                let m = table.at(t);
+                MotionSample {
+                    z: m.z - start_m,
+                    ..m
+                }
+            }
             RigMotion::External(c) => c.get(),
         }
     }

@@ -337,7 +337,7 @@ pub const SCHEMA: &[KeyDoc] = &[
     doc("sea.kind", "what moves the rig: the [heave] sinusoid, a JONSWAP or Pierson–Moskowitz sea, or a measured time series (sea.file)", "paper eq 10 (sinusoid); docs/seas.md", Rule::Choice(&["sinusoid", "jonswap", "pierson-moskowitz", "time-series"])),
     doc("sea.significant_wave_height_m", "significant wave height Hs [m]", "docs/seas.md §1", closed(0.05, 20.0)),
     doc("sea.peak_period_s", "spectral peak period Tp [s]", "docs/seas.md §1", closed(2.0, 30.0)),
-    doc("sea.gamma", "JONSWAP peak enhancement γ; 0 = DNV-RP-C205's rule from Hs and Tp", "DNV-RP-C205 §3.5.5", Rule::Real { min: 0.0, max: 10.0, open_min: false }),
+    doc("sea.gamma", "JONSWAP peak enhancement γ: 0 = DNV-RP-C205's rule from Hs and Tp, else 1 ≤ γ ≤ 10 (0 < γ < 1 is refused)", "DNV-RP-C205 §3.5.5", Rule::Real { min: 0.0, max: 10.0, open_min: false }),
     doc("sea.components", "harmonic components of the irregular sea", "docs/seas.md §2: 300 equal-energy bins", Rule::Int { min: 10, max: 5000 }),
     doc("sea.seed", "seed of the random phases and frequencies (same seed, same sea)", "any", Rule::Int { min: 0, max: i64::MAX }),
     doc("sea.file", "measured rig motion for kind = \"time-series\": CSV t_s,heave_m[,heave_velocity_m_s[,heave_accel_m_s2]], relative to the config file", "docs/seas.md §5", Rule::Text),

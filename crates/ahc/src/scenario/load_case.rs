@@ -281,6 +281,18 @@ pub fn run_with_reference(
             p.load_cases.sea_settling_s + p.load_cases.sea_duration_s,
         ),
     };
+    if case == LoadCase::Sea {
+        let settling = p.load_cases.sea_settling_s;
+        if let Some(d) = duration_s.filter(|d| *d <= settling) {
+            return Err(crate::Error::invalid(
+                "duration",
+                d,
+                format!(
+                    "> load_cases.sea_settling_s = {settling} s: the record starts after the run-in"
+                ),
+            ));
+        }
+    }
     if let Some(end) = plant.motion.end_s() {
         let needed = duration_s.unwrap_or(default_duration);
         if needed > end + 1e-9 {
