@@ -107,17 +107,38 @@ fn series(
     stroke: Stroke,
     f: impl Fn(&Sample) -> Option<f64>,
 ) -> Series {
-    let step = samples.len().div_ceil(MAX_POINTS).max(1);
+    let points: Vec<(f64, f64)> = samples
+        .iter()
+        .filter_map(|s| f(s).map(|v| (s.t, v)))
+        .collect();
     Series {
         name: name.to_string(),
-        points: samples
-            .iter()
-            .step_by(step)
-            .filter_map(|s| f(s).map(|v| (s.t, v)))
-            .collect(),
+        points: envelope(&points, MAX_POINTS),
         color,
         stroke,
     }
+}
+
+/// At most `max` points that keep every extreme: each of `max / 2` buckets gives its smallest
+/// and largest value in time order (every k-th sample would miss the peaks a 20 min record's
+/// headline numbers are about).
+fn envelope(points: &[(f64, f64)], max: usize) -> Vec<(f64, f64)> {
+    if points.len() <= max {
+        return points.to_vec();
+    }
+    let bucket = points.len().div_ceil(max / 2);
+    points
+        .chunks(bucket)
+        .flat_map(|c| {
+            let lo = c.iter().copied().min_by(|a, b| a.1.total_cmp(&b.1));
+            let hi = c.iter().copied().max_by(|a, b| a.1.total_cmp(&b.1));
+            match (lo, hi) {
+                (Some(l), Some(h)) if l.0 <= h.0 => vec![l, h],
+                (Some(l), Some(h)) => vec![h, l],
+                _ => vec![],
+            }
+        })
+        .collect()
 }
 
 /// A hydraulic quantity of every sample, scaled to `u`.

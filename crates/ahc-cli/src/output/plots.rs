@@ -354,6 +354,21 @@ fn curve_style(stroke: Stroke, color: RGBColor) -> ShapeStyle {
     }
 }
 
+/// How often a curve turns back (its slope changes sign): more than once per 4 px is a zig-zag.
+fn reversals(pts: &[(f64, f64)]) -> usize {
+    pts.windows(3)
+        .filter(|w| (w[1].1 - w[0].1) * (w[2].1 - w[1].1) < 0.0)
+        .count()
+}
+
+/// [`curve_style`] for a curve denser than the pixels: thin, so no join overshoots.
+fn dense_style(stroke: Stroke, color: RGBColor) -> ShapeStyle {
+    match stroke {
+        Stroke::Wide => color.mix(0.35).stroke_width(3),
+        Stroke::Solid | Stroke::Dashed => color.stroke_width(1),
+    }
+}
+
 /// Dash and gap [px] of dashed curves, and of levels (longer: they are limits, not data).
 const CURVE_DASH: (i32, i32) = (7, 6);
 const LEVEL_DASH: (i32, i32) = (14, 6);
@@ -604,7 +619,14 @@ where
             .map(|p| (p.0, clamp_y(p.1)))
             .collect();
         let dash = (s.stroke == Stroke::Dashed).then_some(CURVE_DASH);
-        polyline(area, pts, curve_style(s.stroke, s.color), dash)?;
+        // A curve that turns back every few pixels (a 20 min record): thick strokes' joins then
+        // shoot spikes past the data (a −118 % spool over a −60 % record), so draw it thin.
+        let style = if reversals(&pts) > SIZE.0 as usize / 4 {
+            dense_style(s.stroke, s.color)
+        } else {
+            curve_style(s.stroke, s.color)
+        };
+        polyline(area, pts, style, dash)?;
     }
     Ok(())
 }
