@@ -22,7 +22,7 @@ pub fn maybe(v: Option<f64>, digits: usize) -> String {
 pub fn requirement_line(name: &str, r: &Requirement) -> String {
     let (value, limit) = display::requirement_values(name, r);
     let mut line = format!(
-        "  {:<44}{:<16}{value} (limit {limit})",
+        "  {:<44}{:<18}{value} (limit {limit})",
         display::label(name),
         display::verdict(name, r)
     );
