@@ -281,9 +281,8 @@ impl Plant {
 
     /// The equations of one instant; `for_jacobian` takes the supply law without the pump's
     /// lower stop ([`Hpu::supply_rate_for_jacobian`](crate::hydraulics::hpu::Hpu::supply_rate_for_jacobian)).
-    fn evaluate(&self, t: f64, y: &[f64], u: f64, for_jacobian: bool) -> Evaluation {
+    fn evaluate(&self, y: &[f64], u: f64, heave: MotionSample, for_jacobian: bool) -> Evaluation {
         let (s, x, v, xd) = self.split(y);
-        let heave = self.motion.at(t);
         let forces = self.rig.forces(s, v, x, xd, heave.z, heave.zd);
         let (drum_torque, hydraulic) = match &self.drive {
             DrumDrive::Held => (0.0, None),
@@ -333,7 +332,7 @@ impl Plant {
     /// What a recorder stores at `(t, y)`.
     pub fn sample(&self, t: f64, y: &[f64]) -> Sample {
         let (_, x, _, xd) = self.split(y);
-        let e = self.evaluate(t, y, self.command.get(), false);
+        let e = self.evaluate(y, self.command.get(), self.motion.at(t), false);
         let f = &e.forces;
         let n = self.rig.reeving.sheaves;
         let slip_margin = (1..=n)
@@ -475,18 +474,31 @@ impl OdeSystem for Plant {
 impl Plant {
     /// The equations of motion with valve command `u` (the continuous controller calls this).
     pub fn rhs_with(&self, t: f64, y: &[f64], u: f64, dy: &mut [f64]) {
-        self.equations(t, y, u, false, dy);
+        self.equations(y, u, self.motion.at(t), false, dy);
     }
 
     /// [`OdeSystem::jacobian_rhs`] with valve command `u`: the supply law without the pump's
     /// lower stop, for the implicit methods' iteration matrix.
     pub fn jacobian_rhs_with(&self, t: f64, y: &[f64], u: f64, dy: &mut [f64]) {
-        self.equations(t, y, u, true, dy);
+        self.equations(y, u, self.motion.at(t), true, dy);
     }
 
-    fn equations(&self, t: f64, y: &[f64], u: f64, for_jacobian: bool, dy: &mut [f64]) {
+    /// [`Plant::rhs_with`] with the rig motion given too: every input explicit, for a caller
+    /// that already evaluated the motion at `t` (the continuous controller reads it as well).
+    pub fn rhs_inputs(&self, y: &[f64], u: f64, heave: MotionSample, dy: &mut [f64]) {
+        self.equations(y, u, heave, false, dy);
+    }
+
+    fn equations(
+        &self,
+        y: &[f64],
+        u: f64,
+        heave: MotionSample,
+        for_jacobian: bool,
+        dy: &mut [f64],
+    ) {
         let m = self.dof();
-        let e = self.evaluate(t, y, u, for_jacobian);
+        let e = self.evaluate(y, u, heave, for_jacobian);
         let f = &e.forces;
         let rig = &self.rig;
         dy[..m].copy_from_slice(&y[m..2 * m]);

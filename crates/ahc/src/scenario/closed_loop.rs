@@ -5,6 +5,7 @@ use super::Recording;
 use crate::control::cascade::{Cascade, Output};
 use crate::control::sensors::{Measurement, Sensors};
 use crate::control::trajectory::Reference;
+use crate::environment::MotionSample;
 use crate::params::{ControlMode, Params};
 use crate::plant::{ControlSample, Plant};
 use crate::sim::{self, NoEvents, OdeSystem, Schedule};
@@ -14,8 +15,12 @@ use std::rc::Rc;
 
 /// True sensor values of state `y` at `t`.
 pub fn truth(plant: &Plant, t: f64, y: &[f64]) -> Measurement {
+    truth_with(plant, y, plant.motion.at(t))
+}
+
+/// [`truth`] with the rig motion already evaluated.
+fn truth_with(plant: &Plant, y: &[f64], heave: MotionSample) -> Measurement {
     let (angle, speed) = plant.motor_angle_speed(y);
-    let heave = plant.motion.at(t);
     let (pa, pb) = plant
         .hydraulic_index()
         .map_or((0.0, 0.0), |h| (y[h], y[h + 1]));
@@ -136,8 +141,11 @@ pub fn continuous_rhs(
     dy: &mut [f64],
 ) -> Output {
     let n = plant.dim();
-    let out = continuous_output(plant, cascade, reference, t, y);
-    plant.rhs_with(t, &y[..n], out.command, &mut dy[..n]);
+    // The motion once per call: the law reads it and the plant is driven by it.
+    let heave = plant.motion.at(t);
+    let (x_ref, x_ref_rate) = reference;
+    let out = cascade.law(x_ref, x_ref_rate, &truth_with(plant, &y[..n], heave), y[n]);
+    plant.rhs_inputs(&y[..n], out.command, heave, &mut dy[..n]);
     dy[n] = out.integral_rate;
     out
 }
