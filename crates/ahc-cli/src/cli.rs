@@ -159,7 +159,8 @@ pub enum Command {
         sweep: SlurmSweep,
     },
     /// The paper's whole study in one run: static table, slip check, sizing, optimization, LC1
-    /// and LC2 of the chosen design with the uncompensated reference, figures, DIR/report.html.
+    /// and LC2 of the chosen design with the uncompensated reference, a 16-cell operability
+    /// overview (120 s sea states), figures, DIR/report.html.
     Study {
         #[command(flatten)]
         common: Common,
