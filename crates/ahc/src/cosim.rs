@@ -71,7 +71,8 @@ impl Session {
         // As the offline run (closed_loop::run): the spool starts where the controller puts it
         // under the internal controller, and the first sample is taken before the integrator
         // starts.
-        s.control_at(0.0, &y0);
+        let at_start = truth(&s.plant, 0.0, &y0);
+        s.control_at(0.0, at_start);
         s.stepper.init(&s.plant, 0.0, &y0);
         Ok(s)
     }
@@ -121,12 +122,13 @@ impl Session {
         self.last
     }
 
-    /// Read the sensors at `(t, y)` and set the command, when the internal controller runs.
-    fn control_at(&mut self, t: f64, y: &[f64]) -> bool {
+    /// Read the sensors on the true values `now` at `t` and set the command, when the internal
+    /// controller runs.
+    fn control_at(&mut self, t: f64, now: Measurement) -> bool {
         let Some(cascade) = self.cascade.as_mut() else {
             return false;
         };
-        let m = self.sensors.read(truth(&self.plant, t, y));
+        let m = self.sensors.read(now);
         self.last = cascade.step(self.payload_ref_m, 0.0, &m, self.period_s);
         self.plant.set_command(self.last.command);
         // The offline run's event grid (closed_loop::Sampled), so both sample at the same times.
@@ -136,8 +138,10 @@ impl Session {
 
     /// A controller sample at the time reached, then a warm restart of the integrator.
     fn sample_controller(&mut self) {
-        let (t, y) = (self.stepper.t(), self.stepper.y().to_vec());
-        if self.control_at(t, &y) {
+        // The true values by copy (no copy of the state at every 1 ms sample).
+        let t = self.stepper.t();
+        let now = truth(&self.plant, t, self.stepper.y());
+        if self.control_at(t, now) {
             self.stepper.restart(&self.plant);
         }
     }
