@@ -291,7 +291,8 @@ impl Plant {
                 let h = 2 * self.dof();
                 let (p_a, p_b, spool, spool_rate, p_s) =
                     (y[h], y[h + 1], y[h + 2], y[h + 3], y[h + 4]);
-                let omega = d.gearbox.ratio * v[0] / self.rig.drum_radius;
+                // One formula with the encoder reading (`motor_angle_speed`), to the bit.
+                let (_, omega) = self.motor_angle_speed(y);
                 let q = d.valve.flows(spool, p_s, d.hpu.tank_pressure, p_a, p_b);
                 let chambers = d.motor.chamber_rates(q.a, q.b, p_a, p_b, omega);
                 let beta_supply = d.motor.bulk_modulus_at(p_s);

@@ -218,3 +218,40 @@ fn results_converge_as_smoothing_widths_shrink() {
         }
     }
 }
+
+/// Source: a tight-tolerance reference run (SDIRK3 at 1e-10, 10 ms max step) of LC1 with the
+/// continuous controller, whose PI integrator is a state held to its tolerance in drum-wire
+/// metres (README "Integrator"). At the shipped tolerances the payload stays within 1e-6 m of
+/// the reference over 60 s (measured 1.0e-7 m for 3 sheaves, 1.5e-7 m for 7) and η within
+/// 1e-6 (measured 4e-8).
+#[test]
+fn continuous_lc1_matches_tight_reference() {
+    for n in [3, 7] {
+        let mut p = drive_params(&Params::default(), &Catalog::embedded(), n).unwrap();
+        p.controller.mode = ControlMode::Continuous;
+        let mut tight = p.clone();
+        tight.solver.rel_tol = 1e-10;
+        tight.solver.abs_tol = 1e-12;
+        tight.solver.max_step_s = 0.01;
+        tight.solver.max_steps_per_s = 1e6;
+        let (run, s) = load_case::run(&p, n, LoadCase::Heave, Some(60.0)).unwrap();
+        let (reference, r) = load_case::run(&tight, n, LoadCase::Heave, Some(60.0)).unwrap();
+        let worst = run
+            .samples
+            .iter()
+            .zip(&reference.samples)
+            .map(|(a, b)| (a.payload - b.payload).abs())
+            .fold(0.0, f64::max);
+        let (eta, eta_ref) = (
+            s.window.efficiency().unwrap(),
+            r.window.efficiency().unwrap(),
+        );
+        eprintln!("n = {n}: payload error {worst:.2e} m, η {eta:.9} vs {eta_ref:.9}");
+        assert_eq!(run.samples.len(), reference.samples.len());
+        assert!(worst < 1e-6, "n = {n}: payload error {worst:.2e} m");
+        assert!(
+            (eta - eta_ref).abs() < 1e-6,
+            "n = {n}: η {eta} vs {eta_ref}"
+        );
+    }
+}

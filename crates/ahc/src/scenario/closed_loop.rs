@@ -94,8 +94,15 @@ impl OdeSystem for Continuous<'_> {
     fn dim(&self) -> usize {
         self.plant.dim() + 1
     }
+    /// The PI integrator `I = ∫(ω_ref − ω) dt` is a motor angle: its tolerance is the drum
+    /// wire's, converted by `ratio_rad_m` (rad per metre), so a step is not held to 1e-6 rad ≈
+    /// 1e-8 m of wire (it set the step in 60 % of LC1's steps before).
     fn tolerance_scale(&self, i: usize) -> f64 {
-        self.plant.tolerance_scale(i)
+        if i == self.plant.dim() {
+            self.cascade.model.ratio_rad_m
+        } else {
+            self.plant.tolerance_scale(i)
+        }
     }
     fn second_order(&self) -> usize {
         self.plant.second_order()

@@ -264,30 +264,30 @@ mod tests {
         }
     }
 
-    /// The reduced (Schur-complement) Newton solve gives the same solution as the full one, up
-    /// to the rounding of the two solves steering Newton differently: the error moves by less
-    /// than 1e-4 of itself (3e-12 here, at `atol` 1e-10); a wrong reduction moves it by its size.
+    /// The reduced (Schur-complement) Newton solve gives the same solution as the full one at
+    /// the same steps, up to the rounding of the two solves steering Newton differently: the
+    /// error moves by less than 1e-6 of itself; a wrong reduction moves it by its size. (Fixed
+    /// steps: with adaptive ones a rounding-level difference can flip a step-size decision and
+    /// the two runs then take different, equally valid steps.)
     #[test]
     fn second_order_reduction_changes_nothing() {
         let exact = |t: f64| (2.0 * std::f64::consts::PI * t).cos();
         let full = max_error(
             &Oscillator,
-            &mut Sdirk3::adaptive(1e-7, 1e-10, 0.1),
+            &mut Sdirk3::fixed(1e-3),
             &[1.0, 0.0],
             5.0,
             exact,
         );
         let reduced = max_error(
             &ReducedOscillator,
-            &mut Sdirk3::adaptive(1e-7, 1e-10, 0.1),
+            &mut Sdirk3::fixed(1e-3),
             &[1.0, 0.0],
             5.0,
             exact,
         );
-        assert!(
-            (full - reduced).abs() < 1e-4 * full.max(1e-12) + 1e-13,
-            "{full} vs {reduced}"
-        );
+        assert!(full > 1e-9, "a fixed step has an error to compare: {full}");
+        assert!((full - reduced).abs() < 1e-6 * full, "{full} vs {reduced}");
     }
 
     /// Source: third order of the fixed-step method — halving h divides the error by 8

@@ -6,14 +6,16 @@
 //! `R = I − g J_rr − g² J_rq` on the `N − m` other states, half the rows for the plant:
 //!
 //! ```text
-//! Δ_r = R⁻¹ (v_r + g J_rq v_q) = M v,   M = R⁻¹ [g J_rq | I],   Δ_q = v_q + g Δ_v
+//! Δ_r = R⁻¹ (v_r + g J_rq v_q),   Δ_q = v_q + g Δ_v
 //! ```
 //!
-//! `M` is formed once per factorization, so a solve is one matrix-vector product whose rows are
-//! independent: the triangular solves it replaces were bound by each unknown waiting for the
-//! previous one (a third of a step, profile in README "Integrator"). The methods only need the
-//! solve to steer Newton or, in a W-method, to be exact for *some* matrix near `I − gJ`, which
-//! the rounding of `M` keeps.
+//! `R⁻¹` is formed once per factorization, so a solve is one dense matrix-vector product whose
+//! rows are independent (the triangular solves it replaced were bound by each unknown waiting
+//! for the previous one, a third of a step: README "Integrator"), after the product with the
+//! coupling `J_rq`, which is kept sparse: a force depends on the positions of its own and the
+//! neighbouring bodies only (about 30 of the 135 entries for 7 sheaves). The methods only need
+//! the solve to steer Newton or, in a W-method, to be exact for *some* matrix near `I − gJ`,
+//! which the rounding of `R⁻¹` keeps.
 
 use super::OdeSystem;
 use super::lu::{Lu, dot};
@@ -41,14 +43,21 @@ pub(crate) struct IterationMatrix {
     lu: Lu,
     /// `g` of the current factorization (NaN: none).
     g: f64,
-    /// `M` (module doc), `(N − m) × N` row-major.
-    solver: Vec<f64>,
-    /// Earlier `(g, M)` of the same Jacobian: a fixed-step method that halves a step returns
+    /// The non-zero entries of `J_rq`, `(position column, value)` row after row, and where
+    /// each reduced row's entries end.
+    coupling: Vec<(usize, f64)>,
+    coupling_end: Vec<usize>,
+    /// Earlier `(g, R⁻¹)` of the same Jacobian: a fixed-step method that halves a step returns
     /// to its full step next, and refactoring each time cost a seventh of its run.
     kept: Vec<(f64, Vec<f64>)>,
-    /// `R⁻¹`, `(N − m) × (N − m)`.
+    /// Buffers of dropped factorizations, reused instead of allocating.
+    spare: Vec<Vec<f64>>,
+    /// `R⁻¹` of the current factorization, `N − m` rows of `stride` entries (zero-padded to a
+    /// multiple of four, so a row's dot product runs in whole chunks).
     inverse: Vec<f64>,
+    stride: usize,
     reduced: Vec<f64>,
+    rhs: Vec<f64>,
     base: Vec<f64>,
     probe: Vec<f64>,
     shifted: Vec<f64>,
@@ -63,10 +72,14 @@ impl IterationMatrix {
             jac: vec![0.0; n * n],
             lu: Lu::default(),
             g: f64::NAN,
-            solver: vec![0.0; (n - m) * n],
+            coupling: Vec::new(),
+            coupling_end: vec![0; n - m],
             kept: Vec::new(),
-            inverse: vec![0.0; (n - m) * (n - m)],
+            spare: Vec::new(),
+            inverse: vec![0.0; (n - m) * (n - m).next_multiple_of(4)],
+            stride: (n - m).next_multiple_of(4),
             reduced: vec![0.0; n - m],
+            rhs: vec![0.0; (n - m).next_multiple_of(4)],
             base: vec![0.0; n],
             probe: vec![0.0; n],
             shifted: vec![0.0; n],
@@ -91,7 +104,19 @@ impl IterationMatrix {
             self.shifted[j] = y[j];
         }
         self.g = f64::NAN;
-        self.kept.clear();
+        self.spare
+            .extend(self.kept.drain(..).map(|(_, buffer)| buffer));
+        let m = self.m;
+        self.coupling.clear();
+        for i in 0..n - m {
+            for j in 0..m {
+                let value = self.jac[(m + i) * n + j];
+                if value != 0.0 {
+                    self.coupling.push((j, value));
+                }
+            }
+            self.coupling_end[i] = self.coupling.len();
+        }
         n as u64 + 1
     }
 
@@ -105,7 +130,7 @@ impl IterationMatrix {
         (!self.g.is_nan()).then_some(self.g)
     }
 
-    /// Factor `R = I − g J_rr − g² J_rq` and form `M` (module doc), or take a kept one within
+    /// Factor `R = I − g J_rr − g² J_rq` and form `R⁻¹`, or take a kept one within
     /// 0.1 % of `g`: that is the exact matrix of a Jacobian scaled by as much, which Newton
     /// steers with as well and which keeps a W-method's order.
     pub fn factor(&mut self, g: f64) -> Factored {
@@ -116,7 +141,8 @@ impl IterationMatrix {
         {
             let (_, matrix) = self.kept.swap_remove(i);
             self.keep_current();
-            self.solver = matrix;
+            let dropped = std::mem::replace(&mut self.inverse, matrix);
+            self.spare.push(dropped);
             self.g = g;
             return Factored::Kept;
         }
@@ -127,7 +153,7 @@ impl IterationMatrix {
         }
     }
 
-    /// Factor `R` and form `M` for `g`; false when `R` is singular.
+    /// Factor `R` and form `R⁻¹` for `g`; false when `R` is singular.
     fn form(&mut self, g: f64) -> bool {
         self.keep_current();
         let (n, m) = (self.n, self.m);
@@ -139,50 +165,48 @@ impl IterationMatrix {
             f64::from(u8::from(i == j)) - g * row[m + j] - q_term
         });
         self.g = f64::NAN;
-        if !ok {
+        if !ok || !self.lu.inverse(&mut self.inverse, self.stride) {
             return false;
-        }
-        // The right block of M is R⁻¹, the left block R⁻¹ times g J_rq.
-        if !self.lu.inverse(&mut self.inverse) {
-            return false;
-        }
-        for (i, row) in self.inverse.chunks_exact(r).enumerate() {
-            self.solver[i * n + m..(i + 1) * n].copy_from_slice(row);
-        }
-        for i in 0..r {
-            let (left, inverse) = self.solver[i * n..(i + 1) * n].split_at_mut(m);
-            left.fill(0.0);
-            for (k, rinv) in inverse.iter().enumerate() {
-                let coupling = &self.jac[(m + k) * n..(m + k) * n + m];
-                for (l, j) in left.iter_mut().zip(coupling) {
-                    *l += g * rinv * j;
-                }
-            }
         }
         self.g = g;
         true
     }
 
-    /// Put the current `M`, if any, among the kept ones (at most [`KEPT`]).
+    /// Put the current `R⁻¹`, if any, among the kept ones (at most [`KEPT`]), and give
+    /// `inverse` a buffer to be overwritten.
     fn keep_current(&mut self) {
         if self.g.is_nan() {
             return;
         }
         if self.kept.len() == KEPT {
-            self.kept.remove(0);
+            let (_, oldest) = self.kept.remove(0);
+            self.spare.push(oldest);
         }
-        self.kept.push((self.g, self.solver.clone()));
+        let size = self.inverse.len();
+        let buffer = self.spare.pop().unwrap_or_else(|| vec![0.0; size]);
+        let current = std::mem::replace(&mut self.inverse, buffer);
+        self.kept.push((self.g, current));
         self.g = f64::NAN;
     }
 
-    /// Overwrite `v` with `(I − gJ)⁻¹ v` through `M`; false without a factorization.
+    /// Overwrite `v` with `(I − gJ)⁻¹ v` (module doc); false without a factorization.
     pub fn solve(&mut self, v: &mut [f64]) -> bool {
-        let (n, m, g) = (self.n, self.m, self.g);
+        let (m, g) = (self.m, self.g);
         if g.is_nan() {
             return false;
         }
+        let stride = self.stride;
+        let mut start = 0;
+        for ((x, &end), vr) in self.rhs.iter_mut().zip(&self.coupling_end).zip(&v[m..]) {
+            let coupled: f64 = self.coupling[start..end]
+                .iter()
+                .map(|&(j, value)| value * v[j])
+                .sum();
+            *x = vr + g * coupled;
+            start = end;
+        }
         for (i, x) in self.reduced.iter_mut().enumerate() {
-            *x = dot(&self.solver[i * n..(i + 1) * n], v);
+            *x = dot(&self.inverse[i * stride..(i + 1) * stride], &self.rhs);
         }
         for k in 0..m {
             v[k] += g * self.reduced[k];

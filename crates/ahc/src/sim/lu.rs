@@ -12,6 +12,8 @@ pub(crate) struct Lu {
     /// `1 / U_kk`.
     inv_diag: Vec<f64>,
     pivot: Vec<usize>,
+    /// Row order of the permuted identity ([`Lu::inverse`]'s work space).
+    order: Vec<usize>,
     ok: bool,
 }
 
@@ -69,43 +71,49 @@ impl Lu {
 }
 
 impl Lu {
-    /// `A⁻¹` into `x` (`n × n`, row-major): forward and back substitution applied to all
-    /// columns of the permuted identity at once, as row operations the compiler vectorizes;
-    /// false when the factorization failed.
-    pub fn inverse(&self, x: &mut [f64]) -> bool {
+    /// `A⁻¹` into `x` (`n` rows of `stride ≥ n` entries, row-major; the entries past `n` are
+    /// zeroed): forward and back substitution applied to all columns of the permuted identity
+    /// at once, as row operations the compiler vectorizes; false when the factorization failed.
+    pub fn inverse(&mut self, x: &mut [f64], stride: usize) -> bool {
         if !self.ok {
             return false;
         }
         let n = self.n;
-        let mut order: Vec<usize> = (0..n).collect();
+        let order = &mut self.order;
+        order.clear();
+        order.extend(0..n);
         for k in 0..n {
             order.swap(k, self.pivot[k]);
         }
-        x[..n * n].fill(0.0);
+        let x = &mut x[..n * stride];
+        x.fill(0.0);
         for (row, &col) in order.iter().enumerate() {
-            x[row * n + col] = 1.0;
+            x[row * stride + col] = 1.0;
         }
         for k in 0..n {
-            let (done, rest) = x.split_at_mut((k + 1) * n);
-            let pivot_row = &done[k * n..];
-            for (i, row) in rest[..(n - k - 1) * n].chunks_exact_mut(n).enumerate() {
+            let (done, rest) = x.split_at_mut((k + 1) * stride);
+            let pivot_row = &done[k * stride..k * stride + n];
+            for (i, row) in rest[..(n - k - 1) * stride]
+                .chunks_exact_mut(stride)
+                .enumerate()
+            {
                 let l = self.a[(k + 1 + i) * n + k];
                 if l != 0.0 {
-                    for (v, p) in row.iter_mut().zip(pivot_row) {
+                    for (v, p) in row[..n].iter_mut().zip(pivot_row) {
                         *v -= l * p;
                     }
                 }
             }
         }
         for k in (0..n).rev() {
-            let (before, from_k) = x.split_at_mut(k * n);
+            let (before, from_k) = x.split_at_mut(k * stride);
             let pivot_row = &mut from_k[..n];
             let d = self.inv_diag[k];
             pivot_row.iter_mut().for_each(|v| *v *= d);
-            for (i, row) in before.chunks_exact_mut(n).enumerate() {
+            for (i, row) in before.chunks_exact_mut(stride).enumerate() {
                 let u = self.a[i * n + k];
                 if u != 0.0 {
-                    for (v, p) in row.iter_mut().zip(pivot_row.iter()) {
+                    for (v, p) in row[..n].iter_mut().zip(pivot_row.iter()) {
                         *v -= u * p;
                     }
                 }
@@ -145,11 +153,13 @@ mod tests {
         let a = [[0.0, 2.0, 1.0], [1.0, 1.0, 0.0], [4.0, -1.0, 3.0]];
         let mut lu = Lu::default();
         assert!(lu.factor(3, |i, j| a[i][j]));
-        let mut inv = [0.0; 9];
-        assert!(lu.inverse(&mut inv));
+        // Rows of stride 4: the padding column comes back zero.
+        let mut inv = [f64::NAN; 12];
+        assert!(lu.inverse(&mut inv, 4));
         for i in 0..3 {
+            assert_eq!(inv[i * 4 + 3], 0.0);
             for j in 0..3 {
-                let p: f64 = (0..3).map(|k| a[i][k] * inv[k * 3 + j]).sum();
+                let p: f64 = (0..3).map(|k| a[i][k] * inv[k * 4 + j]).sum();
                 let want = if i == j { 1.0 } else { 0.0 };
                 assert!((p - want).abs() < 1e-14, "({i}, {j}): {p}");
             }
@@ -160,6 +170,6 @@ mod tests {
     fn refuses_a_singular_matrix() {
         let mut lu = Lu::default();
         assert!(!lu.factor(2, |i, _| if i == 0 { 1.0 } else { 0.0 }));
-        assert!(!lu.inverse(&mut [0.0; 4]));
+        assert!(!lu.inverse(&mut [0.0; 4], 2));
     }
 }

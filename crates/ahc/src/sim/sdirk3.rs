@@ -15,7 +15,7 @@
 //! differences) is kept across steps until Newton says it no longer fits.
 
 use super::iteration_matrix::{Factored, IterationMatrix};
-use super::norm::{Tolerance, next_step};
+use super::norm::{Tolerance, next_step, weighted_rms};
 use super::{Knot, OdeSystem, SolverStats, Stepper, check_finite, hermite};
 use crate::{Error, Result};
 
@@ -25,10 +25,18 @@ const A21: f64 = (1.0 - GAMMA) / 2.0;
 const B1: f64 = -(6.0 * GAMMA * GAMMA - 16.0 * GAMMA + 1.0) / 4.0;
 const B2: f64 = (6.0 * GAMMA * GAMMA - 20.0 * GAMMA + 5.0) / 4.0;
 /// Newton stops when the scaled update, extrapolated by the contraction rate, is below this.
-const NEWTON_TOL: f64 = 0.03;
+/// An accepted stage keeps that much of a tolerance unit of error, which no error estimate
+/// sees: at 0.03, once the stage guesses below let most stages pass after one update, the
+/// drum-held wire forces drifted 7.8e-5 W from a 1e-10 reference (the test allows 2e-5); at
+/// 0.01 they stay within 2.8e-6 W. (Hairer's RADAU5 and SDIRK4 use about 1e-3 at rtol 1e-6.)
+const NEWTON_TOL: f64 = 0.01;
 const NEWTON_MAX_ITER: usize = 7;
 /// Largest Newton contraction rate at which the Jacobian still counts as current.
 const MAX_TRUSTED_RATE: f64 = 0.5;
+/// A step whose Newton contracted slower than this is kept, but the Jacobian is refreshed
+/// before the next one: a stale J costs every later stage two to five more iterations, a new
+/// one `N + 1` right-hand sides once (README "Integrator").
+const REFRESH_RATE: f64 = 0.3;
 
 /// Adaptive or fixed-step SDIRK3 with a finite-difference Jacobian.
 pub struct Sdirk3 {
@@ -56,6 +64,8 @@ pub struct Sdirk3 {
     fs: [Vec<f64>; 3],
     a: Vec<f64>,
     delta: Vec<f64>,
+    /// Inverse error weights at the step's start: Newton's convergence norm.
+    weights: Vec<f64>,
 }
 
 impl Sdirk3 {
@@ -93,6 +103,7 @@ impl Sdirk3 {
             fs: Default::default(),
             a: Vec::new(),
             delta: Vec::new(),
+            weights: Vec::new(),
         }
     }
 
@@ -151,7 +162,7 @@ impl Sdirk3 {
             for i in 0..n {
                 ys[i] += delta[i];
             }
-            let norm = self.tol.wrms(&delta, &ys, &self.y);
+            let norm = weighted_rms(&delta, &self.weights);
             if !norm.is_finite() {
                 break;
             }
@@ -186,26 +197,45 @@ impl Sdirk3 {
     }
 
     /// The three implicit stages at step `h`; false when Newton failed.
+    ///
+    /// Each stage starts from a guess that is second order in `h`, so Newton starts closer
+    /// (LC1 continuous, 7 sheaves: 17 % fewer iterations at the tighter Newton tolerance).
+    /// Stage 1 solves
+    /// `Y1 = y + γh f(Y1)`, that is `Y1 ≈ y + γh f + (γh)² J f`, and `J f ≈ ḟ` is taken from
+    /// the slopes at both ends of the last step. The later stage derivatives are extrapolated
+    /// linearly from the earlier ones (`F2` from `f` and `F1`, `F3` from `F1` and `F2`).
     fn stages(&mut self, sys: &dyn OdeSystem, h: f64) -> bool {
         let n = self.y.len();
         self.step_rate = 0.0;
+        self.tol.inverse_weights(&self.y, &mut self.weights);
+        let last = self.t - self.t_prev;
+        let curvature = if last > 0.0 {
+            (GAMMA * h) * (GAMMA * h) / last
+        } else {
+            0.0
+        };
         for i in 0..n {
             self.a[i] = self.y[i];
-            self.ys[0][i] = self.y[i] + GAMMA * h * self.f[i];
+            self.ys[0][i] =
+                self.y[i] + GAMMA * h * self.f[i] + curvature * (self.f[i] - self.f_prev[i]);
         }
         if !self.newton(sys, self.t + GAMMA * h, h, 0) {
             return false;
         }
+        const LEAD_2: f64 = (C2 - GAMMA) / GAMMA;
         for i in 0..n {
             self.a[i] = self.y[i] + A21 * h * self.fs[0][i];
-            self.ys[1][i] = self.y[i] + C2 * h * self.fs[0][i];
+            let f2 = self.fs[0][i] + LEAD_2 * (self.fs[0][i] - self.f[i]);
+            self.ys[1][i] = self.a[i] + GAMMA * h * f2;
         }
         if !self.newton(sys, self.t + C2 * h, h, 1) {
             return false;
         }
+        const LEAD_3: f64 = (1.0 - C2) / (C2 - GAMMA);
         for i in 0..n {
             self.a[i] = self.y[i] + h * (B1 * self.fs[0][i] + B2 * self.fs[1][i]);
-            self.ys[2][i] = self.a[i] + GAMMA * h * self.fs[1][i];
+            let f3 = self.fs[1][i] + LEAD_3 * (self.fs[1][i] - self.fs[0][i]);
+            self.ys[2][i] = self.a[i] + GAMMA * h * f3;
         }
         self.newton(sys, self.t + h, h, 2)
     }
@@ -245,6 +275,7 @@ impl Stepper for Sdirk3 {
         self.fs = std::array::from_fn(|_| vec![0.0; n]);
         self.a = vec![0.0; n];
         self.delta = vec![0.0; n];
+        self.weights = vec![0.0; n];
     }
 
     fn step(&mut self, sys: &dyn OdeSystem, t_stop: f64) -> Result<()> {
@@ -322,6 +353,9 @@ impl Stepper for Sdirk3 {
             // step, one ulp long, would be refused as an underflow.
             self.t = if reaches_stop { t_stop } else { self.t + h };
             self.stats.steps += 1;
+            if !self.jac_fresh && self.step_rate > REFRESH_RATE {
+                self.jac_valid = false;
+            }
             self.jac_fresh = false;
             if self.adaptive && h >= planned {
                 // Keep the step (and so the LU) when it would grow only a little.
