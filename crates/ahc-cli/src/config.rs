@@ -14,7 +14,7 @@ pub fn load(common: &Common) -> Result<Params> {
     let text = common
         .config
         .as_deref()
-        .map(|p| read_text(p, "config"))
+        .map(|p| read_text(p, "config", "--config"))
         .transpose()?;
     let sets = common
         .set
@@ -49,15 +49,26 @@ pub fn load(common: &Common) -> Result<Params> {
     }
 }
 
-/// A text file, or bad input naming the path and, for invalid UTF-8, where it breaks.
-pub fn read_text(path: &Path, what: &str) -> Result<String> {
-    let bytes = std::fs::read(path)
-        .map_err(|e| BadInput::message(format!("cannot read {what} {}: {e}", path.display())))?;
+/// The text of the file a flag names, or bad input naming the flag, the path and, for invalid
+/// UTF-8, where it breaks.
+pub fn read_text(path: &Path, what: &str, flag: &str) -> Result<String> {
+    let refuse = |message: String| BadInput {
+        key: Some(flag.to_string()),
+        value: Some(path.display().to_string()),
+        allowed: Some(format!("a readable UTF-8 {what} file")),
+        message,
+    };
+    let bytes = std::fs::read(path).map_err(|e| {
+        refuse(format!(
+            "cannot read {what} {} (`{flag}`): {e}",
+            path.display()
+        ))
+    })?;
     String::from_utf8(bytes).map_err(|e| {
         let at = e.utf8_error().valid_up_to();
         let text = String::from_utf8_lossy(&e.as_bytes()[..at]).into_owned();
-        BadInput::message(format!(
-            "{what} {} is not UTF-8 text: invalid byte at offset {at}{}",
+        refuse(format!(
+            "{what} {} (`{flag}`) is not UTF-8 text: invalid byte at offset {at}{}",
             path.display(),
             ahc::params::position(&text, Some(at..at))
         ))
@@ -70,7 +81,7 @@ pub fn load_catalog(path: Option<&Path>) -> Result<Catalog> {
     let Some(path) = path else {
         return Ok(Catalog::embedded());
     };
-    let text = read_text(path, "catalogue")?;
+    let text = read_text(path, "catalogue", "--catalog")?;
     Catalog::with_overrides(&text).with_context(|| format!("in catalogue {}", path.display()))
 }
 

@@ -127,18 +127,36 @@ fn a_small_grid_is_deterministic_and_shows_hs_hurting() {
     assert!(manifest["seeds"]["sea.seed"].is_u64());
 }
 
-/// Bad lists and scatter files are bad input (exit 2) naming the flag, before any work.
+/// Bad lists, scatter files (unreadable, malformed, a cell twice), durations and a measured
+/// record as the sea are bad input (exit 2) naming the flag or key, before any work.
 #[test]
 fn bad_grids_and_scatters_exit_2_naming_the_flag() {
     let root = temp_dir("bad");
     let bad_scatter = root.join("scatter.csv");
     std::fs::write(&bad_scatter, "hs,tp\n1,8\n").unwrap();
-    let cases: [(&[&str], &str); 5] = [
+    let duplicate = root.join("duplicate.csv");
+    std::fs::write(&duplicate, "hs_m,tp_s,probability\n1,8,0.5\n1,8,0.5\n").unwrap();
+    let missing = root.join("missing.csv");
+    let record = root.join("record.csv");
+    std::fs::write(&record, "t_s,heave_m\n0,0\n0.1,0.1\n0.2,0.2\n").unwrap();
+    let record_file = format!("sea.file={:?}", record.to_str().unwrap());
+    let cases: [(&[&str], &str); 9] = [
         (&["--hs", "1,x"], "--hs"),
         (&["--hs", "25"], "--hs"),
         (&["--hs", "1..4"], "--hs"),
         (&["--tp", "1"], "--tp"),
         (&["--scatter", bad_scatter.to_str().unwrap()], "--scatter"),
+        (&["--scatter", missing.to_str().unwrap()], "--scatter"),
+        (
+            &["--scatter", duplicate.to_str().unwrap()],
+            "--scatter row 2",
+        ),
+        (&["--duration", "0"], "--duration"),
+        // A measured record is one sea state: the grid refuses it instead of running JONSWAP.
+        (
+            &["--set", "sea.kind=\"time-series\"", "--set", &record_file],
+            "sea.kind",
+        ),
     ];
     for (args, flag) in cases {
         let out = root.join("out");

@@ -114,8 +114,9 @@ pub struct ScenarioRun {
     pub reference: Option<(Vec<Sample>, static_hold::Summary)>,
 }
 
-/// `duration_s` checked: positive, finite, at most [`MAX_DURATION_S`].
-fn checked_duration(duration_s: Option<f64>) -> Result<Option<f64>> {
+/// `duration_s` checked: positive, finite, at most [`MAX_DURATION_S`] (front ends may check
+/// it before they start a progress display; every pipeline checks it again).
+pub fn checked_duration(duration_s: Option<f64>) -> Result<Option<f64>> {
     match duration_s {
         Some(d) if !(d.is_finite() && d > 0.0 && d <= MAX_DURATION_S) => Err(Error::invalid(
             "duration",

@@ -51,12 +51,17 @@ impl Inputs {
         let catalog = config::load_catalog(common.catalog.as_deref())?;
         let scatter = match &a.scatter {
             Some(path) => Some(
-                Scatter::from_csv(&read_text(path, "scatter diagram")?, "--scatter")
-                    .with_context(|| format!("in scatter diagram {}", path.display()))?,
+                Scatter::from_csv(
+                    &read_text(path, "scatter diagram", "--scatter")?,
+                    "--scatter",
+                )
+                .with_context(|| format!("in scatter diagram {}", path.display()))?,
             ),
             None => None,
         };
         let grid = grid(a, scatter.as_ref())?;
+        pipeline::checked_duration(a.duration).map_err(|e| flag_names(e, a.duration, None))?;
+        ahc::design::operability::check(&params, sheaves, &grid)?;
         Ok(Inputs {
             params,
             catalog,

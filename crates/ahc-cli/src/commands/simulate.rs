@@ -265,7 +265,10 @@ fn print_load_case(s: &load_case::Summary) {
         "  gains: K_θ {:.3} 1/s, K_ω {:.3}, T_i {:.4} s",
         g.position_gain_1_s, g.speed_loop_gain, g.speed_integral_time_s
     );
+    // LC3 is judged on its whole record (the sea lines below); the last-periods window of LC1
+    // and LC2 says nothing about an irregular sea.
     match &w.window_start_s {
+        _ if s.sea.is_some() => {}
         Ok(t0) => println!(
             "  payload peak-to-peak      {} (heave {}; window from {t0:.1} s)",
             measured(&w.payload_peak_to_peak_m, 1e3, 1, " mm"),
@@ -280,10 +283,12 @@ fn print_load_case(s: &load_case::Summary) {
             measured(&u.compensation_efficiency, 100.0, 2, " %")
         );
     }
-    println!(
-        "  compensation efficiency   {}",
-        measured(&w.compensation_efficiency, 100.0, 2, " %")
-    );
+    if s.sea.is_none() {
+        println!(
+            "  compensation efficiency   {}",
+            measured(&w.compensation_efficiency, 100.0, 2, " %")
+        );
+    }
     if let Some(t) = &s.start {
         println!(
             "  start transient           {} before the window; within ±10 mm from {}",
@@ -305,7 +310,7 @@ fn print_load_case(s: &load_case::Summary) {
     }
     if let Some(m) = &s.sea {
         println!(
-            "  irregular sea             η_rms {} over the record from {:.0} s; crane-tip Hs {:.2} m",
+            "  sea state                 η_rms {} over the record from {:.0} s; crane-tip Hs {:.2} m (4σ)",
             measured(&m.rms_efficiency, 100.0, 2, " %"),
             m.record_start_s,
             m.heave_significant_m

@@ -6,6 +6,7 @@ use crate::cli::{Common, SheaveList};
 use crate::config;
 use crate::output::Table;
 use ahc::design::sizing::{HydraulicSizing, SizingOutcome};
+use ahc::params::Params;
 use anyhow::Result;
 use serde_json::json;
 
@@ -21,7 +22,7 @@ pub fn run(common: &Common, sheaves: &SheaveList) -> Result<()> {
             .collect();
         crate::failure::print_json(&json!({ "configurations": configs }))?;
     } else {
-        print!("{}", render(&results));
+        print!("{}", render(&results, &params));
     }
     // DESIGN: a command that finds nothing to do is not ok.
     let not_sized: Vec<String> = results
@@ -39,7 +40,7 @@ pub fn run(common: &Common, sheaves: &SheaveList) -> Result<()> {
     }
 }
 
-fn render(results: &[(u32, Result<HydraulicSizing, ahc::Error>)]) -> String {
+fn render(results: &[(u32, Result<HydraulicSizing, ahc::Error>)], params: &Params) -> String {
     let mut t = Table::default();
     let sized: Vec<&HydraulicSizing> = results
         .iter()
@@ -149,9 +150,22 @@ fn render(results: &[(u32, Result<HydraulicSizing, ahc::Error>)]) -> String {
             ));
         }
     }
-    out.push_str(
-        "Paper Table 2 (3 sheaves, heave-only duty, static torque 12,880 N m): i_g 23.2, 250 cm³, 2 × 200 l/min, 2 × 260 bar.\n\
-         Set sizing.include_lowering = false and sizing.include_acceleration = false to size like the paper.\n",
-    );
+    let z = &params.sizing;
+    if z.design_hs_m > 0.0 {
+        // The duty comes from the sea state, so the paper's comparison does not apply.
+        out.push_str(&format!(
+            "Heave duty from the design sea state Hs {} m, Tp {} s: the expected largest crane-tip \
+             speed and acceleration in {:.1} h (docs/seas.md §8). Set sizing.design_hs_m = 0 to \
+             size for the [heave] sinusoid.\n",
+            z.design_hs_m,
+            z.design_tp_s,
+            z.design_duration_s / 3600.0
+        ));
+    } else {
+        out.push_str(
+            "Paper Table 2 (3 sheaves, heave-only duty, static torque 12,880 N m): i_g 23.2, 250 cm³, 2 × 200 l/min, 2 × 260 bar.\n\
+             Set sizing.include_lowering = false and sizing.include_acceleration = false to size like the paper.\n",
+        );
+    }
     out
 }

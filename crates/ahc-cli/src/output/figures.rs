@@ -37,6 +37,9 @@ pub enum Run {
         kind: SeaKind,
         hs_m: f64,
         tp_s: f64,
+        /// `4σ` of the recorded crane-tip heave when a vessel's RAO filters the waves (the
+        /// title then shows it next to the waves' Hs).
+        crane_tip_hs_m: Option<f64>,
         zoom_s: (f64, f64),
         significant_residual_m: f64,
         /// Start of the evaluated record; the settling before it is shaded.
@@ -61,21 +64,27 @@ impl Run {
             ),
             Run::StaticHold => "Static hold, drum held".into(),
             Run::Sea {
-                kind, hs_m, tp_s, ..
+                kind,
+                hs_m,
+                tp_s,
+                crane_tip_hs_m,
+                ..
             } => format!(
                 "LC3 sea, AHC on ({})",
                 match kind {
                     SeaKind::Sinusoid => "the [heave] sinusoid".to_string(),
                     SeaKind::TimeSeries => "measured record".to_string(),
                     SeaKind::Jonswap | SeaKind::PiersonMoskowitz => format!(
-                        "{} Hs {} m, Tp {} s",
+                        "{} Hs {} m, Tp {} s{}",
                         if *kind == SeaKind::Jonswap {
                             "JONSWAP"
                         } else {
                             "PM"
                         },
                         display::tick(*hs_m),
-                        display::tick(*tp_s)
+                        display::tick(*tp_s),
+                        crane_tip_hs_m
+                            .map_or(String::new(), |h| format!("; crane tip Hs {h:.2} m"))
                     ),
                 }
             ),

@@ -111,7 +111,10 @@ pub fn table(o: &Operability, mark: &str) -> (Vec<String>, Vec<(bool, Vec<String
                 None => ABSENT.into(),
                 Some(c) => match (c.simulated, eta(c)) {
                     (false, _) => "breaking".into(),
-                    (true, Some(v)) if c.pass => v,
+                    // Blank where the mark would be, so the numbers of a column line up.
+                    (true, Some(v)) if c.pass => {
+                        format!("{v} {}", " ".repeat(mark.chars().count()))
+                    }
                     (true, Some(v)) => format!("{v} {mark}"),
                     (true, None) => format!("– {mark}"),
                 },

@@ -36,6 +36,7 @@ pub fn run_kind(params: &Params, samples: &[Sample], m: &SeaMetrics) -> Run {
         kind: params.sea.kind,
         hs_m: params.sea.significant_wave_height_m,
         tp_s: params.sea.peak_period_s,
+        crane_tip_hs_m: (params.vessel.rao != "unit").then_some(m.heave_significant_m),
         zoom_s: (a, (a + ZOOM_S).min(last)),
         significant_residual_m: m.significant_residual_m,
         record_start_s: m.record_start_s,
@@ -104,7 +105,12 @@ fn spectrum_chart(s: &SeaSpectra, title: &impl Fn(&str) -> String) -> Chart {
         .fold(0.0_f64, |a, b| a.max(*b))
         .max(1e-12);
     let mut series = vec![Series {
-        name: "realized (Welch of the record)".into(),
+        name: match s.components {
+            Some((n, lo, hi)) => {
+                format!("realized (Welch of the record: {n} components in {lo:.2}–{hi:.2} rad/s)")
+            }
+            None => "realized (Welch of the record)".into(),
+        },
         points: pairs(&s.realized_m2_s_rad),
         color: PALETTE[0],
         stroke: Stroke::Solid,

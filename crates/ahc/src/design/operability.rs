@@ -45,14 +45,25 @@ impl Scatter {
         use crate::environment::numeric_csv;
         let (header, rows) = numeric_csv::read(text, key)?;
         numeric_csv::expect_header(&header, &["hs_m", "tp_s", "probability"], key)?;
-        let mut cells = Vec::new();
+        let mut cells: Vec<(f64, f64, f64)> = Vec::new();
         for (n, v) in rows.iter().enumerate() {
             let (hs, tp, pr) = (v[0], v[1], v[2]);
-            if !(hs > 0.0 && hs <= 20.0 && (2.0..=30.0).contains(&tp) && pr >= 0.0) {
+            let row = format!("{key} row {}", n + 1);
+            // The same ranges as the sea state's keys: each cell is run as one.
+            Params::check_as(
+                "sea.significant_wave_height_m",
+                &format!("{row} hs_m"),
+                &hs.into(),
+            )?;
+            Params::check_as("sea.peak_period_s", &format!("{row} tp_s"), &tp.into())?;
+            if !(pr.is_finite() && pr >= 0.0) {
+                return Err(Error::invalid(format!("{row} probability"), pr, ">= 0"));
+            }
+            if let Some(first) = cells.iter().position(|c| c.0 == hs && c.1 == tp) {
                 return Err(Error::invalid(
-                    key,
-                    format!("row {}: {hs},{tp},{pr}", n + 1),
-                    "0 < hs_m <= 20, 2 <= tp_s <= 30, probability >= 0",
+                    row,
+                    format!("Hs {hs} m, Tp {tp} s"),
+                    format!("one row per cell (row {} has this cell)", first + 1),
                 ));
             }
             cells.push((hs, tp, pr));
@@ -347,6 +358,29 @@ pub fn merge(parts: Vec<Operability>) -> Result<Operability> {
     Ok(whole)
 }
 
+/// What [`operability`] refuses before it runs a cell (front ends call it before they start a
+/// progress display): a sheave count out of range, an empty grid, and a measured record as the
+/// sea, which has one Hs and Tp and cannot be rescaled to the grid's.
+pub fn check(p: &Params, sheaves: u32, grid: &Grid) -> Result<()> {
+    Params::check_sheaves("sheaves", sheaves)?;
+    if grid.hs_m.is_empty() || grid.tp_s.is_empty() {
+        return Err(Error::invalid(
+            "grid",
+            "no cells",
+            "at least one Hs and one Tp",
+        ));
+    }
+    if p.sea.kind == SeaKind::TimeSeries {
+        return Err(Error::invalid(
+            "sea.kind",
+            "\"time-series\"",
+            "a spectrum for the grid's cells: \"jonswap\" or \"pierson-moskowitz\" (\"sinusoid\" \
+             runs JONSWAP); a measured record is one sea state: `ahc simulate --scenario sea`",
+        ));
+    }
+    Ok(())
+}
+
 /// Run every cell of `grid` (those `shard` picks, when given) for design `p` (its drive
 /// already applied) with `mode`; with a `scatter`, weight the passing cells by it (`progress`
 /// is called once per finished cell).
@@ -361,14 +395,7 @@ pub fn operability(
     shard: Option<Shard>,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Operability> {
-    Params::check_sheaves("sheaves", sheaves)?;
-    if grid.hs_m.is_empty() || grid.tp_s.is_empty() {
-        return Err(Error::invalid(
-            "grid",
-            "no cells",
-            "at least one Hs and one Tp",
-        ));
-    }
+    check(p, sheaves, grid)?;
     let mut q = p.clone();
     q.controller.mode = mode;
     let points: Vec<(f64, f64)> = grid
@@ -419,6 +446,26 @@ pub fn operability(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A scatter row is a sea state: the sea keys' ranges hold for it, a cell appears once,
+    /// and the probabilities are normalized.
+    #[test]
+    fn scatter_rows_are_checked_and_normalized() {
+        let head = "hs_m,tp_s,probability\n";
+        let s = Scatter::from_csv(&format!("{head}1,8,1\n2,8,3\n"), "--scatter").unwrap();
+        assert_eq!(s.probability(2.0, 8.0), 0.75);
+        for (rows, key) in [
+            ("0.01,8,1\n", "--scatter row 1 hs_m"),
+            ("1,40,1\n", "--scatter row 1 tp_s"),
+            ("1,8,-1\n", "--scatter row 1 probability"),
+            ("1,8,1\n2,8,1\n1,8,1\n", "--scatter row 3"),
+        ] {
+            match Scatter::from_csv(&format!("{head}{rows}"), "--scatter") {
+                Err(Error::InvalidParameter { key: k, .. }) => assert_eq!(k, key, "{rows}"),
+                other => panic!("{rows}: {other:?}"),
+            }
+        }
+    }
 
     fn cell(index: usize, pass: bool) -> Cell {
         Cell {

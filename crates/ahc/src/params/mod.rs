@@ -848,12 +848,14 @@ impl Params {
 
     /// Check a sheave count given outside the config (e.g. on the command line).
     pub fn check_sheaves(key: &str, n: u32) -> crate::Result<()> {
-        match SCHEMA
-            .iter()
-            .find(|k| k.key == "rig.sheaves")
-            .map(|k| k.rule)
-        {
-            Some(rule) => rule.check(key, &toml::Value::Integer(n as i64)),
+        Self::check_as("rig.sheaves", key, &toml::Value::Integer(n as i64))
+    }
+
+    /// Check a value given outside the config (a flag, a row of an input file) against the
+    /// rule of config key `schema_key`; errors name `key`.
+    pub fn check_as(schema_key: &str, key: &str, value: &toml::Value) -> crate::Result<()> {
+        match SCHEMA.iter().find(|k| k.key == schema_key).map(|k| k.rule) {
+            Some(rule) => rule.check(key, value),
             None => Ok(()),
         }
     }

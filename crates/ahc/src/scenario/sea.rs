@@ -127,6 +127,10 @@ pub struct SeaSpectra {
     pub realized_m2_s_rad: Vec<f64>,
     /// `S(ω)|H(ω)|²` of the configured sea; absent for a measured record or the sinusoid.
     pub target_m2_s_rad: Option<Vec<f64>>,
+    /// Number, lowest and highest frequency of the components the record is made of (a
+    /// spectral sea): outside that band the record has no energy, and in the tail the
+    /// equal-energy components lie far apart (docs/seas.md §2).
+    pub components: Option<(usize, f64, f64)>,
 }
 
 /// Spacing the record is decimated to before Welch's method [s]: waves faster than 1 s carry
@@ -151,11 +155,26 @@ pub fn spectra(
         .map(|s| s.heave)
         .collect();
     let (omega, realized) = welch(&z, dt, 2048);
-    let target = crate::environment::motion::crane_tip_spectrum(p, &omega).transpose()?;
+    use crate::environment::motion;
+    let target = motion::crane_tip_spectrum(p, &omega).transpose()?;
+    let components = match motion::spectrum(p) {
+        Some(s) => {
+            let h = motion::crane_tip_harmonics(p, &s)?;
+            let (lo, hi) = h
+                .omega
+                .iter()
+                .fold((f64::INFINITY, 0.0_f64), |(lo, hi), w| {
+                    (lo.min(*w), hi.max(*w))
+                });
+            Some((h.omega.len(), lo, hi))
+        }
+        None => None,
+    };
     Ok(SeaSpectra {
         omega_rad_s: omega,
         realized_m2_s_rad: realized,
         target_m2_s_rad: target,
+        components,
     })
 }
 
