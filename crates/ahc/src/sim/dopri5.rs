@@ -169,7 +169,7 @@ impl Stepper for Dopri5 {
         &self.y
     }
 
-    fn interpolate(&self, t: f64, out: &mut [f64]) {
+    fn interpolate(&mut self, _sys: &dyn OdeSystem, t: f64, out: &mut [f64]) {
         let a = Knot {
             t: self.t_prev,
             y: &self.y_prev,

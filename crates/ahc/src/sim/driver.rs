@@ -117,7 +117,7 @@ pub fn run(
             });
         }
         while k as f64 * dt_out <= (t_end - t0) * (1.0 + 1e-12) && next(k) <= stepper.t() + 1e-12 {
-            stepper.interpolate(next(k), &mut buf);
+            stepper.interpolate(sys, next(k), &mut buf);
             observe(next(k), &buf)?;
             k += 1;
         }
@@ -179,6 +179,62 @@ mod tests {
         }
         fn second_order(&self) -> usize {
             1
+        }
+    }
+
+    /// `ẏ = u` with the input `u` held by a schedule that flips its sign every 0.1 s: the exact
+    /// solution is a zigzag, linear between the flips.
+    struct HeldInput(std::cell::Cell<f64>);
+    impl OdeSystem for HeldInput {
+        fn dim(&self) -> usize {
+            1
+        }
+        fn rhs(&self, _t: f64, _y: &[f64], dy: &mut [f64]) {
+            dy[0] = self.0.get();
+        }
+    }
+    struct Flip<'a>(&'a HeldInput);
+    impl Schedule for Flip<'_> {
+        fn next_event(&self, t: f64) -> f64 {
+            ((t / 0.1 + 1e-9).floor() + 1.0) * 0.1
+        }
+        fn apply(&mut self, t: f64, _y: &[f64]) {
+            let k = (t / 0.1 + 1e-9).floor() as i64;
+            self.0.0.set(if k % 2 == 0 { 1.0 } else { -1.0 });
+        }
+    }
+
+    /// Source: exact solution. Outputs inside a step after an input jump interpolate with the
+    /// derivative under the new input (SDIRK3 evaluates it lazily): with the one from before
+    /// the jump, an output 0.03 s into a 0.1 s segment would be off by ≈ 0.03.
+    #[test]
+    fn outputs_after_an_input_jump_use_the_new_derivative() {
+        let sys = HeldInput(std::cell::Cell::new(1.0));
+        let exact = |t: f64| {
+            let (k, r) = ((t / 0.1 + 1e-9).floor(), t - 0.1 * (t / 0.1 + 1e-9).floor());
+            let start = if (k as i64) % 2 == 0 { 0.0 } else { 0.1 };
+            start + if (k as i64) % 2 == 0 { r } else { -r }
+        };
+        for mut stepper in [
+            Box::new(Sdirk3::adaptive(1e-8, 1e-10, 1.0)) as Box<dyn Stepper>,
+            Box::new(Sdirk3::fixed(0.05)),
+        ] {
+            let mut worst: f64 = 0.0;
+            run(
+                &sys,
+                stepper.as_mut(),
+                &mut Flip(&sys),
+                0.0,
+                &[0.0],
+                1.0,
+                Output::every(0.03),
+                |t, y| {
+                    worst = worst.max((y[0] - exact(t)).abs());
+                    Ok(())
+                },
+            )
+            .unwrap();
+            assert!(worst < 1e-9, "largest output error {worst:e}");
         }
     }
 

@@ -66,10 +66,11 @@ pub trait Stepper {
     fn t(&self) -> f64;
     /// State reached.
     fn y(&self) -> &[f64];
-    /// State at `t` within the last step (dense output).
-    fn interpolate(&self, t: f64, out: &mut [f64]);
-    /// The system's inputs jumped at the current time: re-evaluate `f` but keep step size and
-    /// Jacobian (a warm restart, not a cold one).
+    /// State at `t` within the last step (dense output), before the caller changes the
+    /// system's inputs (a method may evaluate `f` for it).
+    fn interpolate(&mut self, sys: &dyn OdeSystem, t: f64, out: &mut [f64]);
+    /// The system's inputs jumped at the current time: `f` is no longer current, but step size
+    /// and Jacobian are kept (a warm restart, not a cold one).
     fn restart(&mut self, sys: &dyn OdeSystem);
     /// Work counters so far.
     fn stats(&self) -> SolverStats;

@@ -285,7 +285,7 @@ impl Stepper for Ros2 {
         &self.y
     }
 
-    fn interpolate(&self, t: f64, out: &mut [f64]) {
+    fn interpolate(&mut self, _sys: &dyn OdeSystem, t: f64, out: &mut [f64]) {
         let h = self.t - self.t_prev;
         if h <= 0.0 {
             out.copy_from_slice(&self.y);

@@ -50,6 +50,10 @@ pub struct Sdirk3 {
     t_prev: f64,
     y_prev: Vec<f64>,
     f_prev: Vec<f64>,
+    /// `f` (resp. `f_prev`) is the derivative before an input jump ([`Stepper::restart`]):
+    /// good enough as a Newton guess, and re-evaluated only if an output falls inside the step.
+    f_stale: bool,
+    f_prev_stale: bool,
     /// Jacobian and the LU of `I − γhJ` for step `lu_h` (NaN: not factored).
     mat: IterationMatrix,
     jac_fresh: bool,
@@ -92,6 +96,8 @@ impl Sdirk3 {
             t_prev: 0.0,
             y_prev: Vec::new(),
             f_prev: Vec::new(),
+            f_stale: false,
+            f_prev_stale: false,
             mat: IterationMatrix::default(),
             jac_fresh: false,
             jac_valid: false,
@@ -222,10 +228,15 @@ impl Sdirk3 {
         if !self.newton(sys, self.t + GAMMA * h, h, 0) {
             return false;
         }
-        const LEAD_2: f64 = (C2 - GAMMA) / GAMMA;
+        // After an input jump `F1 − f` holds the jump, which must not be extrapolated.
+        let lead_2 = if self.f_stale {
+            0.0
+        } else {
+            (C2 - GAMMA) / GAMMA
+        };
         for i in 0..n {
             self.a[i] = self.y[i] + A21 * h * self.fs[0][i];
-            let f2 = self.fs[0][i] + LEAD_2 * (self.fs[0][i] - self.f[i]);
+            let f2 = self.fs[0][i] + lead_2 * (self.fs[0][i] - self.f[i]);
             self.ys[1][i] = self.a[i] + GAMMA * h * f2;
         }
         if !self.newton(sys, self.t + C2 * h, h, 1) {
@@ -347,6 +358,8 @@ impl Stepper for Sdirk3 {
             self.t_prev = self.t;
             std::mem::swap(&mut self.y_prev, &mut self.y);
             std::mem::swap(&mut self.f_prev, &mut self.f);
+            self.f_prev_stale = self.f_stale;
+            self.f_stale = false;
             self.y.copy_from_slice(&self.ys[2]);
             self.f.copy_from_slice(&self.fs[2]);
             // Land on the stop exactly: `t + (t_stop − t)` can round one ulp short, and the next
@@ -378,7 +391,17 @@ impl Stepper for Sdirk3 {
         &self.y
     }
 
-    fn interpolate(&self, t: f64, out: &mut [f64]) {
+    fn interpolate(&mut self, sys: &dyn OdeSystem, t: f64, out: &mut [f64]) {
+        if t >= self.t {
+            out.copy_from_slice(&self.y);
+            return;
+        }
+        if self.f_prev_stale {
+            // The step's inputs still hold: the caller interpolates before it changes them.
+            sys.rhs(self.t_prev, &self.y_prev, &mut self.f_prev);
+            self.stats.rhs_evaluations += 1;
+            self.f_prev_stale = false;
+        }
         let a = Knot {
             t: self.t_prev,
             y: &self.y_prev,
@@ -392,9 +415,10 @@ impl Stepper for Sdirk3 {
         hermite(a, b, t, out);
     }
 
-    fn restart(&mut self, sys: &dyn OdeSystem) {
-        sys.rhs(self.t, &self.y, &mut self.f);
-        self.stats.rhs_evaluations += 1;
+    /// Lazy: the next step's Newton starts from the derivative before the jump, and `f` at
+    /// the jump is evaluated only if an output needs it (one right-hand side a sample saved).
+    fn restart(&mut self, _sys: &dyn OdeSystem) {
+        self.f_stale = true;
     }
 
     fn stats(&self) -> SolverStats {
