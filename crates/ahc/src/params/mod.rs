@@ -388,8 +388,11 @@ pub struct Slip {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Method {
-    /// Adaptive SDIRK3 (L-stable, implicit): the default for the stiff plant.
+    /// Adaptive SDIRK3 (L-stable, implicit, third order): the default for the stiff plant.
     Sdirk3,
+    /// Adaptive ESDIRK4(3)6L[2]SA (L-stable, implicit, fourth order): a quarter of SDIRK3's
+    /// steps, but not less work at the same accuracy on this plant (README "Integrator").
+    Esdirk4,
     /// Adaptive Dormand–Prince 5(4) (explicit): only for non-stiff variants (damping off).
     Dopri5,
     /// SDIRK3 at a fixed step (`fixed_step_s`); Newton may fail to converge at 1 ms.

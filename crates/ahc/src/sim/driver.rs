@@ -140,7 +140,7 @@ pub fn run(
 
 #[cfg(test)]
 mod tests {
-    use super::super::{Dopri5, Sdirk3};
+    use super::super::{Dirk, Dopri5, ESDIRK4, SDIRK3};
     use super::*;
 
     /// `ẏ = λ (y − cos t) − sin t` has the solution `y = cos t` for any λ; with λ = −1e4 it is
@@ -216,8 +216,9 @@ mod tests {
             start + if (k as i64) % 2 == 0 { r } else { -r }
         };
         for mut stepper in [
-            Box::new(Sdirk3::adaptive(1e-8, 1e-10, 1.0)) as Box<dyn Stepper>,
-            Box::new(Sdirk3::fixed(0.05)),
+            Box::new(Dirk::adaptive(&SDIRK3, 1e-8, 1e-10, 1.0)) as Box<dyn Stepper>,
+            Box::new(Dirk::fixed(&SDIRK3, 0.05)),
+            Box::new(Dirk::adaptive(&ESDIRK4, 1e-8, 1e-10, 1.0)),
         ] {
             let mut worst: f64 = 0.0;
             run(
@@ -267,11 +268,18 @@ mod tests {
     /// in far fewer steps than the stability limit of an explicit method (h < 2.8e-4) allows.
     /// Output between steps is cubic Hermite: its error is ≈ h⁴/384 (2.6e-7 at h = 0.1 s).
     #[test]
-    fn sdirk3_solves_stiff_prothero_robinson() {
-        let mut st = Sdirk3::adaptive(1e-6, 1e-9, 0.1);
-        let e = max_error(&ProtheroRobinson, &mut st, &[1.0], 10.0, f64::cos);
-        assert!(e < 1e-5, "error {e}");
-        assert!(st.stats().steps < 2000, "steps {}", st.stats().steps);
+    fn dirk_methods_solve_stiff_prothero_robinson() {
+        for tableau in [&SDIRK3, &ESDIRK4] {
+            let mut st = Dirk::adaptive(tableau, 1e-6, 1e-9, 0.1);
+            let e = max_error(&ProtheroRobinson, &mut st, &[1.0], 10.0, f64::cos);
+            assert!(e < 1e-5, "{}: error {e}", tableau.name);
+            assert!(
+                st.stats().steps < 2000,
+                "{}: steps {}",
+                tableau.name,
+                st.stats().steps
+            );
+        }
     }
 
     /// Source: exact solution; error shrinks with the tolerance (convergence, not luck).
@@ -282,14 +290,14 @@ mod tests {
             (
                 max_error(
                     &Oscillator,
-                    &mut Sdirk3::adaptive(1e-4, 1e-7, 0.1),
+                    &mut Dirk::adaptive(&SDIRK3, 1e-4, 1e-7, 0.1),
                     &[1.0, 0.0],
                     10.0,
                     exact,
                 ),
                 max_error(
                     &Oscillator,
-                    &mut Sdirk3::adaptive(1e-7, 1e-10, 0.1),
+                    &mut Dirk::adaptive(&SDIRK3, 1e-7, 1e-10, 0.1),
                     &[1.0, 0.0],
                     10.0,
                     exact,
@@ -330,14 +338,14 @@ mod tests {
         let exact = |t: f64| (2.0 * std::f64::consts::PI * t).cos();
         let full = max_error(
             &Oscillator,
-            &mut Sdirk3::fixed(1e-3),
+            &mut Dirk::fixed(&SDIRK3, 1e-3),
             &[1.0, 0.0],
             5.0,
             exact,
         );
         let reduced = max_error(
             &ReducedOscillator,
-            &mut Sdirk3::fixed(1e-3),
+            &mut Dirk::fixed(&SDIRK3, 1e-3),
             &[1.0, 0.0],
             5.0,
             exact,
@@ -346,29 +354,29 @@ mod tests {
         assert!((full - reduced).abs() < 1e-6 * full, "{full} vs {reduced}");
     }
 
-    /// Source: third order of the fixed-step method — halving h divides the error by 8
-    /// (observed order 3 ± 0.3).
+    /// Source: the methods' orders at a fixed step — halving h divides the error by 2^p
+    /// (observed order 3 ± 0.3 for SDIRK3, 4 ± 0.3 for ESDIRK4). Output lies on the steps, so
+    /// the cubic Hermite output adds nothing.
     #[test]
-    fn fixed_sdirk3_is_third_order() {
+    fn fixed_step_methods_have_their_order() {
         let exact = |t: f64| (2.0 * std::f64::consts::PI * t).cos();
-        let e1 = max_error(
-            &Oscillator,
-            &mut Sdirk3::fixed(1e-3),
-            &[1.0, 0.0],
-            2.0,
-            exact,
-        );
-        let e2 = max_error(
-            &Oscillator,
-            &mut Sdirk3::fixed(5e-4),
-            &[1.0, 0.0],
-            2.0,
-            exact,
-        );
-        let order = (e1 / e2).log2();
-        assert!(
-            (order - 3.0).abs() < 0.3,
-            "observed order {order} ({e1} → {e2})"
-        );
+        for (tableau, order, h) in [(&SDIRK3, 3.0, 1e-3), (&ESDIRK4, 4.0, 1e-2)] {
+            let error = |h: f64| {
+                max_error(
+                    &Oscillator,
+                    &mut Dirk::fixed(tableau, h),
+                    &[1.0, 0.0],
+                    2.0,
+                    exact,
+                )
+            };
+            let (e1, e2) = (error(h), error(h / 2.0));
+            let observed = (e1 / e2).log2();
+            assert!(
+                (observed - order).abs() < 0.3,
+                "{}: observed order {observed} ({e1} → {e2})",
+                tableau.name
+            );
+        }
     }
 }

@@ -18,6 +18,7 @@
 //! which the rounding of `R⁻¹` keeps.
 
 use super::OdeSystem;
+use super::coloring::Coloring;
 use super::lu::{Lu, dot};
 
 /// What [`IterationMatrix::factor`] did.
@@ -40,6 +41,8 @@ pub(crate) struct IterationMatrix {
     n: usize,
     m: usize,
     jac: Vec<f64>,
+    /// Column groups of the finite differences.
+    coloring: Coloring,
     lu: Lu,
     /// `g` of the current factorization (NaN: none).
     g: f64,
@@ -70,6 +73,7 @@ impl IterationMatrix {
             n,
             m,
             jac: vec![0.0; n * n],
+            coloring: Coloring::new(n, m),
             lu: Lu::default(),
             g: f64::NAN,
             coupling: Vec::new(),
@@ -86,23 +90,46 @@ impl IterationMatrix {
         }
     }
 
-    /// Forward-difference Jacobian of [`OdeSystem::jacobian_rhs`] at `(t, y)`, increments `√ε · max(|y_j|, 1e-3)`; returns the
-    /// number of rhs evaluations. The base value is evaluated afresh: a stage derivative differs
-    /// from `f(t, y)` by the Newton residual, and that difference over a tiny increment would
-    /// wreck J. Drops the factorization.
+    /// Forward-difference Jacobian of [`OdeSystem::jacobian_rhs`] at `(t, y)`, increments
+    /// `√ε · max(|y_j|, 1e-3)`, the columns of a group perturbed together ([`Coloring`]);
+    /// returns the number of rhs evaluations. The base value is evaluated afresh: a stage
+    /// derivative differs from `f(t, y)` by the Newton residual, and that difference over a
+    /// tiny increment would wreck J. Drops the factorization.
     pub fn update(&mut self, sys: &dyn OdeSystem, t: f64, y: &[f64]) -> u64 {
         let n = self.n;
+        let increment = |v: f64| f64::EPSILON.sqrt() * v.abs().max(1e-3);
         sys.jacobian_rhs(t, y, &mut self.base);
         self.shifted.copy_from_slice(y);
-        for j in 0..n {
-            let dy = f64::EPSILON.sqrt() * y[j].abs().max(1e-3);
-            self.shifted[j] = y[j] + dy;
-            sys.jacobian_rhs(t, &self.shifted, &mut self.probe);
-            for i in 0..n {
-                self.jac[i * n + j] = (self.probe[i] - self.base[i]) / dy;
+        let evaluations = if self.coloring.needs_full() {
+            for j in 0..n {
+                let dy = increment(y[j]);
+                self.shifted[j] = y[j] + dy;
+                sys.jacobian_rhs(t, &self.shifted, &mut self.probe);
+                for i in 0..n {
+                    self.jac[i * n + j] = (self.probe[i] - self.base[i]) / dy;
+                }
+                self.shifted[j] = y[j];
             }
-            self.shifted[j] = y[j];
-        }
+            self.coloring.learn(&self.jac);
+            n
+        } else {
+            // Entries outside the pattern were zero in every full Jacobian and stay so.
+            for group in self.coloring.groups() {
+                for &j in group {
+                    self.shifted[j] = y[j] + increment(y[j]);
+                }
+                sys.jacobian_rhs(t, &self.shifted, &mut self.probe);
+                for &j in group {
+                    let dy = self.shifted[j] - y[j];
+                    for &i in self.coloring.rows(j) {
+                        self.jac[i * n + j] = (self.probe[i] - self.base[i]) / dy;
+                    }
+                    self.shifted[j] = y[j];
+                }
+            }
+            self.coloring.used();
+            self.coloring.groups().len()
+        };
         self.g = f64::NAN;
         self.spare
             .extend(self.kept.drain(..).map(|(_, buffer)| buffer));
@@ -117,7 +144,7 @@ impl IterationMatrix {
             }
             self.coupling_end[i] = self.coupling.len();
         }
-        n as u64 + 1
+        evaluations as u64 + 1
     }
 
     /// `f(t, y)` of the last [`update`](Self::update).

@@ -2,18 +2,21 @@
 //!
 //! The plant only implements [`OdeSystem`]; it never knows which method integrates it.
 
+mod coloring;
+mod dirk;
 mod dopri5;
 mod driver;
 mod iteration_matrix;
 mod lu;
 mod norm;
 mod rosenbrock;
-mod sdirk3;
+mod tableau;
 
+pub use dirk::Dirk;
 pub use dopri5::Dopri5;
 pub use driver::{MAX_SAMPLES, NoEvents, Output, RunStats, Schedule, run};
 pub use rosenbrock::Ros2;
-pub use sdirk3::Sdirk3;
+pub use tableau::{ESDIRK4, SDIRK3, Tableau};
 
 use crate::Result;
 use crate::params::{Method, Solver};
@@ -79,12 +82,19 @@ pub trait Stepper {
 /// The stepper the settings ask for.
 pub fn stepper(settings: &Solver) -> Box<dyn Stepper> {
     match settings.method {
-        Method::Sdirk3 => Box::new(Sdirk3::adaptive(
+        Method::Sdirk3 => Box::new(Dirk::adaptive(
+            &SDIRK3,
             settings.rel_tol,
             settings.abs_tol,
             settings.max_step_s,
         )),
-        Method::Sdirk3Fixed => Box::new(Sdirk3::fixed(settings.fixed_step_s)),
+        Method::Esdirk4 => Box::new(Dirk::adaptive(
+            &ESDIRK4,
+            settings.rel_tol,
+            settings.abs_tol,
+            settings.max_step_s,
+        )),
+        Method::Sdirk3Fixed => Box::new(Dirk::fixed(&SDIRK3, settings.fixed_step_s)),
         Method::RosenbrockFixed => Box::new(Ros2::fixed(settings.fixed_step_s)),
         Method::Dopri5 => Box::new(Dopri5::new(
             settings.rel_tol,

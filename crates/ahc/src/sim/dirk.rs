@@ -1,29 +1,17 @@
-//! Three-stage, third-order, L-stable, stiffly accurate SDIRK (Alexander 1977; Hairer & Wanner,
-//! *Solving ODEs II*, §IV.6, Table 6.5's order-3 entry), `γ = 0.4358665…` the root of
-//! `x³ − 3x² + 3x/2 − 1/6` in (1/6, 1/2):
+//! Stiffly accurate, L-stable diagonally implicit Runge–Kutta methods ([`Tableau`]: SDIRK3,
+//! the default, and ESDIRK4) with a finite-difference Jacobian and an adaptive or fixed step.
 //!
-//! ```text
-//! c = (γ, (1+γ)/2, 1),  a21 = (1−γ)/2,  a31 = b1 = −(6γ² − 16γ + 1)/4,
-//! a32 = b2 = (6γ² − 20γ + 5)/4,  a33 = b3 = γ
-//! ```
-//!
-//! Every stage is implicit with the same diagonal `γ`, so one LU of `I − γhJ` serves the step and
-//! each stage damps stiff components; third order takes fewer steps than TR-BDF2's second at the
-//! same tolerance (README "Integrator"). The error estimate is the difference to the
-//! second-order solution that stages 1 and 2 give at `t + h`, `e = γh (F1 − 2F2 + F3)`, filtered
-//! through `(I − γhJ)⁻¹` so stiff components do not inflate it. The Jacobian (finite
-//! differences) is kept across steps until Newton says it no longer fits.
+//! Every implicit stage has the same diagonal `γ`, so one LU of `I − γhJ` serves the step and
+//! each stage damps stiff components (README "Integrator"). The error estimate
+//! `e = h Σ d_i F_i` is filtered through `(I − γhJ)⁻¹` so stiff components do not inflate it.
+//! The Jacobian is kept across steps until Newton says it no longer fits.
 
 use super::iteration_matrix::{Factored, IterationMatrix};
 use super::norm::{Tolerance, next_step, weighted_rms};
+use super::tableau::Tableau;
 use super::{Knot, OdeSystem, SolverStats, Stepper, check_finite, hermite};
 use crate::{Error, Result};
 
-const GAMMA: f64 = 0.435_866_521_508_459;
-const C2: f64 = (1.0 + GAMMA) / 2.0;
-const A21: f64 = (1.0 - GAMMA) / 2.0;
-const B1: f64 = -(6.0 * GAMMA * GAMMA - 16.0 * GAMMA + 1.0) / 4.0;
-const B2: f64 = (6.0 * GAMMA * GAMMA - 20.0 * GAMMA + 5.0) / 4.0;
 /// Newton stops when the scaled update, extrapolated by the contraction rate, is below this.
 /// An accepted stage keeps that much of a tolerance unit of error, which no error estimate
 /// sees: at 0.03, once the stage guesses below let most stages pass after one update, the
@@ -38,8 +26,19 @@ const MAX_TRUSTED_RATE: f64 = 0.5;
 /// one `N + 1` right-hand sides once (README "Integrator").
 const REFRESH_RATE: f64 = 0.3;
 
-/// Adaptive or fixed-step SDIRK3 with a finite-difference Jacobian.
-pub struct Sdirk3 {
+/// A derivative a stage guess is extrapolated from.
+#[derive(Debug, Clone, Copy)]
+enum Known {
+    /// `f` at the last step's start.
+    Previous,
+    /// `f` at this step's start.
+    Start,
+    Stage(usize),
+}
+
+/// An adaptive or fixed-step DIRK method with a finite-difference Jacobian.
+pub struct Dirk {
+    tableau: &'static Tableau,
     adaptive: bool,
     tol: Tolerance,
     max_step: f64,
@@ -64,28 +63,37 @@ pub struct Sdirk3 {
     /// Contraction rate of the last stage solve (1 = unknown).
     last_rate: f64,
     stats: SolverStats,
-    ys: [Vec<f64>; 3],
-    fs: [Vec<f64>; 3],
+    /// Stage values and derivatives.
+    ys: Vec<Vec<f64>>,
+    fs: Vec<Vec<f64>>,
     a: Vec<f64>,
     delta: Vec<f64>,
     /// Inverse error weights at the step's start: Newton's convergence norm.
     weights: Vec<f64>,
 }
 
-impl Sdirk3 {
+impl Dirk {
     /// Error-controlled steps with relative/absolute tolerances, never longer than `max_step`.
-    pub fn adaptive(rtol: f64, atol: f64, max_step: f64) -> Self {
-        Self::new(true, rtol, atol, max_step, 1e-4)
+    pub fn adaptive(tableau: &'static Tableau, rtol: f64, atol: f64, max_step: f64) -> Self {
+        Self::new(tableau, true, rtol, atol, max_step, 1e-4)
     }
 
     /// Steps of exactly `h` (the last one may be shorter to hit a stop time).
-    pub fn fixed(h: f64) -> Self {
+    pub fn fixed(tableau: &'static Tableau, h: f64) -> Self {
         // Tolerances only scale the Newton convergence test here.
-        Self::new(false, 1e-6, 1e-6, h, h)
+        Self::new(tableau, false, 1e-6, 1e-6, h, h)
     }
 
-    fn new(adaptive: bool, rtol: f64, atol: f64, max_step: f64, h: f64) -> Self {
-        Sdirk3 {
+    fn new(
+        tableau: &'static Tableau,
+        adaptive: bool,
+        rtol: f64,
+        atol: f64,
+        max_step: f64,
+        h: f64,
+    ) -> Self {
+        Dirk {
+            tableau,
             adaptive,
             tol: Tolerance::new(rtol, atol),
             max_step,
@@ -105,8 +113,8 @@ impl Sdirk3 {
             step_rate: 0.0,
             last_rate: 1.0,
             stats: SolverStats::default(),
-            ys: Default::default(),
-            fs: Default::default(),
+            ys: Vec::new(),
+            fs: Vec::new(),
             a: Vec::new(),
             delta: Vec::new(),
             weights: Vec::new(),
@@ -129,7 +137,7 @@ impl Sdirk3 {
 
     /// Factor the iteration matrix `I − γhJ` (reduced over the position rows).
     fn factor(&mut self, h: f64) {
-        if self.mat.factor(GAMMA * h) == Factored::New {
+        if self.mat.factor(self.tableau.gamma * h) == Factored::New {
             self.stats.lu_decompositions += 1;
         }
         self.lu_h = h;
@@ -144,6 +152,7 @@ impl Sdirk3 {
     /// `ys[k]`; on success `fs[k]` holds the stage derivative `(Y − a)/(γ h)`.
     fn newton(&mut self, sys: &dyn OdeSystem, ts: f64, h: f64, k: usize) -> bool {
         let n = self.y.len();
+        let gh = self.tableau.gamma * h;
         let mut ys = std::mem::take(&mut self.ys[k]);
         let mut fs = std::mem::take(&mut self.fs[k]);
         let mut delta = std::mem::take(&mut self.delta);
@@ -160,7 +169,7 @@ impl Sdirk3 {
             self.stats.newton_iterations += 1;
             self.eval(sys, ts, &ys, &mut fs);
             for i in 0..n {
-                delta[i] = self.a[i] + GAMMA * h * fs[i] - ys[i];
+                delta[i] = self.a[i] + gh * fs[i] - ys[i];
             }
             if !self.solve_in_place(&mut delta) {
                 break;
@@ -192,8 +201,9 @@ impl Sdirk3 {
         self.step_rate = self.step_rate.max(if ok { rate } else { 1.0 });
         self.last_rate = if ok { rate } else { 1.0 };
         if ok {
+            let inverse = 1.0 / gh;
             for i in 0..n {
-                fs[i] = (ys[i] - self.a[i]) / (GAMMA * h);
+                fs[i] = (ys[i] - self.a[i]) * inverse;
             }
         }
         self.ys[k] = ys;
@@ -202,64 +212,91 @@ impl Sdirk3 {
         ok
     }
 
-    /// The three implicit stages at step `h`; false when Newton failed.
+    /// The stages at step `h`; false when Newton failed.
     ///
-    /// Each stage starts from a guess that is second order in `h`, so Newton starts closer
-    /// (LC1 continuous, 7 sheaves: 17 % fewer iterations at the tighter Newton tolerance).
-    /// Stage 1 solves
-    /// `Y1 = y + γh f(Y1)`, that is `Y1 ≈ y + γh f + (γh)² J f`, and `J f ≈ ḟ` is taken from
-    /// the slopes at both ends of the last step. The later stage derivatives are extrapolated
-    /// linearly from the earlier ones (`F2` from `f` and `F1`, `F3` from `F1` and `F2`).
+    /// Each implicit stage starts from a guess that is second order in `h`, so Newton starts
+    /// closer (LC1 continuous, 7 sheaves: 17 % fewer iterations at the tighter Newton
+    /// tolerance): its derivative extrapolated linearly from the two latest known ones, the
+    /// first from the slopes at both ends of the last step (`Y ≈ y + γh (f + c h ḟ)` solves
+    /// `Y = y + γh f(Y)` to `O(h³)`). A derivative from before an input jump
+    /// ([`Stepper::restart`]) is not extrapolated against one after it.
     fn stages(&mut self, sys: &dyn OdeSystem, h: f64) -> bool {
         let n = self.y.len();
+        let tab = self.tableau;
         self.step_rate = 0.0;
         self.tol.inverse_weights(&self.y, &mut self.weights);
+        if tab.explicit_first && self.f_stale {
+            let (t, y) = (self.t, std::mem::take(&mut self.y));
+            let mut f = std::mem::take(&mut self.f);
+            self.eval(sys, t, &y, &mut f);
+            (self.y, self.f, self.f_stale) = (y, f, false);
+        }
+        // The two latest known derivatives: (c, which, from before a jump).
         let last = self.t - self.t_prev;
-        let curvature = if last > 0.0 {
-            (GAMMA * h) * (GAMMA * h) / last
-        } else {
-            0.0
-        };
-        for i in 0..n {
-            self.a[i] = self.y[i];
-            self.ys[0][i] =
-                self.y[i] + GAMMA * h * self.f[i] + curvature * (self.f[i] - self.f_prev[i]);
+        let mut older = (last > 0.0).then_some((-last / h, Known::Previous, self.f_prev_stale));
+        let mut newer = (0.0, Known::Start, self.f_stale);
+        for i in 0..tab.c.len() {
+            if i == 0 && tab.explicit_first {
+                self.ys[0].copy_from_slice(&self.y);
+                self.fs[0].copy_from_slice(&self.f);
+                continue;
+            }
+            let Dirk {
+                y,
+                f,
+                f_prev,
+                ys,
+                fs,
+                a,
+                ..
+            } = self;
+            let pick = |k: Known| -> &[f64] {
+                match k {
+                    Known::Previous => f_prev,
+                    Known::Start => f,
+                    Known::Stage(j) => &fs[j],
+                }
+            };
+            let f_new = pick(newer.1);
+            let (f_old, lead) = match older {
+                // Both from the same side of a jump, and in order of c.
+                Some((c_old, k, stale_old)) if (!stale_old || newer.2) && newer.0 > c_old => {
+                    (pick(k), (tab.c[i] - newer.0) / (newer.0 - c_old))
+                }
+                _ => (f_new, 0.0),
+            };
+            let gh = tab.gamma * h;
+            for k in 0..n {
+                let mut sum = y[k];
+                for (j, aij) in tab.a[i].iter().enumerate() {
+                    sum += h * aij * fs[j][k];
+                }
+                a[k] = sum;
+                ys[i][k] = sum + gh * (f_new[k] + lead * (f_new[k] - f_old[k]));
+            }
+            if !self.newton(sys, self.t + tab.c[i] * h, h, i) {
+                return false;
+            }
+            older = Some(newer);
+            newer = (tab.c[i], Known::Stage(i), false);
         }
-        if !self.newton(sys, self.t + GAMMA * h, h, 0) {
-            return false;
-        }
-        // After an input jump `F1 − f` holds the jump, which must not be extrapolated.
-        let lead_2 = if self.f_stale {
-            0.0
-        } else {
-            (C2 - GAMMA) / GAMMA
-        };
-        for i in 0..n {
-            self.a[i] = self.y[i] + A21 * h * self.fs[0][i];
-            let f2 = self.fs[0][i] + lead_2 * (self.fs[0][i] - self.f[i]);
-            self.ys[1][i] = self.a[i] + GAMMA * h * f2;
-        }
-        if !self.newton(sys, self.t + C2 * h, h, 1) {
-            return false;
-        }
-        const LEAD_3: f64 = (1.0 - C2) / (C2 - GAMMA);
-        for i in 0..n {
-            self.a[i] = self.y[i] + h * (B1 * self.fs[0][i] + B2 * self.fs[1][i]);
-            let f3 = self.fs[1][i] + LEAD_3 * (self.fs[1][i] - self.fs[0][i]);
-            self.ys[2][i] = self.a[i] + GAMMA * h * f3;
-        }
-        self.newton(sys, self.t + h, h, 2)
+        true
     }
 
-    /// Filtered local error estimate `(I − γhJ)⁻¹ γh (F1 − 2F2 + F3)` in the WRMS norm.
+    /// Filtered local error estimate `(I − γhJ)⁻¹ h Σ d_i F_i` in the WRMS norm.
     fn error(&mut self, h: f64) -> f64 {
-        let n = self.y.len();
         let mut e = std::mem::take(&mut self.delta);
-        for i in 0..n {
-            e[i] = GAMMA * h * (self.fs[0][i] - 2.0 * self.fs[1][i] + self.fs[2][i]);
+        e.fill(0.0);
+        for (d, fs) in self.tableau.d.iter().zip(&self.fs) {
+            if *d != 0.0 {
+                for (e, f) in e.iter_mut().zip(fs) {
+                    *e += h * d * f;
+                }
+            }
         }
+        let last = self.ys.len() - 1;
         let err = if self.solve_in_place(&mut e) {
-            self.tol.wrms(&e, &self.y, &self.ys[2])
+            self.tol.wrms(&e, &self.y, &self.ys[last])
         } else {
             f64::INFINITY
         };
@@ -268,7 +305,7 @@ impl Sdirk3 {
     }
 }
 
-impl Stepper for Sdirk3 {
+impl Stepper for Dirk {
     fn init(&mut self, sys: &dyn OdeSystem, t0: f64, y0: &[f64]) {
         let n = y0.len();
         self.tol.bind(sys);
@@ -282,8 +319,9 @@ impl Stepper for Sdirk3 {
         self.f_prev = self.f.clone();
         self.mat = IterationMatrix::new(n, sys.second_order().min(n / 2));
         self.jac_valid = false;
-        self.ys = std::array::from_fn(|_| vec![0.0; n]);
-        self.fs = std::array::from_fn(|_| vec![0.0; n]);
+        let stages = self.tableau.c.len();
+        self.ys = vec![vec![0.0; n]; stages];
+        self.fs = vec![vec![0.0; n]; stages];
         self.a = vec![0.0; n];
         self.delta = vec![0.0; n];
         self.weights = vec![0.0; n];
@@ -291,6 +329,7 @@ impl Stepper for Sdirk3 {
 
     fn step(&mut self, sys: &dyn OdeSystem, t_stop: f64) -> Result<()> {
         let mut failures = 0;
+        let mut rejected = false;
         loop {
             let remaining = t_stop - self.t;
             if remaining <= 0.0 {
@@ -326,6 +365,13 @@ impl Stepper for Sdirk3 {
             if !converged || self.step_rate > MAX_TRUSTED_RATE {
                 if !self.jac_fresh {
                     self.jac_valid = false;
+                    // Newton that failed outright fails again at this step with a fresh J nine
+                    // times in ten (LC3: a sheave crossing its friction zone): shrink at once.
+                    if !converged {
+                        self.stats.rejected_steps += 1;
+                        rejected = true;
+                        self.h = h * 0.5;
+                    }
                     continue;
                 }
                 if !converged || (self.adaptive && self.step_rate > 2.0 * MAX_TRUSTED_RATE) {
@@ -344,24 +390,27 @@ impl Stepper for Sdirk3 {
                         });
                     }
                     self.stats.rejected_steps += 1;
-                    self.h = h * 0.25;
+                    rejected = true;
+                    self.h = h * 0.5;
                     continue;
                 }
             }
             let err = if self.adaptive { self.error(h) } else { 0.0 };
             if err > 1.0 {
                 self.stats.rejected_steps += 1;
-                self.h = next_step(h, err, 2.0);
+                rejected = true;
+                self.h = next_step(h, err, self.tableau.estimate_order);
                 continue;
             }
-            check_finite(self.t + h, &self.ys[2])?;
+            let last = self.ys.len() - 1;
+            check_finite(self.t + h, &self.ys[last])?;
             self.t_prev = self.t;
             std::mem::swap(&mut self.y_prev, &mut self.y);
             std::mem::swap(&mut self.f_prev, &mut self.f);
             self.f_prev_stale = self.f_stale;
             self.f_stale = false;
-            self.y.copy_from_slice(&self.ys[2]);
-            self.f.copy_from_slice(&self.fs[2]);
+            self.y.copy_from_slice(&self.ys[last]);
+            self.f.copy_from_slice(&self.fs[last]);
             // Land on the stop exactly: `t + (t_stop − t)` can round one ulp short, and the next
             // step, one ulp long, would be refused as an underflow.
             self.t = if reaches_stop { t_stop } else { self.t + h };
@@ -371,8 +420,13 @@ impl Stepper for Sdirk3 {
             }
             self.jac_fresh = false;
             if self.adaptive && h >= planned {
-                // Keep the step (and so the LU) when it would grow only a little.
-                let proposed = next_step(h, err, 2.0);
+                // Keep the step (and so the LU) when it would grow only a little, and right after
+                // a rejection (Hairer & Wanner II, IV.8): growing back into the step that just
+                // failed cost ESDIRK4 a rejection every other step.
+                let mut proposed = next_step(h, err, self.tableau.estimate_order);
+                if rejected {
+                    proposed = proposed.min(h);
+                }
                 self.h = if (0.9..1.5).contains(&(proposed / h)) {
                     h
                 } else {
