@@ -19,11 +19,36 @@ pub struct MotionSample {
     pub zdd: f64,
 }
 
+/// The last `(t, sample)` a motion computed: the implicit methods evaluate the plant many
+/// times at one stage time (Newton's iterations, a Jacobian's columns), and the sine or the
+/// table's interpolation was 5 % of a run. NaN: none yet.
+#[derive(Debug, Clone)]
+pub struct Last(Cell<(f64, MotionSample)>);
+
+impl Default for Last {
+    fn default() -> Self {
+        Last(Cell::new((f64::NAN, MotionSample::default())))
+    }
+}
+
+impl Last {
+    /// The sample at `t`: the remembered one, or `compute()` remembered.
+    fn at(&self, t: f64, compute: impl FnOnce() -> MotionSample) -> MotionSample {
+        let (t_last, last) = self.0.get();
+        if t_last == t {
+            return last;
+        }
+        let m = compute();
+        self.0.set((t, m));
+        m
+    }
+}
+
 /// Where the rig's heave comes from.
 #[derive(Debug, Clone)]
 pub enum RigMotion {
     /// The paper's sinusoid, evaluated exactly.
-    Sinusoid(Sinusoid),
+    Sinusoid(Sinusoid, Last),
     /// An irregular sea through the vessel, or a measured record, on a table.
     Table {
         table: MotionTable,
@@ -33,6 +58,7 @@ pub enum RigMotion {
         /// the plant's rest state assumes (without it, a sea starting at 0.2 m stretched the
         /// falls by `n_f · 0.2 m` at `t = 0`: twice the static tension and a relief spike).
         start_m: f64,
+        last: Last,
     },
     /// Set from outside between steps (an FMU input, a HIL client): held until set again.
     External(Cell<MotionSample>),
@@ -43,7 +69,10 @@ impl RigMotion {
     pub fn from_params(p: &Params) -> Result<RigMotion> {
         let sea = &p.sea;
         if sea.kind == SeaKind::Sinusoid {
-            return Ok(RigMotion::Sinusoid(Sinusoid::new(&p.heave)));
+            return Ok(RigMotion::Sinusoid(
+                Sinusoid::new(&p.heave),
+                Last::default(),
+            ));
         }
         let Some(spectrum) = spectrum(p) else {
             let record = p.files.record.as_ref().ok_or_else(|| {
@@ -61,6 +90,7 @@ impl RigMotion {
                 table,
                 period_s,
                 start_m,
+                last: Last::default(),
             });
         };
         let harmonics = Arc::new(crane_tip_harmonics(p, &spectrum)?);
@@ -69,6 +99,7 @@ impl RigMotion {
             start_m: table.at(0.0).z,
             table,
             period_s: spectrum.peak_period_s(),
+            last: Last::default(),
         })
     }
 
@@ -80,17 +111,22 @@ impl RigMotion {
     /// Heave at `t`.
     pub fn at(&self, t: f64) -> MotionSample {
         match self {
-            RigMotion::Sinusoid(s) => {
+            RigMotion::Sinusoid(s, last) => last.at(t, || {
                 let (z, zd, zdd) = s.at(t);
                 MotionSample { z, zd, zdd }
-            }
-            RigMotion::Table { table, start_m, .. } => {
+            }),
+            RigMotion::Table {
+                table,
+                start_m,
+                last,
+                ..
+            } => last.at(t, || {
                 let m = table.at(t);
                 MotionSample {
                     z: m.z - start_m,
                     ..m
                 }
-            }
+            }),
             RigMotion::External(c) => c.get(),
         }
     }
@@ -110,7 +146,7 @@ impl RigMotion {
     /// record's mean zero-up-crossing period; `fallback_s` for external motion.
     pub fn period_s(&self, fallback_s: f64) -> f64 {
         match self {
-            RigMotion::Sinusoid(s) => s.period_s(),
+            RigMotion::Sinusoid(s, _) => s.period_s(),
             RigMotion::Table { period_s, .. } => *period_s,
             RigMotion::External(_) => fallback_s,
         }
