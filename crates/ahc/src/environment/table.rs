@@ -7,7 +7,8 @@ use super::waves::Harmonics;
 use std::cell::RefCell;
 use std::sync::Arc;
 
-/// Nodes computed at once when a run reaches the end of the table.
+/// Nodes computed at once when a run reaches the end of the table; blocks start at multiples
+/// of it, so a node's value does not depend on the order in which a run asked for them.
 const BLOCK: usize = 512;
 
 /// Position, velocity and acceleration at grid nodes `t_i = i h`; extended lazily from its
@@ -64,9 +65,11 @@ impl MotionTable {
         if nodes.len() > i + 1 {
             return;
         }
-        let end = i + 2 + BLOCK;
-        let from = nodes.len();
-        nodes.extend((from..end).map(|k| h.at(k as f64 * self.step_s)));
+        while nodes.len() <= i + 1 {
+            let from = nodes.len();
+            nodes.resize(from + BLOCK, MotionSample::default());
+            h.add_uniform(from as f64 * self.step_s, self.step_s, &mut nodes[from..]);
+        }
     }
 
     /// Quintic Hermite interpolation through the values and first two derivatives of the
@@ -145,6 +148,26 @@ mod tests {
             assert!((a.z - b.z).abs() < 1e-6, "{t}");
             assert!((a.zd - b.zd).abs() < 1e-6 * w, "{t}");
             assert!((a.zdd - b.zdd).abs() < 1e-5 * w * w, "{t}");
+        }
+    }
+
+    /// The nodes, computed block-wise by turning phasors, are the harmonics' exact values to
+    /// 1e-13 of the amplitude (three components, 3,000 nodes).
+    #[test]
+    fn nodes_are_the_harmonics() {
+        let h = Arc::new(Harmonics {
+            amplitude: vec![0.7, 0.2, 0.05],
+            omega: vec![0.6, 1.3, 4.1],
+            phase: vec![0.4, 2.0, -1.0],
+        });
+        let table = MotionTable::of_harmonics(h.clone());
+        let step = table.step_s();
+        for k in 0..3000 {
+            let t = k as f64 * step;
+            let (a, b) = (table.at(t), h.at(t));
+            assert!((a.z - b.z).abs() < 1e-13, "{t}: {} vs {}", a.z, b.z);
+            assert!((a.zd - b.zd).abs() < 1e-12, "{t}");
+            assert!((a.zdd - b.zdd).abs() < 1e-11, "{t}");
         }
     }
 }

@@ -75,6 +75,24 @@ impl Harmonics {
         m
     }
 
+    /// The samples at `t0 + i dt` for `i < count`, added into `out` (which holds `count`
+    /// samples): each component's phase turned by `ω dt` per node (one complex product
+    /// instead of a sine and a cosine), from one exact `sin_cos` at `t0`. The rounding grows
+    /// by about 1e-16 per node, 5e-14 over a block of 512.
+    pub fn add_uniform(&self, t0: f64, dt: f64, out: &mut [MotionSample]) {
+        for k in 0..self.omega.len() {
+            let (a, w) = (self.amplitude[k], self.omega[k]);
+            let (mut s, mut c) = (w * t0 + self.phase[k]).sin_cos();
+            let (ds, dc) = (w * dt).sin_cos();
+            for m in out.iter_mut() {
+                m.z += a * c;
+                m.zd -= a * w * s;
+                m.zdd -= a * w * w * c;
+                (c, s) = (c * dc - s * ds, s * dc + c * ds);
+            }
+        }
+    }
+
     /// Variance of the elevation, `Σ a_k²/2` [m²].
     pub fn m0(&self) -> f64 {
         self.amplitude.iter().map(|a| 0.5 * a * a).sum()
