@@ -74,6 +74,8 @@ pub struct Sensors {
     delay_samples: usize,
     history: VecDeque<Measurement>,
     rng: fastrand::Rng,
+    /// The second normal draw of the last Box–Muller pair, not yet used.
+    spare: Option<f64>,
     /// Heave position and velocity filters, when `mru_highpass_hz > 0`.
     highpass: Option<(HighPass, HighPass)>,
     /// Samples of the MRU's own latency `mru_delay_s`, on top of the common delay.
@@ -91,6 +93,7 @@ impl Sensors {
             delay_samples: (cfg.delay_s / sample_period_s).round() as usize,
             history: VecDeque::new(),
             rng: fastrand::Rng::with_seed(cfg.seed),
+            spare: None,
             highpass: (cfg.mru_highpass_hz > 0.0).then(|| {
                 let f = || HighPass::new(cfg.mru_highpass_hz, sample_period_s);
                 (f(), f())
@@ -101,11 +104,18 @@ impl Sensors {
         }
     }
 
-    /// Standard normal draw (Box–Muller).
+    /// Standard normal draw (Box–Muller: one pair of uniforms gives two independent normals,
+    /// `r cos θ` and `r sin θ`; the second is kept for the next call).
     fn gauss(&mut self) -> f64 {
+        if let Some(z) = self.spare.take() {
+            return z;
+        }
         let u1 = self.rng.f64().max(f64::MIN_POSITIVE);
         let u2 = self.rng.f64();
-        (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
+        let r = (-2.0 * u1.ln()).sqrt();
+        let (s, c) = (2.0 * std::f64::consts::PI * u2).sin_cos();
+        self.spare = Some(r * s);
+        r * c
     }
 
     /// What the controller reads now, given the true values now.

@@ -168,14 +168,14 @@ impl Dirk {
         for it in 0..NEWTON_MAX_ITER {
             self.stats.newton_iterations += 1;
             self.eval(sys, ts, &ys, &mut fs);
-            for i in 0..n {
-                delta[i] = self.a[i] + gh * fs[i] - ys[i];
+            for (((d, a), f), y) in delta.iter_mut().zip(&self.a).zip(&fs).zip(&ys) {
+                *d = a + gh * f - y;
             }
             if !self.solve_in_place(&mut delta) {
                 break;
             }
-            for i in 0..n {
-                ys[i] += delta[i];
+            for (y, d) in ys.iter_mut().zip(&delta) {
+                *y += d;
             }
             let norm = weighted_rms(&delta, &self.weights);
             if !norm.is_finite() {
@@ -221,7 +221,6 @@ impl Dirk {
     /// `Y = y + γh f(Y)` to `O(h³)`). A derivative from before an input jump
     /// ([`Stepper::restart`]) is not extrapolated against one after it.
     fn stages(&mut self, sys: &dyn OdeSystem, h: f64) -> bool {
-        let n = self.y.len();
         let tab = self.tableau;
         self.step_rate = 0.0;
         self.tol.inverse_weights(&self.y, &mut self.weights);
@@ -266,13 +265,16 @@ impl Dirk {
                 _ => (f_new, 0.0),
             };
             let gh = tab.gamma * h;
-            for k in 0..n {
-                let mut sum = y[k];
-                for (j, aij) in tab.a[i].iter().enumerate() {
-                    sum += h * aij * fs[j][k];
+            // Column by column: the same sums in the same order, in loops the compiler vectorizes.
+            a.copy_from_slice(y);
+            for (j, aij) in tab.a[i].iter().enumerate() {
+                let c = h * aij;
+                for (a, f) in a.iter_mut().zip(&fs[j]) {
+                    *a += c * f;
                 }
-                a[k] = sum;
-                ys[i][k] = sum + gh * (f_new[k] + lead * (f_new[k] - f_old[k]));
+            }
+            for (((ys, a), new), old) in ys[i].iter_mut().zip(a.iter()).zip(f_new).zip(f_old) {
+                *ys = a + gh * (new + lead * (new - old));
             }
             if !self.newton(sys, self.t + tab.c[i] * h, h, i) {
                 return false;
