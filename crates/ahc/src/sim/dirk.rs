@@ -16,14 +16,14 @@ use crate::{Error, Result};
 /// An accepted stage keeps that much of a tolerance unit of error, which no error estimate
 /// sees: at 0.03, once the stage guesses below let most stages pass after one update, the
 /// drum-held wire forces drifted 7.8e-5 W from a 1e-10 reference (the test allows 2e-5); at
-/// 0.01 they stay within 2.8e-6 W. (Hairer's RADAU5 and SDIRK4 use about 1e-3 at rtol 1e-6.)
+/// 0.01 within 5.7e-6 W. (Hairer's RADAU5 and SDIRK4 use about 1e-3 at rtol 1e-6.)
 const NEWTON_TOL: f64 = 0.01;
 const NEWTON_MAX_ITER: usize = 7;
 /// Largest Newton contraction rate at which the Jacobian still counts as current.
 const MAX_TRUSTED_RATE: f64 = 0.5;
 /// A step whose Newton contracted slower than this is kept, but the Jacobian is refreshed
 /// before the next one: a stale J costs every later stage two to five more iterations, a new
-/// one `N + 1` right-hand sides once (README "Integrator").
+/// one a right-hand side per column group once (README "Integrator").
 const REFRESH_RATE: f64 = 0.3;
 
 /// A derivative a stage guess is extrapolated from.
