@@ -9,9 +9,10 @@
 //! Δ_r = R⁻¹ (v_r + g J_rq v_q),   Δ_q = v_q + g Δ_v
 //! ```
 //!
-//! `R⁻¹` is formed once per factorization, so a solve is one dense matrix-vector product whose
-//! rows are independent (the triangular solves it replaced were bound by each unknown waiting
-//! for the previous one, a third of a step: README "Integrator"), after the product with the
+//! `R⁻¹` is formed once per factorization (and stored by columns), so a solve is one dense
+//! matrix-vector product, a sum of scaled columns the compiler vectorizes (the triangular
+//! solves it replaced were bound by each unknown waiting for the previous one, a third of a
+//! step: README "Integrator"), after the product with the
 //! coupling `J_rq`, which is kept sparse: a force depends on the positions of its own and the
 //! neighbouring bodies only (about 30 of the 135 entries for 7 sheaves). The methods only need
 //! the solve to steer Newton or, in a W-method, to be exact for *some* matrix near `I − gJ`,
@@ -19,7 +20,7 @@
 
 use super::OdeSystem;
 use super::coloring::Coloring;
-use super::lu::{Lu, dot};
+use super::lu::Lu;
 
 /// What [`IterationMatrix::factor`] did.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -55,10 +56,14 @@ pub(crate) struct IterationMatrix {
     kept: Vec<(f64, Vec<f64>)>,
     /// Buffers of dropped factorizations, reused instead of allocating.
     spare: Vec<Vec<f64>>,
-    /// `R⁻¹` of the current factorization, `N − m` rows of `stride` entries (zero-padded to a
-    /// multiple of four, so a row's dot product runs in whole chunks).
+    /// `R⁻¹` of the current factorization by columns: `N − m` columns of `stride` entries
+    /// (zero-padded to a multiple of four). A solve adds up columns, which vectorizes; a dot
+    /// product per row ended each row in a horizontal sum.
     inverse: Vec<f64>,
+    /// `R⁻¹` by rows, as the LU gives it.
+    rows: Vec<f64>,
     stride: usize,
+    /// `R⁻¹ (v_r + g J_rq v_q)`, `stride` long.
     reduced: Vec<f64>,
     rhs: Vec<f64>,
     base: Vec<f64>,
@@ -82,7 +87,8 @@ impl IterationMatrix {
             spare: Vec::new(),
             inverse: vec![0.0; (n - m) * (n - m).next_multiple_of(4)],
             stride: (n - m).next_multiple_of(4),
-            reduced: vec![0.0; n - m],
+            rows: vec![0.0; (n - m) * (n - m).next_multiple_of(4)],
+            reduced: vec![0.0; (n - m).next_multiple_of(4)],
             rhs: vec![0.0; (n - m).next_multiple_of(4)],
             base: vec![0.0; n],
             probe: vec![0.0; n],
@@ -192,8 +198,15 @@ impl IterationMatrix {
             f64::from(u8::from(i == j)) - g * row[m + j] - q_term
         });
         self.g = f64::NAN;
-        if !ok || !self.lu.inverse(&mut self.inverse, self.stride) {
+        if !ok || !self.lu.inverse(&mut self.rows, self.stride) {
             return false;
+        }
+        let stride = self.stride;
+        self.inverse.fill(0.0);
+        for (i, row) in self.rows.chunks_exact(stride).enumerate() {
+            for (j, x) in row[..r].iter().enumerate() {
+                self.inverse[j * stride + i] = *x;
+            }
         }
         self.g = g;
         true
@@ -232,13 +245,17 @@ impl IterationMatrix {
             *x = vr + g * coupled;
             start = end;
         }
-        for (i, x) in self.reduced.iter_mut().enumerate() {
-            *x = dot(&self.inverse[i * stride..(i + 1) * stride], &self.rhs);
+        self.reduced.fill(0.0);
+        for (column, x) in self.inverse.chunks_exact(stride).zip(&self.rhs) {
+            for (acc, c) in self.reduced.iter_mut().zip(column) {
+                *acc += c * x;
+            }
         }
         for k in 0..m {
             v[k] += g * self.reduced[k];
         }
-        v[m..].copy_from_slice(&self.reduced);
+        let r = v.len() - m;
+        v[m..].copy_from_slice(&self.reduced[..r]);
         true
     }
 }
