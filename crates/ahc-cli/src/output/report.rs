@@ -61,6 +61,16 @@ fn cost_cell(v: Option<f64>) -> String {
 /// A table: header cells, then rows of (class, cells). It scrolls sideways inside its own box
 /// when the page is narrower than the table, instead of being cut off.
 fn table(h: &mut String, header: &[String], rows: &[(&str, Vec<String>)]) {
+    table_with(h, header, rows, esc);
+}
+
+/// [`table`] with each body cell rendered to HTML by `cell`.
+fn table_with(
+    h: &mut String,
+    header: &[String],
+    rows: &[(&str, Vec<String>)],
+    cell: impl Fn(&str) -> String,
+) {
     h.push_str("<div class=\"scroll\"><table><tr>");
     for c in header {
         let _ = write!(h, "<th>{}</th>", esc(c));
@@ -69,7 +79,7 @@ fn table(h: &mut String, header: &[String], rows: &[(&str, Vec<String>)]) {
     for (class, cells) in rows {
         let _ = write!(h, "<tr class=\"{class}\">");
         for c in cells {
-            let _ = write!(h, "<td>{}</td>", esc(c));
+            let _ = write!(h, "<td>{}</td>", cell(c));
         }
         h.push_str("</tr>");
     }
@@ -187,7 +197,7 @@ pub fn report(s: &Study) -> Result<String> {
         "h1{margin-bottom:.2rem}h2{margin-top:2.4rem;border-bottom:2px solid #e5e5e5;padding-bottom:.3rem}",
         "table{border-collapse:collapse;margin:.8rem 0 1.2rem;font-size:.92rem}td,th{border:1px solid #d5d5d5;padding:.28rem .6rem;text-align:right}",
         "th{background:#f4f4f6}td:first-child,th:first-child{text-align:left}#optimization table:first-of-type td:last-child,#optimization table:first-of-type th:last-child{text-align:left}tr.paper td{color:#777;font-style:italic}",
-        "tr.best td{background:#eaf6ea;font-weight:600}tr.fail td{background:#fdecec}",
+        "tr.best td{background:#eaf6ea;font-weight:600}tr.fail td{background:#fdecec}.mark.unseen{visibility:hidden}",
         "figure{margin:1rem 0}figure svg{width:100%;height:auto;border:1px solid #eee}figcaption{color:#555;font-size:.9rem}",
         ".grid{display:grid;grid-template-columns:1fr 1fr;gap:1rem}.note{color:#555}.kpi{font-size:1.15rem}",
         // Wide tables scroll inside their box on a narrow page; figures go one per row there.
@@ -553,7 +563,17 @@ fn operability_section(h: &mut String, s: &Study, o: &Result<Operability, ahc::E
     );
     let (header, rows) = operability::table(o, "✗");
     let rows: Vec<(&str, Vec<String>)> = rows.into_iter().map(|(_, cells)| ("", cells)).collect();
-    table(h, &header, &rows);
+    // A passing number carries an invisible mark, so the numbers of a column line up (HTML
+    // collapses the terminal's padding).
+    table_with(h, &header, &rows, |c| {
+        match c.trim_end().strip_suffix('✗') {
+            Some(value) => format!("{}<span class=\"mark\">✗</span>", esc(value)),
+            None if c.ends_with(' ') => {
+                format!("{} <span class=\"mark unseen\">✗</span>", esc(c.trim_end()))
+            }
+            None => esc(c),
+        }
+    });
     let failed: Vec<String> = o
         .cells
         .iter()
