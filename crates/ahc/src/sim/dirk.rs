@@ -225,10 +225,10 @@ impl Dirk {
         self.step_rate = 0.0;
         self.tol.inverse_weights(&self.y, &mut self.weights);
         if tab.explicit_first && self.f_stale {
-            let (t, y) = (self.t, std::mem::take(&mut self.y));
-            let mut f = std::mem::take(&mut self.f);
-            self.eval(sys, t, &y, &mut f);
-            (self.y, self.f, self.f_stale) = (y, f, false);
+            // The explicit stage is `f(t, y)` under the new inputs.
+            sys.rhs(self.t, &self.y, &mut self.f);
+            self.stats.rhs_evaluations += 1;
+            self.f_stale = false;
         }
         // The two latest known derivatives: (c, which, from before a jump).
         let last = self.t - self.t_prev;
@@ -369,7 +369,8 @@ impl Stepper for Dirk {
                     self.jac_valid = false;
                     // Newton that failed outright fails again at this step with a fresh J nine
                     // times in ten (LC3: a sheave crossing its friction zone): shrink at once.
-                    if !converged {
+                    // A fixed step keeps its size and retries with the fresh J.
+                    if !converged && self.adaptive {
                         self.stats.rejected_steps += 1;
                         rejected = true;
                         self.h = h * 0.5;

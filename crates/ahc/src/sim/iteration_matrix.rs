@@ -57,11 +57,10 @@ pub(crate) struct IterationMatrix {
     /// Buffers of dropped factorizations, reused instead of allocating.
     spare: Vec<Vec<f64>>,
     /// `R⁻¹` of the current factorization by columns: `N − m` columns of `stride` entries
-    /// (zero-padded to a multiple of four). A solve adds up columns, which vectorizes; a dot
-    /// product per row ended each row in a horizontal sum.
+    /// (zero-padded to a multiple of four), which is `(Rᵀ)⁻¹` by rows, as the LU of `Rᵀ` gives
+    /// it. A solve adds up columns, which vectorizes; a dot product per row ended each row in a
+    /// horizontal sum.
     inverse: Vec<f64>,
-    /// `R⁻¹` by rows, as the LU gives it.
-    rows: Vec<f64>,
     stride: usize,
     /// `R⁻¹ (v_r + g J_rq v_q)`, `stride` long.
     reduced: Vec<f64>,
@@ -87,7 +86,6 @@ impl IterationMatrix {
             spare: Vec::new(),
             inverse: vec![0.0; (n - m) * (n - m).next_multiple_of(4)],
             stride: (n - m).next_multiple_of(4),
-            rows: vec![0.0; (n - m) * (n - m).next_multiple_of(4)],
             reduced: vec![0.0; (n - m).next_multiple_of(4)],
             rhs: vec![0.0; (n - m).next_multiple_of(4)],
             base: vec![0.0; n],
@@ -192,21 +190,15 @@ impl IterationMatrix {
         let (n, m) = (self.n, self.m);
         let r = n - m;
         let jac = &self.jac;
-        let ok = self.lu.factor(r, |i, j| {
+        // Entry (i, j) of Rᵀ is entry (j, i) of R.
+        let ok = self.lu.factor(r, |j, i| {
             let row = &jac[(m + i) * n..(m + i + 1) * n];
             let q_term = if j < m { g * g * row[j] } else { 0.0 };
             f64::from(u8::from(i == j)) - g * row[m + j] - q_term
         });
         self.g = f64::NAN;
-        if !ok || !self.lu.inverse(&mut self.rows, self.stride) {
+        if !ok || !self.lu.inverse(&mut self.inverse, self.stride) {
             return false;
-        }
-        let stride = self.stride;
-        self.inverse.fill(0.0);
-        for (i, row) in self.rows.chunks_exact(stride).enumerate() {
-            for (j, x) in row[..r].iter().enumerate() {
-                self.inverse[j * stride + i] = *x;
-            }
         }
         self.g = g;
         true
