@@ -1,7 +1,7 @@
 //! Column groups for a finite-difference Jacobian (Curtis, Powell & Reid 1974): columns whose
 //! non-zero rows do not overlap are perturbed together, so a Jacobian costs one right-hand side
 //! per group instead of one per state. The plant's forces couple a body to its neighbours
-//! only, so the 24 states of a 7-sheave plant fall into 13 to 16 groups.
+//! only, so the 24 states of a 7-sheave plant fall into 9 groups (13 sheaves: 9 or 10).
 //!
 //! The pattern is learnt, not declared: every full (one column at a time) Jacobian adds its
 //! non-zero entries to the pattern, which never shrinks. A coupling that only appears in some
@@ -15,11 +15,23 @@
 /// Grouped Jacobians between two full ones.
 pub(crate) const FULL_EVERY: usize = 20;
 
+/// Share of a row's largest tolerance-scaled entry below which an entry is round-off, or a
+/// coupling too weak to steer Newton: it moves a row of the iteration matrix by less than
+/// that. The payload row's fall forces telescope to exactly zero for the inner sheaves, and
+/// their forward differences still read up to 2e-6 of the row's largest entry; with them
+/// every sheave position and velocity shared a row, 13 groups for 7 sheaves instead of 9.
+/// Only for methods whose matrix steers Newton: a W-method's matrix enters its solution, and
+/// `rosenbrock-fixed` without these entries left a 9-sheave drive step 3.3 mm off (1 mm
+/// allowed), so it keeps every non-zero entry (`0`).
+pub(crate) const NEGLIGIBLE_FOR_NEWTON: f64 = 1e-4;
+
 /// The learnt pattern of the rows that matter (`first_row..n`) and its column groups.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Coloring {
     n: usize,
     first_row: usize,
+    /// Entries at most this share of their row's largest are left out ([`Coloring::learn`]).
+    negligible: f64,
     /// `nonzero[(i − first_row) * n + j]`.
     nonzero: Vec<bool>,
     /// For each column, its non-zero rows.
@@ -29,11 +41,13 @@ pub(crate) struct Coloring {
 }
 
 impl Coloring {
-    /// No pattern yet for `n` states whose rows from `first_row` on are used.
-    pub fn new(n: usize, first_row: usize) -> Self {
+    /// No pattern yet for `n` states whose rows from `first_row` on are used, leaving out
+    /// entries at most `negligible` of their row's largest.
+    pub fn new(n: usize, first_row: usize, negligible: f64) -> Self {
         Coloring {
             n,
             first_row,
+            negligible,
             nonzero: vec![false; (n - first_row) * n],
             rows: vec![Vec::new(); n],
             groups: Vec::new(),
@@ -47,13 +61,24 @@ impl Coloring {
     }
 
     /// Learn from a full Jacobian (row-major `n × n`) and regroup if the pattern grew.
-    pub fn learn(&mut self, jac: &[f64]) {
+    ///
+    /// An entry counts when, in units of the error tolerances (`weights` are their inverses),
+    /// it is more than `negligible` of its row's largest; smaller ones are set to zero here,
+    /// as the grouped Jacobians leave them.
+    pub fn learn(&mut self, jac: &mut [f64], weights: &[f64]) {
         let (n, r0) = (self.n, self.first_row);
         let mut grew = self.groups.is_empty();
         for i in r0..n {
-            for j in 0..n {
+            let row = &mut jac[i * n..(i + 1) * n];
+            let scaled = |(a, w): (&f64, &f64)| (a / w).abs();
+            let largest = row.iter().zip(weights).map(scaled).fold(0.0, f64::max);
+            for (j, (a, w)) in row.iter_mut().zip(weights).enumerate() {
                 let k = (i - r0) * n + j;
-                if jac[i * n + j] != 0.0 && !self.nonzero[k] {
+                if scaled((a, w)) <= self.negligible * largest {
+                    if !self.nonzero[k] {
+                        *a = 0.0;
+                    }
+                } else if !self.nonzero[k] {
                     self.nonzero[k] = true;
                     self.rows[j].push(i);
                     grew = true;
@@ -121,9 +146,9 @@ mod tests {
                 jac[i * n + j] = 1.0 + (i * n + j) as f64;
             }
         }
-        let mut c = Coloring::new(n, 0);
+        let mut c = Coloring::new(n, 0, 0.0);
         assert!(c.needs_full());
-        c.learn(&jac);
+        c.learn(&mut jac, &[1.0; 9]);
         assert!(!c.needs_full());
         assert_eq!(c.groups().len(), 3);
         for g in c.groups() {
@@ -137,5 +162,35 @@ mod tests {
             c.used();
         }
         assert!(c.needs_full());
+    }
+
+    /// Round-off in a row (here 1e-9 of its largest entry, in tolerance units) is no coupling:
+    /// the tridiagonal grouping survives and the entries are zeroed. A real one (1e-3) counts.
+    #[test]
+    fn round_off_entries_do_not_merge_groups() {
+        let n = 9;
+        let weights: Vec<f64> = (0..n).map(|j| 10f64.powi(j as i32 - 4)).collect();
+        let tridiagonal = |extra: f64| {
+            let mut jac = vec![0.0; n * n];
+            for i in 0..n {
+                for j in i.saturating_sub(1)..(i + 2).min(n) {
+                    jac[i * n + j] = weights[j];
+                }
+            }
+            for j in 0..n {
+                if jac[4 * n + j] == 0.0 {
+                    jac[4 * n + j] = extra * weights[j];
+                }
+            }
+            jac
+        };
+        let mut c = Coloring::new(n, 0, NEGLIGIBLE_FOR_NEWTON);
+        let mut jac = tridiagonal(1e-9);
+        c.learn(&mut jac, &weights);
+        assert_eq!(c.groups().len(), 3);
+        assert_eq!(jac[4 * n], 0.0);
+        let mut c = Coloring::new(n, 0, NEGLIGIBLE_FOR_NEWTON);
+        c.learn(&mut tridiagonal(1e-3), &weights);
+        assert!(c.groups().len() > 3);
     }
 }

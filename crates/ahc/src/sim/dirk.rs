@@ -128,7 +128,8 @@ impl Dirk {
 
     /// Finite-difference Jacobian at the current point ([`IterationMatrix::update`]).
     fn update_jacobian(&mut self, sys: &dyn OdeSystem) {
-        self.stats.rhs_evaluations += self.mat.update(sys, self.t, &self.y);
+        self.tol.inverse_weights(&self.y, &mut self.weights);
+        self.stats.rhs_evaluations += self.mat.update(sys, self.t, &self.y, &self.weights);
         self.stats.jacobian_evaluations += 1;
         self.jac_fresh = true;
         self.jac_valid = true;
@@ -192,7 +193,7 @@ impl Dirk {
                     break;
                 }
             }
-            if rate < 1.0 && norm * rate / (1.0 - rate) <= NEWTON_TOL {
+            if rate < 1.0 && norm * rate <= NEWTON_TOL * (1.0 - rate) {
                 ok = true;
                 break;
             }
@@ -319,7 +320,11 @@ impl Stepper for Dirk {
         self.t_prev = t0;
         self.y_prev = self.y.clone();
         self.f_prev = self.f.clone();
-        self.mat = IterationMatrix::new(n, sys.second_order().min(n / 2));
+        self.mat = IterationMatrix::new(
+            n,
+            sys.second_order().min(n / 2),
+            super::coloring::NEGLIGIBLE_FOR_NEWTON,
+        );
         self.jac_valid = false;
         let stages = self.tableau.c.len();
         self.ys = vec![vec![0.0; n]; stages];

@@ -71,13 +71,14 @@ pub(crate) struct IterationMatrix {
 }
 
 impl IterationMatrix {
-    /// Work space for `n` states of which the first `m` are positions.
-    pub fn new(n: usize, m: usize) -> Self {
+    /// Work space for `n` states of which the first `m` are positions; Jacobian entries at
+    /// most `negligible` of their row's largest are left out ([`Coloring::learn`]).
+    pub fn new(n: usize, m: usize, negligible: f64) -> Self {
         IterationMatrix {
             n,
             m,
             jac: vec![0.0; n * n],
-            coloring: Coloring::new(n, m),
+            coloring: Coloring::new(n, m, negligible),
             lu: Lu::default(),
             g: f64::NAN,
             coupling: Vec::new(),
@@ -98,8 +99,9 @@ impl IterationMatrix {
     /// `√ε · max(|y_j|, 1e-3)`, the columns of a group perturbed together ([`Coloring`]);
     /// returns the number of rhs evaluations. The base value is evaluated afresh: a stage
     /// derivative differs from `f(t, y)` by the Newton residual, and that difference over a
-    /// tiny increment would wreck J. Drops the factorization.
-    pub fn update(&mut self, sys: &dyn OdeSystem, t: f64, y: &[f64]) -> u64 {
+    /// tiny increment would wreck J. `weights` are the inverse error weights at `y`, by which
+    /// [`Coloring::learn`] tells a coupling from round-off. Drops the factorization.
+    pub fn update(&mut self, sys: &dyn OdeSystem, t: f64, y: &[f64], weights: &[f64]) -> u64 {
         let n = self.n;
         let increment = |v: f64| f64::EPSILON.sqrt() * v.abs().max(1e-3);
         sys.jacobian_rhs(t, y, &mut self.base);
@@ -114,7 +116,7 @@ impl IterationMatrix {
                 }
                 self.shifted[j] = y[j];
             }
-            self.coloring.learn(&self.jac);
+            self.coloring.learn(&mut self.jac, weights);
             n
         } else {
             // Entries outside the pattern were zero in every full Jacobian and stay so.

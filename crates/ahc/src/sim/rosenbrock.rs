@@ -115,7 +115,8 @@ impl Ros2 {
 
     /// `W` and `f_t` at the current point, by forward differences.
     fn refresh(&mut self, sys: &dyn OdeSystem) {
-        self.stats.rhs_evaluations += self.mat.update(sys, self.t, &self.y) + 1;
+        // `weights` are those of the current point ([`Ros2::advance`]).
+        self.stats.rhs_evaluations += self.mat.update(sys, self.t, &self.y, &self.weights) + 1;
         self.stats.jacobian_evaluations += 1;
         let dt = f64::EPSILON.sqrt() * self.t.abs().max(1e-3);
         sys.jacobian_rhs(self.t + dt, &self.y, &mut self.stage);
@@ -226,7 +227,8 @@ impl Stepper for Ros2 {
         self.t_prev = t0;
         self.y_prev = self.y.clone();
         self.f_prev = self.f.clone();
-        self.mat = IterationMatrix::new(n, sys.second_order().min(n / 2));
+        // `W` enters the solution: every non-zero entry counts.
+        self.mat = IterationMatrix::new(n, sys.second_order().min(n / 2), 0.0);
         self.f_t = vec![0.0; n];
         self.k1 = vec![0.0; n];
         self.k2 = vec![0.0; n];
