@@ -338,7 +338,8 @@ impl Plant {
         let n = self.rig.reeving.sheaves;
         let slip_margin = (1..=n)
             .map(|j| {
-                let (lo, hi) = (f.left[j].min(f.right[j]), f.left[j].max(f.right[j]));
+                let (l, r) = self.rig.sheave_tensions(j, &f.spring);
+                let (lo, hi) = (l.min(r), l.max(r));
                 if hi > 0.0 {
                     lo * self.rig.slip_ratio / hi
                 } else {
@@ -512,7 +513,7 @@ impl Plant {
             dy[m + j] = if rig.sheaves_locked {
                 0.0
             } else {
-                (f.left[j] - f.right[j] - f.friction[j]) / rig.sheave_mass_equiv
+                f.net[j] / rig.sheave_mass_equiv
             };
         }
         dy[2 * m - 1] = f.payload_accel;

@@ -49,11 +49,9 @@ pub struct Rig {
 pub struct Forces {
     /// Spring force W_j (the middle of section j).
     pub spring: [f64; MAX_SECTIONS],
-    /// Tension at S_j from the drum-side section, and from the anchor-side section.
-    pub left: [f64; MAX_SECTIONS],
-    pub right: [f64; MAX_SECTIONS],
-    /// Friction force at the tread of S_j.
-    pub friction: [f64; MAX_SECTIONS],
+    /// Net force at the tread of S_j: drum-side minus anchor-side tension minus bearing
+    /// friction ([`Rig::sheave_tensions`]).
+    pub net: [f64; MAX_SECTIONS],
     pub drum_tension: f64,
     pub seabed: f64,
     pub drag: f64,
@@ -214,15 +212,27 @@ impl Rig {
         (spring - self.half_weight[j]).max(0.0)
     }
 
+    /// Tensions at sheave `j` (1..=n) from its drum-side and its anchor-side section, given the
+    /// sections' spring forces: at a crown sheave the tensions of the sections' upper ends, at
+    /// a travelling one the spring forces (SPEC §3).
+    pub fn sheave_tensions(&self, j: usize, spring: &[f64]) -> (f64, f64) {
+        if self.reeving.is_crown(j) {
+            (
+                self.upper_tension(j - 1, spring[j - 1]),
+                self.upper_tension(j, spring[j]),
+            )
+        } else {
+            (spring[j - 1], spring[j])
+        }
+    }
+
     /// All forces for wire-transport positions `s[0..=n]` (drum first), their rates, payload
     /// `(x, ẋ)` and heave `(z, ż)` (SPEC §3: elongation, one-sided wire, eq 1, sheave loads).
     pub fn forces(&self, s: &[f64], v: &[f64], x: f64, xd: f64, z: f64, zd: f64) -> Forces {
         let n = self.reeving.sheaves;
         let mut f = Forces {
             spring: [0.0; MAX_SECTIONS],
-            left: [0.0; MAX_SECTIONS],
-            right: [0.0; MAX_SECTIONS],
-            friction: [0.0; MAX_SECTIONS],
+            net: [0.0; MAX_SECTIONS],
             drum_tension: 0.0,
             seabed: 0.0,
             drag: 0.0,
@@ -249,18 +259,13 @@ impl Rig {
         f.drum_tension = self.lower_tension(0, f.spring[0]);
         let m_sh_g = self.sheave_mass * self.gravity;
         for j in 1..=n {
-            let crown = self.reeving.is_crown(j);
-            let (l, r, normal) = if crown {
-                let l = self.upper_tension(j - 1, f.spring[j - 1]);
-                let r = self.upper_tension(j, f.spring[j]);
-                (l, r, l + r + m_sh_g)
+            let (l, r) = self.sheave_tensions(j, &f.spring);
+            let normal = if self.reeving.is_crown(j) {
+                l + r + m_sh_g
             } else {
-                let (l, r) = (f.spring[j - 1], f.spring[j]);
-                (l, r, l + r - m_sh_g - self.sheave_mass * f.payload_accel)
+                l + r - m_sh_g - self.sheave_mass * f.payload_accel
             };
-            f.left[j] = l;
-            f.right[j] = r;
-            f.friction[j] = sheave::friction_force(
+            let friction = sheave::friction_force(
                 v[j],
                 normal,
                 self.bearing_friction,
@@ -268,6 +273,7 @@ impl Rig {
                 self.sheave_radius,
                 self.friction_velocity,
             );
+            f.net[j] = l - r - friction;
         }
         f
     }

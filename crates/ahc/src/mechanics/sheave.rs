@@ -19,11 +19,18 @@ pub fn friction_force(
     smooth_sign(tread_speed / v_eps) * mu * normal_force.abs() * bearing_radius / radius
 }
 
-/// `tanh z`, which is exactly ±1 in f64 for `|z| ≥ 22` (`1 − tanh z < 2e-19`): a sheave turning
-/// faster than 22 `v_ε` skips the libm call and gets the same bits.
+/// `tanh z`. It is exactly ±1 in f64 for `|z| ≥ 22` (`1 − tanh z < 2e-19`), so a sheave
+/// turning faster than 22 `v_ε` skips the exponential. For `½ ≤ |z| < 22` it is
+/// `(1 − e)/(1 + e)` with `e = e^{−2|z|} ≤ 0.37`: no cancellation, within 2ε (relative) of libm's
+/// `tanh` and half its cost (one `exp`, where libm's `tanh` calls the slower `expm1`; the
+/// friction law was a tenth of an irregular-sea run). Below ½, libm's `tanh`.
 fn smooth_sign(z: f64) -> f64 {
-    if z.abs() >= 22.0 {
+    let a = z.abs();
+    if a >= 22.0 {
         z.signum()
+    } else if a >= 0.5 {
+        let e = (-2.0 * a).exp();
+        ((1.0 - e) / (1.0 + e)).copysign(z)
     } else {
         z.tanh()
     }
@@ -46,12 +53,23 @@ mod tests {
         assert!((limit / 89_793.0 - 1.0).abs() < 1e-3, "{limit}");
     }
 
+    /// Source: the definition of `tanh` (libm's as the reference): within 2ε everywhere,
+    /// odd, the same bits below ½ and exactly ±1 from 22 on.
     #[test]
-    fn smooth_sign_is_tanh_bit_for_bit() {
-        for z in [0.0, 1e-3, 0.5, 3.0, 19.0, 21.99, 22.0, 30.0, 1e6] {
-            assert_eq!(smooth_sign(z), z.tanh(), "{z}");
-            assert_eq!(smooth_sign(-z), (-z).tanh(), "{z}");
+    fn smooth_sign_is_tanh() {
+        for i in 0..=100_000 {
+            let z = 30.0 * f64::from(i) / 1e5;
+            let (got, want) = (smooth_sign(z), z.tanh());
+            assert!(
+                (got - want).abs() <= 2.0 * f64::EPSILON * want,
+                "{z}: {got} vs {want}"
+            );
+            assert_eq!(smooth_sign(-z), -got, "{z}");
+            if z < 0.5 || z >= 22.0 {
+                assert_eq!(got, want, "{z}");
+            }
         }
+        assert_eq!(smooth_sign(1e6), 1.0);
     }
 
     #[test]
