@@ -65,7 +65,7 @@ mod tests {
                 "{z}: {got} vs {want}"
             );
             assert_eq!(smooth_sign(-z), -got, "{z}");
-            if z < 0.5 || z >= 22.0 {
+            if !(0.5..22.0).contains(&z) {
                 assert_eq!(got, want, "{z}");
             }
         }
