@@ -29,13 +29,11 @@ pub struct Rig {
     pub seabed_x: f64,
     pub seabed_k: f64,
     pub seabed_c: f64,
-    /// Sheave: tread radius r, equivalent tread mass I_sh/r², mass, bearing μ and radius R_b.
+    /// Sheave: tread radius r, equivalent tread mass I_sh/r², mass, and its pin friction.
     pub sheave_radius: f64,
     pub sheave_mass_equiv: f64,
     pub sheave_mass: f64,
-    pub bearing_friction: f64,
-    pub bearing_radius: f64,
-    pub friction_velocity: f64,
+    pub bearing: sheave::BearingFriction,
     pub sheaves_locked: bool,
     /// Drum radius and equivalent tread mass J/r².
     pub drum_radius: f64,
@@ -119,9 +117,12 @@ impl Rig {
             sheave_mass_equiv: sheave::inertia(s.mass_kg, s.bore_diameter_m, s.outer_diameter_m)
                 / (r * r),
             sheave_mass: s.mass_kg,
-            bearing_friction: s.bearing_friction,
-            bearing_radius: s.bore_diameter_m / 2.0,
-            friction_velocity: s.friction_velocity_m_s,
+            bearing: sheave::BearingFriction::new(
+                s.bearing_friction,
+                s.bore_diameter_m / 2.0,
+                r,
+                s.friction_velocity_m_s,
+            ),
             sheaves_locked: s.locked,
             drum_radius: p.drum.diameter_m / 2.0,
             drum_inertia: drum::inertia(&p.drum),
@@ -265,14 +266,7 @@ impl Rig {
             } else {
                 l + r - m_sh_g - self.sheave_mass * f.payload_accel
             };
-            let friction = sheave::friction_force(
-                v[j],
-                normal,
-                self.bearing_friction,
-                self.bearing_radius,
-                self.sheave_radius,
-                self.friction_velocity,
-            );
+            let friction = self.bearing.force(v[j], normal);
             f.net[j] = l - r - friction;
         }
         f

@@ -7,16 +7,29 @@ pub fn inertia(mass_kg: f64, bore_diameter_m: f64, outer_diameter_m: f64) -> f64
 
 /// Bearing-pin friction as a force at the tread (eqs 24–29): `tanh(v/v_ε) μ N R_b / r`.
 /// `tanh` is the smooth sign the paper's appendix asks for; it vanishes at rest, so the model
-/// has no stick phase (a friction brake is modelled with `sheave.locked`).
-pub fn friction_force(
-    tread_speed: f64,
-    normal_force: f64,
-    mu: f64,
-    bearing_radius: f64,
-    radius: f64,
-    v_eps: f64,
-) -> f64 {
-    smooth_sign(tread_speed / v_eps) * mu * normal_force.abs() * bearing_radius / radius
+/// has no stick phase (a friction brake is modelled with `sheave.locked`). The constants are
+/// folded once: the two divisions per sheave and call were a fifth of `Rig::forces` (perf).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BearingFriction {
+    /// `μ R_b / r`: tread force per newton of bearing load when sliding.
+    gain: f64,
+    /// `1 / v_ε` [s/m].
+    inverse_velocity: f64,
+}
+
+impl BearingFriction {
+    /// Pin friction coefficient `mu`, pin radius `R_b`, tread radius `r`, smoothing speed `v_ε`.
+    pub fn new(mu: f64, bearing_radius: f64, radius: f64, v_eps: f64) -> Self {
+        BearingFriction {
+            gain: mu * bearing_radius / radius,
+            inverse_velocity: 1.0 / v_eps,
+        }
+    }
+
+    /// Friction force at the tread for tread speed `v` and bearing load `normal_force`.
+    pub fn force(&self, tread_speed: f64, normal_force: f64) -> f64 {
+        smooth_sign(tread_speed * self.inverse_velocity) * self.gain * normal_force.abs()
+    }
 }
 
 /// `tanh z`. It is exactly ±1 in f64 for `|z| ≥ 22` (`1 − tanh z < 2e-19`), so a sheave
@@ -72,11 +85,15 @@ mod tests {
         assert_eq!(smooth_sign(1e6), 1.0);
     }
 
+    /// Source: eqs 24–29 by hand: sliding fast, `μ N R_b / r`; at rest, none.
     #[test]
     fn friction_opposes_motion_and_vanishes_at_rest() {
-        assert_eq!(friction_force(0.0, 1e4, 0.1, 0.0375, 0.2625, 1e-3), 0.0);
-        let f = friction_force(1.0, 1e4, 0.1, 0.0375, 0.2625, 1e-3);
-        assert!((f - 1e4 * 0.1 * 0.0375 / 0.2625).abs() < 1e-6);
-        assert!(friction_force(-1.0, 1e4, 0.1, 0.0375, 0.2625, 1e-3) < 0.0);
+        let bearing = BearingFriction::new(0.1, 0.0375, 0.2625, 1e-3);
+        assert_eq!(bearing.force(0.0, 1e4), 0.0);
+        let f = bearing.force(1.0, 1e4);
+        assert!((f - 1e4 * 0.1 * 0.0375 / 0.2625).abs() < 1e-9, "{f}");
+        assert_eq!(bearing.force(-1.0, -1e4), -f);
+        let half_zone = bearing.force(0.5e-3, 1e4);
+        assert!((half_zone / f - 0.5f64.tanh()).abs() < 1e-15, "{half_zone}");
     }
 }
