@@ -283,8 +283,14 @@ impl Plant {
     /// lower stop ([`Hpu::supply_rate_for_jacobian`](crate::hydraulics::hpu::Hpu::supply_rate_for_jacobian)).
     fn evaluate(&self, y: &[f64], u: f64, heave: MotionSample, for_jacobian: bool) -> Evaluation {
         let (s, x, v, xd) = self.split(y);
-        let forces = self.rig.forces(s, v, x, xd, heave.z, heave.zd);
-        let (drum_torque, hydraulic) = match &self.drive {
+        // The forces are written straight into the result: built apart and moved in, their
+        // 700 bytes were copied on every right-hand side (2 % of a run, perf).
+        let mut e = Evaluation {
+            forces: self.rig.forces(s, v, x, xd, heave.z, heave.zd),
+            drum_torque: 0.0,
+            hydraulic: None,
+        };
+        (e.drum_torque, e.hydraulic) = match &self.drive {
             DrumDrive::Held => (0.0, None),
             DrumDrive::Torque(tau) => (*tau, None),
             DrumDrive::Hydraulic(d) => {
@@ -323,11 +329,7 @@ impl Plant {
                 (d.gearbox.output_torque(motor_torque), Some(state))
             }
         };
-        Evaluation {
-            forces,
-            drum_torque,
-            hydraulic,
-        }
+        e
     }
 
     /// What a recorder stores at `(t, y)`.
