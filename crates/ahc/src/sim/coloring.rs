@@ -6,9 +6,10 @@
 //! The pattern is learnt, not declared: every full (one column at a time) Jacobian adds its
 //! non-zero entries to the pattern, which never shrinks. A coupling that only appears in some
 //! regime (a valve at its stop, a wire going slack) enters at the next full Jacobian, taken
-//! every [`FULL_EVERY`] updates. Until then the grouped Jacobian lacks it, which only slows
-//! Newton: the iteration matrix steers Newton and filters the error estimate, and any matrix
-//! keeps a W-method's order. (Forcing a full Jacobian after every Newton failure cost 7 % of an
+//! every [`FULL_EVERY`] updates. Until then the grouped Jacobian lacks it. For the DIRK
+//! methods that only slows Newton, as their iteration matrix steers Newton and filters the error
+//! estimate; a W-method keeps its order with any matrix, but its error constant depends on it
+//! (see [`NEGLIGIBLE_FOR_NEWTON`]). (Forcing a full Jacobian after every Newton failure cost 7 % of an
 //! irregular-sea run and saved no iteration: those failures are a sheave crossing its
 //! friction zone, not a missing coupling.)
 
@@ -17,9 +18,11 @@ pub(crate) const FULL_EVERY: usize = 20;
 
 /// Share of a row's largest tolerance-scaled entry below which an entry is round-off, or a
 /// coupling too weak to steer Newton: it moves a row of the iteration matrix by less than
-/// that. The payload row's fall forces telescope to exactly zero for the inner sheaves, and
-/// their forward differences still read up to 2e-6 of the row's largest entry; with them
-/// every sheave position and velocity shared a row, 13 groups for 7 sheaves instead of 9.
+/// that, and perturbed in a group with a column the row does depend on, it adds about as
+/// little to that column's estimate (the increments scale with the states, as the tolerances). The payload row's fall forces telescope to exactly zero for the inner sheaves, and
+/// their forward differences still read up to 2e-6 of the row's largest entry; taken for
+/// couplings, they made the inner sheaves' columns share that row: 13 groups for 7 sheaves
+/// instead of 9.
 /// Only for methods whose matrix steers Newton: a W-method's matrix enters its solution, and
 /// `rosenbrock-fixed` without these entries left a 9-sheave drive step 3.3 mm off (1 mm
 /// allowed), so it keeps every non-zero entry (`0`).
@@ -166,11 +169,13 @@ mod tests {
 
     /// Round-off in a row (here 1e-9 of its largest entry, in tolerance units) is no coupling:
     /// the tridiagonal grouping survives and the entries are zeroed. A real one (1e-3) counts.
+    /// The measure is in tolerance units, not raw, and a learnt entry is never zeroed.
     #[test]
     fn round_off_entries_do_not_merge_groups() {
         let n = 9;
-        let weights: Vec<f64> = (0..n).map(|j| 10f64.powi(j as i32 - 4)).collect();
-        let tridiagonal = |extra: f64| {
+        // Entry (i, j) is `weights[j]` (1 in tolerance units) on the three diagonals, and row 4
+        // carries `extra` (in tolerance units) everywhere else.
+        let tridiagonal = |weights: &[f64], extra: f64| {
             let mut jac = vec![0.0; n * n];
             for i in 0..n {
                 for j in i.saturating_sub(1)..(i + 2).min(n) {
@@ -184,13 +189,35 @@ mod tests {
             }
             jac
         };
-        let mut c = Coloring::new(n, 0, NEGLIGIBLE_FOR_NEWTON);
-        let mut jac = tridiagonal(1e-9);
-        c.learn(&mut jac, &weights);
-        assert_eq!(c.groups().len(), 3);
+        let weights: Vec<f64> = (0..n).map(|j| 10f64.powi(j as i32 - 4)).collect();
+        let learn = |weights: &[f64], jac: &mut [f64]| {
+            let mut c = Coloring::new(n, 0, NEGLIGIBLE_FOR_NEWTON);
+            c.learn(jac, weights);
+            c
+        };
+        let mut jac = tridiagonal(&weights, 1e-9);
+        assert_eq!(learn(&weights, &mut jac).groups().len(), 3);
         assert_eq!(jac[4 * n], 0.0);
-        let mut c = Coloring::new(n, 0, NEGLIGIBLE_FOR_NEWTON);
-        c.learn(&mut tridiagonal(1e-3), &weights);
-        assert!(c.groups().len() > 3);
+        assert!(
+            learn(&weights, &mut tridiagonal(&weights, 1e-3))
+                .groups()
+                .len()
+                > 3
+        );
+        // Column 8's state held to a tolerance 1e8 times smaller: its row-4 entry is 100× the
+        // row's largest raw entry, but 1e-9 in tolerance units.
+        let mut wide = weights.clone();
+        wide[8] = 1e12;
+        let mut jac = tridiagonal(&wide, 1e-9);
+        assert!(jac[4 * n + 8] > 10.0 * jac[4 * n + 5]);
+        let mut c = learn(&wide, &mut jac);
+        assert!(!c.rows(8).contains(&4), "{:?}", c.rows(8));
+        assert_eq!(c.rows(5), [4, 5, 6]);
+        assert_eq!(c.groups().len(), 3);
+        // A learnt entry keeps its value when it is small at a later full Jacobian.
+        let mut small = tridiagonal(&wide, 0.0);
+        small[4 * n + 4] *= 1e-9;
+        c.learn(&mut small, &wide);
+        assert_ne!(small[4 * n + 4], 0.0);
     }
 }

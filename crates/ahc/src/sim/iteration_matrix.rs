@@ -119,7 +119,8 @@ impl IterationMatrix {
             self.coloring.learn(&mut self.jac, weights);
             n
         } else {
-            // Entries outside the pattern were zero in every full Jacobian and stay so.
+            // Entries outside the pattern were zero, or negligible and zeroed, in every full
+            // Jacobian ([`Coloring::learn`]) and stay so.
             for group in self.coloring.groups() {
                 for &j in group {
                     self.shifted[j] = y[j] + increment(y[j]);
