@@ -7,11 +7,11 @@
 //! non-zero entries to the pattern, which never shrinks. A coupling that only appears in some
 //! regime (a valve at its stop, a wire going slack) enters at the next full Jacobian, taken
 //! every [`FULL_EVERY`] updates. Until then the grouped Jacobian lacks it. For the DIRK
-//! methods that only slows Newton, as their iteration matrix steers Newton and filters the error
-//! estimate; a W-method keeps its order with any matrix, but its error constant depends on it
-//! (see [`NEGLIGIBLE_FOR_NEWTON`]). (Forcing a full Jacobian after every Newton failure cost 7 % of an
-//! irregular-sea run and saved no iteration: those failures are a sheave crossing its
-//! friction zone, not a missing coupling.)
+//! methods that only slows Newton, as their iteration matrix steers Newton and filters the
+//! error estimate; a W-method keeps its order with any matrix, but its error constant depends
+//! on it (see [`NEGLIGIBLE_FOR_NEWTON`]). (Forcing a full Jacobian after every Newton failure
+//! cost 7 % of an irregular-sea run and saved no iteration: those failures are a sheave
+//! crossing its friction zone, not a missing coupling.)
 
 /// Grouped Jacobians between two full ones.
 pub(crate) const FULL_EVERY: usize = 20;
@@ -19,10 +19,12 @@ pub(crate) const FULL_EVERY: usize = 20;
 /// Share of a row's largest tolerance-scaled entry below which an entry is round-off, or a
 /// coupling too weak to steer Newton: it moves a row of the iteration matrix by less than
 /// that, and perturbed in a group with a column the row does depend on, it adds about as
-/// little to that column's estimate (the increments scale with the states, as the tolerances). The payload row's fall forces telescope to exactly zero for the inner sheaves, and
-/// their forward differences still read up to 2e-6 of the row's largest entry; taken for
-/// couplings, they made the inner sheaves' columns share that row: 13 groups for 7 sheaves
-/// instead of 9.
+/// little to that column's estimate (the increments scale with the states, as the tolerances).
+///
+/// The payload row's fall forces telescope to exactly zero for the inner sheaves, and their
+/// forward differences still read up to 2e-6 of the row's largest entry; taken for couplings,
+/// they made the inner sheaves' columns share that row: 13 groups for 7 sheaves instead of 9.
+///
 /// Only for methods whose matrix steers Newton: a W-method's matrix enters its solution, and
 /// `rosenbrock-fixed` without these entries left a 9-sheave drive step 3.3 mm off (1 mm
 /// allowed), so it keeps every non-zero entry (`0`).
