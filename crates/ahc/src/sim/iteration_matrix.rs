@@ -9,14 +9,14 @@
 //! Δ_r = R⁻¹ (v_r + g J_rq v_q),   Δ_q = v_q + g Δ_v
 //! ```
 //!
-//! `R⁻¹` is formed once per factorization (and stored by columns), so a solve is one dense
-//! matrix-vector product, a sum of scaled columns the compiler vectorizes (the triangular
-//! solves it replaced were bound by each unknown waiting for the previous one, a third of a
-//! step: README "Integrator"), after the product with the
-//! coupling `J_rq`, which is kept sparse: a force depends on the positions of its own and the
-//! neighbouring bodies only (about 30 of the 135 entries for 7 sheaves). The methods only need
-//! the solve to steer Newton or, in a W-method, to be exact for *some* matrix near `I − gJ`,
-//! which the rounding of `R⁻¹` keeps.
+//! `S = [g R⁻¹ J_rq | R⁻¹]` is formed once per factorization (and stored by columns), so that
+//! `Δ_r = S v` is one dense matrix-vector product, a sum of scaled columns the compiler
+//! vectorizes (the triangular solves it replaced were bound by each unknown waiting for the
+//! previous one, a third of a step: README "Integrator"; the sparse product with `J_rq` it
+//! absorbed, a third of a solve). `J_rq` is sparse, a force depending on the positions of its
+//! own and the neighbouring bodies only (about 30 of its 144 entries for 7 sheaves), which makes
+//! its product with `R⁻¹` cheap. The methods only need the solve to steer Newton or, in a
+//! W-method, to be exact for *some* matrix near `I − gJ`, which the rounding of `S` keeps.
 
 use super::OdeSystem;
 use super::coloring::Coloring;
@@ -36,6 +36,11 @@ pub(crate) enum Factored {
 /// Most earlier factorizations kept per Jacobian.
 const KEPT: usize = 6;
 
+/// Rows of `S v` summed at a time in [`IterationMatrix::solve`]: a block of this many
+/// accumulators stays in registers through all columns. Summed straight into `reduced`, every
+/// column loaded and stored the whole vector again, and the stores bound the solve.
+const BLOCK: usize = 8;
+
 /// Finite-difference Jacobian (row-major) and the LU of the reduced iteration matrix.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct IterationMatrix {
@@ -51,20 +56,19 @@ pub(crate) struct IterationMatrix {
     /// each reduced row's entries end.
     coupling: Vec<(usize, f64)>,
     coupling_end: Vec<usize>,
-    /// Earlier `(g, R⁻¹)` of the same Jacobian: a fixed-step method that halves a step returns
+    /// Earlier `(g, S)` of the same Jacobian: a fixed-step method that halves a step returns
     /// to its full step next, and refactoring each time cost a seventh of its run.
     kept: Vec<(f64, Vec<f64>)>,
     /// Buffers of dropped factorizations, reused instead of allocating.
     spare: Vec<Vec<f64>>,
-    /// `R⁻¹` of the current factorization by columns: `N − m` columns of `stride` entries
-    /// (zero-padded to a multiple of four), which is `(Rᵀ)⁻¹` by rows, as the LU of `Rᵀ` gives
-    /// it. A solve adds up columns, which vectorizes; a dot product per row ended each row in a
-    /// horizontal sum.
+    /// `S` of the current factorization by columns: `N` columns of `stride` entries
+    /// (zero-padded to a multiple of [`BLOCK`]); its last `N − m` are `R⁻¹`, which is `(Rᵀ)⁻¹`
+    /// by rows, as the LU of `Rᵀ` gives it. A solve adds up columns, which vectorizes; a dot
+    /// product per row ended each row in a horizontal sum.
     inverse: Vec<f64>,
     stride: usize,
-    /// `R⁻¹ (v_r + g J_rq v_q)`, `stride` long.
+    /// `S v = R⁻¹ (v_r + g J_rq v_q)`, `stride` long.
     reduced: Vec<f64>,
-    rhs: Vec<f64>,
     base: Vec<f64>,
     probe: Vec<f64>,
     shifted: Vec<f64>,
@@ -85,10 +89,9 @@ impl IterationMatrix {
             coupling_end: vec![0; n - m],
             kept: Vec::new(),
             spare: Vec::new(),
-            inverse: vec![0.0; (n - m) * (n - m).next_multiple_of(4)],
-            stride: (n - m).next_multiple_of(4),
-            reduced: vec![0.0; (n - m).next_multiple_of(4)],
-            rhs: vec![0.0; (n - m).next_multiple_of(4)],
+            inverse: vec![0.0; n * (n - m).next_multiple_of(BLOCK)],
+            stride: (n - m).next_multiple_of(BLOCK),
+            reduced: vec![0.0; (n - m).next_multiple_of(BLOCK)],
             base: vec![0.0; n],
             probe: vec![0.0; n],
             shifted: vec![0.0; n],
@@ -164,7 +167,7 @@ impl IterationMatrix {
         (!self.g.is_nan()).then_some(self.g)
     }
 
-    /// Factor `R = I − g J_rr − g² J_rq` and form `R⁻¹`, or take a kept one within
+    /// Factor `R = I − g J_rr − g² J_rq` and form `S`, or take a kept one within
     /// 0.1 % of `g`: that is the exact matrix of a Jacobian scaled by as much, which Newton
     /// steers with as well and which keeps a W-method's order.
     pub fn factor(&mut self, g: f64) -> Factored {
@@ -187,7 +190,7 @@ impl IterationMatrix {
         }
     }
 
-    /// Factor `R` and form `R⁻¹` for `g`; false when `R` is singular.
+    /// Factor `R` and form `S = [g R⁻¹ J_rq | R⁻¹]` for `g`; false when `R` is singular.
     fn form(&mut self, g: f64) -> bool {
         self.keep_current();
         let (n, m) = (self.n, self.m);
@@ -200,8 +203,23 @@ impl IterationMatrix {
             f64::from(u8::from(i == j)) - g * row[m + j] - q_term
         });
         self.g = f64::NAN;
-        if !ok || !self.lu.inverse(&mut self.inverse, self.stride) {
+        let stride = self.stride;
+        let (coupled, inverse) = self.inverse.split_at_mut(m * stride);
+        if !ok || !self.lu.inverse(inverse, stride) {
             return false;
+        }
+        // Column j of g R⁻¹ J_rq: the columns of R⁻¹ scaled by row i's entry J_rq[i, j].
+        coupled.fill(0.0);
+        let mut start = 0;
+        for (column, &end) in inverse.chunks_exact(stride).zip(&self.coupling_end) {
+            for &(j, value) in &self.coupling[start..end] {
+                let scale = g * value;
+                let target = &mut coupled[j * stride..(j + 1) * stride];
+                for (t, c) in target.iter_mut().zip(column) {
+                    *t += scale * c;
+                }
+            }
+            start = end;
         }
         self.g = g;
         true
@@ -231,20 +249,15 @@ impl IterationMatrix {
             return false;
         }
         let stride = self.stride;
-        let mut start = 0;
-        for ((x, &end), vr) in self.rhs.iter_mut().zip(&self.coupling_end).zip(&v[m..]) {
-            let coupled: f64 = self.coupling[start..end]
-                .iter()
-                .map(|&(j, value)| value * v[j])
-                .sum();
-            *x = vr + g * coupled;
-            start = end;
-        }
-        self.reduced.fill(0.0);
-        for (column, x) in self.inverse.chunks_exact(stride).zip(&self.rhs) {
-            for (acc, c) in self.reduced.iter_mut().zip(column) {
-                *acc += c * x;
+        for (block, out) in self.reduced.chunks_exact_mut(BLOCK).enumerate() {
+            let mut acc = [0.0; BLOCK];
+            let rows = block * BLOCK..(block + 1) * BLOCK;
+            for (column, x) in self.inverse.chunks_exact(stride).zip(&*v) {
+                for (acc, c) in acc.iter_mut().zip(&column[rows.clone()]) {
+                    *acc += c * x;
+                }
             }
+            out.copy_from_slice(&acc);
         }
         for k in 0..m {
             v[k] += g * self.reduced[k];
