@@ -7,7 +7,7 @@
 //! The Jacobian is kept across steps until Newton says it no longer fits.
 
 use super::iteration_matrix::{Factored, IterationMatrix};
-use super::norm::{Tolerance, next_step, weighted_rms};
+use super::norm::{Tolerance, next_step, predictive_step, weighted_rms};
 use super::tableau::Tableau;
 use super::{Knot, OdeSystem, SolverStats, Stepper, check_finite, hermite};
 use crate::{Error, Result};
@@ -70,6 +70,8 @@ pub struct Dirk {
     delta: Vec<f64>,
     /// Inverse error weights at the step's start: Newton's convergence norm.
     weights: Vec<f64>,
+    /// Size and error of the last step that set the next one ([`predictive_step`]).
+    last_accepted: Option<(f64, f64)>,
 }
 
 impl Dirk {
@@ -118,6 +120,7 @@ impl Dirk {
             a: Vec::new(),
             delta: Vec::new(),
             weights: Vec::new(),
+            last_accepted: None,
         }
     }
 
@@ -431,7 +434,12 @@ impl Stepper for Dirk {
                 // Keep the step (and so the LU) when it would grow only a little, and right after
                 // a rejection (Hairer & Wanner II, IV.8): growing back into the step that just
                 // failed cost ESDIRK4 a rejection every other step.
-                let mut proposed = next_step(h, err, self.tableau.estimate_order);
+                let q = self.tableau.estimate_order;
+                let mut proposed = next_step(h, err, q);
+                if let Some(last) = self.last_accepted {
+                    proposed = proposed.min(predictive_step(h, err, last, q));
+                }
+                self.last_accepted = Some((h, err));
                 if rejected {
                     proposed = proposed.min(h);
                 }
