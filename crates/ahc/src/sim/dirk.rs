@@ -269,12 +269,21 @@ impl Dirk {
                 _ => (f_new, 0.0),
             };
             let gh = tab.gamma * h;
-            // Column by column: the same sums in the same order, in loops the compiler vectorizes.
-            a.copy_from_slice(y);
-            for (j, aij) in tab.a[i].iter().enumerate() {
-                let c = h * aij;
-                for (a, f) in a.iter_mut().zip(&fs[j]) {
-                    *a += c * f;
+            // Column by column: the same sums in the same order, in loops the compiler vectorizes;
+            // the first column starts from `y` (a copy of 25 numbers is a libc call).
+            match tab.a[i] {
+                [] => a.copy_from_slice(y),
+                [first, rest @ ..] => {
+                    let c = h * first;
+                    for ((a, y), f) in a.iter_mut().zip(y.iter()).zip(&fs[0]) {
+                        *a = y + c * f;
+                    }
+                    for (j, aij) in rest.iter().enumerate() {
+                        let c = h * aij;
+                        for (a, f) in a.iter_mut().zip(&fs[j + 1]) {
+                            *a += c * f;
+                        }
+                    }
                 }
             }
             for (((ys, a), new), old) in ys[i].iter_mut().zip(a.iter()).zip(f_new).zip(f_old) {
@@ -420,8 +429,10 @@ impl Stepper for Dirk {
             std::mem::swap(&mut self.f_prev, &mut self.f);
             self.f_prev_stale = self.f_stale;
             self.f_stale = false;
-            self.y.copy_from_slice(&self.ys[last]);
-            self.f.copy_from_slice(&self.fs[last]);
+            // The last stage is the new state (stiffly accurate); every stage is rewritten
+            // before it is read again, so it takes the old buffers.
+            std::mem::swap(&mut self.y, &mut self.ys[last]);
+            std::mem::swap(&mut self.f, &mut self.fs[last]);
             // Land on the stop exactly: `t + (t_stop − t)` can round one ulp short, and the next
             // step, one ulp long, would be refused as an underflow.
             self.t = if reaches_stop { t_stop } else { self.t + h };
