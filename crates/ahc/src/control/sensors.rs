@@ -118,6 +118,13 @@ impl Sensors {
         r * c
     }
 
+    /// White noise of standard deviation `std`. A channel without noise draws nothing: six
+    /// draws a sample, all of them multiplied by the default noise of zero, were a twentieth
+    /// of a sampled run (perf).
+    fn noise(&mut self, std: f64) -> f64 {
+        if std == 0.0 { 0.0 } else { std * self.gauss() }
+    }
+
     /// What the controller reads now, given the true values now.
     pub fn read(&mut self, truth: Measurement) -> Measurement {
         self.history.push_back(truth);
@@ -135,11 +142,11 @@ impl Sensors {
             m.heave_velocity = v.filter(m.heave_velocity);
         }
         let c = self.cfg.clone();
-        m.heave += c.mru_bias_m + c.mru_noise_m * self.gauss();
-        m.heave_velocity += c.mru_velocity_noise_m_s * self.gauss();
-        m.motor_angle += c.encoder_noise_rad * self.gauss();
-        m.pressure_a += c.pressure_noise_bar * 1e5 * self.gauss();
-        m.pressure_b += c.pressure_noise_bar * 1e5 * self.gauss();
+        m.heave += c.mru_bias_m + self.noise(c.mru_noise_m);
+        m.heave_velocity += self.noise(c.mru_velocity_noise_m_s);
+        m.motor_angle += self.noise(c.encoder_noise_rad);
+        m.pressure_a += self.noise(c.pressure_noise_bar * 1e5);
+        m.pressure_b += self.noise(c.pressure_noise_bar * 1e5);
         if c.mru_prediction && self.mru_delay_samples > 0 {
             self.predict(&mut m);
         }
