@@ -248,22 +248,78 @@ impl IterationMatrix {
         if g.is_nan() {
             return false;
         }
-        let stride = self.stride;
-        for (block, out) in self.reduced.chunks_exact_mut(BLOCK).enumerate() {
-            let mut acc = [0.0; BLOCK];
-            let rows = block * BLOCK..(block + 1) * BLOCK;
-            for (column, x) in self.inverse.chunks_exact(stride).zip(&*v) {
-                for (acc, c) in acc.iter_mut().zip(&column[rows.clone()]) {
-                    *acc += c * x;
-                }
-            }
-            out.copy_from_slice(&acc);
-        }
+        sum_columns(&self.inverse, self.stride, v, &mut self.reduced);
         for k in 0..m {
             v[k] += g * self.reduced[k];
         }
         let r = v.len() - m;
         v[m..].copy_from_slice(&self.reduced[..r]);
         true
+    }
+}
+
+/// `out = Σ_j v_j · column_j` over the columns of `stride` entries in `columns`.
+fn sum_columns(columns: &[f64], stride: usize, v: &[f64], out: &mut [f64]) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2, checked on the line above.
+        unsafe { sum_columns_avx2(columns, stride, v, out) };
+        return;
+    }
+    sum_columns_portable(columns, stride, v, out);
+}
+
+/// [`sum_columns_portable`] compiled for 4-lane vectors (without FMA, so the same roundings
+/// and bit-identical results): the baseline x86-64 target has 2 lanes, and this sum was a fifth
+/// of a sampled run.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn sum_columns_avx2(columns: &[f64], stride: usize, v: &[f64], out: &mut [f64]) {
+    sum_columns_portable(columns, stride, v, out);
+}
+
+/// Each entry is the plain column-by-column sum, [`BLOCK`] rows at a time in registers.
+#[inline(always)]
+fn sum_columns_portable(columns: &[f64], stride: usize, v: &[f64], out: &mut [f64]) {
+    for (block, out) in out.chunks_exact_mut(BLOCK).enumerate() {
+        let mut acc = [0.0; BLOCK];
+        let rows = block * BLOCK..(block + 1) * BLOCK;
+        for (column, x) in columns.chunks_exact(stride).zip(v) {
+            for (acc, c) in acc.iter_mut().zip(&column[rows.clone()]) {
+                *acc += c * x;
+            }
+        }
+        out.copy_from_slice(&acc);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Source: the definition of the product. Both code paths give the same bits (the vector
+    /// one has no fused multiply-add), and they are the plain sum.
+    #[test]
+    fn column_sums_agree_bit_for_bit() {
+        let (rows, stride, n) = (13, 16, 21);
+        let columns: Vec<f64> = (0..n * stride)
+            .map(|k| {
+                if k % stride < rows {
+                    ((k * 7919) % 1000) as f64 / 997.0 - 0.5
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let v: Vec<f64> = (0..n).map(|j| (j as f64 * 0.37).sin()).collect();
+        let mut portable = vec![0.0; stride];
+        sum_columns_portable(&columns, stride, &v, &mut portable);
+        let mut dispatched = vec![f64::NAN; stride];
+        sum_columns(&columns, stride, &v, &mut dispatched);
+        assert_eq!(portable, dispatched);
+        for (i, got) in portable.iter().enumerate() {
+            let want: f64 = (0..n).map(|j| columns[j * stride + i] * v[j]).sum();
+            assert!((got - want).abs() <= 1e-14, "{i}: {got} vs {want}");
+        }
     }
 }
