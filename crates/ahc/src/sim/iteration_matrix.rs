@@ -192,6 +192,24 @@ impl IterationMatrix {
 
     /// Factor `R` and form `S = [g R⁻¹ J_rq | R⁻¹]` for `g`; false when `R` is singular.
     fn form(&mut self, g: f64) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2, checked on the line above.
+            return unsafe { self.form_avx2(g) };
+        }
+        self.form_portable(g)
+    }
+
+    /// [`form_portable`](Self::form_portable) for 4-lane vectors ([`sum_columns_avx2`]): the
+    /// factorization was an eighth of a continuous run.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn form_avx2(&mut self, g: f64) -> bool {
+        self.form_portable(g)
+    }
+
+    #[inline(always)]
+    fn form_portable(&mut self, g: f64) -> bool {
         self.keep_current();
         let (n, m) = (self.n, self.m);
         let r = n - m;
@@ -270,8 +288,8 @@ fn sum_columns(columns: &[f64], stride: usize, v: &[f64], out: &mut [f64]) {
 }
 
 /// [`sum_columns_portable`] compiled for 4-lane vectors (without FMA, so the same roundings
-/// and bit-identical results): the baseline x86-64 target has 2 lanes, and this sum was a fifth
-/// of a sampled run.
+/// and bit-identical results), picked at run time so the binary still runs on any x86-64: the
+/// baseline target has 2 lanes, and this sum was a fifth of a sampled run.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 fn sum_columns_avx2(columns: &[f64], stride: usize, v: &[f64], out: &mut [f64]) {

@@ -19,6 +19,7 @@ pub(crate) struct Lu {
 
 impl Lu {
     /// Factor the `n × n` matrix whose entry `(i, j)` is `entry(i, j)`; false when singular.
+    #[inline(always)]
     pub fn factor(&mut self, n: usize, mut entry: impl FnMut(usize, usize) -> f64) -> bool {
         self.n = n;
         self.a.resize(n * n, 0.0);
@@ -74,6 +75,7 @@ impl Lu {
     /// `A⁻¹` into `x` (`n` rows of `stride ≥ n` entries, row-major; the entries past `n` are
     /// zeroed): forward and back substitution applied to all columns of the permuted identity
     /// at once, as row operations the compiler vectorizes; false when the factorization failed.
+    #[inline(always)]
     pub fn inverse(&mut self, x: &mut [f64], stride: usize) -> bool {
         if !self.ok {
             return false;
