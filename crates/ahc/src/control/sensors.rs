@@ -118,9 +118,10 @@ impl Sensors {
         r * c
     }
 
-    /// White noise of standard deviation `std`. A channel without noise draws nothing: six
+    /// White noise of standard deviation `std`. A channel without noise draws nothing: five
     /// draws a sample, all of them multiplied by the default noise of zero, were a twentieth
-    /// of a sampled run (perf).
+    /// of a sampled run (perf). With noise on some channels only, which draw a channel gets
+    /// depends on which others are noisy.
     fn noise(&mut self, std: f64) -> f64 {
         if std == 0.0 { 0.0 } else { std * self.gauss() }
     }

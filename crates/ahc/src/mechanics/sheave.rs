@@ -38,7 +38,8 @@ impl BearingFriction {
 /// turning faster than 22 `v_ε` skips the exponential. For `½ ≤ |z| < 22` it is
 /// `(1 − e)/(1 + e)` with `e = e^{−2|z|} ≤ 0.37`, free of cancellation. Below ½, Cephes'
 /// rational approximation `z + z³ P(z²)/Q(z²)` (S. L. Moshier, Cephes Math Library, `tanh.c`,
-/// for `|z| < 0.625`; 1.75ε from libm's at most, measured over 8 million points), odd and 0 at 0.
+/// for `|z| < 0.625`; 1.75ε from libm's at most, measured over 8 million points), odd, and 0 at
+/// 0 (`+0` for `−0`: the sign of a zero force does not matter).
 fn smooth_sign(z: f64) -> f64 {
     let a = z.abs();
     if a >= 22.0 {
@@ -48,7 +49,7 @@ fn smooth_sign(z: f64) -> f64 {
         ((1.0 - e) / (1.0 + e)).copysign(z)
     } else {
         const P: [f64; 3] = [
-            -9.643_991_794_250_522e-1,
+            -9.643_991_794_250_523e-1,
             -9.928_772_310_019_186e1,
             -1.614_687_684_417_084_5e3,
         ];

@@ -70,7 +70,9 @@ pub struct Dirk {
     delta: Vec<f64>,
     /// Inverse error weights at the step's start: Newton's convergence norm.
     weights: Vec<f64>,
-    /// Size and error of the last step that set the next one ([`predictive_step`]).
+    /// Size and error of the last accepted step ([`predictive_step`]), also of one clipped to a
+    /// stop time. Kept across [`Stepper::restart`]: a sample's new valve command does not break
+    /// the error's trend (cleared there, LC1 sampled rejected 434 steps instead of 265).
     last_accepted: Option<(f64, f64)>,
 }
 
@@ -441,16 +443,19 @@ impl Stepper for Dirk {
                 self.jac_valid = false;
             }
             self.jac_fresh = false;
+            let last_accepted = self.last_accepted;
+            if self.adaptive {
+                self.last_accepted = Some((h, err));
+            }
             if self.adaptive && h >= planned {
                 // Keep the step (and so the LU) when it would grow only a little, and right after
                 // a rejection (Hairer & Wanner II, IV.8): growing back into the step that just
                 // failed cost ESDIRK4 a rejection every other step.
                 let q = self.tableau.estimate_order;
                 let mut proposed = next_step(h, err, q);
-                if let Some(last) = self.last_accepted {
+                if let Some(last) = last_accepted {
                     proposed = proposed.min(predictive_step(h, err, last, q));
                 }
-                self.last_accepted = Some((h, err));
                 if rejected {
                     proposed = proposed.min(h);
                 }

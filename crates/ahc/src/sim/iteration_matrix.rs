@@ -14,7 +14,7 @@
 //! vectorizes (the triangular solves it replaced were bound by each unknown waiting for the
 //! previous one, a third of a step: README "Integrator"; the sparse product with `J_rq` it
 //! absorbed, a third of a solve). `J_rq` is sparse, a force depending on the positions of its
-//! own and the neighbouring bodies only (about 30 of its 144 entries for 7 sheaves), which makes
+//! own and the neighbouring bodies only (about 30 of its 135 entries for 7 sheaves), which makes
 //! its product with `R⁻¹` cheap. The methods only need the solve to steer Newton or, in a
 //! W-method, to be exact for *some* matrix near `I − gJ`, which the rounding of `S` keeps.
 
@@ -176,11 +176,13 @@ impl IterationMatrix {
             .iter()
             .position(|(k, _)| (k - g).abs() <= 1e-3 * g.abs())
         {
-            let (_, matrix) = self.kept.swap_remove(i);
+            let (kept_g, matrix) = self.kept.swap_remove(i);
             self.keep_current();
             let dropped = std::mem::replace(&mut self.inverse, matrix);
             self.spare.push(dropped);
-            self.g = g;
+            // The solve's `Δ_q = v_q + g Δ_v` takes the `g` that `S` was formed with, so the
+            // pair is exact for that Jacobian scaled by `kept_g / g`.
+            self.g = kept_g;
             return Factored::Kept;
         }
         if self.form(g) {

@@ -38,6 +38,7 @@ impl Lu {
     }
 
     /// Gaussian elimination with row pivoting on the stored matrix.
+    #[inline(always)]
     fn eliminate(&mut self) -> bool {
         let n = self.n;
         let a = &mut self.a;

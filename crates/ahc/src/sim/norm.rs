@@ -71,7 +71,7 @@ pub(crate) fn next_step(h: f64, err: f64, q: f64) -> f64 {
 /// the error's trend, not only its level, predicts `err = 1`. The adaptive implicit methods take
 /// the smaller of it and [`next_step`]: where the error grows from step to step (LC1's payload
 /// reversals, a sheave nearing its friction zone), the elementary rule grows into a rejection;
-/// with this one, LC1 continuous rejected 627 steps instead of 1,718 and took 8 % fewer
+/// with this one, LC1 continuous rejected 639 steps instead of 1,718 and took 8 % fewer
 /// right-hand sides. `err_last` is floored at 0.01, as in RADAU5, so a nearly exact step does not
 /// make the next one tiny; the growth limits are [`next_step`]'s.
 pub(crate) fn predictive_step(h: f64, err: f64, (h_last, err_last): (f64, f64), q: f64) -> f64 {
