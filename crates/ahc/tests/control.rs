@@ -222,8 +222,8 @@ fn results_converge_as_smoothing_widths_shrink() {
 /// Source: a tight-tolerance reference run (SDIRK3 at 1e-10, 10 ms max step) of LC1 with the
 /// continuous controller, whose PI integrator is a state held to its tolerance in drum-wire
 /// metres (README "Integrator"). At the shipped tolerances the payload stays within 1e-6 m of
-/// the reference over 60 s (measured 1.0e-7 m for 3 sheaves, 1.5e-7 m for 7) and η within
-/// 1e-6 (measured 4e-8).
+/// the reference over 60 s (measured 1.4e-7 m for 3 sheaves, 9.9e-8 m for 7) and η within
+/// 1e-6 (measured 6e-8).
 #[test]
 fn continuous_lc1_matches_tight_reference() {
     for n in [3, 7] {

@@ -318,7 +318,8 @@ mod tests {
     use super::*;
 
     /// Source: the definition of the product. Both code paths give the same bits (the vector
-    /// one has no fused multiply-add), and they are the plain sum.
+    /// one has no fused multiply-add), and they are the plain sum to round-off (21 terms below
+    /// 1 in size: 1e-14 is 45ε).
     #[test]
     fn column_sums_agree_bit_for_bit() {
         let (rows, stride, n) = (13, 16, 21);
