@@ -281,12 +281,20 @@ impl Plant {
 
     /// The equations of one instant; `for_jacobian` takes the supply law without the pump's
     /// lower stop ([`Hpu::supply_rate_for_jacobian`](crate::hydraulics::hpu::Hpu::supply_rate_for_jacobian)).
-    fn evaluate(&self, y: &[f64], u: f64, heave: MotionSample, for_jacobian: bool) -> Evaluation {
+    /// The sections' spring forces go to `spring[0..=n]` and the sheaves' net forces to
+    /// `net[1..=n]` ([`Rig::forces`]).
+    fn evaluate(
+        &self,
+        (y, u, heave): (&[f64], f64, MotionSample),
+        for_jacobian: bool,
+        spring: &mut [f64],
+        net: &mut [f64],
+    ) -> Evaluation {
         let (s, x, v, xd) = self.split(y);
-        // The forces are written straight into the result: built apart and moved in, their
-        // 700 bytes were copied on every right-hand side (2 % of a run, perf).
         let mut e = Evaluation {
-            forces: self.rig.forces(s, v, x, xd, heave.z, heave.zd),
+            forces: self
+                .rig
+                .forces((s, v), (x, xd), (heave.z, heave.zd), spring, net),
             drum_torque: 0.0,
             hydraulic: None,
         };
@@ -335,12 +343,14 @@ impl Plant {
     /// What a recorder stores at `(t, y)`.
     pub fn sample(&self, t: f64, y: &[f64]) -> Sample {
         let (_, x, _, xd) = self.split(y);
-        let e = self.evaluate(y, self.command.get(), self.motion.at(t), false);
-        let f = &e.forces;
         let n = self.rig.reeving.sheaves;
+        let (mut spring, mut net) = (vec![0.0; n + 1], vec![0.0; n + 1]);
+        let inputs = (y, self.command.get(), self.motion.at(t));
+        let e = self.evaluate(inputs, false, &mut spring, &mut net);
+        let f = &e.forces;
         let slip_margin = (1..=n)
             .map(|j| {
-                let (l, r) = self.rig.sheave_tensions(j, &f.spring);
+                let (l, r) = self.rig.sheave_tensions(j, &spring);
                 let (lo, hi) = (l.min(r), l.max(r));
                 if hi > 0.0 {
                     lo * self.rig.slip_ratio / hi
@@ -354,10 +364,10 @@ impl Plant {
             heave: self.motion.at(t).z,
             payload: x,
             payload_velocity: xd,
-            wire_force: f.spring[..=n].to_vec(),
             wire_tension: (0..=n)
-                .map(|j| self.rig.upper_tension(j, f.spring[j]))
+                .map(|j| self.rig.upper_tension(j, spring[j]))
                 .collect(),
+            wire_force: spring,
             drum_torque: match self.drive {
                 DrumDrive::Held => self.rig.drum_radius * f.drum_tension,
                 _ => e.drum_torque,
@@ -502,23 +512,33 @@ impl Plant {
         dy: &mut [f64],
     ) {
         let m = self.dof();
-        let e = self.evaluate(y, u, heave, for_jacobian);
-        let f = &e.forces;
         let rig = &self.rig;
-        dy[..m].copy_from_slice(&y[m..2 * m]);
+        let n = rig.reeving.sheaves;
+        // The spring forces are only needed until the position rows' derivatives (the
+        // velocities, copied last) are written, so those rows hold them (`m = n + 2`); the
+        // sheaves' net forces land in their acceleration rows and are divided there.
+        let (position_rates, accelerations) = dy.split_at_mut(m);
+        let e = self.evaluate(
+            (y, u, heave),
+            for_jacobian,
+            &mut position_rates[..=n],
+            &mut accelerations[..=n],
+        );
+        let f = &e.forces;
         let r = rig.drum_radius;
-        dy[m] = match self.drive {
+        accelerations[0] = match self.drive {
             DrumDrive::Held => 0.0,
             _ => (e.drum_torque / r - f.drum_tension) / (self.drum_inertia() / (r * r)),
         };
-        for j in 1..=rig.reeving.sheaves {
-            dy[m + j] = if rig.sheaves_locked {
+        for a in &mut accelerations[1..=n] {
+            *a = if rig.sheaves_locked {
                 0.0
             } else {
-                f.net[j] / rig.sheave_mass_equiv
+                *a / rig.sheave_mass_equiv
             };
         }
-        dy[2 * m - 1] = f.payload_accel;
+        accelerations[m - 1] = f.payload_accel;
+        position_rates.copy_from_slice(&y[m..2 * m]);
         if let Some(DriveState { rates, .. }) = e.hydraulic {
             dy[2 * m..2 * m + 5].copy_from_slice(&rates);
         }

@@ -5,9 +5,6 @@ use super::{Reeving, drum, payload, sheave, wire};
 use crate::params::Params;
 use crate::{Error, Result};
 
-/// Largest sheave count the fixed-size work arrays hold (the config allows up to 41).
-pub const MAX_SECTIONS: usize = 42;
-
 /// Constants of the mechanical model of one design, SI.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Rig {
@@ -42,14 +39,9 @@ pub struct Rig {
     pub slip_ratio: f64,
 }
 
-/// Forces of one instant, per section and per sheave.
+/// The forces of one instant that are not per section or per sheave ([`Rig::forces`]).
 #[derive(Debug, Clone, Copy)]
 pub struct Forces {
-    /// Spring force W_j (the middle of section j).
-    pub spring: [f64; MAX_SECTIONS],
-    /// Net force at the tread of S_j: drum-side minus anchor-side tension minus bearing
-    /// friction ([`Rig::sheave_tensions`]).
-    pub net: [f64; MAX_SECTIONS],
     pub drum_tension: f64,
     pub seabed: f64,
     pub drag: f64,
@@ -229,16 +221,20 @@ impl Rig {
 
     /// All forces for wire-transport positions `s[0..=n]` (drum first), their rates, payload
     /// `(x, ẋ)` and heave `(z, ż)` (SPEC §3: elongation, one-sided wire, eq 1, sheave loads).
-    pub fn forces(&self, s: &[f64], v: &[f64], x: f64, xd: f64, z: f64, zd: f64) -> Forces {
+    /// Writes the spring force `W_j` of every section into `spring[0..=n]` and the net force at
+    /// the tread of every sheave (drum-side minus anchor-side tension minus bearing friction,
+    /// [`Rig::sheave_tensions`]) into `net[1..=n]`. The caller owns that storage, so a
+    /// right-hand side copies nothing: returned in fixed-size arrays for the largest rig, they
+    /// were zeroed and copied on every call (6 % of a sampled LC1 run, measured).
+    pub fn forces(
+        &self,
+        (s, v): (&[f64], &[f64]),
+        (x, xd): (f64, f64),
+        (z, zd): (f64, f64),
+        spring: &mut [f64],
+        net: &mut [f64],
+    ) -> Forces {
         let n = self.reeving.sheaves;
-        let mut f = Forces {
-            spring: [0.0; MAX_SECTIONS],
-            net: [0.0; MAX_SECTIONS],
-            drum_tension: 0.0,
-            seabed: 0.0,
-            drag: 0.0,
-            payload_accel: 0.0,
-        };
         let mut pull = 0.0;
         for j in 0..=n {
             let (s_next, v_next) = if j < n {
@@ -249,26 +245,30 @@ impl Rig {
             let g = if self.reeving.is_fall(j) { 1.0 } else { 0.0 };
             let delta = self.prestretch[j] + s[j] - s_next + g * (z - x);
             let rate = v[j] - v_next + g * (zd - xd);
-            f.spring[j] = wire::spring_force(delta, rate, self.stiffness[j], self.damping[j]);
-            pull += g * f.spring[j];
+            spring[j] = wire::spring_force(delta, rate, self.stiffness[j], self.damping[j]);
+            pull += g * spring[j];
         }
-        f.drag = payload::drag(xd, self.half_rho_cd_a);
-        f.seabed = payload::seabed_force(x, xd, self.seabed_x, self.seabed_k, self.seabed_c);
-        f.payload_accel = (pull + self.buoyancy - self.payload_mass * self.gravity - f.drag
-            + f.seabed)
+        let drag = payload::drag(xd, self.half_rho_cd_a);
+        let seabed = payload::seabed_force(x, xd, self.seabed_x, self.seabed_k, self.seabed_c);
+        let payload_accel = (pull + self.buoyancy - self.payload_mass * self.gravity - drag
+            + seabed)
             / self.payload_mass;
-        f.drum_tension = self.lower_tension(0, f.spring[0]);
         let m_sh_g = self.sheave_mass * self.gravity;
         for j in 1..=n {
-            let (l, r) = self.sheave_tensions(j, &f.spring);
+            let (l, r) = self.sheave_tensions(j, spring);
             let normal = if self.reeving.is_crown(j) {
                 l + r + m_sh_g
             } else {
-                l + r - m_sh_g - self.sheave_mass * f.payload_accel
+                l + r - m_sh_g - self.sheave_mass * payload_accel
             };
             let friction = self.bearing.force(v[j], normal);
-            f.net[j] = l - r - friction;
+            net[j] = l - r - friction;
         }
-        f
+        Forces {
+            drum_tension: self.lower_tension(0, spring[0]),
+            seabed,
+            drag,
+            payload_accel,
+        }
     }
 }
