@@ -235,19 +235,28 @@ impl Rig {
         net: &mut [f64],
     ) -> Forces {
         let n = self.reeving.sheaves;
+        let (s, v, spring) = (&s[..=n], &v[..=n], &mut spring[..=n]);
+        let (prestretch, k, c) = (
+            &self.prestretch[..=n],
+            &self.stiffness[..=n],
+            &self.damping[..=n],
+        );
+        // The lead line (0) and the falls (1..n) run to the next sheave, the falls also with
+        // the block's motion relative to the crown; the dead line (n) runs to its anchor.
         let mut pull = 0.0;
-        for j in 0..=n {
-            let (s_next, v_next) = if j < n {
-                (s[j + 1], v[j + 1])
-            } else {
-                (0.0, 0.0)
-            };
-            let g = if self.reeving.is_fall(j) { 1.0 } else { 0.0 };
-            let delta = self.prestretch[j] + s[j] - s_next + g * (z - x);
-            let rate = v[j] - v_next + g * (zd - xd);
-            spring[j] = wire::spring_force(delta, rate, self.stiffness[j], self.damping[j]);
-            pull += g * spring[j];
+        for j in 0..n {
+            let mut delta = prestretch[j] + s[j] - s[j + 1];
+            let mut rate = v[j] - v[j + 1];
+            if j > 0 {
+                delta += z - x;
+                rate += zd - xd;
+            }
+            spring[j] = wire::spring_force(delta, rate, k[j], c[j]);
+            if j > 0 {
+                pull += spring[j];
+            }
         }
+        spring[n] = wire::spring_force(prestretch[n] + s[n], v[n], k[n], c[n]);
         let drag = payload::drag(xd, self.half_rho_cd_a);
         let seabed = payload::seabed_force(x, xd, self.seabed_x, self.seabed_k, self.seabed_c);
         let payload_accel = (pull + self.buoyancy - self.payload_mass * self.gravity - drag

@@ -157,7 +157,6 @@ impl Dirk {
     /// Solve `Y = a + γ h f(ts, Y)` for stage `k` by simplified Newton from the guess in
     /// `ys[k]`; on success `fs[k]` holds the stage derivative `(Y − a)/(γ h)`.
     fn newton(&mut self, sys: &dyn OdeSystem, ts: f64, h: f64, k: usize) -> bool {
-        let n = self.y.len();
         let gh = self.tableau.gamma * h;
         let mut ys = std::mem::take(&mut self.ys[k]);
         let mut fs = std::mem::take(&mut self.fs[k]);
@@ -208,8 +207,8 @@ impl Dirk {
         self.last_rate = if ok { rate } else { 1.0 };
         if ok {
             let inverse = 1.0 / gh;
-            for i in 0..n {
-                fs[i] = (ys[i] - self.a[i]) * inverse;
+            for ((f, y), a) in fs.iter_mut().zip(&ys).zip(&self.a) {
+                *f = (y - a) * inverse;
             }
         }
         self.ys[k] = ys;

@@ -25,12 +25,17 @@ impl Tolerance {
 
     /// Weighted RMS norm `√(mean((e_i / (s_i (atol + rtol·max(|a_i|, |b_i|))))²))`
     /// (Hairer–Wanner II, IV.8).
+    /// Needs [`bind`](Self::bind) first.
     pub fn wrms(&self, e: &[f64], a: &[f64], b: &[f64]) -> f64 {
-        let sum: f64 = (0..e.len())
-            .map(|i| {
-                let s = self.scale.get(i).copied().unwrap_or(1.0);
-                let w = s * self.atol + self.rtol * s * a[i].abs().max(b[i].abs());
-                (e[i] / w) * (e[i] / w)
+        debug_assert_eq!(self.scale.len(), e.len(), "tolerance not bound");
+        let sum: f64 = e
+            .iter()
+            .zip(a)
+            .zip(b)
+            .zip(&self.scale)
+            .map(|(((e, a), b), s)| {
+                let w = s * self.atol + self.rtol * s * a.abs().max(b.abs());
+                (e / w) * (e / w)
             })
             .sum();
         (sum / e.len().max(1) as f64).sqrt()
@@ -39,9 +44,10 @@ impl Tolerance {
 
 impl Tolerance {
     /// `1 / (s_i (atol + rtol·|y_i|))` into `w`: the weights of [`weighted_rms`] at `y`.
+    /// Needs [`bind`](Self::bind) first.
     pub fn inverse_weights(&self, y: &[f64], w: &mut [f64]) {
-        for (i, (wi, yi)) in w.iter_mut().zip(y).enumerate() {
-            let s = self.scale.get(i).copied().unwrap_or(1.0);
+        debug_assert_eq!(self.scale.len(), y.len(), "tolerance not bound");
+        for ((wi, yi), s) in w.iter_mut().zip(y).zip(&self.scale) {
             *wi = 1.0 / (s * (self.atol + self.rtol * yi.abs()));
         }
     }
