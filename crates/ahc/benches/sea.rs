@@ -1,12 +1,15 @@
 //! Irregular-sea benchmarks (run: `cargo bench -p ahc --bench sea`): load case 3 — a 20 min
 //! JONSWAP record (Hs 2.5 m, Tp 8 s, after 60 s of run-in), 7 sheaves, the continuous
 //! controller of sweeps and the sampled 1 kHz one. Before timing, each case prints its
-//! real-time factor and solver counters.
+//! real-time factor (the median of three runs) and solver counters.
 
 use ahc::design::catalog::Catalog;
 use ahc::design::sizing::drive_params;
 use ahc::params::{ControlMode, Params, SeaKind};
 use ahc::scenario::load_case::{self, LoadCase};
+
+mod report;
+use report::real_time_factor;
 
 fn sea_state_7(mode: ControlMode) -> load_case::Summary {
     let mut p = drive_params(&Params::default(), &Catalog::embedded(), 7).expect("7 sheaves size");
@@ -24,16 +27,7 @@ fn main() {
         ("LC3 n=7 continuous", ControlMode::Continuous),
         ("LC3 n=7 sampled", ControlMode::Sampled),
     ] {
-        let s = sea_state_7(mode).solver;
-        eprintln!(
-            "{name}: {:.0}x real time over {:.0} s, {} steps ({} rejected), {} rhs, {} Jacobians",
-            s.real_time_factor,
-            s.simulated_time_s,
-            s.solver.steps,
-            s.solver.rejected_steps,
-            s.solver.rhs_evaluations,
-            s.solver.jacobian_evaluations
-        );
+        real_time_factor(name, 3, || sea_state_7(mode).solver);
     }
     divan::main();
 }

@@ -1,5 +1,5 @@
 //! Benchmarks at the shipped tolerances (run: `cargo bench -p ahc`). Before timing, each case
-//! prints its real-time factor and solver counters.
+//! prints its real-time factor (the median of five runs; DOPRI5's of one) and solver counters.
 //! - 100 s `static-hold` (drum held, 1 m / 0.1 Hz heave), 3 and 13 sheaves;
 //! - 100 s of the coupled plant under an open-loop valve command (±0.2 every 5 s), 3 and 13
 //!   sheaves, also with explicit DOPRI5 to show why the implicit method is the default;
@@ -13,20 +13,12 @@ use ahc::params::{ControlMode, Method, Params};
 use ahc::scenario::drive_step::{self, CommandProfile};
 use ahc::scenario::load_case::{self, LoadCase};
 use ahc::scenario::static_hold;
-use ahc::sim::RunStats;
 
-fn report(name: &str, s: &RunStats) {
-    let st = s.solver;
-    eprintln!(
-        "{name}: {:.0}x real time, {} steps ({} rejected), {} rhs, {} Jacobians, {} LU",
-        s.real_time_factor,
-        st.steps,
-        st.rejected_steps,
-        st.rhs_evaluations,
-        st.jacobian_evaluations,
-        st.lu_decompositions
-    );
-}
+mod report;
+use report::real_time_factor;
+
+/// Runs per printed real-time factor.
+const RUNS: usize = 5;
 
 fn coupled(p: &Params, n: u32) -> drive_step::Summary {
     drive_step::run(p, n, 100.0, &CommandProfile::square(0.2, 5.0, 100.0))
@@ -44,42 +36,49 @@ fn load_case_7(mode: ControlMode, case: LoadCase, method: Method) -> load_case::
 fn main() {
     let p = Params::default();
     for n in [3, 13] {
-        report(
-            &format!("static-hold n={n}"),
-            &static_hold::run(&p, n, 100.0)
+        real_time_factor(&format!("static-hold n={n}"), RUNS, || {
+            static_hold::run(&p, n, 100.0)
                 .expect("static-hold runs")
                 .1
-                .solver,
-        );
-        report(&format!("coupled n={n} sdirk3"), &coupled(&p, n).solver);
+                .solver
+        });
+        real_time_factor(&format!("coupled n={n} sdirk3"), RUNS, || {
+            coupled(&p, n).solver
+        });
         let mut explicit = p.clone();
         explicit.solver.method = Method::Dopri5;
-        report(
-            &format!("coupled n={n} dopri5"),
-            &coupled(&explicit, n).solver,
-        );
+        real_time_factor(&format!("coupled n={n} dopri5"), 1, || {
+            coupled(&explicit, n).solver
+        });
     }
-    report(
-        "LC1 n=7 sampled",
-        &load_case_7(ControlMode::Sampled, LoadCase::Heave, Method::Sdirk3).solver,
-    );
-    report(
-        "LC2 n=7 sampled",
-        &load_case_7(ControlMode::Sampled, LoadCase::Landing, Method::Sdirk3).solver,
-    );
-    report(
-        "LC1 n=7 continuous",
-        &load_case_7(ControlMode::Continuous, LoadCase::Heave, Method::Sdirk3).solver,
-    );
-    report(
-        "LC1 n=7 sampled, rosenbrock-fixed 1 ms",
-        &load_case_7(
+    for (name, mode, case, method) in [
+        (
+            "LC1 n=7 sampled",
+            ControlMode::Sampled,
+            LoadCase::Heave,
+            Method::Sdirk3,
+        ),
+        (
+            "LC2 n=7 sampled",
+            ControlMode::Sampled,
+            LoadCase::Landing,
+            Method::Sdirk3,
+        ),
+        (
+            "LC1 n=7 continuous",
+            ControlMode::Continuous,
+            LoadCase::Heave,
+            Method::Sdirk3,
+        ),
+        (
+            "LC1 n=7 sampled, rosenbrock-fixed 1 ms",
             ControlMode::Sampled,
             LoadCase::Heave,
             Method::RosenbrockFixed,
-        )
-        .solver,
-    );
+        ),
+    ] {
+        real_time_factor(name, RUNS, || load_case_7(mode, case, method).solver);
+    }
     divan::main();
 }
 
