@@ -269,11 +269,11 @@ impl IterationMatrix {
             return false;
         }
         sum_columns(&self.inverse, self.stride, v, &mut self.reduced);
-        for k in 0..m {
-            v[k] += g * self.reduced[k];
+        let (positions, rest) = v.split_at_mut(m);
+        for (q, d) in positions.iter_mut().zip(&self.reduced) {
+            *q += g * d;
         }
-        let r = v.len() - m;
-        v[m..].copy_from_slice(&self.reduced[..r]);
+        rest.copy_from_slice(&self.reduced[..rest.len()]);
         true
     }
 }

@@ -106,9 +106,23 @@ impl Ros2 {
     /// before). Returns `‖m‖ / max(‖k1‖, 1)` in the tolerance-weighted norm.
     fn misfit(&mut self, h: f64) -> f64 {
         let gh = GAMMA * h * h;
-        for i in 0..self.y.len() {
-            let w_k1 = (self.k1[i] - h * self.f[i] - gh * self.f_t[i]) / GAMMA;
-            self.scratch[i] = h * (self.stage[i] - self.f[i]) - w_k1 - h * h * self.f_t[i];
+        let Ros2 {
+            k1,
+            f,
+            f_t,
+            stage,
+            scratch,
+            ..
+        } = self;
+        for ((((m, k1), f), f_t), stage) in scratch
+            .iter_mut()
+            .zip(&*k1)
+            .zip(&*f)
+            .zip(&*f_t)
+            .zip(&*stage)
+        {
+            let w_k1 = (k1 - h * f - gh * f_t) / GAMMA;
+            *m = h * (stage - f) - w_k1 - h * h * f_t;
         }
         weighted_rms(&self.scratch, &self.weights) / weighted_rms(&self.k1, &self.weights).max(1.0)
     }
@@ -141,14 +155,14 @@ impl Ros2 {
                 Factored::Singular => return Err(self.singular()),
             }
         }
-        for i in 0..self.y.len() {
-            self.k1[i] = h * self.f[i] + g * h * self.f_t[i];
+        for ((k1, f), f_t) in self.k1.iter_mut().zip(&self.f).zip(&self.f_t) {
+            *k1 = h * f + g * h * f_t;
         }
         if !self.mat.solve(&mut self.k1) {
             return Err(self.singular());
         }
-        for i in 0..self.y.len() {
-            self.k2[i] = self.y[i] + self.k1[i];
+        for ((k2, y), k1) in self.k2.iter_mut().zip(&self.y).zip(&self.k1) {
+            *k2 = y + k1;
         }
         self.stats.rhs_evaluations += 1;
         sys.rhs(self.t + h, &self.k2, &mut self.stage);
@@ -175,8 +189,14 @@ impl Ros2 {
             self.since_jacobian = JACOBIAN_EVERY;
         }
         let gh = GAMMA * h * h;
-        for i in 0..self.y.len() {
-            self.k2[i] = h * self.stage[i] - 2.0 * self.k1[i] - gh * self.f_t[i];
+        for (((k2, stage), k1), f_t) in self
+            .k2
+            .iter_mut()
+            .zip(&self.stage)
+            .zip(&self.k1)
+            .zip(&self.f_t)
+        {
+            *k2 = h * stage - 2.0 * k1 - gh * f_t;
         }
         if !self.mat.solve(&mut self.k2) {
             return Err(self.singular());
@@ -184,15 +204,15 @@ impl Ros2 {
         if !accept {
             // The embedded first-order solution is y + k1 (linearly implicit Euler); their
             // difference ½ (k1 + k2) estimates the local error.
-            for i in 0..self.y.len() {
-                self.scratch[i] = 0.5 * (self.k1[i] + self.k2[i]);
+            for ((e, k1), k2) in self.scratch.iter_mut().zip(&self.k1).zip(&self.k2) {
+                *e = 0.5 * (k1 + k2);
             }
             if weighted_rms(&self.scratch, &self.weights) > MAX_ERROR {
                 return Ok(false);
             }
         }
-        for i in 0..self.y.len() {
-            self.y[i] += 1.5 * self.k1[i] + 0.5 * self.k2[i];
+        for ((y, k1), k2) in self.y.iter_mut().zip(&self.k1).zip(&self.k2) {
+            *y += 1.5 * k1 + 0.5 * k2;
         }
         sys.project(&mut self.y);
         check_finite(self.t + h, &self.y)?;
@@ -294,9 +314,13 @@ impl Stepper for Ros2 {
             return;
         }
         let s = ((t - self.t_prev) / h).clamp(0.0, 1.0);
-        for (i, o) in out.iter_mut().enumerate() {
-            let (y0, f0) = (self.y_prev[i], self.f_prev[i]);
-            *o = y0 + s * h * f0 + s * s * (self.y[i] - y0 - h * f0);
+        for (((o, y0), f0), y1) in out
+            .iter_mut()
+            .zip(&self.y_prev)
+            .zip(&self.f_prev)
+            .zip(&self.y)
+        {
+            *o = y0 + s * h * f0 + s * s * (y1 - y0 - h * f0);
         }
     }
 
