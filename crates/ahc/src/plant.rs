@@ -86,7 +86,8 @@ pub struct ControlSample {
     pub motor_speed_ref: f64,
 }
 
-/// Everything the equations of one instant produce.
+/// What the equations of one instant produce besides the per-section and per-sheave forces,
+/// which [`Rig::forces`] writes into the caller's slices.
 struct Evaluation {
     forces: crate::mechanics::rig::Forces,
     drum_torque: f64,

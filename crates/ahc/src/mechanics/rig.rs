@@ -224,8 +224,8 @@ impl Rig {
     /// Writes the spring force `W_j` of every section into `spring[0..=n]` and the net force at
     /// the tread of every sheave (drum-side minus anchor-side tension minus bearing friction,
     /// [`Rig::sheave_tensions`]) into `net[1..=n]`. The caller owns that storage, so a
-    /// right-hand side copies nothing: returned in fixed-size arrays for the largest rig, they
-    /// were zeroed and copied on every call (6 % of a sampled LC1 run, measured).
+    /// right-hand side copies nothing (README "Integrator": returned in arrays sized for the
+    /// largest rig, they were zeroed and copied on every call).
     pub fn forces(
         &self,
         (s, v): (&[f64], &[f64]),
@@ -235,26 +235,23 @@ impl Rig {
         net: &mut [f64],
     ) -> Forces {
         let n = self.reeving.sheaves;
-        let (s, v, spring) = (&s[..=n], &v[..=n], &mut spring[..=n]);
+        let (s, v) = (&s[..=n], &v[..=n]);
+        let (spring, net) = (&mut spring[..=n], &mut net[..=n]);
         let (prestretch, k, c) = (
             &self.prestretch[..=n],
             &self.stiffness[..=n],
             &self.damping[..=n],
         );
-        // The lead line (0) and the falls (1..n) run to the next sheave, the falls also with
-        // the block's motion relative to the crown; the dead line (n) runs to its anchor.
+        // The lead line (0) runs from the drum to the first sheave, the falls (1..n,
+        // [`Reeving::is_fall`]) from sheave to sheave with the block's motion relative to the
+        // crown, and the dead line (n) to its anchor.
+        spring[0] = wire::spring_force(prestretch[0] + s[0] - s[1], v[0] - v[1], k[0], c[0]);
         let mut pull = 0.0;
-        for j in 0..n {
-            let mut delta = prestretch[j] + s[j] - s[j + 1];
-            let mut rate = v[j] - v[j + 1];
-            if j > 0 {
-                delta += z - x;
-                rate += zd - xd;
-            }
+        for j in 1..n {
+            let delta = prestretch[j] + s[j] - s[j + 1] + (z - x);
+            let rate = v[j] - v[j + 1] + (zd - xd);
             spring[j] = wire::spring_force(delta, rate, k[j], c[j]);
-            if j > 0 {
-                pull += spring[j];
-            }
+            pull += spring[j];
         }
         spring[n] = wire::spring_force(prestretch[n] + s[n], v[n], k[n], c[n]);
         let drag = payload::drag(xd, self.half_rho_cd_a);

@@ -27,7 +27,7 @@ impl Tolerance {
     /// (Hairer–Wanner II, IV.8).
     /// Needs [`bind`](Self::bind) first.
     pub fn wrms(&self, e: &[f64], a: &[f64], b: &[f64]) -> f64 {
-        debug_assert_eq!(self.scale.len(), e.len(), "tolerance not bound");
+        assert_eq!(self.scale.len(), e.len(), "tolerance not bound");
         let sum: f64 = e
             .iter()
             .zip(a)
@@ -46,7 +46,7 @@ impl Tolerance {
     /// `1 / (s_i (atol + rtol·|y_i|))` into `w`: the weights of [`weighted_rms`] at `y`.
     /// Needs [`bind`](Self::bind) first.
     pub fn inverse_weights(&self, y: &[f64], w: &mut [f64]) {
-        debug_assert_eq!(self.scale.len(), y.len(), "tolerance not bound");
+        assert_eq!(self.scale.len(), y.len(), "tolerance not bound");
         for ((wi, yi), s) in w.iter_mut().zip(y).zip(&self.scale) {
             *wi = 1.0 / (s * (self.atol + self.rtol * yi.abs()));
         }

@@ -106,20 +106,13 @@ impl Ros2 {
     /// before). Returns `‖m‖ / max(‖k1‖, 1)` in the tolerance-weighted norm.
     fn misfit(&mut self, h: f64) -> f64 {
         let gh = GAMMA * h * h;
-        let Ros2 {
-            k1,
-            f,
-            f_t,
-            stage,
-            scratch,
-            ..
-        } = self;
-        for ((((m, k1), f), f_t), stage) in scratch
+        for ((((m, k1), f), f_t), stage) in self
+            .scratch
             .iter_mut()
-            .zip(&*k1)
-            .zip(&*f)
-            .zip(&*f_t)
-            .zip(&*stage)
+            .zip(&self.k1)
+            .zip(&self.f)
+            .zip(&self.f_t)
+            .zip(&self.stage)
         {
             let w_k1 = (k1 - h * f - gh * f_t) / GAMMA;
             *m = h * (stage - f) - w_k1 - h * h * f_t;
