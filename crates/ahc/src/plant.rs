@@ -345,9 +345,14 @@ impl Plant {
     pub fn sample(&self, t: f64, y: &[f64]) -> Sample {
         let (_, x, _, xd) = self.split(y);
         let n = self.rig.reeving.sheaves;
-        let (mut spring, mut net) = (vec![0.0; n + 1], vec![0.0; n + 1]);
+        // The sheaves' net forces are not recorded: the tension vector holds them until it is
+        // filled.
+        let (mut spring, mut wire_tension) = (vec![0.0; n + 1], vec![0.0; n + 1]);
         let inputs = (y, self.command.get(), self.motion.at(t));
-        let e = self.evaluate(inputs, false, &mut spring, &mut net);
+        let e = self.evaluate(inputs, false, &mut spring, &mut wire_tension);
+        for (tension, (j, w)) in wire_tension.iter_mut().zip(spring.iter().enumerate()) {
+            *tension = self.rig.upper_tension(j, *w);
+        }
         let f = &e.forces;
         let slip_margin = (1..=n)
             .map(|j| {
@@ -365,9 +370,7 @@ impl Plant {
             heave: self.motion.at(t).z,
             payload: x,
             payload_velocity: xd,
-            wire_tension: (0..=n)
-                .map(|j| self.rig.upper_tension(j, spring[j]))
-                .collect(),
+            wire_tension,
             wire_force: spring,
             drum_torque: match self.drive {
                 DrumDrive::Held => self.rig.drum_radius * f.drum_tension,

@@ -65,7 +65,7 @@ pub(crate) struct IterationMatrix {
     /// (zero-padded to a multiple of [`BLOCK`]); its last `N − m` are `R⁻¹`, which is `(Rᵀ)⁻¹`
     /// by rows, as the LU of `Rᵀ` gives it. A solve adds up columns, which vectorizes; a dot
     /// product per row ended each row in a horizontal sum.
-    inverse: Vec<f64>,
+    s_columns: Vec<f64>,
     stride: usize,
     /// `S v = R⁻¹ (v_r + g J_rq v_q)`, `stride` long.
     reduced: Vec<f64>,
@@ -89,7 +89,7 @@ impl IterationMatrix {
             coupling_end: vec![0; n - m],
             kept: Vec::new(),
             spare: Vec::new(),
-            inverse: vec![0.0; n * (n - m).next_multiple_of(BLOCK)],
+            s_columns: vec![0.0; n * (n - m).next_multiple_of(BLOCK)],
             stride: (n - m).next_multiple_of(BLOCK),
             reduced: vec![0.0; (n - m).next_multiple_of(BLOCK)],
             base: vec![0.0; n],
@@ -178,7 +178,7 @@ impl IterationMatrix {
         {
             let (kept_g, matrix) = self.kept.swap_remove(i);
             self.keep_current();
-            let dropped = std::mem::replace(&mut self.inverse, matrix);
+            let dropped = std::mem::replace(&mut self.s_columns, matrix);
             self.spare.push(dropped);
             // The solve's `Δ_q = v_q + g Δ_v` takes the `g` that `S` was formed with, so the
             // pair is exact for that Jacobian scaled by `kept_g / g`.
@@ -224,7 +224,7 @@ impl IterationMatrix {
         });
         self.g = f64::NAN;
         let stride = self.stride;
-        let (coupled, inverse) = self.inverse.split_at_mut(m * stride);
+        let (coupled, inverse) = self.s_columns.split_at_mut(m * stride);
         if !ok || !self.lu.inverse(inverse, stride) {
             return false;
         }
@@ -246,7 +246,7 @@ impl IterationMatrix {
     }
 
     /// Put the current `R⁻¹`, if any, among the kept ones (at most [`KEPT`]), and give
-    /// `inverse` a buffer to be overwritten.
+    /// `s_columns` a buffer to be overwritten.
     fn keep_current(&mut self) {
         if self.g.is_nan() {
             return;
@@ -255,9 +255,9 @@ impl IterationMatrix {
             let (_, oldest) = self.kept.remove(0);
             self.spare.push(oldest);
         }
-        let size = self.inverse.len();
+        let size = self.s_columns.len();
         let buffer = self.spare.pop().unwrap_or_else(|| vec![0.0; size]);
-        let current = std::mem::replace(&mut self.inverse, buffer);
+        let current = std::mem::replace(&mut self.s_columns, buffer);
         self.kept.push((self.g, current));
         self.g = f64::NAN;
     }
@@ -268,7 +268,7 @@ impl IterationMatrix {
         if g.is_nan() {
             return false;
         }
-        sum_columns(&self.inverse, self.stride, v, &mut self.reduced);
+        sum_columns(&self.s_columns, self.stride, v, &mut self.reduced);
         let (positions, rest) = v.split_at_mut(m);
         for (q, d) in positions.iter_mut().zip(&self.reduced) {
             *q += g * d;
