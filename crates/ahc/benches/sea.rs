@@ -5,15 +5,20 @@
 
 use ahc::design::catalog::Catalog;
 use ahc::design::sizing::drive_params;
-use ahc::params::{ControlMode, Params, SeaKind};
+use ahc::params::{ControlMode, Method, Params, SeaKind};
 use ahc::scenario::load_case::{self, LoadCase};
 
 mod report;
 use report::real_time_factor;
 
-fn sea_state_7(mode: ControlMode) -> load_case::Summary {
+fn sea_state_7(mode: ControlMode, method: Method) -> load_case::Summary {
     let mut p = drive_params(&Params::default(), &Catalog::embedded(), 7).expect("7 sheaves size");
     p.controller.mode = mode;
+    p.solver.method = method;
+    if method == Method::Bdf {
+        // The tolerance at which its LC1 payload error is SDIRK3's at the defaults.
+        (p.solver.rel_tol, p.solver.abs_tol) = (1e-7, 1e-7);
+    }
     p.sea.kind = SeaKind::Jonswap;
     p.sea.significant_wave_height_m = 2.5;
     p.sea.peak_period_s = 8.0;
@@ -23,18 +28,35 @@ fn sea_state_7(mode: ControlMode) -> load_case::Summary {
 }
 
 fn main() {
-    for (name, mode) in [
-        ("LC3 n=7 continuous", ControlMode::Continuous),
-        ("LC3 n=7 sampled", ControlMode::Sampled),
+    for (name, mode, method) in [
+        (
+            "LC3 n=7 continuous",
+            ControlMode::Continuous,
+            Method::Sdirk3,
+        ),
+        (
+            "LC3 n=7 continuous, bdf 1e-7",
+            ControlMode::Continuous,
+            Method::Bdf,
+        ),
+        ("LC3 n=7 sampled", ControlMode::Sampled, Method::Sdirk3),
     ] {
-        real_time_factor(name, 3, || sea_state_7(mode).solver);
+        real_time_factor(name, 3, || sea_state_7(mode, method).solver);
     }
     divan::main();
 }
 
 #[divan::bench(sample_count = 3)]
 fn lc3_20min_continuous() -> f64 {
-    sea_state_7(ControlMode::Continuous)
+    sea_state_7(ControlMode::Continuous, Method::Sdirk3)
+        .sea
+        .and_then(|s| s.rms_efficiency.ok())
+        .unwrap_or(0.0)
+}
+
+#[divan::bench(sample_count = 3)]
+fn lc3_20min_continuous_bdf() -> f64 {
+    sea_state_7(ControlMode::Continuous, Method::Bdf)
         .sea
         .and_then(|s| s.rms_efficiency.ok())
         .unwrap_or(0.0)

@@ -5,7 +5,9 @@
 //!   sheaves, also with explicit DOPRI5 to show why the implicit method is the default;
 //! - LC1 (100 s) and LC2 (60 s) for 7 sheaves with the sampled 1 ms controller, and LC1 in the
 //!   continuous mode used for sweeps;
-//! - LC1 with the sampled controller on the real-time stepper, `rosenbrock-fixed` at 1 ms.
+//! - LC1 with the sampled controller on the real-time stepper, `rosenbrock-fixed` at 1 ms;
+//! - LC1 continuous with the BDF at `rel_tol = abs_tol = 1e-7`, where its payload error is
+//!   SDIRK3's at the default 1e-6 (README "Integrator").
 
 use ahc::design::catalog::Catalog;
 use ahc::design::sizing::drive_params;
@@ -19,6 +21,8 @@ use report::real_time_factor;
 
 /// Runs per printed real-time factor.
 const RUNS: usize = 5;
+/// The BDF's tolerances for SDIRK3's accuracy at the defaults.
+const BDF_TOL: f64 = 1e-7;
 
 fn coupled(p: &Params, n: u32) -> drive_step::Summary {
     drive_step::run(p, n, 100.0, &CommandProfile::square(0.2, 5.0, 100.0))
@@ -30,6 +34,9 @@ fn load_case_7(mode: ControlMode, case: LoadCase, method: Method) -> load_case::
     let mut p = drive_params(&Params::default(), &Catalog::embedded(), 7).expect("7 sheaves size");
     p.controller.mode = mode;
     p.solver.method = method;
+    if method == Method::Bdf {
+        (p.solver.rel_tol, p.solver.abs_tol) = (BDF_TOL, BDF_TOL);
+    }
     load_case::run(&p, 7, case, None).expect("load case runs").1
 }
 
@@ -71,6 +78,12 @@ fn main() {
             Method::Sdirk3,
         ),
         (
+            "LC1 n=7 continuous, bdf 1e-7",
+            ControlMode::Continuous,
+            LoadCase::Heave,
+            Method::Bdf,
+        ),
+        (
             "LC1 n=7 sampled, rosenbrock-fixed 1 ms",
             ControlMode::Sampled,
             LoadCase::Heave,
@@ -110,6 +123,14 @@ fn lc2_7_sheaves_sampled() -> f64 {
 #[divan::bench(sample_count = 10)]
 fn lc1_7_sheaves_continuous() -> f64 {
     load_case_7(ControlMode::Continuous, LoadCase::Heave, Method::Sdirk3)
+        .window
+        .efficiency()
+        .unwrap()
+}
+
+#[divan::bench(sample_count = 10)]
+fn lc1_7_sheaves_continuous_bdf() -> f64 {
+    load_case_7(ControlMode::Continuous, LoadCase::Heave, Method::Bdf)
         .window
         .efficiency()
         .unwrap()

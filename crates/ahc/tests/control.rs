@@ -2,7 +2,7 @@
 
 use ahc::design::catalog::Catalog;
 use ahc::design::sizing::drive_params;
-use ahc::params::{ControlMode, Params};
+use ahc::params::{ControlMode, Method, Params};
 use ahc::scenario::load_case::{self, LoadCase, Summary};
 
 fn run(p: &Params, n: u32, case: LoadCase) -> Summary {
@@ -223,7 +223,8 @@ fn results_converge_as_smoothing_widths_shrink() {
 /// continuous controller, whose PI integrator is a state held to its tolerance in drum-wire
 /// metres (README "Integrator"). At the shipped tolerances the payload stays within 1e-6 m of
 /// the reference over 60 s (measured 1.4e-7 m for 3 sheaves, 9.9e-8 m for 7) and η within
-/// 1e-6 (measured 6e-8).
+/// 1e-6 (measured 6e-8). So does the BDF at the tolerance the README gives for it, 1e-7
+/// (measured 2.8e-7 m and 9.5e-8 m over 100 s).
 #[test]
 fn continuous_lc1_matches_tight_reference() {
     for n in [3, 7] {
@@ -234,24 +235,36 @@ fn continuous_lc1_matches_tight_reference() {
         tight.solver.abs_tol = 1e-12;
         tight.solver.max_step_s = 0.01;
         tight.solver.max_steps_per_s = 1e6;
-        let (run, s) = load_case::run(&p, n, LoadCase::Heave, Some(60.0)).unwrap();
         let (reference, r) = load_case::run(&tight, n, LoadCase::Heave, Some(60.0)).unwrap();
-        let worst = run
-            .samples
-            .iter()
-            .zip(&reference.samples)
-            .map(|(a, b)| (a.payload - b.payload).abs())
-            .fold(0.0, f64::max);
-        let (eta, eta_ref) = (
-            s.window.efficiency().unwrap(),
-            r.window.efficiency().unwrap(),
-        );
-        eprintln!("n = {n}: payload error {worst:.2e} m, η {eta:.9} vs {eta_ref:.9}");
-        assert_eq!(run.samples.len(), reference.samples.len());
-        assert!(worst < 1e-6, "n = {n}: payload error {worst:.2e} m");
-        assert!(
-            (eta - eta_ref).abs() < 1e-6,
-            "n = {n}: η {eta} vs {eta_ref}"
-        );
+        let mut bdf = p.clone();
+        bdf.solver.method = Method::Bdf;
+        bdf.solver.rel_tol = 1e-7;
+        bdf.solver.abs_tol = 1e-7;
+        for p in [p, bdf] {
+            let method = p.solver.method;
+            let (run, s) = load_case::run(&p, n, LoadCase::Heave, Some(60.0)).unwrap();
+            let worst = run
+                .samples
+                .iter()
+                .zip(&reference.samples)
+                .map(|(a, b)| (a.payload - b.payload).abs())
+                .fold(0.0, f64::max);
+            let (eta, eta_ref) = (
+                s.window.efficiency().unwrap(),
+                r.window.efficiency().unwrap(),
+            );
+            eprintln!(
+                "n = {n}, {method:?}: payload error {worst:.2e} m, η {eta:.9} vs {eta_ref:.9}"
+            );
+            assert_eq!(run.samples.len(), reference.samples.len());
+            assert!(
+                worst < 1e-6,
+                "n = {n}, {method:?}: payload error {worst:.2e} m"
+            );
+            assert!(
+                (eta - eta_ref).abs() < 1e-6,
+                "n = {n}, {method:?}: η {eta} vs {eta_ref}"
+            );
+        }
     }
 }

@@ -393,6 +393,9 @@ pub enum Method {
     /// Adaptive ESDIRK4(3)6L[2]SA (L-stable, implicit, fourth order): a quarter of SDIRK3's
     /// steps, but not less work at the same accuracy on this plant (README "Integrator").
     Esdirk4,
+    /// Adaptive variable-order NDF/BDF 1–5 (implicit, one stage a step): for the continuous
+    /// controller; it restarts at order one at every input jump (README "Integrator").
+    Bdf,
     /// Adaptive Dormand–Prince 5(4) (explicit): only for non-stiff variants (damping off).
     Dopri5,
     /// SDIRK3 at a fixed step (`fixed_step_s`); Newton may fail to converge at 1 ms.

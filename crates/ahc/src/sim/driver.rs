@@ -140,7 +140,7 @@ pub fn run(
 
 #[cfg(test)]
 mod tests {
-    use super::super::{Dirk, Dopri5, ESDIRK4, SDIRK3};
+    use super::super::{Bdf, Dirk, Dopri5, ESDIRK4, SDIRK3};
     use super::*;
 
     /// `ẏ = λ (y − cos t) − sin t` has the solution `y = cos t` for any λ; with λ = −1e4 it is
@@ -219,6 +219,8 @@ mod tests {
             Box::new(Dirk::adaptive(&SDIRK3, 1e-8, 1e-10, 1.0)) as Box<dyn Stepper>,
             Box::new(Dirk::fixed(&SDIRK3, 0.05)),
             Box::new(Dirk::adaptive(&ESDIRK4, 1e-8, 1e-10, 1.0)),
+            // A restart drops the BDF's history, so it steps from the jump with the new input.
+            Box::new(Bdf::adaptive(1e-8, 1e-10, 1.0)),
         ] {
             let mut worst: f64 = 0.0;
             run(
@@ -280,6 +282,10 @@ mod tests {
                 st.stats().steps
             );
         }
+        let mut bdf = Bdf::adaptive(1e-6, 1e-9, 0.1);
+        let e = max_error(&ProtheroRobinson, &mut bdf, &[1.0], 10.0, f64::cos);
+        assert!(e < 1e-5, "BDF: error {e}");
+        assert!(bdf.stats().steps < 2000, "BDF: steps {}", bdf.stats().steps);
     }
 
     /// Source: exact solution; error shrinks with the tolerance (convergence, not luck).
@@ -314,6 +320,22 @@ mod tests {
                 max_error(
                     &Oscillator,
                     &mut Dopri5::new(1e-9, 1e-12, 0.1),
+                    &[1.0, 0.0],
+                    10.0,
+                    exact,
+                ),
+            ),
+            (
+                max_error(
+                    &Oscillator,
+                    &mut Bdf::adaptive(1e-4, 1e-7, 0.1),
+                    &[1.0, 0.0],
+                    10.0,
+                    exact,
+                ),
+                max_error(
+                    &ReducedOscillator,
+                    &mut Bdf::adaptive(1e-7, 1e-10, 0.1),
                     &[1.0, 0.0],
                     10.0,
                     exact,

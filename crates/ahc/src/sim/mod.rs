@@ -2,6 +2,7 @@
 //!
 //! The plant only implements [`OdeSystem`]; it never knows which method integrates it.
 
+mod bdf;
 mod coloring;
 mod dirk;
 mod dopri5;
@@ -12,6 +13,7 @@ mod norm;
 mod rosenbrock;
 mod tableau;
 
+pub use bdf::Bdf;
 pub use dirk::Dirk;
 pub use dopri5::Dopri5;
 pub use driver::{MAX_SAMPLES, NoEvents, Output, RunStats, Schedule, run};
@@ -90,6 +92,11 @@ pub fn stepper(settings: &Solver) -> Box<dyn Stepper> {
         )),
         Method::Esdirk4 => Box::new(Dirk::adaptive(
             &ESDIRK4,
+            settings.rel_tol,
+            settings.abs_tol,
+            settings.max_step_s,
+        )),
+        Method::Bdf => Box::new(Bdf::adaptive(
             settings.rel_tol,
             settings.abs_tol,
             settings.max_step_s,
