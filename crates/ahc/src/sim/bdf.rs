@@ -48,6 +48,12 @@ const NEWTON_TOL: f64 = 0.03;
 /// took 2,743 LU instead of 4,727, 12 % fewer instructions.
 const REFACTOR_ABOVE: f64 = 0.3;
 
+/// Safety factor of a new step size: 0.9, less after a step whose Newton took many iterations
+/// (scipy's `BDF`), so the next step is easier for Newton too.
+fn safety(iterations: usize) -> f64 {
+    0.9 * (2 * NEWTON_MAX_ITER + 1) as f64 / (2 * NEWTON_MAX_ITER + iterations) as f64
+}
+
 /// `γ_k`, `α_k` and the error constants `κ_k γ_k + 1/(k+1)`.
 struct Coefficients {
     gamma: [f64; MAX_ORDER + 1],
@@ -379,10 +385,9 @@ impl Stepper for Bdf {
             self.tol.inverse_weights(&self.y_new, &mut self.weights);
             let error = self.coef.error[k] * weighted_rms(&self.correction, &self.weights);
             if error > 1.0 {
-                let safety = 0.9 * (2 * NEWTON_MAX_ITER + 1) as f64
-                    / (2 * NEWTON_MAX_ITER + iterations) as f64;
                 self.stats.rejected_steps += 1;
-                self.rescale((safety * error.powf(-1.0 / (k + 1) as f64)).max(MIN_FACTOR));
+                let factor = safety(iterations) * error.powf(-1.0 / (k + 1) as f64);
+                self.rescale(factor.max(MIN_FACTOR));
                 continue;
             }
             break (t_new, iterations);
@@ -419,8 +424,6 @@ impl Stepper for Bdf {
             return Ok(());
         }
         // Order and step for the next steps: the order whose error estimate allows the longest.
-        let safety =
-            0.9 * (2 * NEWTON_MAX_ITER + 1) as f64 / (2 * NEWTON_MAX_ITER + iterations) as f64;
         let norm_of = |order: usize, row: &[f64], w: &[f64]| {
             let e = self.coef.error[order] * weighted_rms(row, w);
             e.powf(-1.0 / (order + 1) as f64)
@@ -443,7 +446,7 @@ impl Stepper for Bdf {
         } else {
             (here, k)
         };
-        let factor = (safety * best).min(MAX_FACTOR);
+        let factor = (safety(iterations) * best).min(MAX_FACTOR);
         if new_order != k || !(1.0..KEEP_BELOW).contains(&factor) {
             self.order = new_order;
             self.rescale(factor);
