@@ -43,9 +43,9 @@ const KEEP_BELOW: f64 = 1.5;
 /// tolerances; on LC1 (7 sheaves, continuous, rtol 1e-7) 0.03 cut the right-hand sides by 26 %
 /// and the Jacobians by half at the same payload error (8.0e-8 m against 8.4e-8 m).
 const NEWTON_TOL: f64 = 0.03;
-/// An LU of `I − c' J` serves Newton for `c` within 30 % of `c'` (CVODE's `DGMAX`): Newton
-/// still converges to the same solution, only the matrix that steers it is off. On LC1 it
-/// took 2,743 LU instead of 4,727, 12 % fewer instructions.
+/// An LU of `I − c' J` serves Newton for `c` within 30 % of `c'` (CVODE's `DGMAX`), the
+/// current one or a kept one: Newton still converges to the same solution, only the matrix
+/// that steers it is off. On LC1 it took 2,548 LU instead of 4,727.
 const REFACTOR_ABOVE: f64 = 0.3;
 
 /// Safety factor of a new step size: 0.9, less after a step whose Newton took many iterations
@@ -54,11 +54,31 @@ fn safety(iterations: usize) -> f64 {
     0.9 * (2 * NEWTON_MAX_ITER + 1) as f64 / (2 * NEWTON_MAX_ITER + iterations) as f64
 }
 
-/// `γ_k`, `α_k` and the error constants `κ_k γ_k + 1/(k+1)`.
+/// Shampine & Reichelt's `R` of eq. 2.5 for order `k` and a spacing ratio `factor`:
+/// `R_ij = Π_{l=1..i} (l − 1 − factor·j)/l`, `R_0j = 1` (rows and columns `0..=k`). `U` is `R`
+/// for `factor = 1`; its block of order `k` is the same for every larger order.
+fn spacing_matrix(k: usize, factor: f64) -> [[f64; MAX_ORDER + 1]; MAX_ORDER + 1] {
+    let mut m = [[0.0; MAX_ORDER + 1]; MAX_ORDER + 1];
+    m[0][..=k].fill(1.0);
+    for i in 1..=k {
+        for j in 0..=k {
+            let step = if j == 0 {
+                0.0
+            } else {
+                (i as f64 - 1.0 - factor * j as f64) / i as f64
+            };
+            m[i][j] = m[i - 1][j] * step;
+        }
+    }
+    m
+}
+
+/// `γ_k`, `α_k`, the error constants `κ_k γ_k + 1/(k+1)` and `U` of eq. 2.5.
 struct Coefficients {
     gamma: [f64; MAX_ORDER + 1],
     alpha: [f64; MAX_ORDER + 1],
     error: [f64; MAX_ORDER + 2],
+    unit: [[f64; MAX_ORDER + 1]; MAX_ORDER + 1],
 }
 
 impl Coefficients {
@@ -67,6 +87,7 @@ impl Coefficients {
             gamma: [0.0; MAX_ORDER + 1],
             alpha: [0.0; MAX_ORDER + 1],
             error: [0.0; MAX_ORDER + 2],
+            unit: spacing_matrix(MAX_ORDER, 1.0),
         };
         for k in 1..=MAX_ORDER {
             c.gamma[k] = c.gamma[k - 1] + 1.0 / k as f64;
@@ -100,9 +121,13 @@ pub struct Bdf {
     equal_steps: usize,
     /// Whether the history is gone (start, restart): the next step starts at order one.
     cold: bool,
-    /// The polynomial of the last step for dense output: its end, spacing and differences.
+    /// The polynomial of the last step for dense output: its end, spacing, order and
+    /// differences. The differences are the rows of `diff` until a step or order change
+    /// rewrites them ([`Bdf::keep_dense`]); only then are they copied.
     dense_t: f64,
     dense_h: f64,
+    dense_order: usize,
+    dense_copied: bool,
     dense: Vec<Vec<f64>>,
     mat: IterationMatrix,
     jac_valid: bool,
@@ -133,6 +158,8 @@ impl Bdf {
             cold: true,
             dense_t: 0.0,
             dense_h: 0.0,
+            dense_order: 0,
+            dense_copied: true,
             dense: Vec::new(),
             mat: IterationMatrix::default(),
             jac_valid: false,
@@ -152,26 +179,11 @@ impl Bdf {
     /// (Shampine & Reichelt eq. 2.5: `D ← (R U)ᵀ D`); the polynomial stays the same.
     fn rescale(&mut self, factor: f64) {
         let k = self.order;
-        let r = |factor: f64| {
-            let mut m = [[0.0; MAX_ORDER + 1]; MAX_ORDER + 1];
-            m[0][..=k].fill(1.0);
-            for (i, row) in m.iter_mut().enumerate().take(k + 1).skip(1) {
-                for (j, v) in row.iter_mut().enumerate().take(k + 1).skip(1) {
-                    *v = (i as f64 - 1.0 - factor * j as f64) / i as f64;
-                }
-            }
-            for i in 1..=k {
-                for j in 0..=k {
-                    m[i][j] *= m[i - 1][j];
-                }
-            }
-            m
-        };
-        let (rm, um) = (r(factor), r(1.0));
+        let (r, u) = (spacing_matrix(k, factor), &self.coef.unit);
         let mut ru = [[0.0; MAX_ORDER + 1]; MAX_ORDER + 1];
-        for i in 0..=k {
-            for j in 0..=k {
-                ru[i][j] = (0..=k).map(|l| rm[i][l] * um[l][j]).sum();
+        for (ru_row, r_row) in ru.iter_mut().zip(&r).take(k + 1) {
+            for (j, v) in ru_row.iter_mut().enumerate().take(k + 1) {
+                *v = (0..=k).map(|l| r_row[l] * u[l][j]).sum();
             }
         }
         // Row j of the new differences is Σ_l (RU)_{lj} D_l: rows combined whole, from a copy.
@@ -191,6 +203,17 @@ impl Bdf {
         }
         self.h *= factor;
         self.equal_steps = 0;
+    }
+
+    /// Copy the last step's differences out of `diff` before a step or order change at its
+    /// end rewrites them; the caller may still ask for output within that step. (The next
+    /// step rewrites them too, but then the last step's output is no longer asked for.)
+    fn keep_dense(&mut self) {
+        self.dense.resize_with(self.dense_order + 1, Vec::new);
+        for (dense, diff) in self.dense.iter_mut().zip(&self.diff) {
+            dense.clone_from(diff);
+        }
+        self.dense_copied = true;
     }
 
     /// Start the history at the current point: order one, `∇y = h f(t, y)`.
@@ -275,6 +298,8 @@ impl Stepper for Bdf {
         self.dense = vec![y0.to_vec()];
         self.dense_t = t0;
         self.dense_h = 0.0;
+        self.dense_order = 0;
+        self.dense_copied = true;
         self.mat = IterationMatrix::new(
             n,
             sys.second_order().min(n / 2),
@@ -348,7 +373,7 @@ impl Stepper for Bdf {
                     .factored_for()
                     .is_none_or(|g| (g - c).abs() > REFACTOR_ABOVE * c)
                 {
-                    match self.mat.factor(c) {
+                    match self.mat.factor(c, REFACTOR_ABOVE) {
                         Factored::New => self.stats.lu_decompositions += 1,
                         Factored::Kept => {}
                         Factored::Singular => {
@@ -414,10 +439,8 @@ impl Stepper for Bdf {
         self.t = t_new;
         self.dense_t = t_new;
         self.dense_h = self.h;
-        self.dense.resize_with(k + 1, Vec::new);
-        for (dense, diff) in self.dense.iter_mut().zip(&self.diff) {
-            dense.clone_from(diff);
-        }
+        self.dense_order = k;
+        self.dense_copied = false;
         self.stats.steps += 1;
         self.equal_steps += 1;
         if self.equal_steps < k + 1 {
@@ -448,6 +471,7 @@ impl Stepper for Bdf {
         };
         let factor = (safety(iterations) * best).min(MAX_FACTOR);
         if new_order != k || !(1.0..KEEP_BELOW).contains(&factor) {
+            self.keep_dense();
             self.order = new_order;
             self.rescale(factor);
         }
@@ -464,9 +488,14 @@ impl Stepper for Bdf {
 
     /// The step's interpolating polynomial, `y(t) = Σ_j ∇ʲ y_n Π_{m<j} (t − t_n + m h)/((m + 1) h)`.
     fn interpolate(&mut self, _sys: &dyn OdeSystem, t: f64, out: &mut [f64]) {
-        out.copy_from_slice(&self.dense[0]);
+        let rows = if self.dense_copied {
+            &self.dense[..]
+        } else {
+            &self.diff[..=self.dense_order]
+        };
+        out.copy_from_slice(&rows[0]);
         let mut p = 1.0;
-        for (m, row) in self.dense.iter().enumerate().skip(1) {
+        for (m, row) in rows.iter().enumerate().skip(1) {
             let m = (m - 1) as f64;
             p *= (t - (self.dense_t - m * self.dense_h)) / ((m + 1.0) * self.dense_h);
             for (o, d) in out.iter_mut().zip(row) {
@@ -531,8 +560,8 @@ mod tests {
             let got = bdf.diff[j][0];
             assert!((got - want).abs() < 1e-13, "∇^{j}: {got} vs {want}");
         }
-        bdf.dense = bdf.diff[..=k].to_vec();
-        (bdf.dense_t, bdf.dense_h) = (t_n, bdf.h);
+        (bdf.dense_t, bdf.dense_h, bdf.dense_order) = (t_n, bdf.h, k);
+        bdf.keep_dense();
         let sys = Nothing;
         for t in [0.6, 0.65, 0.7] {
             let mut out = [0.0];

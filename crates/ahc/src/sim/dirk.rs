@@ -6,7 +6,7 @@
 //! `e = h Σ d_i F_i` is filtered through `(I − γhJ)⁻¹` so stiff components do not inflate it.
 //! The Jacobian is kept across steps until Newton says it no longer fits.
 
-use super::iteration_matrix::{Factored, IterationMatrix};
+use super::iteration_matrix::{Factored, IterationMatrix, KEEP_WITHIN};
 use super::norm::{Tolerance, next_step, predictive_step, weighted_rms};
 use super::tableau::Tableau;
 use super::{Knot, OdeSystem, SolverStats, Stepper, check_finite, hermite};
@@ -143,7 +143,7 @@ impl Dirk {
 
     /// Factor the iteration matrix `I − γhJ` (reduced over the position rows).
     fn factor(&mut self, h: f64) {
-        if self.mat.factor(self.tableau.gamma * h) == Factored::New {
+        if self.mat.factor(self.tableau.gamma * h, KEEP_WITHIN) == Factored::New {
             self.stats.lu_decompositions += 1;
         }
         self.lu_h = h;

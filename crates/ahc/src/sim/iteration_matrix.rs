@@ -33,6 +33,10 @@ pub(crate) enum Factored {
     Singular,
 }
 
+/// Relative distance of `g` within which a kept factorization serves the DIRK and Rosenbrock
+/// methods ([`IterationMatrix::factor`]).
+pub(crate) const KEEP_WITHIN: f64 = 1e-3;
+
 /// Most earlier factorizations kept per Jacobian.
 const KEPT: usize = 6;
 
@@ -167,14 +171,14 @@ impl IterationMatrix {
         (!self.g.is_nan()).then_some(self.g)
     }
 
-    /// Factor `R = I − g J_rr − g² J_rq` and form `S`, or take a kept one within
-    /// 0.1 % of `g`: that is the exact matrix of a Jacobian scaled by as much, which Newton
-    /// steers with as well and which keeps a W-method's order.
-    pub fn factor(&mut self, g: f64) -> Factored {
+    /// Factor `R = I − g J_rr − g² J_rq` and form `S`, or take a kept one within `within` of
+    /// `g` (relative). Within 0.1 % ([`KEEP_WITHIN`]) that is the exact matrix of a Jacobian
+    /// scaled by as much, which Newton steers with as well and which keeps a W-method's order.
+    pub fn factor(&mut self, g: f64, within: f64) -> Factored {
         if let Some(i) = self
             .kept
             .iter()
-            .position(|(k, _)| (k - g).abs() <= 1e-3 * g.abs())
+            .position(|(k, _)| (k - g).abs() <= within * g.abs())
         {
             let (kept_g, matrix) = self.kept.swap_remove(i);
             self.keep_current();

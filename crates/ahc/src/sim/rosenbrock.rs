@@ -23,7 +23,7 @@
 //! exceeds [`MAX_ERROR`]; the caller still sees one step of `h`. Dense output is the quadratic
 //! through `y(t)` with slope `f(t, y)` and `y(t + h)`, second order like the method.
 
-use super::iteration_matrix::{Factored, IterationMatrix};
+use super::iteration_matrix::{Factored, IterationMatrix, KEEP_WITHIN};
 use super::norm::{Tolerance, weighted_rms};
 use super::{OdeSystem, SolverStats, Stepper, check_finite};
 use crate::{Error, Result};
@@ -142,7 +142,7 @@ impl Ros2 {
             .factored_for()
             .is_none_or(|f| (f - g).abs() > 1e-3 * g)
         {
-            match self.mat.factor(g) {
+            match self.mat.factor(g, KEEP_WITHIN) {
                 Factored::New => self.stats.lu_decompositions += 1,
                 Factored::Kept => {}
                 Factored::Singular => return Err(self.singular()),
