@@ -224,7 +224,7 @@ fn results_converge_as_smoothing_widths_shrink() {
 /// metres (README "Integrator"). At the shipped tolerances the payload stays within 1e-6 m of
 /// the reference over 60 s (measured 1.4e-7 m for 3 sheaves, 9.9e-8 m for 7) and η within
 /// 1e-6 (measured 6e-8). So does the BDF at the tolerance the README gives for it, 1e-7
-/// (measured 2.5e-7 m and 6.6e-8 m, η within 1.4e-8).
+/// (measured 2.1e-7 m for 3 sheaves and 5.4e-8 m for 7, η within 1e-8).
 #[test]
 fn continuous_lc1_matches_tight_reference() {
     for n in [3, 7] {

@@ -10,17 +10,19 @@
 //! ψ = (1/α_k) Σ_{j=1..k} γ_j ∇ʲ y_n,   local error ≈ (κ_k γ_k + 1/(k+1)) ∇^{k+1} y_{n+1}
 //! ```
 //!
-//! by Newton's method with the iteration matrix `I − (h/α_k) J` of [`IterationMatrix`]: one
-//! right-hand side and one solve per iteration, one implicit stage per step, where SDIRK3 has
-//! three. The step size changes only after `k + 1` equal steps, on a rejection, or to end on a
-//! stop time (the differences are then re-expressed for the new spacing, eq. 2.5), so one LU
-//! serves many steps; the Jacobian is refreshed only when Newton fails with an old one. The
+//! by Newton's method with the iteration matrix `I − (h/α_k) J` of [`IterationMatrix`] (or one
+//! of an `h/α_k` up to 30 % off, [`REFACTOR_ABOVE`]): one right-hand side and one solve per
+//! iteration, one implicit stage per step, where SDIRK3 has three. The step size changes only
+//! after `k + 1` equal steps, on a rejection, at `max_step`, or to end on a stop time (the
+//! differences are then re-expressed for the new spacing, eq. 2.5), so one LU serves many
+//! steps; the Jacobian is refreshed only when Newton fails with an old one. The
 //! order rises or falls by one where the neighbouring order's error estimate allows a longer
 //! step.
 //!
 //! A restart (an input jump, [`Stepper::restart`]) drops the history: the next step is of order
-//! one. That suits the continuous controller, whose run has no jumps, and not the sampled one,
-//! which jumps every millisecond (SDIRK3 restarts warm there).
+//! one. That suits the continuous controller, whose run has no jumps, better than the sampled
+//! one, which jumps every millisecond (SDIRK3 restarts warm there; the BDF takes two steps a
+//! sample and 26 % more instructions on LC1).
 
 use super::iteration_matrix::{Factored, IterationMatrix};
 use super::norm::{Tolerance, weighted_rms};
@@ -36,12 +38,14 @@ const KAPPA: [f64; MAX_ORDER + 1] = [0.0, -0.1850, -1.0 / 9.0, -0.0823, -0.0415,
 /// Largest shrink of a rejected step and largest growth after an accepted one.
 const MIN_FACTOR: f64 = 0.2;
 const MAX_FACTOR: f64 = 10.0;
-/// A step that could grow by less than this is kept, so its LU serves on (CVODE's rule).
+/// A step that could grow by less than this is kept, so its LU serves on (CVODE's threshold;
+/// CVODE keeps a step that could shrink a little too, here the shrink is taken).
 const KEEP_BELOW: f64 = 1.5;
 /// Newton has converged when its next correction, extrapolated from the contraction rate, is
-/// below this many tolerance units. scipy takes `min(0.03, √rtol)`, 1e-3 at the default
-/// tolerances; on LC1 (7 sheaves, continuous, rtol 1e-7) 0.03 cut the right-hand sides by 26 %
-/// and the Jacobians by half at the same payload error (8.0e-8 m against 8.4e-8 m).
+/// below this many tolerance units. scipy takes `min(0.03, √rtol)`: 1e-3 at rtol 1e-6, 3.2e-4
+/// at 1e-7. On LC1 (7 sheaves, continuous, rtol 1e-7), 1e-3 took 35 % more right-hand sides
+/// than 0.03 and 1.8 times the Jacobians, at the same payload error (1.25e-7 m against
+/// 0.80e-7 m).
 const NEWTON_TOL: f64 = 0.03;
 /// An LU of `I − c' J` serves Newton for `c` within 30 % of `c'` (CVODE's `DGMAX`), the
 /// current one or a kept one: Newton still converges to the same solution, only the matrix
@@ -121,6 +125,9 @@ pub struct Bdf {
     equal_steps: usize,
     /// Whether the history is gone (start, restart): the next step starts at order one.
     cold: bool,
+    /// The step planned before the last one was cut to end on a stop time: a cold start takes
+    /// it up again (its history is rebuilt anyway), as SDIRK3 keeps its planned step.
+    planned: Option<f64>,
     /// The polynomial of the last step for dense output: its end, spacing, order and
     /// differences. The differences are the rows of `diff` until a step or order change
     /// rewrites them ([`Bdf::keep_dense`]); only then are they copied.
@@ -156,6 +163,7 @@ impl Bdf {
             diff: Vec::new(),
             equal_steps: 0,
             cold: true,
+            planned: None,
             dense_t: 0.0,
             dense_h: 0.0,
             dense_order: 0,
@@ -218,6 +226,9 @@ impl Bdf {
 
     /// Start the history at the current point: order one, `∇y = h f(t, y)`.
     fn start_history(&mut self, sys: &dyn OdeSystem) {
+        if let Some(planned) = self.planned.take() {
+            self.h = self.h.max(planned);
+        }
         self.stats.rhs_evaluations += 1;
         sys.rhs(self.t, &self.diff[0], &mut self.f);
         for (d, f) in self.diff[1].iter_mut().zip(&self.f) {
@@ -341,6 +352,7 @@ impl Stepper for Bdf {
             let t_new = if super::reaches_stop(self.h, self.t, t_stop) {
                 let remaining = t_stop - self.t;
                 if remaining != self.h {
+                    self.planned = Some(self.h);
                     self.rescale(remaining / self.h);
                 }
                 t_stop
@@ -409,7 +421,8 @@ impl Stepper for Bdf {
             }
             self.tol.inverse_weights(&self.y_new, &mut self.weights);
             let error = self.coef.error[k] * weighted_rms(&self.correction, &self.weights);
-            if error > 1.0 {
+            // A NaN error counts as too large.
+            if error > 1.0 || error.is_nan() {
                 self.stats.rejected_steps += 1;
                 let factor = safety(iterations) * error.powf(-1.0 / (k + 1) as f64);
                 self.rescale(factor.max(MIN_FACTOR));
@@ -576,12 +589,18 @@ mod tests {
     }
 
     /// Source: Shampine & Reichelt §2.2: the NDF's leading error constant is `κ_k γ_k +
-    /// 1/(k+1)`, by hand 0.5 − 0.185 = 0.315 (order 1) and 1/3 − 1.5/9 = 1/6 (order 2), and
-    /// BDF5's 1/6 at order 5 (κ = 0); `α_1 = 1 − κ_1`.
+    /// 1/(k+1)` with `γ_k = 1, 3/2, 11/6, 25/12` and Table 1's κ: by hand 0.315, 1/6, 0.0991,
+    /// 0.1135, and BDF5's 1/6 at order 5 (κ = 0); `α_1 = 1 − κ_1`, `α_3 = (1 + 0.0823)·11/6`.
     #[test]
     fn ndf_error_constants_are_the_papers() {
         let c = Coefficients::new();
-        for (k, want) in [(1, 0.315), (2, 1.0 / 3.0 - 1.5 / 9.0), (5, 1.0 / 6.0)] {
+        for (k, want) in [
+            (1, 0.315),
+            (2, 1.0 / 3.0 - 1.5 / 9.0),
+            (3, 0.25 - 0.0823 * 11.0 / 6.0),
+            (4, 0.2 - 0.0415 * 25.0 / 12.0),
+            (5, 1.0 / 6.0),
+        ] {
             assert!(
                 (c.error[k] - want).abs() < 1e-12,
                 "order {k}: {}",
@@ -589,5 +608,6 @@ mod tests {
             );
         }
         assert!((c.alpha[1] - 1.185).abs() < 1e-12);
+        assert!((c.alpha[3] - 1.0823 * 11.0 / 6.0).abs() < 1e-12);
     }
 }

@@ -27,7 +27,7 @@ use super::lu::Lu;
 pub(crate) enum Factored {
     /// A new LU.
     New,
-    /// An earlier one of the same Jacobian and `g`.
+    /// An earlier one of the same Jacobian and a `g` within reach ([`IterationMatrix::factor`]).
     Kept,
     /// `R` is singular: no factorization.
     Singular,
@@ -175,10 +175,14 @@ impl IterationMatrix {
     /// `g` (relative). Within 0.1 % ([`KEEP_WITHIN`]) that is the exact matrix of a Jacobian
     /// scaled by as much, which Newton steers with as well and which keeps a W-method's order.
     pub fn factor(&mut self, g: f64, within: f64) -> Factored {
-        if let Some(i) = self
+        // The nearest kept one within reach.
+        if let Some((i, _)) = self
             .kept
             .iter()
-            .position(|(k, _)| (k - g).abs() <= within * g.abs())
+            .map(|(k, _)| (k - g).abs())
+            .enumerate()
+            .filter(|&(_, distance)| distance <= within * g.abs())
+            .min_by(|a, b| a.1.total_cmp(&b.1))
         {
             let (kept_g, matrix) = self.kept.swap_remove(i);
             self.keep_current();
