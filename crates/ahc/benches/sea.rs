@@ -9,16 +9,12 @@ use ahc::params::{ControlMode, Method, Params, SeaKind};
 use ahc::scenario::load_case::{self, LoadCase};
 
 mod report;
-use report::real_time_factor;
+use report::{real_time_factor, use_method};
 
 fn sea_state_7(mode: ControlMode, method: Method) -> load_case::Summary {
     let mut p = drive_params(&Params::default(), &Catalog::embedded(), 7).expect("7 sheaves size");
     p.controller.mode = mode;
-    p.solver.method = method;
-    if method == Method::Bdf {
-        // The tolerance at which its LC1 payload error is SDIRK3's at the defaults.
-        (p.solver.rel_tol, p.solver.abs_tol) = (1e-7, 1e-7);
-    }
+    use_method(&mut p, method);
     p.sea.kind = SeaKind::Jonswap;
     p.sea.significant_wave_height_m = 2.5;
     p.sea.peak_period_s = 8.0;

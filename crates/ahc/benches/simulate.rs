@@ -17,12 +17,10 @@ use ahc::scenario::load_case::{self, LoadCase};
 use ahc::scenario::static_hold;
 
 mod report;
-use report::real_time_factor;
+use report::{real_time_factor, use_method};
 
 /// Runs per printed real-time factor.
 const RUNS: usize = 5;
-/// The BDF's tolerances for SDIRK3's accuracy at the defaults.
-const BDF_TOL: f64 = 1e-7;
 
 fn coupled(p: &Params, n: u32) -> drive_step::Summary {
     drive_step::run(p, n, 100.0, &CommandProfile::square(0.2, 5.0, 100.0))
@@ -33,10 +31,7 @@ fn coupled(p: &Params, n: u32) -> drive_step::Summary {
 fn load_case_7(mode: ControlMode, case: LoadCase, method: Method) -> load_case::Summary {
     let mut p = drive_params(&Params::default(), &Catalog::embedded(), 7).expect("7 sheaves size");
     p.controller.mode = mode;
-    p.solver.method = method;
-    if method == Method::Bdf {
-        (p.solver.rel_tol, p.solver.abs_tol) = (BDF_TOL, BDF_TOL);
-    }
+    use_method(&mut p, method);
     load_case::run(&p, 7, case, None).expect("load case runs").1
 }
 

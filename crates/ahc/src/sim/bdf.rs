@@ -81,7 +81,7 @@ fn spacing_matrix(k: usize, factor: f64) -> [[f64; MAX_ORDER + 1]; MAX_ORDER + 1
 struct Coefficients {
     gamma: [f64; MAX_ORDER + 1],
     alpha: [f64; MAX_ORDER + 1],
-    error: [f64; MAX_ORDER + 2],
+    error: [f64; MAX_ORDER + 1],
     unit: [[f64; MAX_ORDER + 1]; MAX_ORDER + 1],
 }
 
@@ -90,22 +90,15 @@ impl Coefficients {
         let mut c = Coefficients {
             gamma: [0.0; MAX_ORDER + 1],
             alpha: [0.0; MAX_ORDER + 1],
-            error: [0.0; MAX_ORDER + 2],
+            error: [0.0; MAX_ORDER + 1],
             unit: spacing_matrix(MAX_ORDER, 1.0),
         };
         for k in 1..=MAX_ORDER {
             c.gamma[k] = c.gamma[k - 1] + 1.0 / k as f64;
         }
-        for k in 0..=MAX_ORDER + 1 {
-            let (kappa, gamma) = if k <= MAX_ORDER {
-                (KAPPA[k], c.gamma[k])
-            } else {
-                (0.0, c.gamma[MAX_ORDER] + 1.0 / k as f64)
-            };
-            if k <= MAX_ORDER {
-                c.alpha[k] = (1.0 - kappa) * gamma;
-            }
-            c.error[k] = kappa * gamma + 1.0 / (k + 1) as f64;
+        for k in 0..=MAX_ORDER {
+            c.alpha[k] = (1.0 - KAPPA[k]) * c.gamma[k];
+            c.error[k] = KAPPA[k] * c.gamma[k] + 1.0 / (k + 1) as f64;
         }
         c
     }
@@ -128,14 +121,10 @@ pub struct Bdf {
     /// The step planned before the last one was cut to end on a stop time: a cold start takes
     /// it up again (its history is rebuilt anyway), as SDIRK3 keeps its planned step.
     planned: Option<f64>,
-    /// The polynomial of the last step for dense output: its end, spacing, order and
-    /// differences. The differences are the rows of `diff` until a step or order change
-    /// rewrites them ([`Bdf::keep_dense`]); only then are they copied.
-    dense_t: f64,
-    dense_h: f64,
-    dense_order: usize,
-    dense_copied: bool,
-    dense: Vec<Vec<f64>>,
+    /// The order and step size chosen at the end of the last step, applied when the next one
+    /// starts: until then `t`, `h`, `order` and `diff` are the last step's polynomial, which
+    /// the dense output reads ([`Stepper::interpolate`]).
+    pending: Option<(usize, f64)>,
     mat: IterationMatrix,
     jac_valid: bool,
     predict: Vec<f64>,
@@ -164,11 +153,7 @@ impl Bdf {
             equal_steps: 0,
             cold: true,
             planned: None,
-            dense_t: 0.0,
-            dense_h: 0.0,
-            dense_order: 0,
-            dense_copied: true,
-            dense: Vec::new(),
+            pending: None,
             mat: IterationMatrix::default(),
             jac_valid: false,
             predict: Vec::new(),
@@ -211,17 +196,6 @@ impl Bdf {
         }
         self.h *= factor;
         self.equal_steps = 0;
-    }
-
-    /// Copy the last step's differences out of `diff` before a step or order change at its
-    /// end rewrites them; the caller may still ask for output within that step. (The next
-    /// step rewrites them too, but then the last step's output is no longer asked for.)
-    fn keep_dense(&mut self) {
-        self.dense.resize_with(self.dense_order + 1, Vec::new);
-        for (dense, diff) in self.dense.iter_mut().zip(&self.diff) {
-            dense.clone_from(diff);
-        }
-        self.dense_copied = true;
     }
 
     /// Start the history at the current point: order one, `∇y = h f(t, y)`.
@@ -306,11 +280,8 @@ impl Stepper for Bdf {
         self.t = t0;
         self.diff = vec![vec![0.0; n]; MAX_ORDER + 3];
         self.diff[0].copy_from_slice(y0);
-        self.dense = vec![y0.to_vec()];
-        self.dense_t = t0;
-        self.dense_h = 0.0;
-        self.dense_order = 0;
-        self.dense_copied = true;
+        self.order = 1;
+        self.pending = None;
         self.mat = IterationMatrix::new(
             n,
             sys.second_order().min(n / 2),
@@ -334,6 +305,10 @@ impl Stepper for Bdf {
     fn step(&mut self, sys: &dyn OdeSystem, t_stop: f64) -> Result<()> {
         if t_stop - self.t <= 0.0 {
             return Err(self.failed("step requested past the stop time".into()));
+        }
+        if let Some((order, factor)) = self.pending.take() {
+            self.order = order;
+            self.rescale(factor);
         }
         if self.cold {
             self.start_history(sys);
@@ -380,17 +355,11 @@ impl Stepper for Bdf {
                     self.jac_valid = true;
                     jac_current = true;
                 }
-                if self
-                    .mat
-                    .factored_for()
-                    .is_none_or(|g| (g - c).abs() > REFACTOR_ABOVE * c)
-                {
-                    match self.mat.factor(c, REFACTOR_ABOVE) {
-                        Factored::New => self.stats.lu_decompositions += 1,
-                        Factored::Kept => {}
-                        Factored::Singular => {
-                            return Err(self.failed("the BDF iteration matrix is singular".into()));
-                        }
+                match self.mat.factor(c, REFACTOR_ABOVE) {
+                    Factored::New => self.stats.lu_decompositions += 1,
+                    Factored::Kept => {}
+                    Factored::Singular => {
+                        return Err(self.failed("the BDF iteration matrix is singular".into()));
                     }
                 }
                 let (converged, iterations) = self.newton(sys, t_new, c);
@@ -450,10 +419,6 @@ impl Stepper for Bdf {
             }
         }
         self.t = t_new;
-        self.dense_t = t_new;
-        self.dense_h = self.h;
-        self.dense_order = k;
-        self.dense_copied = false;
         self.stats.steps += 1;
         self.equal_steps += 1;
         if self.equal_steps < k + 1 {
@@ -484,9 +449,7 @@ impl Stepper for Bdf {
         };
         let factor = (safety(iterations) * best).min(MAX_FACTOR);
         if new_order != k || !(1.0..KEEP_BELOW).contains(&factor) {
-            self.keep_dense();
-            self.order = new_order;
-            self.rescale(factor);
+            self.pending = Some((new_order, factor));
         }
         Ok(())
     }
@@ -501,16 +464,12 @@ impl Stepper for Bdf {
 
     /// The step's interpolating polynomial, `y(t) = Σ_j ∇ʲ y_n Π_{m<j} (t − t_n + m h)/((m + 1) h)`.
     fn interpolate(&mut self, _sys: &dyn OdeSystem, t: f64, out: &mut [f64]) {
-        let rows = if self.dense_copied {
-            &self.dense[..]
-        } else {
-            &self.diff[..=self.dense_order]
-        };
+        let rows = &self.diff[..=self.order];
         out.copy_from_slice(&rows[0]);
         let mut p = 1.0;
         for (m, row) in rows.iter().enumerate().skip(1) {
             let m = (m - 1) as f64;
-            p *= (t - (self.dense_t - m * self.dense_h)) / ((m + 1.0) * self.dense_h);
+            p *= (t - (self.t - m * self.h)) / ((m + 1.0) * self.h);
             for (o, d) in out.iter_mut().zip(row) {
                 *o += p * d;
             }
@@ -573,8 +532,7 @@ mod tests {
             let got = bdf.diff[j][0];
             assert!((got - want).abs() < 1e-13, "∇^{j}: {got} vs {want}");
         }
-        (bdf.dense_t, bdf.dense_h, bdf.dense_order) = (t_n, bdf.h, k);
-        bdf.keep_dense();
+        bdf.t = t_n;
         let sys = Nothing;
         for t in [0.6, 0.65, 0.7] {
             let mut out = [0.0];

@@ -266,26 +266,28 @@ mod tests {
         worst
     }
 
-    /// Source: exact solution; the adaptive stiff method meets its tolerance on a stiff problem
+    /// Source: exact solution; the adaptive stiff methods meet their tolerance on a stiff problem
     /// in far fewer steps than the stability limit of an explicit method (h < 2.8e-4) allows.
-    /// Output between steps is cubic Hermite: its error is ≈ h⁴/384 (2.6e-7 at h = 0.1 s).
+    /// Output between steps is cubic Hermite (the BDF's: its interpolating polynomial): its
+    /// error is ≈ h⁴/384 (2.6e-7 at h = 0.1 s).
     #[test]
-    fn dirk_methods_solve_stiff_prothero_robinson() {
-        for tableau in [&SDIRK3, &ESDIRK4] {
-            let mut st = Dirk::adaptive(tableau, 1e-6, 1e-9, 0.1);
-            let e = max_error(&ProtheroRobinson, &mut st, &[1.0], 10.0, f64::cos);
-            assert!(e < 1e-5, "{}: error {e}", tableau.name);
-            assert!(
-                st.stats().steps < 2000,
-                "{}: steps {}",
-                tableau.name,
-                st.stats().steps
-            );
+    fn implicit_methods_solve_stiff_prothero_robinson() {
+        for (name, mut st) in [
+            (
+                SDIRK3.name,
+                Box::new(Dirk::adaptive(&SDIRK3, 1e-6, 1e-9, 0.1)) as Box<dyn Stepper>,
+            ),
+            (
+                ESDIRK4.name,
+                Box::new(Dirk::adaptive(&ESDIRK4, 1e-6, 1e-9, 0.1)),
+            ),
+            ("BDF", Box::new(Bdf::adaptive(1e-6, 1e-9, 0.1))),
+        ] {
+            let e = max_error(&ProtheroRobinson, st.as_mut(), &[1.0], 10.0, f64::cos);
+            assert!(e < 1e-5, "{name}: error {e}");
+            let steps = st.stats().steps;
+            assert!(steps < 2000, "{name}: steps {steps}");
         }
-        let mut bdf = Bdf::adaptive(1e-6, 1e-9, 0.1);
-        let e = max_error(&ProtheroRobinson, &mut bdf, &[1.0], 10.0, f64::cos);
-        assert!(e < 1e-5, "BDF: error {e}");
-        assert!(bdf.stats().steps < 2000, "BDF: steps {}", bdf.stats().steps);
     }
 
     /// Source: exact solution; error shrinks with the tolerance (convergence, not luck).
@@ -327,7 +329,7 @@ mod tests {
             ),
             (
                 max_error(
-                    &Oscillator,
+                    &ReducedOscillator,
                     &mut Bdf::adaptive(1e-4, 1e-7, 0.1),
                     &[1.0, 0.0],
                     10.0,
@@ -344,7 +346,8 @@ mod tests {
         ] {
             // Error per step is controlled, so the global error after 10 periods is
             // roughly steps × tolerance: ∝ tol^(2/3) for SDIRK3's 2nd-order estimate, ∝ tol^(4/5)
-            // for DOPRI5.
+            // for DOPRI5, ∝ tol^(k/(k+1)) for the BDF at order k (the BDF on the reduced
+            // system, so its Schur-complement solve is the one checked).
             assert!(tight < 1e-3, "tight {tight}");
             assert!(tight < loose / 30.0, "loose {loose} tight {tight}");
         }

@@ -27,7 +27,8 @@ use super::lu::Lu;
 pub(crate) enum Factored {
     /// A new LU.
     New,
-    /// An earlier one of the same Jacobian and a `g` within reach ([`IterationMatrix::factor`]).
+    /// The current one or an earlier one of the same Jacobian, for a `g` within reach
+    /// ([`IterationMatrix::factor`]).
     Kept,
     /// `R` is singular: no factorization.
     Singular,
@@ -171,10 +172,17 @@ impl IterationMatrix {
         (!self.g.is_nan()).then_some(self.g)
     }
 
-    /// Factor `R = I − g J_rr − g² J_rq` and form `S`, or take a kept one within `within` of
-    /// `g` (relative). Within 0.1 % ([`KEEP_WITHIN`]) that is the exact matrix of a Jacobian
-    /// scaled by as much, which Newton steers with as well and which keeps a W-method's order.
+    /// Factor `R = I − g J_rr − g² J_rq` and form `S`, unless the current factorization or a
+    /// kept one is within `within` of `g` (relative). Within 0.1 % ([`KEEP_WITHIN`]) that is the
+    /// exact matrix of a Jacobian scaled by as much, which Newton steers with as well and which
+    /// keeps a W-method's order.
     pub fn factor(&mut self, g: f64, within: f64) -> Factored {
+        if self
+            .factored_for()
+            .is_some_and(|current| (current - g).abs() <= within * g.abs())
+        {
+            return Factored::Kept;
+        }
         // The nearest kept one within reach.
         if let Some((i, _)) = self
             .kept

@@ -137,16 +137,10 @@ impl Ros2 {
     fn first_stage(&mut self, sys: &dyn OdeSystem, h: f64) -> Result<()> {
         let g = GAMMA * h;
         // One LU per refresh; a step clipped to a stop time by round-off keeps it.
-        if self
-            .mat
-            .factored_for()
-            .is_none_or(|f| (f - g).abs() > 1e-3 * g)
-        {
-            match self.mat.factor(g, KEEP_WITHIN) {
-                Factored::New => self.stats.lu_decompositions += 1,
-                Factored::Kept => {}
-                Factored::Singular => return Err(self.singular()),
-            }
+        match self.mat.factor(g, KEEP_WITHIN) {
+            Factored::New => self.stats.lu_decompositions += 1,
+            Factored::Kept => {}
+            Factored::Singular => return Err(self.singular()),
         }
         for ((k1, f), f_t) in self.k1.iter_mut().zip(&self.f).zip(&self.f_t) {
             *k1 = h * f + g * h * f_t;
