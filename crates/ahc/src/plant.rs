@@ -348,8 +348,13 @@ impl Plant {
         // The sheaves' net forces are not recorded: the tension vector holds them until it is
         // filled.
         let (mut spring, mut wire_tension) = (vec![0.0; n + 1], vec![0.0; n + 1]);
-        let inputs = (y, self.command.get(), self.motion.at(t));
-        let e = self.evaluate(inputs, false, &mut spring, &mut wire_tension);
+        let heave = self.motion.at(t);
+        let e = self.evaluate(
+            (y, self.command.get(), heave),
+            false,
+            &mut spring,
+            &mut wire_tension,
+        );
         for (tension, (j, w)) in wire_tension.iter_mut().zip(spring.iter().enumerate()) {
             *tension = self.rig.upper_tension(j, *w);
         }
@@ -367,7 +372,7 @@ impl Plant {
             .fold(f64::INFINITY, f64::min);
         Sample {
             t,
-            heave: self.motion.at(t).z,
+            heave: heave.z,
             payload: x,
             payload_velocity: xd,
             wire_tension,

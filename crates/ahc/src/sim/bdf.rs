@@ -180,15 +180,18 @@ impl Bdf {
             }
         }
         // Row j of the new differences is Σ_l (RU)_{lj} D_l: rows combined whole, from a copy.
+        // Column 0 of R and U, and so of RU, is the unit vector, and row 0 of RU is zero past
+        // its first entry (`Σ_l U_lj = Σ_l (−1)^l C(j, l) = 0`): `D_0` stays, and only rows
+        // 1..=k take part (the value does not depend on the spacing).
         let n = self.delta.len();
-        self.old_rows.resize((k + 1) * n, 0.0);
-        for (copy, row) in self.old_rows.chunks_exact_mut(n).zip(&self.diff) {
+        self.old_rows.resize(k * n, 0.0);
+        for (copy, row) in self.old_rows.chunks_exact_mut(n).zip(&self.diff[1..]) {
             copy.copy_from_slice(row);
         }
-        for (j, row) in self.diff.iter_mut().enumerate().take(k + 1) {
+        for (j, row) in self.diff.iter_mut().enumerate().take(k + 1).skip(1) {
             row.fill(0.0);
             for (l, old) in self.old_rows.chunks_exact(n).enumerate() {
-                let w = ru[l][j];
+                let w = ru[l + 1][j];
                 for (r, o) in row.iter_mut().zip(old) {
                     *r += w * o;
                 }
