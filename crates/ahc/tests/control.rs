@@ -222,27 +222,26 @@ fn results_converge_as_smoothing_widths_shrink() {
 /// Source: a tight-tolerance reference run (SDIRK3 at 1e-10, 10 ms max step) of LC1 with the
 /// continuous controller, whose PI integrator is a state held to its tolerance in drum-wire
 /// metres (README "Integrator"). At the shipped tolerances the payload stays within 1e-6 m of
-/// the reference over 60 s (measured 1.4e-7 m for 3 sheaves, 9.9e-8 m for 7) and η within
-/// 1e-6 (measured 6e-8). So does the BDF at the tolerance the README gives for it, 1e-7
-/// (measured 2.1e-7 m for 3 sheaves and 5.4e-8 m for 7, η within 1e-8).
+/// the reference over 60 s and η within 1e-6, with the default `auto` (the BDF at a tenth of the
+/// tolerances: measured 2.1e-7 m for 3 sheaves and 5.4e-8 m for 7, η within 1e-8) and with
+/// SDIRK3 at the tolerances themselves (1.4e-7 m and 9.9e-8 m, η within 6e-8).
 #[test]
 fn continuous_lc1_matches_tight_reference() {
     for n in [3, 7] {
         let mut p = drive_params(&Params::default(), &Catalog::embedded(), n).unwrap();
         p.controller.mode = ControlMode::Continuous;
         let mut tight = p.clone();
+        tight.solver.method = Method::Sdirk3;
         tight.solver.rel_tol = 1e-10;
         tight.solver.abs_tol = 1e-12;
         tight.solver.max_step_s = 0.01;
         tight.solver.max_steps_per_s = 1e6;
         let (reference, r) = load_case::run(&tight, n, LoadCase::Heave, Some(60.0)).unwrap();
-        let mut bdf = p.clone();
-        bdf.solver.method = Method::Bdf;
-        bdf.solver.rel_tol = 1e-7;
-        bdf.solver.abs_tol = 1e-7;
-        for p in [p, bdf] {
-            let method = p.solver.method;
+        let mut sdirk3 = p.clone();
+        sdirk3.solver.method = Method::Sdirk3;
+        for (p, method) in [(p, Method::Bdf), (sdirk3, Method::Sdirk3)] {
             let (run, s) = load_case::run(&p, n, LoadCase::Heave, Some(60.0)).unwrap();
+            assert_eq!(s.solver.method, method, "the integrator that ran");
             let worst = run
                 .samples
                 .iter()

@@ -36,7 +36,8 @@ pub fn requirement_line(name: &str, r: &Requirement) -> String {
 pub fn solver_line(st: &ahc::sim::RunStats) -> String {
     let s = &st.solver;
     format!(
-        "  solver: {} steps ({} rejected), {} rhs, {} Jacobians, {} LU; {:.3} s wall, {:.0}x real time",
+        "  solver: {}, {} steps ({} rejected), {} rhs, {} Jacobians, {} LU; {:.3} s wall, {:.0}x real time",
+        display::method_name(st.method),
         s.steps,
         s.rejected_steps,
         s.rhs_evaluations,

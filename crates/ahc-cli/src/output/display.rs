@@ -241,6 +241,14 @@ pub fn failure(key: &str, r: &Requirement) -> String {
     }
 }
 
+/// A method's name as the config spells it (`bdf`, `rosenbrock-fixed`).
+pub fn method_name(method: ahc::params::Method) -> String {
+    serde_json::to_value(method)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_owned))
+        .unwrap_or_default()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -309,5 +317,14 @@ mod tests {
             ("303 bar".into(), "280 bar".into())
         );
         assert_eq!(verdict("x", &Requirement::at_least(2.0, 1.0)), "pass");
+    }
+
+    /// Source: the config's spelling (the schema's choices of `solver.method`).
+    #[test]
+    fn method_names_are_the_config_spellings() {
+        use ahc::params::Method;
+        assert_eq!(method_name(Method::Bdf), "bdf");
+        assert_eq!(method_name(Method::RosenbrockFixed), "rosenbrock-fixed");
+        assert_eq!(method_name(Method::Auto), "auto");
     }
 }

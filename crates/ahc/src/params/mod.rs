@@ -385,10 +385,15 @@ pub struct Slip {
 }
 
 /// Integration method.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Method {
-    /// Adaptive SDIRK3 (L-stable, implicit, third order): the default for the stiff plant.
+    /// The default: the BDF at a tenth of the tolerances for runs under the continuous
+    /// controller, SDIRK3 for every other run ([`Solver::resolved`]).
+    #[default]
+    Auto,
+    /// Adaptive SDIRK3 (L-stable, implicit, third order): for the stiff plant with inputs that
+    /// jump (the sampled controller, commands, events).
     Sdirk3,
     /// Adaptive ESDIRK4(3)6L[2]SA (L-stable, implicit, fourth order): a quarter of SDIRK3's
     /// steps, but not less work at the same accuracy on this plant (README "Integrator").
@@ -404,6 +409,11 @@ pub enum Method {
     /// iteration, so no convergence failure; README "Integrator").
     RosenbrockFixed,
 }
+
+/// Share of `rel_tol` and `abs_tol` the BDF runs at under `auto`: its error estimate is looser
+/// than SDIRK3's, and at a tenth of the tolerances its payload error is SDIRK3's at the
+/// tolerances or smaller (LC1, LC2, an irregular sea; README "Integrator").
+pub const AUTO_BDF_TOLERANCE_SHARE: f64 = 0.1;
 
 impl Method {
     /// Whether the method steps at `solver.fixed_step_s`.
@@ -426,6 +436,25 @@ pub struct Solver {
 }
 
 impl Solver {
+    /// The settings a run integrates with, `auto` replaced by the method it stands for: under
+    /// the continuous controller (inputs smooth, no event) the one-stage BDF at
+    /// [`AUTO_BDF_TOLERANCE_SHARE`] of the tolerances, which does the work of SDIRK3 at the
+    /// tolerances in about half the right-hand sides; elsewhere SDIRK3, since the BDF restarts
+    /// at order one at every input jump (README "Integrator").
+    pub fn resolved(&self, continuous_controller: bool) -> Solver {
+        let mut s = self.clone();
+        match (s.method, continuous_controller) {
+            (Method::Auto, true) => {
+                s.method = Method::Bdf;
+                s.rel_tol *= AUTO_BDF_TOLERANCE_SHARE;
+                s.abs_tol *= AUTO_BDF_TOLERANCE_SHARE;
+            }
+            (Method::Auto, false) => s.method = Method::Sdirk3,
+            _ => {}
+        }
+        s
+    }
+
     /// Output grid and step budget of a run of `duration_s` (at least 10,000 steps, so that
     /// a short run has room for its start).
     pub fn output(&self, duration_s: f64) -> crate::sim::Output {
@@ -689,7 +718,7 @@ impl Default for LoadCases {
 impl Default for Solver {
     fn default() -> Self {
         Solver {
-            method: Method::Sdirk3,
+            method: Method::Auto,
             rel_tol: 1e-6,
             abs_tol: 1e-6,
             max_step_s: 0.1,
@@ -864,5 +893,34 @@ impl Params {
             Some(rule) => rule.check(key, value),
             None => Ok(()),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Source: the rule of `Solver::resolved` (README "Integrator"): `auto` is the BDF at a
+    /// tenth of both tolerances under the continuous controller and SDIRK3 at them elsewhere;
+    /// a method asked for by name keeps its tolerances.
+    #[test]
+    fn auto_resolves_by_controller_mode() {
+        let auto = Params::default().solver;
+        assert_eq!(auto.method, Method::Auto);
+        let continuous = auto.resolved(true);
+        assert_eq!(continuous.method, Method::Bdf);
+        assert_eq!(continuous.rel_tol, auto.rel_tol * AUTO_BDF_TOLERANCE_SHARE);
+        assert_eq!(continuous.abs_tol, auto.abs_tol * AUTO_BDF_TOLERANCE_SHARE);
+        let other = auto.resolved(false);
+        assert_eq!(
+            (other.method, other.rel_tol, other.abs_tol),
+            (Method::Sdirk3, auto.rel_tol, auto.abs_tol)
+        );
+        let named = Solver {
+            method: Method::Bdf,
+            ..auto.clone()
+        };
+        assert_eq!(named.resolved(true), named);
+        assert_eq!(named.resolved(false), named);
     }
 }

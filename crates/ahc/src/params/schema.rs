@@ -439,9 +439,10 @@ pub const SCHEMA: &[KeyDoc] = &[
     doc("load_cases.min_rms_efficiency", "LC3 requirement η_rms ≥ [-]", "docs/seas.md §7: 95 %", closed(0.0, 1.0)),
     doc(
         "solver.method",
-        "integrator: sdirk3 (adaptive implicit), esdirk4 (adaptive implicit, fourth order), bdf (adaptive implicit, variable order 1-5, one stage a step: continuous controller, rel_tol 1e-7), dopri5 (adaptive explicit, non-stiff only), rosenbrock-fixed (fixed step, linearly implicit: real time), sdirk3-fixed (fixed step, implicit)",
+        "integrator: auto (bdf at a tenth of rel_tol and abs_tol under the continuous controller, sdirk3 otherwise), sdirk3 (adaptive implicit), esdirk4 (adaptive implicit, fourth order), bdf (adaptive implicit, variable order 1-5, one stage a step: continuous controller; its tolerances as given), dopri5 (adaptive explicit, non-stiff only), rosenbrock-fixed (fixed step, linearly implicit: real time), sdirk3-fixed (fixed step, implicit)",
         "README 'Integrator'",
         Rule::Choice(&[
+            "auto",
             "sdirk3",
             "esdirk4",
             "bdf",

@@ -190,8 +190,11 @@ pub fn run(
     let drum_side = DrumSide::new(plant, reference);
     let y0 = start_state(plant, &cascade, drum_side.at(0.0), y0);
     let y0 = y0.as_slice();
-    let mut stepper = sim::stepper(&p.solver);
-    let output = p.solver.output(duration_s);
+    let solver = p
+        .solver
+        .resolved(p.controller.mode == ControlMode::Continuous);
+    let mut stepper = sim::stepper(&solver);
+    let output = solver.output(duration_s);
     let mut samples = Vec::with_capacity(output.samples(duration_s));
     let record =
         |t: f64, y: &[f64], out: Output, samples: &mut Vec<crate::plant::Sample>| -> Result<()> {
@@ -209,7 +212,7 @@ pub fn run(
             samples.push(s);
             Ok(())
         };
-    let stats = match p.controller.mode {
+    let mut stats = match p.controller.mode {
         ControlMode::Sampled => {
             let last = Rc::new(Cell::new(Output::default()));
             let mut schedule = Sampled {
@@ -255,5 +258,6 @@ pub fn run(
             )?
         }
     };
+    stats.method = solver.method;
     Ok(Recording { samples, stats })
 }

@@ -48,10 +48,11 @@ pub fn simulate_with(
     if !(duration_s.is_finite() && duration_s > 0.0) {
         return Err(Error::invalid("duration", duration_s, "> 0 s"));
     }
-    let mut stepper = sim::stepper(settings);
+    let settings = settings.resolved(false);
+    let mut stepper = sim::stepper(&settings);
     let output = settings.output(duration_s);
     let mut samples = Vec::with_capacity(output.samples(duration_s));
-    let stats = sim::run(
+    let mut stats = sim::run(
         plant,
         stepper.as_mut(),
         schedule,
@@ -66,5 +67,6 @@ pub fn simulate_with(
             Ok(())
         },
     )?;
+    stats.method = settings.method;
     Ok(Recording { samples, stats })
 }

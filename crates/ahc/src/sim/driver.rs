@@ -2,11 +2,14 @@
 
 use super::{OdeSystem, SolverStats, Stepper};
 use crate::Result;
+use crate::params::Method;
 use std::time::Instant;
 
 /// Work and speed of one run.
 #[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
 pub struct RunStats {
+    /// The integrator that ran, `auto` resolved (filled in by the scenario that picked it).
+    pub method: Method,
     #[serde(flatten)]
     pub solver: SolverStats,
     pub simulated_time_s: f64,
@@ -130,6 +133,7 @@ pub fn run(
     let wall = start.elapsed().as_secs_f64();
     let simulated = t_end - t0;
     Ok(RunStats {
+        method: Method::default(),
         solver: stepper.stats(),
         simulated_time_s: simulated,
         wall_time_s: wall,

@@ -81,10 +81,11 @@ pub trait Stepper {
     fn stats(&self) -> SolverStats;
 }
 
-/// The stepper the settings ask for.
+/// The stepper the settings ask for; `auto` is SDIRK3 here, as for every run but one under the
+/// continuous controller, which passes [`Solver::resolved`] settings.
 pub fn stepper(settings: &Solver) -> Box<dyn Stepper> {
     match settings.method {
-        Method::Sdirk3 => Box::new(Dirk::adaptive(
+        Method::Auto | Method::Sdirk3 => Box::new(Dirk::adaptive(
             &SDIRK3,
             settings.rel_tol,
             settings.abs_tol,
