@@ -1,7 +1,9 @@
 //! Irregular-sea benchmarks (run: `cargo bench -p ahc --bench sea`): load case 3 — a 20 min
 //! JONSWAP record (Hs 2.5 m, Tp 8 s, after 60 s of run-in), 7 sheaves, the continuous
-//! controller of sweeps and the sampled 1 kHz one. Before timing, each case prints its
-//! real-time factor (the median of three runs) and solver counters.
+//! controller of sweeps and the sampled 1 kHz one, each at the default `solver.method = "auto"`
+//! (the BDF at 1e-7 for the continuous controller), and the continuous one also with SDIRK3 at
+//! the tolerances. Before timing, each case prints its real-time factor (the median of three
+//! runs) and solver counters.
 
 use ahc::design::catalog::Catalog;
 use ahc::design::sizing::drive_params;
@@ -9,12 +11,12 @@ use ahc::params::{ControlMode, Method, Params, SeaKind};
 use ahc::scenario::load_case::{self, LoadCase};
 
 mod report;
-use report::{real_time_factor, use_method};
+use report::real_time_factor;
 
 fn sea_state_7(mode: ControlMode, method: Method) -> load_case::Summary {
     let mut p = drive_params(&Params::default(), &Catalog::embedded(), 7).expect("7 sheaves size");
     p.controller.mode = mode;
-    use_method(&mut p, method);
+    p.solver.method = method;
     p.sea.kind = SeaKind::Jonswap;
     p.sea.significant_wave_height_m = 2.5;
     p.sea.peak_period_s = 8.0;
@@ -25,17 +27,13 @@ fn sea_state_7(mode: ControlMode, method: Method) -> load_case::Summary {
 
 fn main() {
     for (name, mode, method) in [
+        ("LC3 n=7 continuous", ControlMode::Continuous, Method::Auto),
         (
-            "LC3 n=7 continuous",
+            "LC3 n=7 continuous, sdirk3",
             ControlMode::Continuous,
             Method::Sdirk3,
         ),
-        (
-            "LC3 n=7 continuous, bdf 1e-7",
-            ControlMode::Continuous,
-            Method::Bdf,
-        ),
-        ("LC3 n=7 sampled", ControlMode::Sampled, Method::Sdirk3),
+        ("LC3 n=7 sampled", ControlMode::Sampled, Method::Auto),
     ] {
         real_time_factor(name, 3, || sea_state_7(mode, method).solver);
     }
@@ -44,15 +42,15 @@ fn main() {
 
 #[divan::bench(sample_count = 3)]
 fn lc3_20min_continuous() -> f64 {
-    sea_state_7(ControlMode::Continuous, Method::Sdirk3)
+    sea_state_7(ControlMode::Continuous, Method::Auto)
         .sea
         .and_then(|s| s.rms_efficiency.ok())
         .unwrap_or(0.0)
 }
 
 #[divan::bench(sample_count = 3)]
-fn lc3_20min_continuous_bdf() -> f64 {
-    sea_state_7(ControlMode::Continuous, Method::Bdf)
+fn lc3_20min_continuous_sdirk3() -> f64 {
+    sea_state_7(ControlMode::Continuous, Method::Sdirk3)
         .sea
         .and_then(|s| s.rms_efficiency.ok())
         .unwrap_or(0.0)

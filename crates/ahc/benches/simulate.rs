@@ -4,10 +4,10 @@
 //! - 100 s of the coupled plant under an open-loop valve command (±0.2 every 5 s), 3 and 13
 //!   sheaves, also with explicit DOPRI5 to show why the implicit method is the default;
 //! - LC1 (100 s) and LC2 (60 s) for 7 sheaves with the sampled 1 ms controller, and LC1 in the
-//!   continuous mode used for sweeps;
-//! - LC1 with the sampled controller on the real-time stepper, `rosenbrock-fixed` at 1 ms;
-//! - LC1 continuous with the BDF at `rel_tol = abs_tol = 1e-7`, where its payload error is
-//!   SDIRK3's at the default 1e-6 (README "Integrator").
+//!   continuous mode used for sweeps, at the default `solver.method = "auto"` (SDIRK3 for the
+//!   sampled controller, the BDF at 1e-7 for the continuous one, README "Integrator");
+//! - LC1 continuous with SDIRK3 at the default tolerances;
+//! - LC1 with the sampled controller on the real-time stepper, `rosenbrock-fixed` at 1 ms.
 
 use ahc::design::catalog::Catalog;
 use ahc::design::sizing::drive_params;
@@ -17,7 +17,7 @@ use ahc::scenario::load_case::{self, LoadCase};
 use ahc::scenario::static_hold;
 
 mod report;
-use report::{real_time_factor, use_method};
+use report::real_time_factor;
 
 /// Runs per printed real-time factor.
 const RUNS: usize = 5;
@@ -31,7 +31,7 @@ fn coupled(p: &Params, n: u32) -> drive_step::Summary {
 fn load_case_7(mode: ControlMode, case: LoadCase, method: Method) -> load_case::Summary {
     let mut p = drive_params(&Params::default(), &Catalog::embedded(), 7).expect("7 sheaves size");
     p.controller.mode = mode;
-    use_method(&mut p, method);
+    p.solver.method = method;
     load_case::run(&p, 7, case, None).expect("load case runs").1
 }
 
@@ -58,25 +58,25 @@ fn main() {
             "LC1 n=7 sampled",
             ControlMode::Sampled,
             LoadCase::Heave,
-            Method::Sdirk3,
+            Method::Auto,
         ),
         (
             "LC2 n=7 sampled",
             ControlMode::Sampled,
             LoadCase::Landing,
-            Method::Sdirk3,
+            Method::Auto,
         ),
         (
             "LC1 n=7 continuous",
             ControlMode::Continuous,
             LoadCase::Heave,
-            Method::Sdirk3,
+            Method::Auto,
         ),
         (
-            "LC1 n=7 continuous, bdf 1e-7",
+            "LC1 n=7 continuous, sdirk3",
             ControlMode::Continuous,
             LoadCase::Heave,
-            Method::Bdf,
+            Method::Sdirk3,
         ),
         (
             "LC1 n=7 sampled, rosenbrock-fixed 1 ms",
@@ -104,7 +104,7 @@ fn coupled_plant_100s(n: u32) -> f64 {
 
 #[divan::bench(sample_count = 10)]
 fn lc1_7_sheaves_sampled() -> f64 {
-    load_case_7(ControlMode::Sampled, LoadCase::Heave, Method::Sdirk3)
+    load_case_7(ControlMode::Sampled, LoadCase::Heave, Method::Auto)
         .window
         .efficiency()
         .unwrap()
@@ -112,20 +112,20 @@ fn lc1_7_sheaves_sampled() -> f64 {
 
 #[divan::bench(sample_count = 10)]
 fn lc2_7_sheaves_sampled() -> f64 {
-    load_case_7(ControlMode::Sampled, LoadCase::Landing, Method::Sdirk3).peak_seabed_force_n
+    load_case_7(ControlMode::Sampled, LoadCase::Landing, Method::Auto).peak_seabed_force_n
 }
 
 #[divan::bench(sample_count = 10)]
 fn lc1_7_sheaves_continuous() -> f64 {
-    load_case_7(ControlMode::Continuous, LoadCase::Heave, Method::Sdirk3)
+    load_case_7(ControlMode::Continuous, LoadCase::Heave, Method::Auto)
         .window
         .efficiency()
         .unwrap()
 }
 
 #[divan::bench(sample_count = 10)]
-fn lc1_7_sheaves_continuous_bdf() -> f64 {
-    load_case_7(ControlMode::Continuous, LoadCase::Heave, Method::Bdf)
+fn lc1_7_sheaves_continuous_sdirk3() -> f64 {
+    load_case_7(ControlMode::Continuous, LoadCase::Heave, Method::Sdirk3)
         .window
         .efficiency()
         .unwrap()

@@ -1,16 +1,6 @@
 //! What a benchmark prints before divan times it: the solver's real-time factor and counters.
 
-use ahc::params::{Method, Params};
 use ahc::sim::RunStats;
-
-/// Integrate with `method`; the BDF at `rel_tol = abs_tol = 1e-7`, where its payload error is
-/// SDIRK3's at the defaults (README "Integrator").
-pub fn use_method(p: &mut Params, method: Method) {
-    p.solver.method = method;
-    if method == Method::Bdf {
-        (p.solver.rel_tol, p.solver.abs_tol) = (1e-7, 1e-7);
-    }
-}
 
 /// Run a case `runs` times and print the median real-time factor with its range, and the
 /// solver counters (the same every run). One run's factor moved by ±20 % on a shared 2-core
@@ -22,8 +12,9 @@ pub fn real_time_factor(name: &str, runs: usize, run: impl Fn() -> RunStats) {
     let s = &stats[0];
     let st = s.solver;
     eprintln!(
-        "{name}: {:.0}x real time (median of {}, {:.0}–{:.0}) over {:.0} s, {} steps ({} rejected), \
-         {} rhs, {} Jacobians, {} LU",
+        "{name} ({:?}): {:.0}x real time (median of {}, {:.0}–{:.0}) over {:.0} s, {} steps \
+         ({} rejected), {} rhs, {} Jacobians, {} LU",
+        s.method,
         factors[factors.len() / 2],
         factors.len(),
         factors[0],
