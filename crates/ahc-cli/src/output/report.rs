@@ -783,7 +783,7 @@ fn load_case_sections(h: &mut String, s: &Study, c: &Chosen) {
     let _ = write!(
         h,
         "<section id=\"solver\"><h2>Solver statistics</h2><p>LC1 with the sampled controller: {} steps, {} right-hand-side evaluations, {} Jacobians, {:.2} s wall, {:.0}× real time \
-         ({}, rtol {}).</p></section>",
+         ({}, rtol {:e}).</p></section>",
         st.solver.steps,
         st.solver.rhs_evaluations,
         st.solver.jacobian_evaluations,
