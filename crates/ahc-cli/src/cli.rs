@@ -139,7 +139,8 @@ pub enum Command {
     /// Operability: a grid of irregular sea states on one design, each an LC3 run; per cell
     /// η_rms and the failing requirement, with a scatter diagram the operability in %.
     ///
-    /// Every cell is `simulate --scenario sea` of the configured rig in a JONSWAP sea
+    /// Every cell is `simulate --scenario sea` of the configured rig, on the continuous
+    /// controller unless `--sampled` (so `solver.method = "auto"` runs it with the BDF), in a JONSWAP sea
     /// (Pierson–Moskowitz with `--set sea.kind=pierson-moskowitz`) of its Hs and Tp:
     /// `load_cases.sea_settling_s` (60 s) of settling, then `--duration` of record, seed
     /// `sea.seed`, crane-tip motion through `vessel.rao`. A cell passes when η_rms ≥

@@ -59,7 +59,8 @@ impl Session {
         }
         let mut s = Session {
             plant,
-            stepper: sim::stepper(&p.solver),
+            // Inputs jump at every sample: never the continuous controller's BDF.
+            stepper: sim::stepper(&p.solver.resolved(false)),
             control,
             cascade: (control == Control::Internal).then_some(cascade),
             sensors: Sensors::new(&p.sensors, p.controller.sample_period_s),

@@ -241,7 +241,10 @@ fn continuous_lc1_matches_tight_reference() {
         sdirk3.solver.method = Method::Sdirk3;
         for (p, method) in [(p, Method::Bdf), (sdirk3, Method::Sdirk3)] {
             let (run, s) = load_case::run(&p, n, LoadCase::Heave, Some(60.0)).unwrap();
-            assert_eq!(s.solver.method, method, "the integrator that ran");
+            assert_eq!(
+                s.solver.integrator.method, method,
+                "the integrator that ran"
+            );
             let worst = run
                 .samples
                 .iter()

@@ -32,12 +32,18 @@ pub fn requirement_line(name: &str, r: &Requirement) -> String {
     line
 }
 
-/// Solver work and speed of a run.
+/// Solver work and speed of a run, after the method and, for an adaptive one, its tolerance.
 pub fn solver_line(st: &ahc::sim::RunStats) -> String {
     let s = &st.solver;
+    let m = st.integrator.method;
+    let tolerance = if m.is_fixed() {
+        String::new()
+    } else {
+        format!(" at rtol {}", display::scientific(st.integrator.rel_tol))
+    };
     format!(
-        "  solver: {}, {} steps ({} rejected), {} rhs, {} Jacobians, {} LU; {:.3} s wall, {:.0}x real time",
-        display::method_name(st.method),
+        "  solver: {}{tolerance}, {} steps ({} rejected), {} rhs, {} Jacobians, {} LU; {:.3} s wall, {:.0}x real time",
+        m.name(),
         s.steps,
         s.rejected_steps,
         s.rhs_evaluations,

@@ -89,6 +89,16 @@ pub fn number(v: f64) -> String {
     trimmed(&format!("{v:.digits$}"))
 }
 
+/// A small number in scientific notation with at most four significant digits: `1e-7`,
+/// `5e-7` (not the `5.000000000000001e-7` a tenth of `5e-6` prints as), `2.5e-6`.
+pub fn scientific(v: f64) -> String {
+    let s = format!("{v:.3e}");
+    match s.split_once('e') {
+        Some((mantissa, exponent)) => format!("{}e{exponent}", trimmed(mantissa)),
+        None => s,
+    }
+}
+
 /// A chart tick: the shortest decimal that shows `v` (ticks sit on round values), never "-0".
 pub fn tick(v: f64) -> String {
     trimmed(&format!("{v:.6}"))
@@ -241,14 +251,6 @@ pub fn failure(key: &str, r: &Requirement) -> String {
     }
 }
 
-/// A method's name as the config spells it (`bdf`, `rosenbrock-fixed`).
-pub fn method_name(method: ahc::params::Method) -> String {
-    serde_json::to_value(method)
-        .ok()
-        .and_then(|v| v.as_str().map(str::to_owned))
-        .unwrap_or_default()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -319,12 +321,12 @@ mod tests {
         assert_eq!(verdict("x", &Requirement::at_least(2.0, 1.0)), "pass");
     }
 
-    /// Source: the config's spelling (the schema's choices of `solver.method`).
+    /// Source: the notation a tolerance is written in the config.
     #[test]
-    fn method_names_are_the_config_spellings() {
-        use ahc::params::Method;
-        assert_eq!(method_name(Method::Bdf), "bdf");
-        assert_eq!(method_name(Method::RosenbrockFixed), "rosenbrock-fixed");
-        assert_eq!(method_name(Method::Auto), "auto");
+    fn tolerances_print_as_written() {
+        assert_eq!(scientific(1e-6 * 0.1), "1e-7");
+        assert_eq!(scientific(5e-6 * 0.1), "5e-7");
+        assert_eq!(scientific(2.5e-6), "2.5e-6");
+        assert_eq!(scientific(1e-12), "1e-12");
     }
 }

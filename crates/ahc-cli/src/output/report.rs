@@ -783,13 +783,13 @@ fn load_case_sections(h: &mut String, s: &Study, c: &Chosen) {
     let _ = write!(
         h,
         "<section id=\"solver\"><h2>Solver statistics</h2><p>LC1 with the sampled controller: {} steps, {} right-hand-side evaluations, {} Jacobians, {:.2} s wall, {:.0}× real time \
-         ({}, rtol {:e}).</p></section>",
+         ({}, rtol {}).</p></section>",
         st.solver.steps,
         st.solver.rhs_evaluations,
         st.solver.jacobian_evaluations,
         st.wall_time_s,
         st.real_time_factor,
-        display::method_name(st.method),
-        s.params.solver.rel_tol
+        st.integrator.method.name(),
+        display::scientific(st.integrator.rel_tol)
     );
 }

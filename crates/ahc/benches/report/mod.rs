@@ -12,9 +12,9 @@ pub fn real_time_factor(name: &str, runs: usize, run: impl Fn() -> RunStats) {
     let s = &stats[0];
     let st = s.solver;
     eprintln!(
-        "{name} ({:?}): {:.0}x real time (median of {}, {:.0}–{:.0}) over {:.0} s, {} steps \
+        "{name} ({}): {:.0}x real time (median of {}, {:.0}–{:.0}) over {:.0} s, {} steps \
          ({} rejected), {} rhs, {} Jacobians, {} LU",
-        s.method,
+        s.integrator.method.name(),
         factors[factors.len() / 2],
         factors.len(),
         factors[0],

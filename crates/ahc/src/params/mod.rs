@@ -411,11 +411,41 @@ pub enum Method {
 }
 
 /// Share of `rel_tol` and `abs_tol` the BDF runs at under `auto`: its error estimate is looser
-/// than SDIRK3's, and at a tenth of the tolerances its payload error is SDIRK3's at the
-/// tolerances or smaller (LC1, LC2, an irregular sea; README "Integrator").
+/// than SDIRK3's, and at a tenth of the tolerances its payload error meets the same 1e-6 m
+/// target SDIRK3's does at the tolerances (smaller for 7 and 13 sheaves and in an irregular
+/// sea, a little larger for 3 sheaves: LC1, LC2, LC3 in README "Integrator").
 pub const AUTO_BDF_TOLERANCE_SHARE: f64 = 0.1;
 
+/// Smallest `solver.rel_tol` (the schema's bound, and the floor `auto` scales down to).
+pub const MIN_REL_TOL: f64 = 1e-12;
+/// Smallest `solver.abs_tol`.
+pub const MIN_ABS_TOL: f64 = 1e-14;
+
 impl Method {
+    /// Every method, in the schema's order.
+    pub const ALL: [Method; 7] = [
+        Method::Auto,
+        Method::Sdirk3,
+        Method::Esdirk4,
+        Method::Bdf,
+        Method::Dopri5,
+        Method::Sdirk3Fixed,
+        Method::RosenbrockFixed,
+    ];
+
+    /// The name the config spells it with (`bdf`, `rosenbrock-fixed`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Auto => "auto",
+            Method::Sdirk3 => "sdirk3",
+            Method::Esdirk4 => "esdirk4",
+            Method::Bdf => "bdf",
+            Method::Dopri5 => "dopri5",
+            Method::Sdirk3Fixed => "sdirk3-fixed",
+            Method::RosenbrockFixed => "rosenbrock-fixed",
+        }
+    }
+
     /// Whether the method steps at `solver.fixed_step_s`.
     pub fn is_fixed(self) -> bool {
         matches!(self, Method::Sdirk3Fixed | Method::RosenbrockFixed)
@@ -438,7 +468,8 @@ pub struct Solver {
 impl Solver {
     /// The settings a run integrates with, `auto` replaced by the method it stands for: under
     /// the continuous controller (inputs smooth, no event) the one-stage BDF at
-    /// [`AUTO_BDF_TOLERANCE_SHARE`] of the tolerances, which does the work of SDIRK3 at the
+    /// [`AUTO_BDF_TOLERANCE_SHARE`] of the tolerances (not below their smallest allowed
+    /// values), which does the work of SDIRK3 at the
     /// tolerances in about half the right-hand sides; elsewhere SDIRK3, since the BDF restarts
     /// at order one at every input jump (README "Integrator").
     pub fn resolved(&self, continuous_controller: bool) -> Solver {
@@ -446,8 +477,8 @@ impl Solver {
         match (s.method, continuous_controller) {
             (Method::Auto, true) => {
                 s.method = Method::Bdf;
-                s.rel_tol *= AUTO_BDF_TOLERANCE_SHARE;
-                s.abs_tol *= AUTO_BDF_TOLERANCE_SHARE;
+                s.rel_tol = (s.rel_tol * AUTO_BDF_TOLERANCE_SHARE).max(MIN_REL_TOL);
+                s.abs_tol = (s.abs_tol * AUTO_BDF_TOLERANCE_SHARE).max(MIN_ABS_TOL);
             }
             (Method::Auto, false) => s.method = Method::Sdirk3,
             _ => {}
@@ -456,11 +487,17 @@ impl Solver {
     }
 
     /// Output grid and step budget of a run of `duration_s` (at least 10,000 steps, so that
-    /// a short run has room for its start).
+    /// a short run has room for its start), reporting these settings as its integrator (pass
+    /// [`Solver::resolved`] ones).
     pub fn output(&self, duration_s: f64) -> crate::sim::Output {
         crate::sim::Output {
             interval_s: self.output_interval_s,
             max_steps: (self.max_steps_per_s * duration_s).max(1e4) as u64,
+            integrator: crate::sim::Integrator {
+                method: self.method,
+                rel_tol: self.rel_tol,
+                abs_tol: self.abs_tol,
+            },
         }
     }
 }
@@ -902,7 +939,8 @@ mod tests {
 
     /// Source: the rule of `Solver::resolved` (README "Integrator"): `auto` is the BDF at a
     /// tenth of both tolerances under the continuous controller and SDIRK3 at them elsewhere;
-    /// a method asked for by name keeps its tolerances.
+    /// a method asked for by name keeps its tolerances; the scaled ones stop at the schema's
+    /// smallest values.
     #[test]
     fn auto_resolves_by_controller_mode() {
         let auto = Params::default().solver;
@@ -922,5 +960,30 @@ mod tests {
         };
         assert_eq!(named.resolved(true), named);
         assert_eq!(named.resolved(false), named);
+        let tightest = Solver {
+            rel_tol: MIN_REL_TOL,
+            abs_tol: MIN_ABS_TOL,
+            ..auto.clone()
+        };
+        let floor = tightest.resolved(true);
+        assert_eq!((floor.rel_tol, floor.abs_tol), (MIN_REL_TOL, MIN_ABS_TOL));
+    }
+
+    /// Source: the config's spelling (serde's) and the schema's list of choices.
+    #[test]
+    fn method_names_are_the_config_spellings() {
+        let rule = schema::SCHEMA
+            .iter()
+            .find(|k| k.key == "solver.method")
+            .map(|k| k.rule);
+        let Some(schema::Rule::Choice(choices)) = rule else {
+            panic!("solver.method is a choice");
+        };
+        let names: Vec<&str> = Method::ALL.iter().map(|m| m.name()).collect();
+        assert_eq!(names, *choices);
+        for m in Method::ALL {
+            let spelled = toml::Value::try_from(m).unwrap();
+            assert_eq!(spelled.as_str(), Some(m.name()));
+        }
     }
 }

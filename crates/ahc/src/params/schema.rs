@@ -439,7 +439,7 @@ pub const SCHEMA: &[KeyDoc] = &[
     doc("load_cases.min_rms_efficiency", "LC3 requirement η_rms ≥ [-]", "docs/seas.md §7: 95 %", closed(0.0, 1.0)),
     doc(
         "solver.method",
-        "integrator: auto (bdf at a tenth of rel_tol and abs_tol under the continuous controller, sdirk3 otherwise), sdirk3 (adaptive implicit), esdirk4 (adaptive implicit, fourth order), bdf (adaptive implicit, variable order 1-5, one stage a step: continuous controller; its tolerances as given), dopri5 (adaptive explicit, non-stiff only), rosenbrock-fixed (fixed step, linearly implicit: real time), sdirk3-fixed (fixed step, implicit)",
+        "integrator: auto (bdf at a tenth of rel_tol and abs_tol under the continuous controller: controller.mode = continuous, and the sweeps of optimize, operability, tune and study; sdirk3 otherwise), sdirk3 (adaptive implicit), esdirk4 (adaptive implicit, fourth order), bdf (adaptive implicit, variable order 1-5, one stage a step: continuous controller; its tolerances as given), dopri5 (adaptive explicit, non-stiff only), rosenbrock-fixed (fixed step, linearly implicit: real time), sdirk3-fixed (fixed step, implicit)",
         "README 'Integrator'",
         Rule::Choice(&[
             "auto",
@@ -453,15 +453,15 @@ pub const SCHEMA: &[KeyDoc] = &[
     ),
     doc(
         "solver.rel_tol",
-        "relative tolerance of the adaptive methods [-]",
+        "relative tolerance of the adaptive methods [-]; `auto` runs the bdf at a tenth of it",
         "benchmark: 1e-6 meets the accuracy target",
-        closed(1e-12, 1e-2),
+        closed(super::MIN_REL_TOL, 1e-2),
     ),
     doc(
         "solver.abs_tol",
-        "absolute tolerance (m, m/s) [-]",
+        "absolute tolerance (m, m/s) [-]; `auto` runs the bdf at a tenth of it",
         "benchmark",
-        closed(1e-14, 1e-2),
+        closed(super::MIN_ABS_TOL, 1e-2),
     ),
     doc(
         "solver.max_step_s",

@@ -212,7 +212,7 @@ pub fn run(
             samples.push(s);
             Ok(())
         };
-    let mut stats = match p.controller.mode {
+    let stats = match p.controller.mode {
         ControlMode::Sampled => {
             let last = Rc::new(Cell::new(Output::default()));
             let mut schedule = Sampled {
@@ -258,6 +258,5 @@ pub fn run(
             )?
         }
     };
-    stats.method = solver.method;
     Ok(Recording { samples, stats })
 }

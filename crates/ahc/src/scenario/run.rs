@@ -52,7 +52,7 @@ pub fn simulate_with(
     let mut stepper = sim::stepper(&settings);
     let output = settings.output(duration_s);
     let mut samples = Vec::with_capacity(output.samples(duration_s));
-    let mut stats = sim::run(
+    let stats = sim::run(
         plant,
         stepper.as_mut(),
         schedule,
@@ -67,6 +67,5 @@ pub fn simulate_with(
             Ok(())
         },
     )?;
-    stats.method = settings.method;
     Ok(Recording { samples, stats })
 }

@@ -1,5 +1,5 @@
 //! Stiffly accurate, L-stable diagonally implicit Runge–Kutta methods ([`Tableau`]: SDIRK3,
-//! the default, and ESDIRK4) with a finite-difference Jacobian and an adaptive or fixed step.
+//! the default for every run outside the continuous controller, and ESDIRK4) with a finite-difference Jacobian and an adaptive or fixed step.
 //!
 //! Every implicit stage has the same diagonal `γ`, so one LU of `I − γhJ` serves the step and
 //! each stage damps stiff components (README "Integrator"). The error estimate

@@ -5,11 +5,22 @@ use crate::Result;
 use crate::params::Method;
 use std::time::Instant;
 
+/// The integrator of a run as its statistics report it: the method (`auto` resolved,
+/// [`Solver::resolved`](crate::params::Solver::resolved)) and the tolerances the adaptive
+/// methods held (the fixed-step ones take the configured values but step at
+/// `solver.fixed_step_s`).
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
+pub struct Integrator {
+    pub method: Method,
+    pub rel_tol: f64,
+    pub abs_tol: f64,
+}
+
 /// Work and speed of one run.
 #[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
 pub struct RunStats {
-    /// The integrator that ran, `auto` resolved (filled in by the scenario that picked it).
-    pub method: Method,
+    #[serde(flatten)]
+    pub integrator: Integrator,
     #[serde(flatten)]
     pub solver: SolverStats,
     pub simulated_time_s: f64,
@@ -31,7 +42,7 @@ pub trait Schedule {
 /// similar size) whatever `solver.output_interval_s` and the duration are.
 pub const MAX_SAMPLES: f64 = 1e6;
 
-/// The output grid of a run and its step budget.
+/// The output grid of a run, its step budget and the integrator it reports.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Output {
     /// Time between recorded samples [s].
@@ -39,6 +50,7 @@ pub struct Output {
     /// Most steps the run may take before it stops (a stiff system under an explicit method
     /// would otherwise run for hours).
     pub max_steps: u64,
+    pub integrator: Integrator,
 }
 
 impl Output {
@@ -48,11 +60,13 @@ impl Output {
         (duration_s / self.interval_s).min(MAX_SAMPLES) as usize + 2
     }
 
-    /// A sample every `interval_s`, no step budget (tests of the integrators).
+    /// A sample every `interval_s`, no step budget (tests of the integrators, which report
+    /// no integrator: `auto` at zero tolerances).
     pub fn every(interval_s: f64) -> Self {
         Output {
             interval_s,
             max_steps: u64::MAX,
+            integrator: Integrator::default(),
         }
     }
 }
@@ -111,11 +125,18 @@ pub fn run(
                 t: stepper.t(),
                 reason: format!(
                     "step budget of {steps} steps used up after {:.4} s of {:.1} s simulated \
-                     (solver.max_steps_per_s): the system is too stiff or too fast for this \
-                     method and tolerance — use solver.method = \"sdirk3\", loosen \
-                     solver.rel_tol, or raise solver.max_steps_per_s",
+                     (solver.max_steps_per_s) by {} at rel_tol {:e}: the system is too stiff \
+                     or too fast for this method and tolerance — {}loosen solver.rel_tol, or \
+                     raise solver.max_steps_per_s",
                     stepper.t() - t0,
-                    t_end - t0
+                    t_end - t0,
+                    output.integrator.method.name(),
+                    output.integrator.rel_tol,
+                    if output.integrator.method == Method::Dopri5 {
+                        "use an implicit solver.method (\"auto\", \"sdirk3\"), "
+                    } else {
+                        ""
+                    }
                 ),
             });
         }
@@ -133,7 +154,7 @@ pub fn run(
     let wall = start.elapsed().as_secs_f64();
     let simulated = t_end - t0;
     Ok(RunStats {
-        method: Method::default(),
+        integrator: output.integrator,
         solver: stepper.stats(),
         simulated_time_s: simulated,
         wall_time_s: wall,

@@ -16,7 +16,7 @@ mod tableau;
 pub use bdf::Bdf;
 pub use dirk::Dirk;
 pub use dopri5::Dopri5;
-pub use driver::{MAX_SAMPLES, NoEvents, Output, RunStats, Schedule, run};
+pub use driver::{Integrator, MAX_SAMPLES, NoEvents, Output, RunStats, Schedule, run};
 pub use rosenbrock::Ros2;
 pub use tableau::{ESDIRK4, SDIRK3, Tableau};
 
