@@ -469,9 +469,9 @@ impl Solver {
     /// The settings a run integrates with, `auto` replaced by the method it stands for: under
     /// the continuous controller (inputs smooth, no event) the one-stage BDF at
     /// [`AUTO_BDF_TOLERANCE_SHARE`] of the tolerances (not below their smallest allowed
-    /// values), which does the work of SDIRK3 at the
-    /// tolerances in about half the right-hand sides; elsewhere SDIRK3, since the BDF restarts
-    /// at order one at every input jump (README "Integrator").
+    /// values), which does the work of SDIRK3 at the tolerances in about half the right-hand
+    /// sides; elsewhere SDIRK3, since the BDF restarts at order one at every input jump
+    /// (README "Integrator").
     pub fn resolved(&self, continuous_controller: bool) -> Solver {
         let mut s = self.clone();
         match (s.method, continuous_controller) {

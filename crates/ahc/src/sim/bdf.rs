@@ -230,9 +230,6 @@ impl Bdf {
             self.stats.rhs_evaluations += 1;
             self.stats.newton_iterations += 1;
             sys.rhs(t_new, &self.y_new, &mut self.f);
-            if self.f.iter().any(|v| !v.is_finite()) {
-                return (false, iteration + 1);
-            }
             for (((d, f), psi), corr) in self
                 .delta
                 .iter_mut()
@@ -246,6 +243,10 @@ impl Bdf {
                 return (false, iteration + 1);
             }
             let norm = weighted_rms(&self.delta, &self.weights);
+            // A non-finite derivative reaches every component through the dense solve.
+            if !norm.is_finite() {
+                return (false, iteration + 1);
+            }
             let rate = last_norm.map(|last| norm / last);
             if let Some(rate) = rate
                 && (rate >= 1.0

@@ -1,5 +1,6 @@
 //! Stiffly accurate, L-stable diagonally implicit Runge–Kutta methods ([`Tableau`]: SDIRK3,
-//! the default for every run outside the continuous controller, and ESDIRK4) with a finite-difference Jacobian and an adaptive or fixed step.
+//! the default for every run outside the continuous controller, and ESDIRK4) with a
+//! finite-difference Jacobian and an adaptive or fixed step.
 //!
 //! Every implicit stage has the same diagonal `γ`, so one LU of `I − γhJ` serves the step and
 //! each stage damps stiff components (README "Integrator"). The error estimate
@@ -53,11 +54,10 @@ pub struct Dirk {
     /// good enough as a Newton guess, and re-evaluated only if an output falls inside the step.
     f_stale: bool,
     f_prev_stale: bool,
-    /// Jacobian and the LU of `I − γhJ` for step `lu_h` (NaN: not factored).
+    /// Jacobian and the LU of `I − γhJ`.
     mat: IterationMatrix,
     jac_fresh: bool,
     jac_valid: bool,
-    lu_h: f64,
     /// Largest Newton contraction rate of the step's stage solves.
     step_rate: f64,
     /// Contraction rate of the last stage solve (1 = unknown).
@@ -113,7 +113,6 @@ impl Dirk {
             mat: IterationMatrix::default(),
             jac_fresh: false,
             jac_valid: false,
-            lu_h: f64::NAN,
             step_rate: 0.0,
             last_rate: 1.0,
             stats: SolverStats::default(),
@@ -146,7 +145,6 @@ impl Dirk {
         if self.mat.factor(self.tableau.gamma * h, KEEP_WITHIN) == Factored::New {
             self.stats.lu_decompositions += 1;
         }
-        self.lu_h = h;
     }
 
     /// Overwrite `v` with `(I − γhJ)⁻¹ v`.
@@ -374,10 +372,9 @@ impl Stepper for Dirk {
                 self.update_jacobian(sys);
             }
             // The iteration matrix only steers Newton and filters the error estimate: one
-            // within 0.1 % of the step serves (steps clipped to sample times differ by round-off).
-            if self.mat.factored_for().is_none() || (h - self.lu_h).abs() > 1e-3 * h {
-                self.factor(h);
-            }
+            // within 0.1 % of the step serves (steps clipped to sample times differ by
+            // round-off), which `IterationMatrix::factor` decides.
+            self.factor(h);
             let converged = self.stages(sys, h);
             // The error filter and Newton both lean on J: if Newton contracted slowly, J does not
             // describe this step (a sheave left the steep zone of its friction law, a wire went

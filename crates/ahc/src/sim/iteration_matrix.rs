@@ -167,20 +167,13 @@ impl IterationMatrix {
         &self.base
     }
 
-    /// `g` of the current factorization, if any.
-    pub fn factored_for(&self) -> Option<f64> {
-        (!self.g.is_nan()).then_some(self.g)
-    }
-
     /// Factor `R = I − g J_rr − g² J_rq` and form `S`, unless the current factorization or a
     /// kept one is within `within` of `g` (relative). Within 0.1 % ([`KEEP_WITHIN`]) that is the
     /// exact matrix of a Jacobian scaled by as much, which Newton steers with as well and which
     /// keeps a W-method's order.
     pub fn factor(&mut self, g: f64, within: f64) -> Factored {
-        if self
-            .factored_for()
-            .is_some_and(|current| (current - g).abs() <= within * g.abs())
-        {
+        // No factorization (`g` NaN) is within reach of any `g`.
+        if (self.g - g).abs() <= within * g.abs() {
             return Factored::Kept;
         }
         // The nearest kept one within reach.
