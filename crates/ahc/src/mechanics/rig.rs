@@ -207,7 +207,10 @@ impl Rig {
 
     /// Tensions at sheave `j` (1..=n) from its drum-side and its anchor-side section, given the
     /// sections' spring forces: at a crown sheave the tensions of the sections' upper ends, at
-    /// a travelling one the spring forces (SPEC §3).
+    /// a travelling one the spring forces (SPEC §3). Inlined: as a call, once per sheave, it
+    /// added half again to [`Rig::forces`]' own instructions, 2.5 % of a fixed-step run
+    /// (cachegrind).
+    #[inline(always)]
     pub fn sheave_tensions(&self, j: usize, spring: &[f64]) -> (f64, f64) {
         if self.reeving.is_crown(j) {
             (

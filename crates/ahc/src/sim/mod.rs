@@ -145,8 +145,14 @@ pub(crate) fn reaches_stop(planned: f64, t: f64, t_stop: f64) -> bool {
     planned >= remaining * (1.0 - 1e-9) || remaining - planned <= 1e-13 * t.abs().max(1.0)
 }
 
-/// Stop with the time and the reason when the state is no longer a number.
+/// Stop with the time and the reason when the state is no longer a number. The test runs
+/// over the whole state without stopping early, so it vectorizes: a search for the first
+/// non-finite component took eight instructions a component, 2 % of a fixed-step run
+/// (callgrind); the search runs only once the state has failed.
 pub(crate) fn check_finite(t: f64, y: &[f64]) -> Result<()> {
+    if y.iter().fold(true, |finite, v| finite & v.is_finite()) {
+        return Ok(());
+    }
     match y.iter().position(|v| !v.is_finite()) {
         Some(i) => Err(crate::Error::SolverFailed {
             t,

@@ -56,8 +56,16 @@ impl Tolerance {
 /// `√(mean((e_i w_i)²))`: the WRMS norm of [`Tolerance::wrms`] with precomputed inverse
 /// weights (one division per component per step instead of one per norm).
 pub(crate) fn weighted_rms(e: &[f64], w: &[f64]) -> f64 {
-    let sum: f64 = e.iter().zip(w).map(|(e, w)| (e * w) * (e * w)).sum();
-    (sum / e.len().max(1) as f64).sqrt()
+    rms(
+        e.iter().zip(w).map(|(e, w)| (e * w) * (e * w)).sum(),
+        e.len(),
+    )
+}
+
+/// `√(sum / n)`: the RMS of `n` components whose squares add up to `sum` (a loop that forms
+/// the components and adds their weighted squares at once, where storing them cost a pass).
+pub(crate) fn rms(sum: f64, n: usize) -> f64 {
+    (sum / n.max(1) as f64).sqrt()
 }
 
 /// Next step size from the error ratio `err` (≤ 1 accepted) of an estimate of order `q`

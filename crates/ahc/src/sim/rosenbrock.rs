@@ -24,7 +24,7 @@
 //! through `y(t)` with slope `f(t, y)` and `y(t + h)`, second order like the method.
 
 use super::iteration_matrix::{Factored, IterationMatrix, KEEP_WITHIN};
-use super::norm::{Tolerance, weighted_rms};
+use super::norm::{Tolerance, rms};
 use super::{OdeSystem, SolverStats, Stepper, check_finite};
 use crate::{Error, Result};
 
@@ -68,7 +68,6 @@ pub struct Ros2 {
     tol: Tolerance,
     /// Their inverse weights at the current point.
     weights: Vec<f64>,
-    scratch: Vec<f64>,
     stats: SolverStats,
 }
 
@@ -92,7 +91,6 @@ impl Ros2 {
             since_jacobian: u64::MAX,
             tol: Tolerance::new(1e-6, 1e-6),
             weights: Vec::new(),
-            scratch: Vec::new(),
             stats: SolverStats::default(),
         }
     }
@@ -104,20 +102,26 @@ impl Ros2 {
     /// longer small against `k1` the linear solve misjudges the stiff part (a chamber draining
     /// into the vapour pressure, where its bulk modulus fades, overshot it with the `W` from
     /// before). Returns `‖m‖ / max(‖k1‖, 1)` in the tolerance-weighted norm.
-    fn misfit(&mut self, h: f64) -> f64 {
+    fn misfit(&self, h: f64) -> f64 {
         let gh = GAMMA * h * h;
-        for ((((m, k1), f), f_t), stage) in self
-            .scratch
-            .iter_mut()
-            .zip(&self.k1)
+        // Both weighted sums in the pass that forms `m`, in component order as in
+        // [`super::norm::weighted_rms`].
+        let (mut sum_m, mut sum_k1) = (0.0, 0.0);
+        for ((((k1, f), f_t), stage), w) in self
+            .k1
+            .iter()
             .zip(&self.f)
             .zip(&self.f_t)
             .zip(&self.stage)
+            .zip(&self.weights)
         {
             let w_k1 = (k1 - h * f - gh * f_t) / GAMMA;
-            *m = h * (stage - f) - w_k1 - h * h * f_t;
+            let m = h * (stage - f) - w_k1 - h * h * f_t;
+            sum_m += (m * w) * (m * w);
+            sum_k1 += (k1 * w) * (k1 * w);
         }
-        weighted_rms(&self.scratch, &self.weights) / weighted_rms(&self.k1, &self.weights).max(1.0)
+        let n = self.k1.len();
+        rms(sum_m, n) / rms(sum_k1, n).max(1.0)
     }
 
     /// `W` and `f_t` at the current point, by forward differences.
@@ -191,10 +195,13 @@ impl Ros2 {
         if !accept {
             // The embedded first-order solution is y + k1 (linearly implicit Euler); their
             // difference ½ (k1 + k2) estimates the local error.
-            for ((e, k1), k2) in self.scratch.iter_mut().zip(&self.k1).zip(&self.k2) {
-                *e = 0.5 * (k1 + k2);
-            }
-            if weighted_rms(&self.scratch, &self.weights) > MAX_ERROR {
+            let error: f64 = (self.k1.iter().zip(&self.k2).zip(&self.weights))
+                .map(|((k1, k2), w)| {
+                    let e = 0.5 * (k1 + k2) * w;
+                    e * e
+                })
+                .sum();
+            if rms(error, self.k1.len()) > MAX_ERROR {
                 return Ok(false);
             }
         }
@@ -242,7 +249,6 @@ impl Stepper for Ros2 {
         self.stage = vec![0.0; n];
         self.since_jacobian = u64::MAX;
         self.tol.bind(sys);
-        self.scratch = vec![0.0; n];
         self.weights = vec![0.0; n];
     }
 
