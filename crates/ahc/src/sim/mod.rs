@@ -164,7 +164,22 @@ pub(crate) fn check_finite(t: f64, y: &[f64]) -> Result<()> {
 
 #[cfg(test)]
 mod tests {
-    use super::reaches_stop;
+    use super::{check_finite, reaches_stop};
+
+    /// Source: the definition (IEEE 754: NaN and ±∞ are not finite). A finite state passes;
+    /// otherwise the error names the time and the first bad component.
+    #[test]
+    fn a_state_that_is_no_longer_a_number_stops_the_run() {
+        assert!(check_finite(1.0, &[0.0, -1e300, 5e-324]).is_ok());
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let err = check_finite(2.5, &[0.0, 1.0, bad, f64::NAN]).unwrap_err();
+            let text = err.to_string();
+            assert!(
+                text.contains("2.5") && text.contains(&format!("state component 2 became {bad}")),
+                "{text}"
+            );
+        }
+    }
 
     /// Found in a 20 min irregular-sea run: a step planned one ulp short of a controller sample
     /// at t ≈ 1138 s left a 2.3e-13 s step, refused as an underflow. Such a step now ends on the
