@@ -57,13 +57,18 @@ impl Tolerance {
 /// weights (one division per component per step instead of one per norm).
 pub(crate) fn weighted_rms(e: &[f64], w: &[f64]) -> f64 {
     rms(
-        e.iter().zip(w).map(|(e, w)| (e * w) * (e * w)).sum(),
+        e.iter().zip(w).map(|(e, w)| weighted_square(*e, *w)).sum(),
         e.len(),
     )
 }
 
-/// `√(sum / n)`: the RMS of `n` components whose squares add up to `sum` (a loop that forms
-/// the components and adds their weighted squares at once, where storing them cost a pass).
+/// `(e w)²`, one term of [`weighted_rms`]'s sum: a loop that forms the components adds these
+/// at once instead of storing the components for a second pass.
+pub(crate) fn weighted_square(e: f64, w: f64) -> f64 {
+    (e * w) * (e * w)
+}
+
+/// `√(sum / n)`: the RMS of `n` components whose [`weighted_square`]s add up to `sum`.
 pub(crate) fn rms(sum: f64, n: usize) -> f64 {
     (sum / n.max(1) as f64).sqrt()
 }

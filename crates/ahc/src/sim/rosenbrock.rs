@@ -24,7 +24,7 @@
 //! through `y(t)` with slope `f(t, y)` and `y(t + h)`, second order like the method.
 
 use super::iteration_matrix::{Factored, IterationMatrix, KEEP_WITHIN};
-use super::norm::{Tolerance, rms};
+use super::norm::{Tolerance, rms, weighted_square};
 use super::{OdeSystem, SolverStats, Stepper, check_finite};
 use crate::{Error, Result};
 
@@ -117,8 +117,8 @@ impl Ros2 {
         {
             let w_k1 = (k1 - h * f - gh * f_t) / GAMMA;
             let m = h * (stage - f) - w_k1 - h * h * f_t;
-            sum_m += (m * w) * (m * w);
-            sum_k1 += (k1 * w) * (k1 * w);
+            sum_m += weighted_square(m, *w);
+            sum_k1 += weighted_square(*k1, *w);
         }
         let n = self.k1.len();
         rms(sum_m, n) / rms(sum_k1, n).max(1.0)
@@ -195,11 +195,12 @@ impl Ros2 {
         if !accept {
             // The embedded first-order solution is y + k1 (linearly implicit Euler); their
             // difference ½ (k1 + k2) estimates the local error.
-            let error: f64 = (self.k1.iter().zip(&self.k2).zip(&self.weights))
-                .map(|((k1, k2), w)| {
-                    let e = 0.5 * (k1 + k2) * w;
-                    e * e
-                })
+            let error: f64 = self
+                .k1
+                .iter()
+                .zip(&self.k2)
+                .zip(&self.weights)
+                .map(|((k1, k2), w)| weighted_square(0.5 * (k1 + k2), *w))
                 .sum();
             if rms(error, self.k1.len()) > MAX_ERROR {
                 return Ok(false);
