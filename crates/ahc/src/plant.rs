@@ -36,6 +36,17 @@ pub struct Plant {
     command: Cell<f64>,
 }
 
+/// What one evaluation of the equations ([`Plant::equations`]) is for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Purpose {
+    /// `f`.
+    Rhs,
+    /// `f`, and whether a wire section is slack ([`OdeSystem::rhs_and_slack`]).
+    RhsAndSlack,
+    /// The `f` of the iteration matrix ([`OdeSystem::jacobian_rhs`]).
+    Jacobian,
+}
+
 /// Hydraulic quantities of one instant (SI).
 #[derive(Debug, Clone, PartialEq)]
 pub struct HydraulicSample {
@@ -479,6 +490,11 @@ impl OdeSystem for Plant {
         self.rhs_with(t, y, self.command.get(), dy);
     }
 
+    fn rhs_and_slack(&self, t: f64, y: &[f64], dy: &mut [f64]) -> bool {
+        let u = self.command.get();
+        self.equations(y, u, self.motion.at(t), Purpose::RhsAndSlack, dy)
+    }
+
     fn jacobian_rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
         self.jacobian_rhs_with(t, y, self.command.get(), dy);
     }
@@ -497,29 +513,32 @@ impl OdeSystem for Plant {
 impl Plant {
     /// The equations of motion with valve command `u` (the continuous controller calls this).
     pub fn rhs_with(&self, t: f64, y: &[f64], u: f64, dy: &mut [f64]) {
-        self.equations(y, u, self.motion.at(t), false, dy);
+        self.equations(y, u, self.motion.at(t), Purpose::Rhs, dy);
     }
 
     /// [`OdeSystem::jacobian_rhs`] with valve command `u`: the supply law without the pump's
     /// lower stop, for the implicit methods' iteration matrix.
     pub fn jacobian_rhs_with(&self, t: f64, y: &[f64], u: f64, dy: &mut [f64]) {
-        self.equations(y, u, self.motion.at(t), true, dy);
+        self.equations(y, u, self.motion.at(t), Purpose::Jacobian, dy);
     }
 
     /// [`Plant::rhs_with`] with the rig motion given too: every input explicit, for a caller
     /// that already evaluated the motion at `t` (the continuous controller reads it as well).
-    pub fn rhs_inputs(&self, y: &[f64], u: f64, heave: MotionSample, dy: &mut [f64]) {
-        self.equations(y, u, heave, false, dy);
+    /// True when a wire section is slack ([`OdeSystem::rhs_and_slack`]).
+    pub fn rhs_inputs(&self, y: &[f64], u: f64, heave: MotionSample, dy: &mut [f64]) -> bool {
+        self.equations(y, u, heave, Purpose::RhsAndSlack, dy)
     }
 
+    /// The equations of motion for `purpose`; true when it asks whether a wire section is
+    /// slack and one is.
     fn equations(
         &self,
         y: &[f64],
         u: f64,
         heave: MotionSample,
-        for_jacobian: bool,
+        purpose: Purpose,
         dy: &mut [f64],
-    ) {
+    ) -> bool {
         let m = self.dof();
         let rig = &self.rig;
         let n = rig.reeving.sheaves;
@@ -529,7 +548,7 @@ impl Plant {
         let (position_rates, accelerations) = dy.split_at_mut(m);
         let e = self.evaluate(
             (y, u, heave),
-            for_jacobian,
+            purpose == Purpose::Jacobian,
             &mut position_rates[..=n],
             &mut accelerations[..=n],
         );
@@ -547,9 +566,12 @@ impl Plant {
             };
         }
         accelerations[m - 1] = f.payload_accel;
+        // A section without force is slack (`wire::spring_force`).
+        let slack = purpose == Purpose::RhsAndSlack && position_rates[..=n].contains(&0.0);
         position_rates.copy_from_slice(&y[m..2 * m]);
         if let Some(DriveState { rates, .. }) = e.hydraulic {
             dy[2 * m..2 * m + 5].copy_from_slice(&rates);
         }
+        slack
     }
 }

@@ -2,7 +2,7 @@
 
 use ahc::design::catalog::Catalog;
 use ahc::params::{Method, Params};
-use ahc::pipeline::{self, Scenario, Summary};
+use ahc::pipeline::{self, Scenario, ScenarioRun, Summary};
 
 /// Compensation efficiency of a run, where the scenario has one (drive-step runs in still water).
 fn efficiency(s: &Summary) -> Option<f64> {
@@ -11,6 +11,17 @@ fn efficiency(s: &Summary) -> Option<f64> {
         Summary::LoadCase(s) => s.window.efficiency(),
         Summary::DriveStep(_) => None,
     }
+}
+
+/// Largest payload distance between two runs over their common output samples [m].
+fn payload_gap(reference: &ScenarioRun, got: &ScenarioRun) -> f64 {
+    assert_eq!(reference.samples.len(), got.samples.len());
+    reference
+        .samples
+        .iter()
+        .zip(&got.samples)
+        .map(|(a, b)| (a.payload - b.payload).abs())
+        .fold(0.0, f64::max)
 }
 
 /// Source: the adaptive SDIRK3 at the default tolerances (its payload is within 1e-6 m of a
@@ -39,13 +50,7 @@ fn rosenbrock_at_1_ms_matches_the_adaptive_reference() {
                 })
             };
             let (reference, got) = (run(&adaptive), run(&fixed));
-            assert_eq!(reference.samples.len(), got.samples.len());
-            let payload = reference
-                .samples
-                .iter()
-                .zip(&got.samples)
-                .map(|(a, b)| (a.payload - b.payload).abs())
-                .fold(0.0, f64::max);
+            let payload = payload_gap(&reference, &got);
             let eta = (efficiency(&reference.summary), efficiency(&got.summary));
             eprintln!(
                 "{} n = {n}: payload within {payload:.2e} m, η {eta:?}",
@@ -59,6 +64,44 @@ fn rosenbrock_at_1_ms_matches_the_adaptive_reference() {
             {
                 failures.push(format!("{} n = {n}: η {b} vs {a}", scenario.name()));
             }
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+/// A change to the default parameters, by name.
+type Perturbation = (&'static str, fn(&mut Params));
+
+/// Source: the adaptive SDIRK3 as above. Drive-step with 9 sheaves lets wire sections fall
+/// slack and snatch taut; at payload masses a tenth of a percent or two off the default, and
+/// a wire modulus 0.2 % stiffer, the snatch came within a step of 1 ms or ½ ms that passed the
+/// error test, and the payload ended 1.9–5.4 mm off the reference. A step that starts with a
+/// slack section is taken in quarters at least (`rosenbrock::SLACK_HALVINGS`, README
+/// "Integrator"), which keeps every one within 1 mm.
+#[test]
+fn a_snatch_after_slack_stays_within_1_mm_when_the_rig_is_perturbed() {
+    let catalog = Catalog::embedded();
+    let mut failures: Vec<String> = Vec::new();
+    let perturbations: [Perturbation; 5] = [
+        ("payload −0.2 %", |p| p.payload.mass_kg *= 0.998),
+        ("payload −0.1 %", |p| p.payload.mass_kg *= 0.999),
+        ("payload −0.05 %", |p| p.payload.mass_kg *= 0.9995),
+        ("payload +0.1 %", |p| p.payload.mass_kg *= 1.001),
+        ("wire modulus +0.2 %", |p| p.wire.modulus_pa *= 1.002),
+    ];
+    for (name, perturb) in perturbations {
+        let mut adaptive = Params::default();
+        perturb(&mut adaptive);
+        let mut fixed = adaptive.clone();
+        fixed.solver.method = Method::RosenbrockFixed;
+        let run = |p: &Params| {
+            pipeline::simulate(p, &catalog, Scenario::DriveStep, 9, None, None)
+                .unwrap_or_else(|e| panic!("{name}, {:?}: {e}", p.solver.method))
+        };
+        let payload = payload_gap(&run(&adaptive), &run(&fixed));
+        eprintln!("drive-step n = 9, {name}: payload within {payload:.2e} m");
+        if payload >= 1e-3 {
+            failures.push(format!("{name}: {payload:.2e} m"));
         }
     }
     assert!(failures.is_empty(), "{failures:#?}");

@@ -110,6 +110,9 @@ impl OdeSystem for Continuous<'_> {
     fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
         continuous_rhs(self.plant, &self.cascade, self.reference.at(t), t, y, dy);
     }
+    fn rhs_and_slack(&self, t: f64, y: &[f64], dy: &mut [f64]) -> bool {
+        continuous_rhs(self.plant, &self.cascade, self.reference.at(t), t, y, dy)
+    }
     fn project(&self, y: &mut [f64]) {
         let n = self.plant.dim();
         self.plant.project(&mut y[..n]);
@@ -138,7 +141,8 @@ pub fn continuous_output(
 }
 
 /// The equations of plant and continuous controller, `y = [plant state, I]` (dimension
-/// `plant.dim() + 1`): the plant driven by the law's command, then `İ`. Returns the law's output.
+/// `plant.dim() + 1`): the plant driven by the law's command, then `İ`. True when a wire
+/// section is slack ([`OdeSystem::rhs_and_slack`]).
 pub fn continuous_rhs(
     plant: &Plant,
     cascade: &Cascade,
@@ -146,15 +150,15 @@ pub fn continuous_rhs(
     t: f64,
     y: &[f64],
     dy: &mut [f64],
-) -> Output {
+) -> bool {
     let n = plant.dim();
     // The motion once per call: the law reads it and the plant is driven by it.
     let heave = plant.motion.at(t);
     let (x_ref, x_ref_rate) = reference;
     let out = cascade.law(x_ref, x_ref_rate, &truth_with(plant, &y[..n], heave), y[n]);
-    plant.rhs_inputs(&y[..n], out.command, heave, &mut dy[..n]);
+    let slack = plant.rhs_inputs(&y[..n], out.command, heave, &mut dy[..n]);
     dy[n] = out.integral_rate;
-    out
+    slack
 }
 
 /// Where a closed-loop run starts: `y0` with the spool where the controller puts it for the

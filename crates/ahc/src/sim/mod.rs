@@ -47,6 +47,14 @@ pub trait OdeSystem {
     fn second_order(&self) -> usize {
         0
     }
+    /// [`rhs`](Self::rhs), also telling whether a one-sided link of the system (a wire
+    /// section) is slack at `(t, y)` and may snatch taut within the next step: the fixed-step
+    /// method then starts that step refined ([`rosenbrock`]). The adaptive methods find the
+    /// snatch by their error control and call `rhs`.
+    fn rhs_and_slack(&self, t: f64, y: &[f64], dy: &mut [f64]) -> bool {
+        self.rhs(t, y, dy);
+        false
+    }
 }
 
 /// Counters every method reports (the same names as in `summary.json`).

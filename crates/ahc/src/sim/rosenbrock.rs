@@ -20,8 +20,10 @@
 //! and cavitation (drive-step), a landing — one step of 1 ms misses the payload's speed by
 //! centimetres per second, and nothing corrects a speed error while the wire is near slack.
 //! There the step is split in halves (at most [`MAX_HALVINGS`] times) while the embedded error
-//! exceeds [`MAX_ERROR`]; the caller still sees one step of `h`. Dense output is the quadratic
-//! through `y(t)` with slope `f(t, y)` and `y(t + h)`, second order like the method.
+//! exceeds [`MAX_ERROR`]; the caller still sees one step of `h`. A step that starts with a wire
+//! section slack starts split ([`SLACK_HALVINGS`]): the snatch can come within it, and the
+//! error test misses it there. Dense output is the quadratic through `y(t)` with slope
+//! `f(t, y)` and `y(t + h)`, second order like the method.
 
 use super::iteration_matrix::{Factored, IterationMatrix, KEEP_WITHIN};
 use super::norm::{Tolerance, rms, weighted_square};
@@ -38,6 +40,14 @@ const MAX_MISFIT: f64 = 1.0;
 const MAX_ERROR: f64 = 10.0;
 /// Most halvings of one step (a step of 1 ms then takes at most 32 sub-steps).
 pub const MAX_HALVINGS: u32 = 5;
+/// Halvings a step starts with while a wire section is slack ([`OdeSystem::rhs_and_slack`]).
+/// The snatch when it tightens can come within any step, and a step of 1 ms or ½ ms across it
+/// passed the error test yet misjudged the impulse: in drive-step with 9 sheaves and the
+/// payload 0.1 % heavier, the payload left the snatch 19 mm/s off the reference and ended
+/// 5.4 mm off. Chosen by measurement over 126 drive-step runs (3..13 sheaves; payload mass,
+/// wire modulus or bearing friction 0.05–0.2 % off the default): starting at ¼ ms kept every
+/// run within 0.8 mm; at ½ ms 13 of them and at 1 ms 16 ended beyond 1 mm; ⅛ ms did no better.
+const SLACK_HALVINGS: u32 = 2;
 /// Steps between Jacobian refreshes when `W` still fits (0.1 s at 1 ms). The plant's stiff
 /// parts (wire, oil, compensator) are nearly linear: on LC1 (7 sheaves, sampled) the payload
 /// stayed within 2e-6 m of the adaptive reference with a fresh `W` every step and within 2e-5 m
@@ -52,6 +62,8 @@ pub struct Ros2 {
     f: Vec<f64>,
     /// Whether `f` is `f(t, y)` (the step evaluates it when not).
     f_current: bool,
+    /// Whether a wire section is slack at `(t, y)` ([`OdeSystem::rhs_and_slack`], with `f`).
+    slack: bool,
     t_prev: f64,
     y_prev: Vec<f64>,
     /// `f(t_prev, y_prev)`.
@@ -80,6 +92,7 @@ impl Ros2 {
             y: Vec::new(),
             f: Vec::new(),
             f_current: false,
+            slack: false,
             t_prev: 0.0,
             y_prev: Vec::new(),
             f_prev: Vec::new(),
@@ -217,10 +230,10 @@ impl Ros2 {
         Ok(true)
     }
 
-    /// `f` at the current point, into `self.f`.
+    /// `f` at the current point, into `self.f`, and whether a wire section is slack there.
     fn eval_here(&mut self, sys: &dyn OdeSystem) {
         self.stats.rhs_evaluations += 1;
-        sys.rhs(self.t, &self.y, &mut self.f);
+        self.slack = sys.rhs_and_slack(self.t, &self.y, &mut self.f);
         self.f_current = true;
     }
 
@@ -272,9 +285,9 @@ impl Stepper for Ros2 {
         self.t_prev = self.t;
         self.y_prev.copy_from_slice(&self.y);
         self.f_prev.copy_from_slice(&self.f);
-        let mut h = t_end - self.t;
-        let mut halvings = 0;
         let span = t_end - self.t;
+        let mut halvings = if self.slack { SLACK_HALVINGS } else { 0 };
+        let mut h = span / f64::from(1u32 << halvings);
         while t_end - self.t > 1e-9 * span {
             if !self.f_current {
                 self.eval_here(sys);
