@@ -511,7 +511,8 @@ impl OdeSystem for Plant {
 }
 
 impl Plant {
-    /// The equations of motion with valve command `u` (the continuous controller calls this).
+    /// The equations of motion with valve command `u` given (the FMU without its controller
+    /// calls this with its input).
     pub fn rhs_with(&self, t: f64, y: &[f64], u: f64, dy: &mut [f64]) {
         self.equations(y, u, self.motion.at(t), Purpose::Rhs, dy);
     }

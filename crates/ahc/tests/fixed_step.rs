@@ -16,6 +16,7 @@ fn efficiency(s: &Summary) -> Option<f64> {
 /// Largest payload distance between two runs over their common output samples [m].
 fn payload_gap(reference: &ScenarioRun, got: &ScenarioRun) -> f64 {
     assert_eq!(reference.samples.len(), got.samples.len());
+    assert!(!got.samples.is_empty(), "no samples to compare");
     reference
         .samples
         .iter()
@@ -94,6 +95,7 @@ fn a_snatch_after_slack_stays_within_1_mm_when_the_rig_is_perturbed() {
         perturb(&mut adaptive);
         let mut fixed = adaptive.clone();
         fixed.solver.method = Method::RosenbrockFixed;
+        fixed.solver.fixed_step_s = 1e-3;
         let run = |p: &Params| {
             pipeline::simulate(p, &catalog, Scenario::DriveStep, 9, None, None)
                 .unwrap_or_else(|e| panic!("{name}, {:?}: {e}", p.solver.method))

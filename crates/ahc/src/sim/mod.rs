@@ -49,7 +49,7 @@ pub trait OdeSystem {
     }
     /// [`rhs`](Self::rhs), also telling whether a one-sided link of the system (a wire
     /// section) is slack at `(t, y)` and may snatch taut within the next step: the fixed-step
-    /// method then starts that step refined ([`rosenbrock`]). The adaptive methods find the
+    /// method (`rosenbrock-fixed`) then starts that step refined. The adaptive methods find the
     /// snatch by their error control and call `rhs`.
     fn rhs_and_slack(&self, t: f64, y: &[f64], dy: &mut [f64]) -> bool {
         self.rhs(t, y, dy);

@@ -35,8 +35,9 @@ const GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
 const MAX_MISFIT: f64 = 1.0;
 /// Largest local error of the embedded first-order solution a sub-step may keep, in units of
 /// the default tolerances (`rtol = atol = 1e-6` with the system's component scales). Chosen by
-/// measurement (every scenario, 3..13 sheaves, against the adaptive reference): 10 keeps
-/// drive-step within 0.55 mm, 100 let it reach 3.6 mm; LC1 and LC2 stay within 3e-5 m either way.
+/// measurement (every scenario, 3..13 sheaves, against the adaptive reference): 10 kept
+/// drive-step within 0.55 mm (0.46 mm with [`SLACK_HALVINGS`]), 100 let it reach 3.6 mm, and 20
+/// with the slack rule 2.4 mm; LC1 and LC2 stay within 3e-5 m either way.
 const MAX_ERROR: f64 = 10.0;
 /// Most halvings of one step (a step of 1 ms then takes at most 32 sub-steps).
 pub const MAX_HALVINGS: u32 = 5;
@@ -48,6 +49,10 @@ pub const MAX_HALVINGS: u32 = 5;
 /// wire modulus or bearing friction 0.05–0.2 % off the default): starting at ¼ ms kept every
 /// run within 0.8 mm; at ½ ms 13 of them and at 1 ms 16 ended beyond 1 mm; ⅛ ms did no better.
 const SLACK_HALVINGS: u32 = 2;
+const _: () = assert!(
+    SLACK_HALVINGS <= MAX_HALVINGS,
+    "a step must reach its last halving"
+);
 /// Steps between Jacobian refreshes when `W` still fits (0.1 s at 1 ms). The plant's stiff
 /// parts (wire, oil, compensator) are nearly linear: on LC1 (7 sheaves, sampled) the payload
 /// stayed within 2e-6 m of the adaptive reference with a fresh `W` every step and within 2e-5 m
