@@ -67,6 +67,20 @@ impl HighPass {
     }
 }
 
+/// `value` as it was `samples` readings ago, through the delay line `line` (the oldest value
+/// while the line is still filling). Without a delay the line is left alone, instead of a
+/// reading pushed and popped every sample.
+fn delayed<T: Copy>(line: &mut VecDeque<T>, samples: usize, value: T) -> T {
+    if samples == 0 {
+        return value;
+    }
+    line.push_back(value);
+    while line.len() > samples + 1 {
+        line.pop_front();
+    }
+    *line.front().expect("just pushed")
+}
+
 /// Sensor chain sampled at the controller period: delay line, MRU filter, then bias and noise.
 #[derive(Debug, Clone)]
 pub struct Sensors {
@@ -128,16 +142,12 @@ impl Sensors {
 
     /// What the controller reads now, given the true values now.
     pub fn read(&mut self, truth: Measurement) -> Measurement {
-        self.history.push_back(truth);
-        while self.history.len() > self.delay_samples + 1 {
-            self.history.pop_front();
-        }
-        let mut m = *self.history.front().expect("just pushed");
-        self.mru_history.push_back((m.heave, m.heave_velocity));
-        while self.mru_history.len() > self.mru_delay_samples + 1 {
-            self.mru_history.pop_front();
-        }
-        (m.heave, m.heave_velocity) = *self.mru_history.front().expect("just pushed");
+        let mut m = delayed(&mut self.history, self.delay_samples, truth);
+        (m.heave, m.heave_velocity) = delayed(
+            &mut self.mru_history,
+            self.mru_delay_samples,
+            (m.heave, m.heave_velocity),
+        );
         if let Some((z, v)) = self.highpass.as_mut() {
             m.heave = z.filter(m.heave);
             m.heave_velocity = v.filter(m.heave_velocity);
