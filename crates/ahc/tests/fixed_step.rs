@@ -13,6 +13,18 @@ fn efficiency(s: &Summary) -> Option<f64> {
     }
 }
 
+/// `scenario` with `n` sheaves under `adaptive`, and the same with `rosenbrock-fixed` at 1 ms.
+fn adaptive_and_fixed(adaptive: &Params, scenario: Scenario, n: u32) -> (ScenarioRun, ScenarioRun) {
+    let mut fixed = adaptive.clone();
+    fixed.solver.method = Method::RosenbrockFixed;
+    fixed.solver.fixed_step_s = 1e-3;
+    let run = |p: &Params| {
+        pipeline::simulate(p, &Catalog::embedded(), scenario, n, None, None)
+            .unwrap_or_else(|e| panic!("{} n = {n}, {:?}: {e}", scenario.name(), p.solver.method))
+    };
+    (run(adaptive), run(&fixed))
+}
+
 /// Largest payload distance between two runs over their common output samples [m].
 fn payload_gap(reference: &ScenarioRun, got: &ScenarioRun) -> f64 {
     assert_eq!(reference.samples.len(), got.samples.len());
@@ -32,11 +44,6 @@ fn payload_gap(reference: &ScenarioRun, got: &ScenarioRun) -> f64 {
 /// its efficiency.
 #[test]
 fn rosenbrock_at_1_ms_matches_the_adaptive_reference() {
-    let catalog = Catalog::embedded();
-    let adaptive = Params::default();
-    let mut fixed = adaptive.clone();
-    fixed.solver.method = Method::RosenbrockFixed;
-    fixed.solver.fixed_step_s = 1e-3;
     let mut failures: Vec<String> = Vec::new();
     for n in (3..=13).step_by(2) {
         for scenario in [
@@ -45,12 +52,7 @@ fn rosenbrock_at_1_ms_matches_the_adaptive_reference() {
             Scenario::Heave,
             Scenario::Landing,
         ] {
-            let run = |p: &Params| {
-                pipeline::simulate(p, &catalog, scenario, n, None, None).unwrap_or_else(|e| {
-                    panic!("{} n = {n}, {:?}: {e}", scenario.name(), p.solver.method)
-                })
-            };
-            let (reference, got) = (run(&adaptive), run(&fixed));
+            let (reference, got) = adaptive_and_fixed(&Params::default(), scenario, n);
             let payload = payload_gap(&reference, &got);
             let eta = (efficiency(&reference.summary), efficiency(&got.summary));
             eprintln!(
@@ -81,7 +83,6 @@ type Perturbation = (&'static str, fn(&mut Params));
 /// "Integrator"), which keeps every one within 1 mm.
 #[test]
 fn a_snatch_after_slack_stays_within_1_mm_when_the_rig_is_perturbed() {
-    let catalog = Catalog::embedded();
     let mut failures: Vec<String> = Vec::new();
     let perturbations: [Perturbation; 5] = [
         ("payload −0.2 %", |p| p.payload.mass_kg *= 0.998),
@@ -93,14 +94,8 @@ fn a_snatch_after_slack_stays_within_1_mm_when_the_rig_is_perturbed() {
     for (name, perturb) in perturbations {
         let mut adaptive = Params::default();
         perturb(&mut adaptive);
-        let mut fixed = adaptive.clone();
-        fixed.solver.method = Method::RosenbrockFixed;
-        fixed.solver.fixed_step_s = 1e-3;
-        let run = |p: &Params| {
-            pipeline::simulate(p, &catalog, Scenario::DriveStep, 9, None, None)
-                .unwrap_or_else(|e| panic!("{name}, {:?}: {e}", p.solver.method))
-        };
-        let payload = payload_gap(&run(&adaptive), &run(&fixed));
+        let (reference, got) = adaptive_and_fixed(&adaptive, Scenario::DriveStep, 9);
+        let payload = payload_gap(&reference, &got);
         eprintln!("drive-step n = 9, {name}: payload within {payload:.2e} m");
         if payload >= 1e-3 {
             failures.push(format!("{name}: {payload:.2e} m"));

@@ -108,7 +108,7 @@ impl OdeSystem for Continuous<'_> {
         self.plant.second_order()
     }
     fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
-        continuous_rhs(self.plant, &self.cascade, self.reference.at(t), t, y, dy);
+        self.rhs_and_slack(t, y, dy);
     }
     fn rhs_and_slack(&self, t: f64, y: &[f64], dy: &mut [f64]) -> bool {
         continuous_rhs(self.plant, &self.cascade, self.reference.at(t), t, y, dy)
