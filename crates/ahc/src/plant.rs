@@ -473,6 +473,18 @@ impl OdeSystem for Plant {
         self.dof()
     }
 
+    /// The sheaves' tread speeds (SPEC §3). A sheave is a light wheel (`I/r²` = 13 kg by
+    /// default) between two sections whose damping `c = τ_c k` ties it to them: its speed
+    /// relative to theirs decays at about `(c_l + c_r)/(I/r²)`, 1,300 /s between two falls
+    /// (0.8 ms), and some 40,000 /s more in its bearing-friction zone, where `tanh(v/v_ε)` is
+    /// steepest. In LC1 the sheaves passing those zones at every heave reversal set off 7,626
+    /// of the fixed step's 7,666 splits, and without any split its payload stayed within
+    /// 6e-6 m of the adaptive reference (README "Integrator").
+    fn slaved(&self, i: usize) -> bool {
+        let m = self.dof();
+        (m + 1..=m + self.rig.reeving.sheaves).contains(&i)
+    }
+
     fn tolerance_scale(&self, i: usize) -> f64 {
         match (&self.drive, self.hydraulic_index()) {
             (DrumDrive::Hydraulic(_), Some(h)) if i == h || i == h + 1 || i == h + 4 => {

@@ -78,9 +78,9 @@ type Perturbation = (&'static str, fn(&mut Params));
 /// Source: the adaptive SDIRK3 as above. Drive-step with 9 sheaves lets wire sections fall
 /// slack and snatch taut; at payload masses a tenth of a percent or two off the default, and
 /// a wire modulus 0.2 % stiffer, the snatch came within a step of 1 ms or ½ ms that passed the
-/// error test, and the payload ended 1.9–5.4 mm off the reference. A step that starts with a
+/// error test, and the payload ended 1.6–8.0 mm off the reference. A step that starts with a
 /// slack section is taken in quarters at least (`rosenbrock::SLACK_HALVINGS`, README
-/// "Integrator"), which keeps every one within 1 mm.
+/// "Integrator"), which keeps every one within 1 mm (0.10–0.16 mm).
 #[test]
 fn a_snatch_after_slack_stays_within_1_mm_when_the_rig_is_perturbed() {
     let mut failures: Vec<String> = Vec::new();

@@ -27,6 +27,31 @@ fn offset_start(plant: &Plant, dx: f64) -> Vec<f64> {
     y
 }
 
+/// `plant` from `y0` to `t_end` with `p`'s solver and no inputs, `visit`ing every `every` s.
+fn integrate(
+    p: &Params,
+    plant: &Plant,
+    y0: &[f64],
+    t_end: f64,
+    every: f64,
+    mut visit: impl FnMut(f64, &[f64]),
+) {
+    ahc::sim::run(
+        plant,
+        ahc::sim::stepper(&p.solver).as_mut(),
+        &mut ahc::sim::NoEvents,
+        0.0,
+        y0,
+        t_end,
+        ahc::sim::Output::every(every),
+        |t, y| {
+            visit(t, y);
+            Ok(())
+        },
+    )
+    .unwrap();
+}
+
 /// Frequency [Hz] from the mean spacing of upward zero crossings of `x − mean(x)`.
 fn frequency(t: &[f64], x: &[f64]) -> f64 {
     let mean = x.iter().sum::<f64>() / x.len() as f64;
@@ -147,20 +172,9 @@ fn lossless_model_conserves_energy() {
         let excitation = e0 - e_eq;
         assert!(excitation > 1.0, "excitation {excitation} J");
         let mut worst: f64 = 0.0;
-        ahc::sim::run(
-            &plant,
-            ahc::sim::stepper(&p.solver).as_mut(),
-            &mut ahc::sim::NoEvents,
-            0.0,
-            &y0,
-            100.0,
-            ahc::sim::Output::every(0.05),
-            |_, y| {
-                worst = worst.max((plant.mechanical_energy(y) - e0).abs());
-                Ok(())
-            },
-        )
-        .unwrap();
+        integrate(&p, &plant, &y0, 100.0, 0.05, |_, y| {
+            worst = worst.max((plant.mechanical_energy(y) - e0).abs());
+        });
         eprintln!(
             "n = {n}: energy drift {:.2e} of the {excitation:.1} J excitation",
             worst / excitation
@@ -313,4 +327,62 @@ fn payload_compliance_is_the_series_spring() {
         let got = rig.payload_compliance_s2();
         assert!((got / want - 1.0).abs() < 1e-12, "n = {n}: {got} vs {want}");
     }
+}
+
+/// Source: a sheave between two damped sections (SPEC §3): its tread position `u` relative to
+/// theirs obeys `(I/r²) ü = −(k_l + k_r) u − (c_l + c_r) u̇`, which is overdamped with the fast
+/// rate `≈ (c_l + c_r)/(I/r²)`, 1,312 /s between two falls (`c = τ_c k`, τ_c = 0.1 s,
+/// `I/r²` = 13.3 kg). With its neighbours held, a tread-speed kick `v₀` decays as
+/// `v₀ (λ₁e^{λ₁t} − λ₂e^{λ₂t})/(λ₁ − λ₂)`, `λ₁ = −1,299 /s`, `λ₂ = −10.1 /s`: to 27 % after 1 ms.
+/// This is why the plant calls the tread speeds slaved and the fixed step leaves them out of
+/// its error test (`OdeSystem::slaved`): an error in them dies out within a step or two.
+/// Kicked by 1 cm/s at rest (bearing friction off, so the damping alone acts), the middle
+/// sheave of seven loses its speed relative to its neighbours at least as fast as the held
+/// case, to within 3 % of the kick (its neighbours give way, so faster at first: 18 % after
+/// 1 ms), and it is below 2 % after 5 ms. The plant marks exactly the seven tread speeds.
+#[test]
+fn a_sheaves_tread_speed_relaxes_within_a_millisecond() {
+    use ahc::sim::OdeSystem;
+    let mut p = still_water();
+    p.sheave.bearing_friction = 0.0;
+    p.solver.method = Method::Dopri5;
+    p.solver.rel_tol = 1e-10;
+    p.solver.abs_tol = 1e-12;
+    let plant = Plant::new(&p, 7, DrumDrive::Held).unwrap();
+    let m = plant.second_order();
+    let slaved: Vec<usize> = (0..plant.dim()).filter(|&i| plant.slaved(i)).collect();
+    assert_eq!(slaved, (m + 1..=m + 7).collect::<Vec<_>>());
+    let middle = m + 4;
+    let kick = 0.01;
+    let mut y0 = plant.equilibrium();
+    y0[middle] += kick;
+    let (l1, l2) = (-1299.0f64, -10.1f64);
+    let held = |t: f64| (l1 * (l1 * t).exp() - l2 * (l2 * t).exp()) / (l1 - l2);
+    let mut relative = Vec::new();
+    integrate(&p, &plant, &y0, 0.01, 2.5e-4, |t, y| {
+        relative.push((
+            t,
+            (y[middle] - 0.5 * (y[middle - 1] + y[middle + 1])) / kick,
+        ));
+    });
+    let at = |t: f64| {
+        relative
+            .iter()
+            .find(|(s, _)| (s - t).abs() < 1e-9)
+            .unwrap()
+            .1
+    };
+    eprintln!(
+        "relative tread speed after 1 ms {:.3}, 5 ms {:.4}",
+        at(1e-3),
+        at(5e-3)
+    );
+    for &(t, got) in &relative {
+        assert!(
+            got <= held(t).max(0.0) + 0.03,
+            "t = {t}: {got} vs {}",
+            held(t)
+        );
+    }
+    assert!(at(1e-3) < 0.27 && at(5e-3) < 0.02);
 }

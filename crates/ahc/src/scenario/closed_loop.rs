@@ -107,6 +107,10 @@ impl OdeSystem for Continuous<'_> {
     fn second_order(&self) -> usize {
         self.plant.second_order()
     }
+    /// The plant's; the integrator is not.
+    fn slaved(&self, i: usize) -> bool {
+        i < self.plant.dim() && self.plant.slaved(i)
+    }
     fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
         self.rhs_and_slack(t, y, dy);
     }

@@ -20,9 +20,11 @@
 //! and cavitation (drive-step), a landing — one step of 1 ms misses the payload's speed by
 //! centimetres per second, and nothing corrects a speed error while the wire is near slack.
 //! There the step is split in halves (at most [`MAX_HALVINGS`] times) while the embedded error
-//! exceeds [`MAX_ERROR`]; the caller still sees one step of `h`. A step that starts with a wire
-//! section slack starts split ([`SLACK_HALVINGS`]): the snatch can come within it, and the
-//! error test misses it there. Dense output is the quadratic through `y(t)` with slope
+//! exceeds [`MAX_ERROR`]; the caller still sees one step of `h`. The test leaves out slaved
+//! states ([`OdeSystem::slaved`], the sheaves' tread speeds): their errors die out within a
+//! step, and judging them split LC1's steps at every heave reversal for no gain in accuracy.
+//! A step that starts with a wire section slack starts split ([`SLACK_HALVINGS`]): the snatch
+//! can come within it, and the error test misses it there. Dense output is the quadratic through `y(t)` with slope
 //! `f(t, y)` and `y(t + h)`, second order like the method.
 
 use super::iteration_matrix::{Factored, IterationMatrix, KEEP_WITHIN};
@@ -34,11 +36,13 @@ const GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
 /// Largest misfit of `W` a step may keep, relative to its first stage (see [`Ros2::misfit`]).
 const MAX_MISFIT: f64 = 1.0;
 /// Largest local error of the embedded first-order solution a sub-step may keep, in units of
-/// the default tolerances (`rtol = atol = 1e-6` with the system's component scales). Chosen by
-/// measurement (every scenario, 3..13 sheaves, against the adaptive reference): 10 kept
-/// drive-step within 0.55 mm (0.46 mm with [`SLACK_HALVINGS`]), 100 let it reach 3.6 mm, and 20
-/// with the slack rule 2.4 mm; LC1 and LC2 stay within 3e-5 m either way.
-const MAX_ERROR: f64 = 10.0;
+/// the default tolerances (`rtol = atol = 1e-6` with the system's component scales), summed
+/// over the states that are not slaved ([`OdeSystem::slaved`]) and averaged over all. Chosen
+/// by measurement over 252 drive-step runs (3..13 sheaves; payload mass, wire modulus and
+/// damping, bearing friction, sheave mass or drag 0.05–0.2 % off the default): from 5 to 8
+/// every run stayed within 1 mm of the adaptive payload, 6 within 0.40 mm; at 4 and at 10,
+/// 34 and 32 of them ended beyond 1 mm. LC1 and LC2 stay within 3e-5 m either way.
+const MAX_ERROR: f64 = 6.0;
 /// Most halvings of one step (a step of 1 ms then takes at most 32 sub-steps).
 pub const MAX_HALVINGS: u32 = 5;
 /// Halvings a step starts with while a wire section is slack ([`OdeSystem::rhs_and_slack`]).
@@ -85,6 +89,8 @@ pub struct Ros2 {
     tol: Tolerance,
     /// Their inverse weights at the current point.
     weights: Vec<f64>,
+    /// 1 for a state the error test judges, 0 for a slaved one ([`OdeSystem::slaved`]).
+    judged: Vec<f64>,
     stats: SolverStats,
 }
 
@@ -109,6 +115,7 @@ impl Ros2 {
             since_jacobian: u64::MAX,
             tol: Tolerance::new(1e-6, 1e-6),
             weights: Vec::new(),
+            judged: Vec::new(),
             stats: SolverStats::default(),
         }
     }
@@ -212,13 +219,14 @@ impl Ros2 {
         }
         if !accept {
             // The embedded first-order solution is y + k1 (linearly implicit Euler); their
-            // difference ½ (k1 + k2) estimates the local error.
+            // difference ½ (k1 + k2) estimates the local error. A slaved state's counts as 0.
             let error: f64 = self
                 .k1
                 .iter()
                 .zip(&self.k2)
                 .zip(&self.weights)
-                .map(|((k1, k2), w)| weighted_square(0.5 * (k1 + k2), *w))
+                .zip(&self.judged)
+                .map(|(((k1, k2), w), judged)| weighted_square(0.5 * (k1 + k2), w * judged))
                 .sum();
             if rms(error, self.k1.len()) > MAX_ERROR {
                 return Ok(false);
@@ -269,6 +277,9 @@ impl Stepper for Ros2 {
         self.since_jacobian = u64::MAX;
         self.tol.bind(sys);
         self.weights = vec![0.0; n];
+        self.judged = (0..n)
+            .map(|i| if sys.slaved(i) { 0.0 } else { 1.0 })
+            .collect();
     }
 
     fn step(&mut self, sys: &dyn OdeSystem, t_stop: f64) -> Result<()> {
