@@ -473,16 +473,20 @@ impl OdeSystem for Plant {
         self.dof()
     }
 
-    /// The sheaves' tread speeds (SPEC §3). A sheave is a light wheel (`I/r²` = 13 kg by
-    /// default) between two sections whose damping `c = τ_c k` ties it to them: its speed
-    /// relative to theirs decays at about `(c_l + c_r)/(I/r²)`, 1,300 /s between two falls
-    /// (0.8 ms), and some 40,000 /s more in its bearing-friction zone, where `tanh(v/v_ε)` is
-    /// steepest. In LC1 the sheaves passing those zones at every heave reversal set off 7,626
-    /// of the fixed step's 7,666 splits, and without any split its payload stayed within
-    /// 6e-6 m of the adaptive reference (README "Integrator").
-    fn slaved(&self, i: usize) -> bool {
-        let m = self.dof();
-        (m + 1..=m + self.rig.reeving.sheaves).contains(&i)
+    /// A sheave's tread speed (SPEC §3) whose relaxation time `(I/r²)/(c_l + c_r)` is at most
+    /// the step. A sheave is a light wheel (`I/r²` = 13.3 kg by default) between two sections
+    /// whose damping `c = τ_c k` ties it to them: its speed relative to theirs decays at
+    /// `(c_l + c_r)/(I/r²)`, 1,313 /s between two falls (0.76 ms), and tens of thousands /s
+    /// more in its bearing-friction zone, where `tanh(v/v_ε)` is steepest, in proportion to
+    /// the sheave's load. In LC1 the sheaves passing those zones at every heave reversal set
+    /// off 7,626 of the fixed step's 7,666 splits, and without any split its payload stayed
+    /// within 6e-6 m of the adaptive reference (README "Integrator"). Without wire damping, or
+    /// with a sheave ten times heavier, the speed no longer relaxes within 1 ms and is judged.
+    fn slaved(&self, i: usize, step_s: f64) -> bool {
+        let rig = &self.rig;
+        let j = i.wrapping_sub(self.dof());
+        (1..=rig.reeving.sheaves).contains(&j)
+            && rig.sheave_mass_equiv <= step_s * (rig.damping[j - 1] + rig.damping[j])
     }
 
     fn tolerance_scale(&self, i: usize) -> f64 {

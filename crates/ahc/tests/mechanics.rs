@@ -330,40 +330,57 @@ fn payload_compliance_is_the_series_spring() {
 }
 
 /// Source: a sheave between two damped sections (SPEC §3): its tread position `u` relative to
-/// theirs obeys `(I/r²) ü = −(k_l + k_r) u − (c_l + c_r) u̇`, which is overdamped with the fast
-/// rate `≈ (c_l + c_r)/(I/r²)`, 1,312 /s between two falls (`c = τ_c k`, τ_c = 0.1 s,
-/// `I/r²` = 13.3 kg). With its neighbours held, a tread-speed kick `v₀` decays as
-/// `v₀ (λ₁e^{λ₁t} − λ₂e^{λ₂t})/(λ₁ − λ₂)`, `λ₁ = −1,299 /s`, `λ₂ = −10.1 /s`: to 27 % after 1 ms.
-/// This is why the plant calls the tread speeds slaved and the fixed step leaves them out of
-/// its error test (`OdeSystem::slaved`): an error in them dies out within a step or two.
-/// Kicked by 1 cm/s at rest (bearing friction off, so the damping alone acts), the middle
-/// sheave of seven loses its speed relative to its neighbours at least as fast as the held
-/// case, to within 3 % of the kick (its neighbours give way, so faster at first: 18 % after
-/// 1 ms), and it is below 2 % after 5 ms. The plant marks exactly the seven tread speeds.
+/// theirs obeys `(I/r²) ü = −(k_l + k_r) u − (c_l + c_r) u̇`, overdamped at the default
+/// (`I/r²` = 13.3 kg, `k = EA/L` = 87 kN/m for a fall, `c = τ_c k` with τ_c = 0.1 s): with its
+/// neighbours held, a tread-speed kick `v₀` decays as `v₀ (λ₁e^{λ₁t} − λ₂e^{λ₂t})/(λ₁ − λ₂)`,
+/// `λ₁ ≈ −1,303 /s`, `λ₂ ≈ −10.1 /s`, to 27 % after 1 ms. This is why the plant calls the tread
+/// speeds slaved at a 1 ms step and the fixed step leaves them out of its error test
+/// (`OdeSystem::slaved`): an error in them dies out within a step or two. Kicked by 1 cm/s at
+/// rest (bearing friction off, so the damping alone acts), the middle sheave of seven loses its
+/// speed relative to its neighbours at least as fast as the held case, to within 3 % of the
+/// kick either way (its neighbours give way, so faster at first: 18 % after 1 ms), and is below
+/// 2 % after 5 ms. The plant marks exactly the seven tread speeds at 1 ms, none without wire
+/// damping or with sheaves ten times heavier (relaxation time 7.6 ms).
 #[test]
-fn a_sheaves_tread_speed_relaxes_within_a_millisecond() {
+fn a_sheaves_tread_speed_relaxes_at_its_damping_rate() {
     use ahc::sim::OdeSystem;
     let mut p = still_water();
     p.sheave.bearing_friction = 0.0;
     p.solver.method = Method::Dopri5;
     p.solver.rel_tol = 1e-10;
     p.solver.abs_tol = 1e-12;
+    let slaved = |p: &Params| {
+        let plant = Plant::new(p, 7, DrumDrive::Held).unwrap();
+        (0..plant.dim())
+            .filter(|&i| plant.slaved(i, 1e-3))
+            .collect::<Vec<_>>()
+    };
     let plant = Plant::new(&p, 7, DrumDrive::Held).unwrap();
     let m = plant.second_order();
-    let slaved: Vec<usize> = (0..plant.dim()).filter(|&i| plant.slaved(i)).collect();
-    assert_eq!(slaved, (m + 1..=m + 7).collect::<Vec<_>>());
+    assert_eq!(slaved(&p), (m + 1..=m + 7).collect::<Vec<_>>());
+    let mut undamped = p.clone();
+    undamped.wire.damping_time_s = 0.0;
+    let mut heavy = p.clone();
+    heavy.sheave.mass_kg *= 10.0;
+    assert!(slaved(&undamped).is_empty() && slaved(&heavy).is_empty());
+
+    let s = &p.sheave;
+    let (r_in, r_out) = (s.bore_diameter_m / 2.0, s.outer_diameter_m / 2.0);
+    let mass = 0.5 * s.mass_kg * (r_in * r_in + r_out * r_out) / (r_out * r_out);
+    let k = p.wire.modulus_pa * p.wire.metallic_area_m2 / p.wire.fall_length_m;
+    let c = p.wire.damping_time_s * k;
+    // Roots of m s² + 2c s + 2k.
+    let (mid, spread) = (-c / mass, ((c / mass).powi(2) - 2.0 * k / mass).sqrt());
+    let (l1, l2) = (mid - spread, mid + spread);
+    let held = |t: f64| (l1 * (l1 * t).exp() - l2 * (l2 * t).exp()) / (l1 - l2);
     let middle = m + 4;
     let kick = 0.01;
     let mut y0 = plant.equilibrium();
     y0[middle] += kick;
-    let (l1, l2) = (-1299.0f64, -10.1f64);
-    let held = |t: f64| (l1 * (l1 * t).exp() - l2 * (l2 * t).exp()) / (l1 - l2);
     let mut relative = Vec::new();
     integrate(&p, &plant, &y0, 0.01, 2.5e-4, |t, y| {
-        relative.push((
-            t,
-            (y[middle] - 0.5 * (y[middle - 1] + y[middle + 1])) / kick,
-        ));
+        let neighbours = 0.5 * (y[middle - 1] + y[middle + 1]);
+        relative.push((t, (y[middle] - neighbours) / kick));
     });
     let at = |t: f64| {
         relative
@@ -373,16 +390,17 @@ fn a_sheaves_tread_speed_relaxes_within_a_millisecond() {
             .1
     };
     eprintln!(
-        "relative tread speed after 1 ms {:.3}, 5 ms {:.4}",
+        "poles {l1:.1} / {l2:.2} /s; relative tread speed after 1 ms {:.3} (held {:.3}), 5 ms {:.4}",
         at(1e-3),
+        held(1e-3),
         at(5e-3)
     );
     for &(t, got) in &relative {
+        let bound = held(t);
         assert!(
-            got <= held(t).max(0.0) + 0.03,
-            "t = {t}: {got} vs {}",
-            held(t)
+            got <= bound.max(0.0) + 0.03 && got >= bound.min(0.0) - 0.03,
+            "t = {t}: {got} vs {bound}"
         );
     }
-    assert!(at(1e-3) < 0.27 && at(5e-3) < 0.02);
+    assert!(at(1e-3) < held(1e-3) && at(5e-3).abs() < 0.02);
 }

@@ -108,8 +108,8 @@ impl OdeSystem for Continuous<'_> {
         self.plant.second_order()
     }
     /// The plant's; the integrator is not.
-    fn slaved(&self, i: usize) -> bool {
-        i < self.plant.dim() && self.plant.slaved(i)
+    fn slaved(&self, i: usize, step_s: f64) -> bool {
+        i < self.plant.dim() && self.plant.slaved(i, step_s)
     }
     fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
         self.rhs_and_slack(t, y, dy);

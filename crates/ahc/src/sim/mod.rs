@@ -55,11 +55,12 @@ pub trait OdeSystem {
         self.rhs(t, y, dy);
         false
     }
-    /// Whether state `i` is slaved: a fast, overdamped speed that relaxes to what its
-    /// neighbours impose within a step, so an error the step makes in it dies out instead of
-    /// carrying on. The fixed-step method leaves such states out of the error test that
-    /// splits a step ([`Ros2`]); the adaptive methods hold every state to its tolerance.
-    fn slaved(&self, _i: usize) -> bool {
+    /// Whether state `i` is slaved at a step of `step_s`: a fast, overdamped speed that relaxes
+    /// to what its neighbours impose within the step, so an error the step makes in it dies
+    /// out instead of carrying on. The fixed-step method leaves such states out of the error
+    /// test that splits a step ([`Ros2`]); the adaptive methods hold every state to its
+    /// tolerance.
+    fn slaved(&self, _i: usize, _step_s: f64) -> bool {
         false
     }
 }

@@ -20,12 +20,12 @@
 //! and cavitation (drive-step), a landing — one step of 1 ms misses the payload's speed by
 //! centimetres per second, and nothing corrects a speed error while the wire is near slack.
 //! There the step is split in halves (at most [`MAX_HALVINGS`] times) while the embedded error
-//! exceeds [`MAX_ERROR`]; the caller still sees one step of `h`. The test leaves out slaved
-//! states ([`OdeSystem::slaved`], the sheaves' tread speeds): their errors die out within a
-//! step, and judging them split LC1's steps at every heave reversal for no gain in accuracy.
-//! A step that starts with a wire section slack starts split ([`SLACK_HALVINGS`]): the snatch
-//! can come within it, and the error test misses it there. Dense output is the quadratic through `y(t)` with slope
-//! `f(t, y)` and `y(t + h)`, second order like the method.
+//! exceeds [`MAX_ERROR`]; the caller still sees one step of `h`. The test leaves out states
+//! slaved at `h` ([`OdeSystem::slaved`], the sheaves' tread speeds): their errors die out
+//! within a step, and judging them split LC1's steps at every heave reversal for no gain in
+//! accuracy. A step that starts with a wire section slack starts split ([`SLACK_HALVINGS`]):
+//! the snatch can come within it, and the error test misses it there. Dense output is the
+//! quadratic through `y(t)` with slope `f(t, y)` and `y(t + h)`, second order like the method.
 
 use super::iteration_matrix::{Factored, IterationMatrix, KEEP_WITHIN};
 use super::norm::{Tolerance, rms, weighted_square};
@@ -50,8 +50,11 @@ pub const MAX_HALVINGS: u32 = 5;
 /// passed the error test yet misjudged the impulse: in drive-step with 9 sheaves and the
 /// payload 0.1 % heavier, the payload left the snatch 19 mm/s off the reference and ended
 /// 5.4 mm off. Chosen by measurement over 126 drive-step runs (3..13 sheaves; payload mass,
-/// wire modulus or bearing friction 0.05–0.2 % off the default): starting at ¼ ms kept every
-/// run within 0.8 mm; at ½ ms 13 of them and at 1 ms 16 ended beyond 1 mm; ⅛ ms did no better.
+/// wire modulus or bearing friction 0.05–0.2 % off the default), with the split test then at
+/// 10 units on every state: starting at ¼ ms kept every run within 0.8 mm; at ½ ms 13 of them
+/// and at 1 ms 16 ended beyond 1 mm; ⅛ ms did no better. With the tread speeds left out at 6
+/// units, the five perturbed 9-sheave cases of `tests/fixed_step.rs` end 1.6–8.0 mm off
+/// without it and 0.10–0.16 mm with it.
 const SLACK_HALVINGS: u32 = 2;
 const _: () = assert!(
     SLACK_HALVINGS <= MAX_HALVINGS,
@@ -220,6 +223,7 @@ impl Ros2 {
         if !accept {
             // The embedded first-order solution is y + k1 (linearly implicit Euler); their
             // difference ½ (k1 + k2) estimates the local error. A slaved state's counts as 0.
+            debug_assert_eq!(self.judged.len(), self.k1.len());
             let error: f64 = self
                 .k1
                 .iter()
@@ -278,7 +282,7 @@ impl Stepper for Ros2 {
         self.tol.bind(sys);
         self.weights = vec![0.0; n];
         self.judged = (0..n)
-            .map(|i| if sys.slaved(i) { 0.0 } else { 1.0 })
+            .map(|i| if sys.slaved(i, self.h) { 0.0 } else { 1.0 })
             .collect();
     }
 
