@@ -41,7 +41,7 @@ const MAX_MISFIT: f64 = 1.0;
 /// by measurement over 252 drive-step runs (3..13 sheaves; payload mass, wire modulus and
 /// damping, bearing friction, sheave mass or drag 0.05–0.2 % off the default): from 5 to 8
 /// every run stayed within 1 mm of the adaptive payload, 6 within 0.40 mm; at 4 and at 10,
-/// 34 and 32 of them ended beyond 1 mm. LC1 and LC2 stay within 3e-5 m either way.
+/// 34 and 32 of them ended beyond 1 mm. LC1 and LC2 stay within 3.3e-5 m even without splits.
 const MAX_ERROR: f64 = 6.0;
 /// Most halvings of one step (a step of 1 ms then takes at most 32 sub-steps).
 pub const MAX_HALVINGS: u32 = 5;
