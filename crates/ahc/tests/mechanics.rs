@@ -364,12 +364,9 @@ fn a_sheaves_tread_speed_relaxes_at_its_damping_rate() {
     heavy.sheave.mass_kg *= 10.0;
     assert!(slaved(&undamped).is_empty() && slaved(&heavy).is_empty());
 
-    let s = &p.sheave;
-    let (r_in, r_out) = (s.bore_diameter_m / 2.0, s.outer_diameter_m / 2.0);
-    let mass = 0.5 * s.mass_kg * (r_in * r_in + r_out * r_out) / (r_out * r_out);
-    let k = p.wire.modulus_pa * p.wire.metallic_area_m2 / p.wire.fall_length_m;
-    let c = p.wire.damping_time_s * k;
-    // Roots of m s² + 2c s + 2k.
+    // The middle sheave (4) hangs between falls 3 and 4, alike: roots of m s² + 2c s + 2k.
+    let rig = &plant.rig;
+    let (mass, k, c) = (rig.sheave_mass_equiv, rig.stiffness[4], rig.damping[4]);
     let (mid, spread) = (-c / mass, ((c / mass).powi(2) - 2.0 * k / mass).sqrt());
     let (l1, l2) = (mid - spread, mid + spread);
     let held = |t: f64| (l1 * (l1 * t).exp() - l2 * (l2 * t).exp()) / (l1 - l2);

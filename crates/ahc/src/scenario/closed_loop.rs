@@ -107,9 +107,9 @@ impl OdeSystem for Continuous<'_> {
     fn second_order(&self) -> usize {
         self.plant.second_order()
     }
-    /// The plant's; the integrator is not.
+    /// The plant's (the integrator, past the plant's states, is none of them).
     fn slaved(&self, i: usize, step_s: f64) -> bool {
-        i < self.plant.dim() && self.plant.slaved(i, step_s)
+        self.plant.slaved(i, step_s)
     }
     fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
         self.rhs_and_slack(t, y, dy);
