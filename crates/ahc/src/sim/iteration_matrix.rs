@@ -307,19 +307,38 @@ fn sum_columns_avx2(columns: &[f64], stride: usize, v: &[f64], out: &mut [f64]) 
     sum_columns_portable(columns, stride, v, out);
 }
 
-/// Each entry is the plain column-by-column sum, [`BLOCK`] rows at a time in registers.
+/// Each entry is the plain column-by-column sum, two [`BLOCK`]s of rows at a time in
+/// registers (the last block alone): each accumulator adds one column after another, so two
+/// blocks side by side keep twice as many additions in flight as one block after the other.
 #[inline(always)]
 fn sum_columns_portable(columns: &[f64], stride: usize, v: &[f64], out: &mut [f64]) {
-    for (block, out) in out.chunks_exact_mut(BLOCK).enumerate() {
-        let mut acc = [0.0; BLOCK];
-        let rows = block * BLOCK..(block + 1) * BLOCK;
-        for (column, x) in columns.chunks_exact(stride).zip(v) {
-            for (acc, c) in acc.iter_mut().zip(&column[rows.clone()]) {
-                *acc += c * x;
-            }
-        }
-        out.copy_from_slice(&acc);
+    let rows = out.len();
+    let mut pairs = out.chunks_exact_mut(2 * BLOCK);
+    for (pair, out) in pairs.by_ref().enumerate() {
+        sum_rows::<{ 2 * BLOCK }>(columns, stride, v, pair * 2 * BLOCK, out);
     }
+    let last = pairs.into_remainder();
+    if !last.is_empty() {
+        sum_rows::<BLOCK>(columns, stride, v, rows - last.len(), last);
+    }
+}
+
+/// `out = Σ_j v_j · column_j[start..start + ROWS]`, the `ROWS` sums in registers.
+#[inline(always)]
+fn sum_rows<const ROWS: usize>(
+    columns: &[f64],
+    stride: usize,
+    v: &[f64],
+    start: usize,
+    out: &mut [f64],
+) {
+    let mut acc = [0.0; ROWS];
+    for (column, x) in columns.chunks_exact(stride).zip(v) {
+        for (acc, c) in acc.iter_mut().zip(&column[start..start + ROWS]) {
+            *acc += c * x;
+        }
+    }
+    out.copy_from_slice(&acc);
 }
 
 #[cfg(test)]
@@ -328,10 +347,10 @@ mod tests {
 
     /// Source: the definition of the product. Both code paths give the same bits (the vector
     /// one has no fused multiply-add), and they are the plain sum to round-off (21 terms below
-    /// 1 in size: 1e-14 is 45ε).
+    /// 1 in size: 1e-14 is 45ε). 19 rows of 24 take a pair of blocks and one alone.
     #[test]
     fn column_sums_agree_bit_for_bit() {
-        let (rows, stride, n) = (13, 16, 21);
+        let (rows, stride, n) = (19, 24, 21);
         let columns: Vec<f64> = (0..n * stride)
             .map(|k| {
                 if k % stride < rows {

@@ -68,6 +68,34 @@ pub(crate) fn weighted_square(e: f64, w: f64) -> f64 {
     (e * w) * (e * w)
 }
 
+/// `rms(sum, n) > limit`, compared squared (a root fewer on a step's critical path).
+pub(crate) fn rms_exceeds(sum: f64, n: usize, limit: f64) -> bool {
+    sum > limit * limit * n.max(1) as f64
+}
+
+/// Partial sums of [`sum_of_squares`].
+const LANES: usize = 4;
+
+/// `Σ v_i²` in [`LANES`] interleaved partial sums: independent sums vectorize, where one
+/// running sum waits for each addition before the next (ROS2's two norms were a fifth of its
+/// run, README "Integrator"). The same to round-off as the left-to-right sum, not to the bit.
+pub(crate) fn sum_of_squares(v: &[f64]) -> f64 {
+    let chunks = v.chunks_exact(LANES);
+    let tail = chunks.remainder();
+    let mut lanes = [0.0; LANES];
+    for chunk in chunks {
+        for (sum, x) in lanes.iter_mut().zip(chunk) {
+            *sum += x * x;
+        }
+    }
+    let (pairs, rest) = lanes.split_at(LANES / 2);
+    let mut sum: f64 = pairs.iter().zip(rest).map(|(a, b)| a + b).sum();
+    for x in tail {
+        sum += x * x;
+    }
+    sum
+}
+
 /// `√(sum / n)`: the RMS of `n` components whose [`weighted_square`]s add up to `sum`.
 pub(crate) fn rms(sum: f64, n: usize) -> f64 {
     (sum / n.max(1) as f64).sqrt()
@@ -126,5 +154,23 @@ mod tests {
         // The next error, with C doubled again, lands at the target times 0.9^(q+1).
         let next = err(4e8, growing) / 0.9f64.powf(q + 1.0);
         assert!((next - 1.0).abs() < 1e-12, "{next}");
+    }
+
+    /// Source: the definition of the sum. Lengths 0..=9 cover whole lane groups and every
+    /// remainder; the terms are below 1, so the lane sums agree to round-off (9 terms: 1e-15
+    /// is 4.5ε) and [`rms_exceeds`] is the root compared.
+    #[test]
+    fn lane_sums_are_the_sum_of_squares() {
+        for len in 0..=9 {
+            let v: Vec<f64> = (1..=len).map(|i| (i as f64 * 0.73).sin()).collect();
+            let plain: f64 = v.iter().map(|x| x * x).sum();
+            let lanes = sum_of_squares(&v);
+            assert!((lanes - plain).abs() <= 1e-15, "{len}: {lanes} vs {plain}");
+            let root = rms(plain, len);
+            if len > 0 {
+                assert!(rms_exceeds(lanes, len, 0.99 * root));
+                assert!(!rms_exceeds(lanes, len, 1.01 * root));
+            }
+        }
     }
 }

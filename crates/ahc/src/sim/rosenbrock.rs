@@ -11,10 +11,11 @@
 //! fail to converge — SDIRK3 at a fixed 1 ms step did at the start of LC1 and LC2 (README
 //! "Integrator"). It is second order for *any* matrix `W` (a W-method), so `W` — the
 //! finite-difference Jacobian and `f_t`, its column for time — is refreshed every
-//! [`JACOBIAN_EVERY`] steps, or sooner when it no longer fits ([`Ros2::misfit`]), and one LU
-//! serves the steps in between. A step costs two evaluations and two solves: `f(t, y)` is
-//! evaluated when the step starts, not when the previous one ends, so a sampled controller's
-//! new command ([`Stepper::restart`]) does not waste one.
+//! [`JACOBIAN_EVERY`] steps, or sooner when it no longer fits
+//! ([`Ros2::second_rhs_and_fit`]), and one LU serves the steps in between. A step costs two
+//! evaluations and two solves: `f(t, y)` is evaluated when the step starts, not when the
+//! previous one ends, so a sampled controller's new command ([`Stepper::restart`]) does not
+//! waste one.
 //!
 //! Where the plant jumps within a millisecond — a valve reversing at full stroke into the relief
 //! and cavitation (drive-step), a landing — one step of 1 ms misses the payload's speed by
@@ -28,12 +29,14 @@
 //! quadratic through `y(t)` with slope `f(t, y)` and `y(t + h)`, second order like the method.
 
 use super::iteration_matrix::{Factored, IterationMatrix, KEEP_WITHIN};
-use super::norm::{Tolerance, rms, weighted_square};
+use super::norm::{Tolerance, rms_exceeds, sum_of_squares};
 use super::{OdeSystem, SolverStats, Stepper, check_finite};
 use crate::{Error, Result};
 
 const GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
-/// Largest misfit of `W` a step may keep, relative to its first stage (see [`Ros2::misfit`]).
+const INVERSE_GAMMA: f64 = 1.0 / GAMMA;
+/// Largest misfit of `W` a step may keep, relative to its first stage
+/// ([`Ros2::second_rhs_and_fit`]).
 const MAX_MISFIT: f64 = 1.0;
 /// Largest local error of the embedded first-order solution a sub-step may keep, in units of
 /// the default tolerances (`rtol = atol = 1e-6` with the system's component scales), summed
@@ -92,6 +95,10 @@ pub struct Ros2 {
     tol: Tolerance,
     /// Their inverse weights at the current point.
     weights: Vec<f64>,
+    /// The misfit's and the error's weighted components ([`Ros2::second_rhs_and_fit`]).
+    scaled: Vec<f64>,
+    /// `k1`'s weighted components.
+    scaled_k1: Vec<f64>,
     /// 1 for a state the error test judges, 0 for a slaved one ([`OdeSystem::slaved`]).
     judged: Vec<f64>,
     stats: SolverStats,
@@ -118,38 +125,41 @@ impl Ros2 {
             since_jacobian: u64::MAX,
             tol: Tolerance::new(1e-6, 1e-6),
             weights: Vec::new(),
+            scaled: Vec::new(),
+            scaled_k1: Vec::new(),
             judged: Vec::new(),
             stats: SolverStats::default(),
         }
     }
 
-    /// How far `W` is from the Jacobian along the first stage, relative to that stage:
-    /// `m = h (f(t + h, y + k1) − f(t, y)) − h W k1 − h² f_t`, with `h W k1` read off the
-    /// first stage's equation, `(k1 − h f − γh² f_t)/γ`. For the true Jacobian `m` is the
-    /// curvature term `O(h |k1|²)`; a stale `W` adds `h (J − W) k1`, and once that is no
-    /// longer small against `k1` the linear solve misjudges the stiff part (a chamber draining
-    /// into the vapour pressure, where its bulk modulus fades, overshot it with the `W` from
-    /// before). Returns `‖m‖ / max(‖k1‖, 1)` in the tolerance-weighted norm.
-    fn misfit(&self, h: f64) -> f64 {
+    /// Puts the second stage's right-hand side into `k2` and tells whether `W` still fits: how
+    /// far it is from the Jacobian along the first stage, relative to that stage, is
+    /// `m = h (f(t + h, y + k1) − f(t, y)) − h W k1 − h² f_t`, with `h W k1` read off the first
+    /// stage's equation, `(k1 − h f)/γ − h² f_t` (so `f_t` drops out of `m`). For the true
+    /// Jacobian `m` is the curvature term `O(h |k1|²)`; a stale `W` adds `h (J − W) k1`, and
+    /// once that is no longer small against `k1` the linear solve misjudges the stiff part (a
+    /// chamber draining into the vapour pressure, where its bulk modulus fades, overshot it
+    /// with the `W` from before). `W` fits while `‖m‖ ≤ MAX_MISFIT · max(‖k1‖, 1)` in the
+    /// tolerance-weighted RMS norm, compared squared.
+    fn second_rhs_and_fit(&mut self, h: f64) -> bool {
         let gh = GAMMA * h * h;
-        // Both weighted sums in the pass that forms `m`, in component order as in
-        // [`super::norm::weighted_rms`].
-        let (mut sum_m, mut sum_k1) = (0.0, 0.0);
-        for ((((k1, f), f_t), stage), w) in self
-            .k1
-            .iter()
+        for ((((((k2, m), scaled_k1), k1), f), f_t), (stage, w)) in self
+            .k2
+            .iter_mut()
+            .zip(&mut self.scaled)
+            .zip(&mut self.scaled_k1)
+            .zip(&self.k1)
             .zip(&self.f)
             .zip(&self.f_t)
-            .zip(&self.stage)
-            .zip(&self.weights)
+            .zip(self.stage.iter().zip(&self.weights))
         {
-            let w_k1 = (k1 - h * f - gh * f_t) / GAMMA;
-            let m = h * (stage - f) - w_k1 - h * h * f_t;
-            sum_m += weighted_square(m, *w);
-            sum_k1 += weighted_square(*k1, *w);
+            *m = (h * (stage - f) - (k1 - h * f) * INVERSE_GAMMA) * w;
+            *scaled_k1 = k1 * w;
+            *k2 = h * stage - 2.0 * k1 - gh * f_t;
         }
-        let n = self.k1.len();
-        rms(sum_m, n) / rms(sum_k1, n).max(1.0)
+        let n = self.k1.len() as f64;
+        sum_of_squares(&self.scaled)
+            <= MAX_MISFIT * MAX_MISFIT * sum_of_squares(&self.scaled_k1).max(n)
     }
 
     /// `W` and `f_t` at the current point, by forward differences.
@@ -189,9 +199,10 @@ impl Ros2 {
     }
 
     /// One ROS2 step of `h` from the current point. A stale `W` that misjudges it
-    /// ([`Ros2::misfit`]) is refreshed and the step retried; a step that a fresh `W` still
-    /// misjudges, or whose embedded error exceeds [`MAX_ERROR`], is refused (`Ok(false)`: the
-    /// caller halves it) unless `accept` says it must be taken anyway.
+    /// ([`Ros2::second_rhs_and_fit`]) is refreshed and the step retried; a step that a fresh
+    /// `W` still misjudges, or whose embedded error exceeds [`MAX_ERROR`], is refused
+    /// (`Ok(false)`: the caller halves it) unless `accept` says it must be taken anyway. The
+    /// norms are sums in lanes ([`sum_of_squares`]), compared squared: the loops vectorize.
     fn advance(&mut self, sys: &dyn OdeSystem, h: f64, accept: bool) -> Result<bool> {
         self.tol.inverse_weights(&self.y, &mut self.weights);
         loop {
@@ -199,7 +210,7 @@ impl Ros2 {
                 self.refresh(sys);
             }
             self.first_stage(sys, h)?;
-            if accept || self.misfit(h) <= MAX_MISFIT {
+            if self.second_rhs_and_fit(h) || accept {
                 break;
             }
             if self.since_jacobian == 0 {
@@ -207,38 +218,29 @@ impl Ros2 {
             }
             self.since_jacobian = JACOBIAN_EVERY;
         }
-        let gh = GAMMA * h * h;
-        for (((k2, stage), k1), f_t) in self
-            .k2
-            .iter_mut()
-            .zip(&self.stage)
-            .zip(&self.k1)
-            .zip(&self.f_t)
-        {
-            *k2 = h * stage - 2.0 * k1 - gh * f_t;
-        }
         if !self.mat.solve(&mut self.k2) {
             return Err(self.singular());
         }
-        if !accept {
-            // The embedded first-order solution is y + k1 (linearly implicit Euler); their
-            // difference ½ (k1 + k2) estimates the local error. A slaved state's counts as 0.
-            debug_assert_eq!(self.judged.len(), self.k1.len());
-            let error: f64 = self
-                .k1
-                .iter()
-                .zip(&self.k2)
-                .zip(&self.weights)
-                .zip(&self.judged)
-                .map(|(((k1, k2), w), judged)| weighted_square(0.5 * (k1 + k2), w * judged))
-                .sum();
-            if rms(error, self.k1.len()) > MAX_ERROR {
-                return Ok(false);
-            }
+        // The embedded first-order solution is y + k1 (linearly implicit Euler); their
+        // difference ½ (k1 + k2) estimates the local error. A slaved state's counts as 0. The
+        // new point goes into `stage`, free once `k2` is formed, and becomes `y` if kept.
+        debug_assert_eq!(self.judged.len(), self.k1.len());
+        for (((((next, e), y), k1), k2), (w, judged)) in self
+            .stage
+            .iter_mut()
+            .zip(&mut self.scaled)
+            .zip(&self.y)
+            .zip(&self.k1)
+            .zip(&self.k2)
+            .zip(self.weights.iter().zip(&self.judged))
+        {
+            *e = 0.5 * (k1 + k2) * (w * judged);
+            *next = y + (1.5 * k1 + 0.5 * k2);
         }
-        for ((y, k1), k2) in self.y.iter_mut().zip(&self.k1).zip(&self.k2) {
-            *y += 1.5 * k1 + 0.5 * k2;
+        if !accept && rms_exceeds(sum_of_squares(&self.scaled), self.k1.len(), MAX_ERROR) {
+            return Ok(false);
         }
+        std::mem::swap(&mut self.y, &mut self.stage);
         sys.project(&mut self.y);
         check_finite(self.t + h, &self.y)?;
         self.t += h;
@@ -281,6 +283,8 @@ impl Stepper for Ros2 {
         self.since_jacobian = u64::MAX;
         self.tol.bind(sys);
         self.weights = vec![0.0; n];
+        self.scaled = vec![0.0; n];
+        self.scaled_k1 = vec![0.0; n];
         self.judged = (0..n)
             .map(|i| if sys.slaved(i, self.h) { 0.0 } else { 1.0 })
             .collect();
