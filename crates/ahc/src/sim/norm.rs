@@ -77,8 +77,9 @@ pub(crate) fn rms_exceeds(sum: f64, n: usize, limit: f64) -> bool {
 const LANES: usize = 4;
 
 /// `Σ v_i²` in [`LANES`] interleaved partial sums: independent sums vectorize, where one
-/// running sum waits for each addition before the next (ROS2's two norms were a fifth of its
-/// run, README "Integrator"). The same to round-off as the left-to-right sum, not to the bit.
+/// running sum waits for each addition before the next (the loops of ROS2's two norms were a
+/// fifth of its run, README "Integrator"). The same to round-off as the left-to-right sum, not
+/// to the bit.
 pub(crate) fn sum_of_squares(v: &[f64]) -> f64 {
     let chunks = v.chunks_exact(LANES);
     let tail = chunks.remainder();
