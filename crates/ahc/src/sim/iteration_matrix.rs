@@ -41,9 +41,10 @@ pub(crate) const KEEP_WITHIN: f64 = 1e-3;
 /// Most earlier factorizations kept per Jacobian.
 const KEPT: usize = 6;
 
-/// Rows of `S v` summed at a time in [`IterationMatrix::solve`]: a block of this many
-/// accumulators stays in registers through all columns. Summed straight into `reduced`, every
-/// column loaded and stored the whole vector again, and the stores bound the solve.
+/// Rows of `S v` in one block of [`IterationMatrix::solve`]: two blocks of accumulators (the last
+/// one alone) stay in registers through all columns ([`sum_columns_portable`]). Summed straight
+/// into `reduced`, every column loaded and stored the whole vector again, and the stores bound
+/// the solve.
 const BLOCK: usize = 8;
 
 /// Finite-difference Jacobian (row-major) and the LU of the reduced iteration matrix.
@@ -347,10 +348,16 @@ mod tests {
 
     /// Source: the definition of the product. Both code paths give the same bits (the vector
     /// one has no fused multiply-add), and they are the plain sum to round-off (21 terms below
-    /// 1 in size: 1e-14 is 45ε). 19 rows of 24 take a pair of blocks and one alone.
+    /// 1 in size: 1e-14 is 45ε). 13 rows of 16 take one pair of blocks, 19 rows of 24 a pair
+    /// and one block alone.
     #[test]
     fn column_sums_agree_bit_for_bit() {
-        let (rows, stride, n) = (19, 24, 21);
+        for (rows, stride) in [(13, 16), (19, 24)] {
+            column_sums_agree(rows, stride, 21);
+        }
+    }
+
+    fn column_sums_agree(rows: usize, stride: usize, n: usize) {
         let columns: Vec<f64> = (0..n * stride)
             .map(|k| {
                 if k % stride < rows {

@@ -62,13 +62,13 @@ pub(crate) fn weighted_rms(e: &[f64], w: &[f64]) -> f64 {
     )
 }
 
-/// `(e w)²`, one term of [`weighted_rms`]'s sum: a loop that forms the components adds these
-/// at once instead of storing the components for a second pass.
+/// `(e w)²`, one term of [`weighted_rms`]'s sum.
 pub(crate) fn weighted_square(e: f64, w: f64) -> f64 {
     (e * w) * (e * w)
 }
 
-/// `rms(sum, n) > limit`, compared squared (a root fewer on a step's critical path).
+/// `rms(sum, n) > limit` for a `limit ≥ 0`, compared squared (a root fewer on a step's critical
+/// path).
 pub(crate) fn rms_exceeds(sum: f64, n: usize, limit: f64) -> bool {
     sum > limit * limit * n.max(1) as f64
 }
@@ -77,9 +77,9 @@ pub(crate) fn rms_exceeds(sum: f64, n: usize, limit: f64) -> bool {
 const LANES: usize = 4;
 
 /// `Σ v_i²` in [`LANES`] interleaved partial sums: independent sums vectorize, where one
-/// running sum waits for each addition before the next (the loops of ROS2's two norms were a
-/// fifth of its run, README "Integrator"). The same to round-off as the left-to-right sum, not
-/// to the bit.
+/// running sum waits for each addition before the next (the loops of ROS2's two norms were
+/// 18 % of LC1's instructions, README "Integrator"). The same to round-off as the left-to-right
+/// sum, not to the bit.
 pub(crate) fn sum_of_squares(v: &[f64]) -> f64 {
     let chunks = v.chunks_exact(LANES);
     let tail = chunks.remainder();
@@ -158,15 +158,16 @@ mod tests {
     }
 
     /// Source: the definition of the sum. Lengths 0..=9 cover whole lane groups and every
-    /// remainder; the terms are below 1, so the lane sums agree to round-off (9 terms: 1e-15
-    /// is 4.5ε) and [`rms_exceeds`] is the root compared.
+    /// remainder. Both sums of `len` non-negative terms are within `len·ε` of the exact one,
+    /// relative, so within `2·len·ε` of each other; [`rms_exceeds`] is the root compared.
     #[test]
     fn lane_sums_are_the_sum_of_squares() {
         for len in 0..=9 {
             let v: Vec<f64> = (1..=len).map(|i| (i as f64 * 0.73).sin()).collect();
             let plain: f64 = v.iter().map(|x| x * x).sum();
             let lanes = sum_of_squares(&v);
-            assert!((lanes - plain).abs() <= 1e-15, "{len}: {lanes} vs {plain}");
+            let bound = 2.0 * len as f64 * f64::EPSILON * plain;
+            assert!((lanes - plain).abs() <= bound, "{len}: {lanes} vs {plain}");
             let root = rms(plain, len);
             if len > 0 {
                 assert!(rms_exceeds(lanes, len, 0.99 * root));

@@ -140,7 +140,7 @@ impl Ros2 {
     /// once that is no longer small against `k1` the linear solve misjudges the stiff part (a
     /// chamber draining into the vapour pressure, where its bulk modulus fades, overshot it
     /// with the `W` from before). `W` fits while `‖m‖ ≤ MAX_MISFIT · max(‖k1‖, 1)` in the
-    /// tolerance-weighted RMS norm, compared squared.
+    /// tolerance-weighted RMS norm, compared squared as a ratio (`inf/inf` is NaN: no fit).
     fn second_rhs_and_fit(&mut self, h: f64) -> bool {
         let gh = GAMMA * h * h;
         for ((((((k2, m), scaled_k1), k1), f), f_t), (stage, w)) in self
@@ -158,8 +158,8 @@ impl Ros2 {
             *k2 = h * stage - 2.0 * k1 - gh * f_t;
         }
         let n = self.k1.len() as f64;
-        sum_of_squares(&self.scaled)
-            <= MAX_MISFIT * MAX_MISFIT * sum_of_squares(&self.scaled_k1).max(n)
+        sum_of_squares(&self.scaled) / sum_of_squares(&self.scaled_k1).max(n)
+            <= MAX_MISFIT * MAX_MISFIT
     }
 
     /// `W` and `f_t` at the current point, by forward differences.
