@@ -353,11 +353,12 @@ mod tests {
     #[test]
     fn column_sums_agree_bit_for_bit() {
         for (rows, stride) in [(13, 16), (19, 24)] {
-            column_sums_agree(rows, stride, 21);
+            column_sums_agree(rows, stride);
         }
     }
 
-    fn column_sums_agree(rows: usize, stride: usize, n: usize) {
+    fn column_sums_agree(rows: usize, stride: usize) {
+        let n = 21;
         let columns: Vec<f64> = (0..n * stride)
             .map(|k| {
                 if k % stride < rows {

@@ -63,7 +63,7 @@ pub(crate) fn weighted_rms(e: &[f64], w: &[f64]) -> f64 {
 }
 
 /// `(e w)²`, one term of [`weighted_rms`]'s sum.
-pub(crate) fn weighted_square(e: f64, w: f64) -> f64 {
+fn weighted_square(e: f64, w: f64) -> f64 {
     (e * w) * (e * w)
 }
 
@@ -89,8 +89,7 @@ pub(crate) fn sum_of_squares(v: &[f64]) -> f64 {
             *sum += x * x;
         }
     }
-    let (pairs, rest) = lanes.split_at(LANES / 2);
-    let mut sum: f64 = pairs.iter().zip(rest).map(|(a, b)| a + b).sum();
+    let mut sum: f64 = lanes.iter().sum();
     for x in tail {
         sum += x * x;
     }
@@ -98,7 +97,7 @@ pub(crate) fn sum_of_squares(v: &[f64]) -> f64 {
 }
 
 /// `√(sum / n)`: the RMS of `n` components whose [`weighted_square`]s add up to `sum`.
-pub(crate) fn rms(sum: f64, n: usize) -> f64 {
+fn rms(sum: f64, n: usize) -> f64 {
     (sum / n.max(1) as f64).sqrt()
 }
 
