@@ -117,9 +117,12 @@ pub fn run(
     let mut k = 1u64;
     let next = |k: u64| (t0 + k as f64 * dt_out).min(t_end);
     let mut event = schedule.next_event(t0);
+    // Counted here, not read from `stepper.stats()`: that call copied every counter once a
+    // step.
+    let mut steps = 0u64;
     while stepper.t() < t_end {
         stepper.step(sys, t_end.min(event))?;
-        let steps = stepper.stats().steps;
+        steps += 1;
         if steps >= output.max_steps {
             return Err(crate::Error::SolverFailed {
                 t: stepper.t(),

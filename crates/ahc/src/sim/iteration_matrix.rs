@@ -21,6 +21,7 @@
 use super::OdeSystem;
 use super::coloring::Coloring;
 use super::lu::Lu;
+use super::vector_pass::vector_pass;
 
 /// What [`IterationMatrix::factor`] did.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -42,7 +43,7 @@ pub(crate) const KEEP_WITHIN: f64 = 1e-3;
 const KEPT: usize = 6;
 
 /// Rows of `S v` in one block of [`IterationMatrix::solve`]: two blocks of accumulators (the last
-/// one alone) stay in registers through all columns ([`sum_columns_portable`]). Summed straight
+/// one alone) stay in registers through all columns ([`sum_columns`]). Summed straight
 /// into `reduced`, every column loaded and stored the whole vector again, and the stores bound
 /// the solve.
 const BLOCK: usize = 8;
@@ -212,7 +213,7 @@ impl IterationMatrix {
         self.form_portable(g)
     }
 
-    /// [`form_portable`](Self::form_portable) for 4-lane vectors ([`sum_columns_avx2`]): the
+    /// [`form_portable`](Self::form_portable) for 4-lane vectors (as [`sum_columns`]): the
     /// factorization was an eighth of a continuous run.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
@@ -288,39 +289,23 @@ impl IterationMatrix {
     }
 }
 
-/// `out = Σ_j v_j · column_j` over the columns of `stride` entries in `columns`.
-fn sum_columns(columns: &[f64], stride: usize, v: &[f64], out: &mut [f64]) {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU has AVX2, checked on the line above.
-        unsafe { sum_columns_avx2(columns, stride, v, out) };
-        return;
-    }
-    sum_columns_portable(columns, stride, v, out);
-}
-
-/// [`sum_columns_portable`] compiled for 4-lane vectors (without FMA, so the same roundings
-/// and bit-identical results), picked at run time so the binary still runs on any x86-64: the
-/// baseline target has 2 lanes, and this sum was a fifth of a sampled run.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn sum_columns_avx2(columns: &[f64], stride: usize, v: &[f64], out: &mut [f64]) {
-    sum_columns_portable(columns, stride, v, out);
-}
-
-/// Each entry is the plain column-by-column sum, two [`BLOCK`]s of rows at a time in
-/// registers (the last block alone): each accumulator adds one column after another, so two
-/// blocks side by side keep twice as many additions in flight as one block after the other.
-#[inline(always)]
-fn sum_columns_portable(columns: &[f64], stride: usize, v: &[f64], out: &mut [f64]) {
-    let rows = out.len();
-    let mut pairs = out.chunks_exact_mut(2 * BLOCK);
-    for (pair, out) in pairs.by_ref().enumerate() {
-        sum_rows::<{ 2 * BLOCK }>(columns, stride, v, pair * 2 * BLOCK, out);
-    }
-    let last = pairs.into_remainder();
-    if !last.is_empty() {
-        sum_rows::<BLOCK>(columns, stride, v, rows - last.len(), last);
+vector_pass! {
+    /// `out = Σ_j v_j · column_j` over the columns of `stride` entries in `columns`, compiled
+    /// for AVX2 where the CPU has it (this sum was a fifth of a sampled run on the baseline's
+    /// 2 lanes). Each entry is the plain column-by-column sum, two [`BLOCK`]s of rows at a time
+    /// in registers (the last block alone): each accumulator adds one column after another, so
+    /// two blocks side by side keep twice as many additions in flight as one block after the
+    /// other.
+    fn sum_columns(columns: &[f64], stride: usize, v: &[f64], out: &mut [f64]) {
+        let rows = out.len();
+        let mut pairs = out.chunks_exact_mut(2 * BLOCK);
+        for (pair, out) in pairs.by_ref().enumerate() {
+            sum_rows::<{ 2 * BLOCK }>(columns, stride, v, pair * 2 * BLOCK, out);
+        }
+        let last = pairs.into_remainder();
+        if !last.is_empty() {
+            sum_rows::<BLOCK>(columns, stride, v, rows - last.len(), last);
+        }
     }
 }
 
@@ -346,12 +331,12 @@ fn sum_rows<const ROWS: usize>(
 mod tests {
     use super::*;
 
-    /// Source: the definition of the product. Both code paths give the same bits (the vector
-    /// one has no fused multiply-add), and they are the plain sum to round-off (21 terms below
-    /// 1 in size: 1e-14 is 45ε). 13 rows of 16 take one pair of blocks, 19 rows of 24 a pair
-    /// and one block alone.
+    /// Source: the definition of the product. The sums are the plain sum to round-off (21
+    /// terms below 1 in size: 1e-14 is 45ε; the vector copies give the same bits,
+    /// `vector_pass`). 13 rows of 16 take one pair of blocks, 19 rows of 24 a pair and one
+    /// block alone.
     #[test]
-    fn column_sums_agree_bit_for_bit() {
+    fn column_sums_are_the_plain_sums() {
         for (rows, stride) in [(13, 16), (19, 24)] {
             column_sums_agree(rows, stride);
         }
@@ -369,12 +354,9 @@ mod tests {
             })
             .collect();
         let v: Vec<f64> = (0..n).map(|j| (j as f64 * 0.37).sin()).collect();
-        let mut portable = vec![0.0; stride];
-        sum_columns_portable(&columns, stride, &v, &mut portable);
-        let mut dispatched = vec![f64::NAN; stride];
-        sum_columns(&columns, stride, &v, &mut dispatched);
-        assert_eq!(portable, dispatched);
-        for (i, got) in portable.iter().enumerate() {
+        let mut sums = vec![f64::NAN; stride];
+        sum_columns(&columns, stride, &v, &mut sums);
+        for (i, got) in sums.iter().enumerate() {
             let want: f64 = (0..n).map(|j| columns[j * stride + i] * v[j]).sum();
             assert!((got - want).abs() <= 1e-14, "{i}: {got} vs {want}");
         }

@@ -12,6 +12,7 @@ mod lu;
 mod norm;
 mod rosenbrock;
 mod tableau;
+mod vector_pass;
 
 pub use bdf::Bdf;
 pub use dirk::Dirk;
@@ -166,7 +167,7 @@ pub(crate) fn reaches_stop(planned: f64, t: f64, t_stop: f64) -> bool {
 /// non-finite component took eight instructions a component, 2 % of a fixed-step run
 /// (callgrind); the search runs only once the state has failed.
 pub(crate) fn check_finite(t: f64, y: &[f64]) -> Result<()> {
-    if y.iter().fold(true, |finite, v| finite & v.is_finite()) {
+    if all_finite(y) {
         return Ok(());
     }
     match y.iter().position(|v| !v.is_finite()) {
@@ -175,6 +176,13 @@ pub(crate) fn check_finite(t: f64, y: &[f64]) -> Result<()> {
             reason: format!("state component {i} became {}", y[i]),
         }),
         None => Ok(()),
+    }
+}
+
+vector_pass::vector_pass! {
+    /// Whether every component is finite ([`check_finite`]).
+    fn all_finite(y: &[f64]) -> bool {
+        y.iter().fold(true, |finite, v| finite & v.is_finite())
     }
 }
 

@@ -1,5 +1,7 @@
 //! Error norm and step-size control shared by the adaptive methods.
 
+use super::vector_pass::vector_pass;
+
 /// Error tolerances with a per-component scale (as CVODE's vector tolerances): component i is
 /// held to `s_i (atol + rtol·|y_i|)`.
 #[derive(Debug, Clone, Default)]
@@ -47,8 +49,15 @@ impl Tolerance {
     /// Needs [`bind`](Self::bind) first.
     pub fn inverse_weights(&self, y: &[f64], w: &mut [f64]) {
         assert_eq!(self.scale.len(), y.len(), "tolerance not bound");
-        for ((wi, yi), s) in w.iter_mut().zip(y).zip(&self.scale) {
-            *wi = 1.0 / (s * (self.atol + self.rtol * yi.abs()));
+        inverse_weights_into(self.atol, self.rtol, y, &self.scale, w);
+    }
+}
+
+vector_pass! {
+    /// [`Tolerance::inverse_weights`] over slices ([`vector_pass!`]).
+    fn inverse_weights_into(atol: f64, rtol: f64, y: &[f64], scale: &[f64], w: &mut [f64]) {
+        for ((wi, yi), s) in w.iter_mut().zip(y).zip(scale) {
+            *wi = 1.0 / (s * (atol + rtol * yi.abs()));
         }
     }
 }
@@ -79,7 +88,9 @@ const LANES: usize = 4;
 /// `Σ v_i²` in [`LANES`] interleaved partial sums: independent sums vectorize, where one
 /// running sum waits for each addition before the next (the loops of ROS2's two norms were
 /// 18 % of LC1's instructions, README "Integrator"). The same to round-off as the left-to-right
-/// sum, not to the bit.
+/// sum, not to the bit. Inlined into the passes that form the components
+/// ([`vector_pass!`]), so it is compiled for their vectors.
+#[inline(always)]
 pub(crate) fn sum_of_squares(v: &[f64]) -> f64 {
     let chunks = v.chunks_exact(LANES);
     let tail = chunks.remainder();

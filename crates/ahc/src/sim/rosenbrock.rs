@@ -30,6 +30,7 @@
 
 use super::iteration_matrix::{Factored, IterationMatrix, KEEP_WITHIN};
 use super::norm::{Tolerance, rms_exceeds, sum_of_squares};
+use super::vector_pass::vector_pass;
 use super::{OdeSystem, SolverStats, Stepper, check_finite};
 use crate::{Error, Result};
 
@@ -80,9 +81,16 @@ pub struct Ros2 {
     /// Whether a wire section is slack at `(t, y)` ([`OdeSystem::rhs_and_slack`], with `f`).
     slack: bool,
     t_prev: f64,
+    /// `y(t_prev)` once the step's first sub-step is kept ([`Ros2::advance`] swaps it in).
     y_prev: Vec<f64>,
-    /// `f(t_prev, y_prev)`.
+    /// Whether `y_prev` is `y(t_prev)` yet.
+    y_prev_current: bool,
+    /// `f(t_prev, y_prev)` when a later sub-step needed `f` of its own; until then it is in
+    /// `f` ([`Ros2::f_start`]). So a step copies neither its start nor its slope for the
+    /// dense output: those copies were the most frequent calls of `memcpy`.
     f_prev: Vec<f64>,
+    /// Whether `f` still holds `f(t_prev, y_prev)`.
+    f_is_start: bool,
     mat: IterationMatrix,
     /// `∂f/∂t` at the last refresh.
     f_t: Vec<f64>,
@@ -116,7 +124,9 @@ impl Ros2 {
             slack: false,
             t_prev: 0.0,
             y_prev: Vec::new(),
+            y_prev_current: true,
             f_prev: Vec::new(),
+            f_is_start: true,
             mat: IterationMatrix::default(),
             f_t: Vec::new(),
             k1: Vec::new(),
@@ -142,24 +152,19 @@ impl Ros2 {
     /// with the `W` from before). `W` fits while `‖m‖ ≤ MAX_MISFIT · max(‖k1‖, 1)` in the
     /// tolerance-weighted RMS norm, compared squared as a ratio (`inf/inf` is NaN: no fit).
     fn second_rhs_and_fit(&mut self, h: f64) -> bool {
-        let gh = GAMMA * h * h;
-        for ((((((k2, m), scaled_k1), k1), f), f_t), (stage, w)) in self
-            .k2
-            .iter_mut()
-            .zip(&mut self.scaled)
-            .zip(&mut self.scaled_k1)
-            .zip(&self.k1)
-            .zip(&self.f)
-            .zip(&self.f_t)
-            .zip(self.stage.iter().zip(&self.weights))
-        {
-            *m = (h * (stage - f) - (k1 - h * f) * INVERSE_GAMMA) * w;
-            *scaled_k1 = k1 * w;
-            *k2 = h * stage - 2.0 * k1 - gh * f_t;
-        }
+        let (misfit, first) = misfit_pass(
+            h,
+            &mut self.k2,
+            &mut self.scaled,
+            &mut self.scaled_k1,
+            &self.k1,
+            &self.f,
+            &self.f_t,
+            &self.stage,
+            &self.weights,
+        );
         let n = self.k1.len() as f64;
-        sum_of_squares(&self.scaled) / sum_of_squares(&self.scaled_k1).max(n)
-            <= MAX_MISFIT * MAX_MISFIT
+        misfit / first.max(n) <= MAX_MISFIT * MAX_MISFIT
     }
 
     /// `W` and `f_t` at the current point, by forward differences.
@@ -184,15 +189,11 @@ impl Ros2 {
             Factored::Kept => {}
             Factored::Singular => return Err(self.singular()),
         }
-        for ((k1, f), f_t) in self.k1.iter_mut().zip(&self.f).zip(&self.f_t) {
-            *k1 = h * f + g * h * f_t;
-        }
+        first_stage_rhs(h, g, &mut self.k1, &self.f, &self.f_t);
         if !self.mat.solve(&mut self.k1) {
             return Err(self.singular());
         }
-        for ((k2, y), k1) in self.k2.iter_mut().zip(&self.y).zip(&self.k1) {
-            *k2 = y + k1;
-        }
+        add(&mut self.k2, &self.y, &self.k1);
         self.stats.rhs_evaluations += 1;
         sys.rhs(self.t + h, &self.k2, &mut self.stage);
         Ok(())
@@ -225,22 +226,23 @@ impl Ros2 {
         // difference ½ (k1 + k2) estimates the local error. A slaved state's counts as 0. The
         // new point goes into `stage`, free once `k2` is formed, and becomes `y` if kept.
         debug_assert_eq!(self.judged.len(), self.k1.len());
-        for (((((next, e), y), k1), k2), (w, judged)) in self
-            .stage
-            .iter_mut()
-            .zip(&mut self.scaled)
-            .zip(&self.y)
-            .zip(&self.k1)
-            .zip(&self.k2)
-            .zip(self.weights.iter().zip(&self.judged))
-        {
-            *e = 0.5 * (k1 + k2) * (w * judged);
-            *next = y + (1.5 * k1 + 0.5 * k2);
-        }
-        if !accept && rms_exceeds(sum_of_squares(&self.scaled), self.k1.len(), MAX_ERROR) {
+        let error = error_pass(
+            &mut self.stage,
+            &mut self.scaled,
+            &self.y,
+            &self.k1,
+            &self.k2,
+            &self.weights,
+            &self.judged,
+        );
+        if !accept && rms_exceeds(error, self.k1.len(), MAX_ERROR) {
             return Ok(false);
         }
         std::mem::swap(&mut self.y, &mut self.stage);
+        if !self.y_prev_current {
+            std::mem::swap(&mut self.y_prev, &mut self.stage);
+            self.y_prev_current = true;
+        }
         sys.project(&mut self.y);
         check_finite(self.t + h, &self.y)?;
         self.t += h;
@@ -256,11 +258,98 @@ impl Ros2 {
         self.f_current = true;
     }
 
+    /// `f(t_prev, y_prev)`, the dense output's slope.
+    fn f_start(&self) -> &[f64] {
+        if self.f_is_start {
+            &self.f
+        } else {
+            &self.f_prev
+        }
+    }
+
     fn singular(&self) -> Error {
         Error::SolverFailed {
             t: self.t,
             reason: "the Rosenbrock iteration matrix is singular".into(),
         }
+    }
+}
+
+vector_pass! {
+    /// `k1`'s right-hand side, `h f + γh² f_t` ([`Ros2::first_stage`]).
+    fn first_stage_rhs(h: f64, g: f64, k1: &mut [f64], f: &[f64], f_t: &[f64]) {
+        for ((k1, f), f_t) in k1.iter_mut().zip(f).zip(f_t) {
+            *k1 = h * f + g * h * f_t;
+        }
+    }
+}
+
+vector_pass! {
+    /// `sum = a + b`.
+    fn add(sum: &mut [f64], a: &[f64], b: &[f64]) {
+        for ((s, a), b) in sum.iter_mut().zip(a).zip(b) {
+            *s = a + b;
+        }
+    }
+}
+
+vector_pass! {
+    /// The misfit's weighted components, `k1`'s, and the second stage's right-hand side
+    /// ([`Ros2::second_rhs_and_fit`]), from `stage = f(t + h, y + k1)`; returns the sums of
+    /// the squared components, misfit first ([`sum_of_squares`]).
+    fn misfit_pass(
+        h: f64,
+        k2: &mut [f64],
+        misfit: &mut [f64],
+        scaled_k1: &mut [f64],
+        k1: &[f64],
+        f: &[f64],
+        f_t: &[f64],
+        stage: &[f64],
+        weights: &[f64],
+    ) -> (f64, f64) {
+        let gh = GAMMA * h * h;
+        for ((((((k2, m), scaled_k1), k1), f), f_t), (stage, w)) in k2
+            .iter_mut()
+            .zip(misfit.iter_mut())
+            .zip(scaled_k1.iter_mut())
+            .zip(k1)
+            .zip(f)
+            .zip(f_t)
+            .zip(stage.iter().zip(weights))
+        {
+            *m = (h * (stage - f) - (k1 - h * f) * INVERSE_GAMMA) * w;
+            *scaled_k1 = k1 * w;
+            *k2 = h * stage - 2.0 * k1 - gh * f_t;
+        }
+        (sum_of_squares(misfit), sum_of_squares(scaled_k1))
+    }
+}
+
+vector_pass! {
+    /// The new point and the embedded error's weighted components ([`Ros2::advance`]);
+    /// returns the sum of their squares ([`sum_of_squares`]).
+    fn error_pass(
+        next: &mut [f64],
+        error: &mut [f64],
+        y: &[f64],
+        k1: &[f64],
+        k2: &[f64],
+        weights: &[f64],
+        judged: &[f64],
+    ) -> f64 {
+        for (((((next, e), y), k1), k2), (w, judged)) in next
+            .iter_mut()
+            .zip(error.iter_mut())
+            .zip(y)
+            .zip(k1)
+            .zip(k2)
+            .zip(weights.iter().zip(judged))
+        {
+            *e = 0.5 * (k1 + k2) * (w * judged);
+            *next = y + (1.5 * k1 + 0.5 * k2);
+        }
+        sum_of_squares(error)
     }
 }
 
@@ -273,7 +362,9 @@ impl Stepper for Ros2 {
         self.eval_here(sys);
         self.t_prev = t0;
         self.y_prev = self.y.clone();
+        self.y_prev_current = true;
         self.f_prev = self.f.clone();
+        self.f_is_start = true;
         // `W` enters the solution: every non-zero entry counts.
         self.mat = IterationMatrix::new(n, sys.second_order().min(n / 2), 0.0);
         self.f_t = vec![0.0; n];
@@ -307,13 +398,17 @@ impl Stepper for Ros2 {
             self.eval_here(sys);
         }
         self.t_prev = self.t;
-        self.y_prev.copy_from_slice(&self.y);
-        self.f_prev.copy_from_slice(&self.f);
+        self.y_prev_current = false;
+        self.f_is_start = true;
         let span = t_end - self.t;
         let mut halvings = if self.slack { SLACK_HALVINGS } else { 0 };
         let mut h = span / f64::from(1u32 << halvings);
         while t_end - self.t > 1e-9 * span {
             if !self.f_current {
+                if self.f_is_start {
+                    std::mem::swap(&mut self.f, &mut self.f_prev);
+                    self.f_is_start = false;
+                }
                 self.eval_here(sys);
             }
             let h_sub = h.min(t_end - self.t);
@@ -348,7 +443,7 @@ impl Stepper for Ros2 {
         for (((o, y0), f0), y1) in out
             .iter_mut()
             .zip(&self.y_prev)
-            .zip(&self.f_prev)
+            .zip(self.f_start())
             .zip(&self.y)
         {
             *o = y0 + s * h * f0 + s * s * (y1 - y0 - h * f0);
