@@ -29,11 +29,17 @@ pub enum DrumDrive {
 /// environment the config chooses, or set from outside with [`Plant::set_motion`]).
 #[derive(Debug, Clone)]
 pub struct Plant {
+    /// Rig and drive are fixed once the plant is built: it keeps constants derived from them.
     pub rig: Rig,
     pub motion: RigMotion,
     pub drive: DrumDrive,
     /// Valve command u ∈ [−1, 1], held between controller samples.
     command: Cell<f64>,
+    /// The drum's equivalent tread mass `J_tot/r²` ([`Plant::drum_inertia`]) and the encoder's
+    /// `i_g/r` ([`Plant::motor_angle_speed`]), formed once: per right-hand side they were three
+    /// divisions on the drum's chain.
+    drum_mass: f64,
+    encoder_gain: f64,
 }
 
 /// What one evaluation of the equations ([`Plant::equations`]) is for.
@@ -132,12 +138,22 @@ pub struct StateInfo {
 
 impl Plant {
     pub fn new(p: &Params, sheaves: u32, drive: DrumDrive) -> Result<Plant> {
-        Ok(Plant {
+        let mut plant = Plant {
             rig: Rig::new(p, sheaves)?,
             motion: RigMotion::from_params(p)?,
             drive,
             command: Cell::new(0.0),
-        })
+            drum_mass: f64::NAN,
+            encoder_gain: f64::NAN,
+        };
+        let r = plant.rig.drum_radius;
+        plant.drum_mass = plant.drum_inertia() / (r * r);
+        let i_g = match &plant.drive {
+            DrumDrive::Hydraulic(d) => d.gearbox.ratio,
+            _ => 1.0,
+        };
+        plant.encoder_gain = i_g / r;
+        Ok(plant)
     }
 
     /// Plant with the hydraulic drive of `p`.
@@ -262,11 +278,7 @@ impl Plant {
 
     /// Motor angle and speed from the drum coordinate, `θ_m = i_g s_0 / r` (zero at the start).
     pub fn motor_angle_speed(&self, y: &[f64]) -> (f64, f64) {
-        let i_g = match &self.drive {
-            DrumDrive::Hydraulic(d) => d.gearbox.ratio,
-            _ => 1.0,
-        };
-        let k = i_g / self.rig.drum_radius;
+        let k = self.encoder_gain;
         (k * y[0], k * y[self.dof()])
     }
 
@@ -573,7 +585,7 @@ impl Plant {
         let r = rig.drum_radius;
         accelerations[0] = match self.drive {
             DrumDrive::Held => 0.0,
-            _ => (e.drum_torque / r - f.drum_tension) / (self.drum_inertia() / (r * r)),
+            _ => (e.drum_torque / r - f.drum_tension) / self.drum_mass,
         };
         for a in &mut accelerations[1..=n] {
             *a = if rig.sheaves_locked {

@@ -212,11 +212,15 @@ impl Rig {
     /// (cachegrind).
     #[inline(always)]
     pub fn sheave_tensions(&self, j: usize, spring: &[f64]) -> (f64, f64) {
+        self.sheave_tensions_with(j, spring, &self.half_weight[..spring.len()])
+    }
+
+    /// [`Rig::sheave_tensions`] with the half-weights sliced to the sections once by the
+    /// caller: [`Rig::forces`] checked `j` against them at every sheave otherwise.
+    #[inline(always)]
+    fn sheave_tensions_with(&self, j: usize, spring: &[f64], half_weight: &[f64]) -> (f64, f64) {
         if self.reeving.is_crown(j) {
-            (
-                self.upper_tension(j - 1, spring[j - 1]),
-                self.upper_tension(j, spring[j]),
-            )
+            (spring[j - 1] + half_weight[j - 1], spring[j] + half_weight[j])
         } else {
             (spring[j - 1], spring[j])
         }
@@ -263,8 +267,9 @@ impl Rig {
             + seabed)
             / self.payload_mass;
         let m_sh_g = self.sheave_mass * self.gravity;
+        let half_weight = &self.half_weight[..=n];
         for j in 1..=n {
-            let (l, r) = self.sheave_tensions(j, spring);
+            let (l, r) = self.sheave_tensions_with(j, spring, half_weight);
             let normal = if self.reeving.is_crown(j) {
                 l + r + m_sh_g
             } else {
