@@ -220,7 +220,10 @@ impl Rig {
     #[inline(always)]
     fn sheave_tensions_with(&self, j: usize, spring: &[f64], half_weight: &[f64]) -> (f64, f64) {
         if self.reeving.is_crown(j) {
-            (spring[j - 1] + half_weight[j - 1], spring[j] + half_weight[j])
+            (
+                spring[j - 1] + half_weight[j - 1],
+                spring[j] + half_weight[j],
+            )
         } else {
             (spring[j - 1], spring[j])
         }
