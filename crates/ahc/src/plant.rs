@@ -441,7 +441,7 @@ impl Plant {
         let n = rig.reeving.sheaves;
         let kinetic = 0.5 * rig.payload_mass * xd * xd
             + 0.5 * rig.sheave_mass_equiv * v[1..=n].iter().map(|u| u * u).sum::<f64>()
-            + 0.5 * self.drum_inertia() / rig.drum_radius.powi(2) * v[0] * v[0];
+            + 0.5 * self.drum_mass * v[0] * v[0];
         let strain: f64 = (0..=n)
             .map(|j| {
                 let s_next = if j < n { s[j + 1] } else { 0.0 };

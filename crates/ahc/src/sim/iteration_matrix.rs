@@ -338,11 +338,11 @@ mod tests {
     #[test]
     fn column_sums_are_the_plain_sums() {
         for (rows, stride) in [(13, 16), (19, 24)] {
-            column_sums_agree(rows, stride);
+            column_sums_are_plain(rows, stride);
         }
     }
 
-    fn column_sums_agree(rows: usize, stride: usize) {
+    fn column_sums_are_plain(rows: usize, stride: usize) {
         let n = 21;
         let columns: Vec<f64> = (0..n * stride)
             .map(|k| {

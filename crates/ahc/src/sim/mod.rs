@@ -23,6 +23,7 @@ pub use tableau::{ESDIRK4, SDIRK3, Tableau};
 
 use crate::Result;
 use crate::params::{Method, Solver};
+use vector_pass::vector_pass;
 
 /// A first-order system `ẏ = f(t, y)`.
 pub trait OdeSystem {
@@ -179,7 +180,7 @@ pub(crate) fn check_finite(t: f64, y: &[f64]) -> Result<()> {
     }
 }
 
-vector_pass::vector_pass! {
+vector_pass! {
     /// Whether every component is finite ([`check_finite`]).
     fn all_finite(y: &[f64]) -> bool {
         y.iter().fold(true, |finite, v| finite & v.is_finite())

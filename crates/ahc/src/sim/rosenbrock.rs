@@ -83,8 +83,6 @@ pub struct Ros2 {
     t_prev: f64,
     /// `y(t_prev)` once the step's first sub-step is kept ([`Ros2::advance`] swaps it in).
     y_prev: Vec<f64>,
-    /// Whether `y_prev` is `y(t_prev)` yet.
-    y_prev_current: bool,
     /// `f(t_prev, y_prev)` when a later sub-step needed `f` of its own; until then it is in
     /// `f` ([`Ros2::f_start`]). So a step copies neither its start nor its slope for the
     /// dense output: those copies were the most frequent calls of `memcpy`.
@@ -124,7 +122,6 @@ impl Ros2 {
             slack: false,
             t_prev: 0.0,
             y_prev: Vec::new(),
-            y_prev_current: true,
             f_prev: Vec::new(),
             f_is_start: true,
             mat: IterationMatrix::default(),
@@ -239,9 +236,10 @@ impl Ros2 {
             return Ok(false);
         }
         std::mem::swap(&mut self.y, &mut self.stage);
-        if !self.y_prev_current {
+        // The step's first sub-step (it starts where the step does): its start is the dense
+        // output's `y(t_prev)`.
+        if self.t == self.t_prev {
             std::mem::swap(&mut self.y_prev, &mut self.stage);
-            self.y_prev_current = true;
         }
         sys.project(&mut self.y);
         check_finite(self.t + h, &self.y)?;
@@ -362,7 +360,6 @@ impl Stepper for Ros2 {
         self.eval_here(sys);
         self.t_prev = t0;
         self.y_prev = self.y.clone();
-        self.y_prev_current = true;
         self.f_prev = self.f.clone();
         self.f_is_start = true;
         // `W` enters the solution: every non-zero entry counts.
@@ -398,7 +395,6 @@ impl Stepper for Ros2 {
             self.eval_here(sys);
         }
         self.t_prev = self.t;
-        self.y_prev_current = false;
         self.f_is_start = true;
         let span = t_end - self.t;
         let mut halvings = if self.slack { SLACK_HALVINGS } else { 0 };

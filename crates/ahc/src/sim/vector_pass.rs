@@ -8,8 +8,8 @@
 //! Such a pass is a function of slices that is not inlined: over a struct's `Vec` fields, or
 //! inlined into a caller that holds them, the compiler could not tell that two buffers do not
 //! overlap and checked before every loop at run time. As such passes, ROS2's loops took 2 %
-//! fewer instructions of a fixed-step run, and 8 % with their AVX2 copies (README
-//! "Integrator").
+//! fewer instructions of a fixed-step run, and 7 % with their AVX2 copies and the sums of
+//! squares formed inside them (README "Integrator").
 
 /// `fn name(args) body` as above: not inlined, so that its slices stay known apart.
 macro_rules! vector_pass {
