@@ -64,6 +64,11 @@ const _: () = assert!(
     SLACK_HALVINGS <= MAX_HALVINGS,
     "a step must reach its last halving"
 );
+/// The state vectors' lengths are multiples of this, the padding zeros (its error weight
+/// finite, its error unjudged): so ROS2's passes run in whole AVX2 vectors. The plant's
+/// dimension, `2 dof + 5`, is odd, and the scalar tails after each pass's vector loop were
+/// ≈ 3.5 % of LC1's instructions.
+const PADDED_TO: usize = 4;
 /// Steps between Jacobian refreshes when `W` still fits (0.1 s at 1 ms). The plant's stiff
 /// parts (wire, oil, compensator) are nearly linear: on LC1 (7 sheaves, sampled) the payload
 /// stayed within 2e-6 m of the adaptive reference with a fresh `W` every step and within 2e-5 m
@@ -74,6 +79,9 @@ pub const JACOBIAN_EVERY: u64 = 100;
 pub struct Ros2 {
     h: f64,
     t: f64,
+    /// The system's dimension. The state vectors are longer, padded with zeros to whole
+    /// vectors of [`PADDED_TO`] ([`OdeSystem`] calls see their first `n`).
+    n: usize,
     y: Vec<f64>,
     f: Vec<f64>,
     /// Whether `f` is `f(t, y)` (the step evaluates it when not).
@@ -116,6 +124,7 @@ impl Ros2 {
         Ros2 {
             h,
             t: 0.0,
+            n: 0,
             y: Vec::new(),
             f: Vec::new(),
             f_current: false,
@@ -151,6 +160,7 @@ impl Ros2 {
     fn second_rhs_and_fit(&mut self, h: f64) -> bool {
         let (misfit, first) = misfit_pass(
             h,
+            self.n,
             &mut self.k2,
             &mut self.scaled,
             &mut self.scaled_k1,
@@ -160,17 +170,20 @@ impl Ros2 {
             &self.stage,
             &self.weights,
         );
-        let n = self.k1.len() as f64;
-        misfit / first.max(n) <= MAX_MISFIT * MAX_MISFIT
+        misfit / first.max(self.n as f64) <= MAX_MISFIT * MAX_MISFIT
     }
 
     /// `W` and `f_t` at the current point, by forward differences.
     fn refresh(&mut self, sys: &dyn OdeSystem) {
         // `weights` are those of the current point ([`Ros2::advance`]).
-        self.stats.rhs_evaluations += self.mat.update(sys, self.t, &self.y, &self.weights) + 1;
+        let n = self.n;
+        let evaluations = self
+            .mat
+            .update(sys, self.t, &self.y[..n], &self.weights[..n]);
+        self.stats.rhs_evaluations += evaluations + 1;
         self.stats.jacobian_evaluations += 1;
         let dt = f64::EPSILON.sqrt() * self.t.abs().max(1e-3);
-        sys.jacobian_rhs(self.t + dt, &self.y, &mut self.stage);
+        sys.jacobian_rhs(self.t + dt, &self.y[..n], &mut self.stage[..n]);
         for ((ft, shifted), base) in self.f_t.iter_mut().zip(&self.stage).zip(self.mat.base()) {
             *ft = (shifted - base) / dt;
         }
@@ -187,12 +200,13 @@ impl Ros2 {
             Factored::Singular => return Err(self.singular()),
         }
         first_stage_rhs(h, g, &mut self.k1, &self.f, &self.f_t);
-        if !self.mat.solve(&mut self.k1) {
+        let n = self.n;
+        if !self.mat.solve(&mut self.k1[..n]) {
             return Err(self.singular());
         }
         add(&mut self.k2, &self.y, &self.k1);
         self.stats.rhs_evaluations += 1;
-        sys.rhs(self.t + h, &self.k2, &mut self.stage);
+        sys.rhs(self.t + h, &self.k2[..n], &mut self.stage[..n]);
         Ok(())
     }
 
@@ -216,7 +230,7 @@ impl Ros2 {
             }
             self.since_jacobian = JACOBIAN_EVERY;
         }
-        if !self.mat.solve(&mut self.k2) {
+        if !self.mat.solve(&mut self.k2[..self.n]) {
             return Err(self.singular());
         }
         // The embedded first-order solution is y + k1 (linearly implicit Euler); their
@@ -224,6 +238,7 @@ impl Ros2 {
         // new point goes into `stage`, free once `k2` is formed, and becomes `y` if kept.
         debug_assert_eq!(self.judged.len(), self.k1.len());
         let error = error_pass(
+            self.n,
             &mut self.stage,
             &mut self.scaled,
             &self.y,
@@ -232,7 +247,7 @@ impl Ros2 {
             &self.weights,
             &self.judged,
         );
-        if !accept && rms_exceeds(error, self.k1.len(), MAX_ERROR) {
+        if !accept && rms_exceeds(error, self.n, MAX_ERROR) {
             return Ok(false);
         }
         std::mem::swap(&mut self.y, &mut self.stage);
@@ -241,8 +256,8 @@ impl Ros2 {
         if self.t == self.t_prev {
             std::mem::swap(&mut self.y_prev, &mut self.stage);
         }
-        sys.project(&mut self.y);
-        check_finite(self.t + h, &self.y)?;
+        sys.project(&mut self.y[..self.n]);
+        check_finite(self.t + h, &self.y[..self.n])?;
         self.t += h;
         self.f_current = false;
         self.since_jacobian = self.since_jacobian.saturating_add(1);
@@ -252,7 +267,8 @@ impl Ros2 {
     /// `f` at the current point, into `self.f`, and whether a wire section is slack there.
     fn eval_here(&mut self, sys: &dyn OdeSystem) {
         self.stats.rhs_evaluations += 1;
-        self.slack = sys.rhs_and_slack(self.t, &self.y, &mut self.f);
+        let n = self.n;
+        self.slack = sys.rhs_and_slack(self.t, &self.y[..n], &mut self.f[..n]);
         self.f_current = true;
     }
 
@@ -294,9 +310,11 @@ vector_pass! {
 vector_pass! {
     /// The misfit's weighted components, `k1`'s, and the second stage's right-hand side
     /// ([`Ros2::second_rhs_and_fit`]), from `stage = f(t + h, y + k1)`; returns the sums of
-    /// the squared components, misfit first ([`sum_of_squares`]).
+    /// the squared components, misfit first ([`sum_of_squares`]), over the `n` states: the
+    /// padding's zeros left out keep them the unpadded sums to the bit.
     fn misfit_pass(
         h: f64,
+        n: usize,
         k2: &mut [f64],
         misfit: &mut [f64],
         scaled_k1: &mut [f64],
@@ -320,14 +338,16 @@ vector_pass! {
             *scaled_k1 = k1 * w;
             *k2 = h * stage - 2.0 * k1 - gh * f_t;
         }
-        (sum_of_squares(misfit), sum_of_squares(scaled_k1))
+        (sum_of_squares(&misfit[..n]), sum_of_squares(&scaled_k1[..n]))
     }
 }
 
 vector_pass! {
     /// The new point and the embedded error's weighted components ([`Ros2::advance`]);
-    /// returns the sum of their squares ([`sum_of_squares`]).
+    /// returns the sum of their squares over the `n` states ([`sum_of_squares`], as
+    /// [`misfit_pass`]).
     fn error_pass(
+        n: usize,
         next: &mut [f64],
         error: &mut [f64],
         y: &[f64],
@@ -347,16 +367,19 @@ vector_pass! {
             *e = 0.5 * (k1 + k2) * (w * judged);
             *next = y + (1.5 * k1 + 0.5 * k2);
         }
-        sum_of_squares(error)
+        sum_of_squares(&error[..n])
     }
 }
 
 impl Stepper for Ros2 {
     fn init(&mut self, sys: &dyn OdeSystem, t0: f64, y0: &[f64]) {
         let n = y0.len();
+        let padded = n.next_multiple_of(PADDED_TO);
+        self.n = n;
         self.t = t0;
-        self.y = y0.to_vec();
-        self.f = vec![0.0; n];
+        self.y = vec![0.0; padded];
+        self.y[..n].copy_from_slice(y0);
+        self.f = vec![0.0; padded];
         self.eval_here(sys);
         self.t_prev = t0;
         self.y_prev = self.y.clone();
@@ -364,17 +387,24 @@ impl Stepper for Ros2 {
         self.f_is_start = true;
         // `W` enters the solution: every non-zero entry counts.
         self.mat = IterationMatrix::new(n, sys.second_order().min(n / 2), 0.0);
-        self.f_t = vec![0.0; n];
-        self.k1 = vec![0.0; n];
-        self.k2 = vec![0.0; n];
-        self.stage = vec![0.0; n];
+        self.f_t = vec![0.0; padded];
+        self.k1 = vec![0.0; padded];
+        self.k2 = vec![0.0; padded];
+        self.stage = vec![0.0; padded];
         self.since_jacobian = u64::MAX;
         self.tol.bind(sys);
-        self.weights = vec![0.0; n];
-        self.scaled = vec![0.0; n];
-        self.scaled_k1 = vec![0.0; n];
-        self.judged = (0..n)
-            .map(|i| if sys.slaved(i, self.h) { 0.0 } else { 1.0 })
+        self.tol.scale.resize(padded, 1.0);
+        self.weights = vec![0.0; padded];
+        self.scaled = vec![0.0; padded];
+        self.scaled_k1 = vec![0.0; padded];
+        self.judged = (0..padded)
+            .map(|i| {
+                if i < n && !sys.slaved(i, self.h) {
+                    1.0
+                } else {
+                    0.0
+                }
+            })
             .collect();
     }
 
@@ -426,13 +456,13 @@ impl Stepper for Ros2 {
     }
 
     fn y(&self) -> &[f64] {
-        &self.y
+        &self.y[..self.n]
     }
 
     fn interpolate(&mut self, _sys: &dyn OdeSystem, t: f64, out: &mut [f64]) {
         let h = self.t - self.t_prev;
         if h <= 0.0 {
-            out.copy_from_slice(&self.y);
+            out.copy_from_slice(&self.y[..self.n]);
             return;
         }
         let s = ((t - self.t_prev) / h).clamp(0.0, 1.0);
