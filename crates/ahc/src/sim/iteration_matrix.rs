@@ -227,12 +227,23 @@ impl IterationMatrix {
         let (n, m) = (self.n, self.m);
         let r = n - m;
         let jac = &self.jac;
-        // Entry (i, j) of Rᵀ is entry (j, i) of R.
-        let ok = self.lu.factor(r, |j, i| {
-            let row = &jac[(m + i) * n..(m + i + 1) * n];
-            let q_term = if j < m { g * g * row[j] } else { 0.0 };
-            f64::from(u8::from(i == j)) - g * row[m + j] - q_term
-        });
+        // Row i of R, `δ_ij − g J_rr[i, j] − g² J_rq[i, j]` (the last for `j < m` only), is
+        // column i of Rᵀ; the diagonal is written last, to be subtracted from 1.
+        let transposed = self.lu.matrix(r);
+        for (i, row) in jac[m * n..].chunks_exact(n).enumerate() {
+            let (rq, rr) = row.split_at(m);
+            let mut column = transposed[i..].iter_mut().step_by(r);
+            // The shorter iterator first: `zip` would take one column entry too many.
+            for ((rr, rq), entry) in rr.iter().zip(rq).zip(column.by_ref()) {
+                *entry = -g * rr - g * g * rq;
+            }
+            for (rr, entry) in rr[m..].iter().zip(column) {
+                *entry = -g * rr;
+            }
+            let q_term = rq.get(i).map_or(0.0, |rq| g * g * rq);
+            transposed[i * r + i] = 1.0 - g * rr[i] - q_term;
+        }
+        let ok = self.lu.factor_matrix();
         self.g = f64::NAN;
         let stride = self.stride;
         let (coupled, inverse) = self.s_columns.split_at_mut(m * stride);

@@ -19,16 +19,28 @@ pub(crate) struct Lu {
 
 impl Lu {
     /// Factor the `n × n` matrix whose entry `(i, j)` is `entry(i, j)`; false when singular.
-    #[inline(always)]
-    pub fn factor(&mut self, n: usize, mut entry: impl FnMut(usize, usize) -> f64) -> bool {
+    #[cfg(test)]
+    pub fn factor(&mut self, n: usize, entry: impl Fn(usize, usize) -> f64) -> bool {
+        for (k, a) in self.matrix(n).iter_mut().enumerate() {
+            *a = entry(k / n, k % n);
+        }
+        self.factor_matrix()
+    }
+
+    /// The `n × n` matrix to factor next, row-major, for the caller to fill in whatever
+    /// order suits its source (asking for each entry by its indices cost a fifth of the
+    /// iteration matrix's forming in bounds checks); then [`Lu::factor_matrix`].
+    pub fn matrix(&mut self, n: usize) -> &mut [f64] {
         self.n = n;
         self.a.resize(n * n, 0.0);
+        &mut self.a
+    }
+
+    /// Factor the matrix filled in through [`Lu::matrix`]; false when singular.
+    #[inline(always)]
+    pub fn factor_matrix(&mut self) -> bool {
+        let n = self.n;
         self.pivot.resize(n, 0);
-        for i in 0..n {
-            for j in 0..n {
-                self.a[i * n + j] = entry(i, j);
-            }
-        }
         self.ok = self.eliminate();
         self.inv_diag.resize(n, 0.0);
         for i in 0..n {
@@ -43,9 +55,13 @@ impl Lu {
         let n = self.n;
         let a = &mut self.a;
         for k in 0..n {
-            let p = (k..n)
-                .max_by(|&i, &j| a[i * n + k].abs().total_cmp(&a[j * n + k].abs()))
-                .unwrap_or(k);
+            // The last of the largest in column k, from row k down.
+            let p = a[k * n + k..]
+                .iter()
+                .step_by(n)
+                .enumerate()
+                .max_by(|(_, x), (_, y)| x.abs().total_cmp(&y.abs()))
+                .map_or(k, |(i, _)| k + i);
             self.pivot[k] = p;
             if a[p * n + k] == 0.0 || !a[p * n + k].is_finite() {
                 return false;
