@@ -257,7 +257,8 @@ impl Ros2 {
             std::mem::swap(&mut self.y_prev, &mut self.stage);
         }
         sys.project(&mut self.y[..self.n]);
-        check_finite(self.t + h, &self.y[..self.n])?;
+        // The padding's zeros are finite: the whole vector is tested, in whole vectors.
+        check_finite(self.t + h, &self.y)?;
         self.t += h;
         self.f_current = false;
         self.since_jacobian = self.since_jacobian.saturating_add(1);
