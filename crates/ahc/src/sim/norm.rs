@@ -82,29 +82,58 @@ pub(crate) fn rms_exceeds(sum: f64, n: usize, limit: f64) -> bool {
     sum > limit * limit * n.max(1) as f64
 }
 
-/// Partial sums of [`sum_of_squares`].
-const LANES: usize = 4;
+/// Partial sums of [`LaneSquares`], and the chunk width of the vectors it sums.
+pub(crate) const LANES: usize = 4;
 
-/// `Σ v_i²` in [`LANES`] interleaved partial sums: independent sums vectorize, where one
-/// running sum waits for each addition before the next (the loops of ROS2's two norms were
-/// 18 % of LC1's instructions, README "Integrator"). The same to round-off as the left-to-right
-/// sum, not to the bit. Inlined into the passes that form the components
-/// ([`vector_pass!`]), so it is compiled for their vectors.
-#[inline(always)]
-pub(crate) fn sum_of_squares(v: &[f64]) -> f64 {
-    let chunks = v.chunks_exact(LANES);
-    let tail = chunks.remainder();
-    let mut lanes = [0.0; LANES];
-    for chunk in chunks {
-        for (sum, x) in lanes.iter_mut().zip(chunk) {
-            *sum += x * x;
+/// `Σ v_i²` over the first `n` components of a vector passed [`LANES`] at a time, in
+/// [`LANES`] interleaved partial sums, the components past the last whole chunk added after
+/// them: independent sums vectorize, where one running sum waits for each addition before the
+/// next (the loops of ROS2's two norms were 18 % of LC1's instructions, README "Integrator").
+/// The same to round-off as the left-to-right sum, not to the bit. A pass that forms the
+/// components adds them chunk by chunk from registers, instead of storing them and summing
+/// them in a second loop (as many instructions, 3.5 % less time in LC1 with the fixed step:
+/// the stores and loads went).
+pub(crate) struct LaneSquares {
+    n: usize,
+    lanes: [f64; LANES],
+    /// The chunk that holds the components past the last whole one.
+    tail: [f64; LANES],
+}
+
+impl LaneSquares {
+    /// No component yet, of `n`.
+    #[inline(always)]
+    pub fn new(n: usize) -> Self {
+        LaneSquares {
+            n,
+            lanes: [0.0; LANES],
+            tail: [0.0; LANES],
         }
     }
-    let mut sum: f64 = lanes.iter().sum();
-    for x in tail {
-        sum += x * x;
+
+    /// Chunk `index`, components `LANES · index ..`; chunks past the `n` components are
+    /// ignored.
+    #[inline(always)]
+    pub fn add(&mut self, index: usize, chunk: &[f64; LANES]) {
+        let whole = self.n / LANES;
+        if index < whole {
+            for (sum, x) in self.lanes.iter_mut().zip(chunk) {
+                *sum += x * x;
+            }
+        } else if index == whole {
+            self.tail = *chunk;
+        }
     }
-    sum
+
+    /// The sum.
+    #[inline(always)]
+    pub fn sum(&self) -> f64 {
+        let mut sum: f64 = self.lanes.iter().sum();
+        for x in &self.tail[..self.n % LANES] {
+            sum += x * x;
+        }
+        sum
+    }
 }
 
 /// `√(sum / n)`: the RMS of `n` components whose [`weighted_square`]s add up to `sum`.
@@ -168,14 +197,21 @@ mod tests {
     }
 
     /// Source: the definition of the sum. Lengths 0..=9 cover whole lane groups and every
-    /// remainder. Both sums of `len` non-negative terms are within `len·ε` of the exact one,
-    /// relative, so within `2·len·ε` of each other; [`rms_exceeds`] is the root compared.
+    /// remainder; the chunks hold garbage past `len`, which is left out. Both sums of `len`
+    /// non-negative terms are within `len·ε` of the exact one, relative, so within `2·len·ε` of
+    /// each other; [`rms_exceeds`] is the root compared.
     #[test]
     fn lane_sums_are_the_sum_of_squares() {
-        for len in 0..=9 {
+        for len in 0..=9usize {
             let v: Vec<f64> = (1..=len).map(|i| (i as f64 * 0.73).sin()).collect();
             let plain: f64 = v.iter().map(|x| x * x).sum();
-            let lanes = sum_of_squares(&v);
+            let mut padded = v.clone();
+            padded.resize(len.next_multiple_of(LANES) + LANES, 1e3);
+            let mut sums = LaneSquares::new(len);
+            for (index, chunk) in padded.as_chunks::<LANES>().0.iter().enumerate() {
+                sums.add(index, chunk);
+            }
+            let lanes = sums.sum();
             let bound = 2.0 * len as f64 * f64::EPSILON * plain;
             assert!((lanes - plain).abs() <= bound, "{len}: {lanes} vs {plain}");
             let root = rms(plain, len);

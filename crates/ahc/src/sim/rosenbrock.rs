@@ -29,7 +29,7 @@
 //! quadratic through `y(t)` with slope `f(t, y)` and `y(t + h)`, second order like the method.
 
 use super::iteration_matrix::{Factored, IterationMatrix, KEEP_WITHIN};
-use super::norm::{Tolerance, rms_exceeds, sum_of_squares};
+use super::norm::{LANES, LaneSquares, Tolerance, rms_exceeds};
 use super::vector_pass::vector_pass;
 use super::{OdeSystem, SolverStats, Stepper, check_finite};
 use crate::{Error, Result};
@@ -64,11 +64,6 @@ const _: () = assert!(
     SLACK_HALVINGS <= MAX_HALVINGS,
     "a step must reach its last halving"
 );
-/// The state vectors' lengths are multiples of this, the padding zeros (its error weight
-/// finite, its error unjudged): so ROS2's passes run in whole AVX2 vectors. The plant's
-/// dimension, `2 dof + 5`, is odd, and the scalar tails after each pass's vector loop were
-/// ≈ 3.5 % of LC1's instructions.
-const PADDED_TO: usize = 4;
 /// Steps between Jacobian refreshes when `W` still fits (0.1 s at 1 ms). The plant's stiff
 /// parts (wire, oil, compensator) are nearly linear: on LC1 (7 sheaves, sampled) the payload
 /// stayed within 2e-6 m of the adaptive reference with a fresh `W` every step and within 2e-5 m
@@ -79,8 +74,11 @@ pub const JACOBIAN_EVERY: u64 = 100;
 pub struct Ros2 {
     h: f64,
     t: f64,
-    /// The system's dimension. The state vectors are longer, padded with zeros to whole
-    /// vectors of [`PADDED_TO`] ([`OdeSystem`] calls see their first `n`).
+    /// The system's dimension. The state vectors are padded with zeros to whole chunks of
+    /// [`LANES`] (what [`OdeSystem`] calls see is their first `n`): so ROS2's passes run in
+    /// whole AVX2 vectors, with no scalar tail after each vector loop (the plant's dimension,
+    /// `2 dof + 5`, is odd, and those tails were ≈ 3.5 % of LC1's instructions). The padding's
+    /// error weight is finite and its error unjudged.
     n: usize,
     y: Vec<f64>,
     f: Vec<f64>,
@@ -109,10 +107,6 @@ pub struct Ros2 {
     tol: Tolerance,
     /// Their inverse weights at the current point.
     weights: Vec<f64>,
-    /// The misfit's and the error's weighted components ([`Ros2::second_rhs_and_fit`]).
-    scaled: Vec<f64>,
-    /// `k1`'s weighted components.
-    scaled_k1: Vec<f64>,
     /// 1 for a state the error test judges, 0 for a slaved one ([`OdeSystem::slaved`]).
     judged: Vec<f64>,
     stats: SolverStats,
@@ -141,8 +135,6 @@ impl Ros2 {
             since_jacobian: u64::MAX,
             tol: Tolerance::new(1e-6, 1e-6),
             weights: Vec::new(),
-            scaled: Vec::new(),
-            scaled_k1: Vec::new(),
             judged: Vec::new(),
             stats: SolverStats::default(),
         }
@@ -162,8 +154,6 @@ impl Ros2 {
             h,
             self.n,
             &mut self.k2,
-            &mut self.scaled,
-            &mut self.scaled_k1,
             &self.k1,
             &self.f,
             &self.f_t,
@@ -214,7 +204,7 @@ impl Ros2 {
     /// ([`Ros2::second_rhs_and_fit`]) is refreshed and the step retried; a step that a fresh
     /// `W` still misjudges, or whose embedded error exceeds [`MAX_ERROR`], is refused
     /// (`Ok(false)`: the caller halves it) unless `accept` says it must be taken anyway. The
-    /// norms are sums in lanes ([`sum_of_squares`]), compared squared: the loops vectorize.
+    /// norms are sums in lanes ([`LaneSquares`]), compared squared: the loops vectorize.
     fn advance(&mut self, sys: &dyn OdeSystem, h: f64, accept: bool) -> Result<bool> {
         self.tol.inverse_weights(&self.y, &mut self.weights);
         loop {
@@ -240,7 +230,6 @@ impl Ros2 {
         let error = error_pass(
             self.n,
             &mut self.stage,
-            &mut self.scaled,
             &self.y,
             &self.k1,
             &self.k2,
@@ -309,16 +298,13 @@ vector_pass! {
 }
 
 vector_pass! {
-    /// The misfit's weighted components, `k1`'s, and the second stage's right-hand side
-    /// ([`Ros2::second_rhs_and_fit`]), from `stage = f(t + h, y + k1)`; returns the sums of
-    /// the squared components, misfit first ([`sum_of_squares`]), over the `n` states: the
-    /// padding's zeros left out keep them the unpadded sums to the bit.
+    /// The second stage's right-hand side ([`Ros2::second_rhs_and_fit`]) from
+    /// `stage = f(t + h, y + k1)`; returns the sums of the squared weighted components of the
+    /// misfit and of `k1`, over the `n` states ([`LaneSquares`]).
     fn misfit_pass(
         h: f64,
         n: usize,
         k2: &mut [f64],
-        misfit: &mut [f64],
-        scaled_k1: &mut [f64],
         k1: &[f64],
         f: &[f64],
         f_t: &[f64],
@@ -326,56 +312,66 @@ vector_pass! {
         weights: &[f64],
     ) -> (f64, f64) {
         let gh = GAMMA * h * h;
-        for ((((((k2, m), scaled_k1), k1), f), f_t), (stage, w)) in k2
+        let (mut misfit, mut first) = (LaneSquares::new(n), LaneSquares::new(n));
+        let chunks = k2
+            .as_chunks_mut::<LANES>()
+            .0
             .iter_mut()
-            .zip(misfit.iter_mut())
-            .zip(scaled_k1.iter_mut())
-            .zip(k1)
-            .zip(f)
-            .zip(f_t)
-            .zip(stage.iter().zip(weights))
-        {
-            *m = (h * (stage - f) - (k1 - h * f) * INVERSE_GAMMA) * w;
-            *scaled_k1 = k1 * w;
-            *k2 = h * stage - 2.0 * k1 - gh * f_t;
+            .zip(k1.as_chunks::<LANES>().0)
+            .zip(f.as_chunks::<LANES>().0)
+            .zip(f_t.as_chunks::<LANES>().0)
+            .zip(stage.as_chunks::<LANES>().0.iter().zip(weights.as_chunks::<LANES>().0));
+        for (index, ((((k2, k1), f), f_t), (stage, w))) in chunks.enumerate() {
+            let (mut m, mut scaled_k1) = ([0.0; LANES], [0.0; LANES]);
+            for j in 0..LANES {
+                m[j] = (h * (stage[j] - f[j]) - (k1[j] - h * f[j]) * INVERSE_GAMMA) * w[j];
+                scaled_k1[j] = k1[j] * w[j];
+                k2[j] = h * stage[j] - 2.0 * k1[j] - gh * f_t[j];
+            }
+            misfit.add(index, &m);
+            first.add(index, &scaled_k1);
         }
-        (sum_of_squares(&misfit[..n]), sum_of_squares(&scaled_k1[..n]))
+        (misfit.sum(), first.sum())
     }
 }
 
 vector_pass! {
-    /// The new point and the embedded error's weighted components ([`Ros2::advance`]);
-    /// returns the sum of their squares over the `n` states ([`sum_of_squares`], as
-    /// [`misfit_pass`]).
+    /// The new point ([`Ros2::advance`]); returns the sum of the squared weighted components
+    /// of the embedded error over the `n` states ([`LaneSquares`]).
     fn error_pass(
         n: usize,
         next: &mut [f64],
-        error: &mut [f64],
         y: &[f64],
         k1: &[f64],
         k2: &[f64],
         weights: &[f64],
         judged: &[f64],
     ) -> f64 {
-        for (((((next, e), y), k1), k2), (w, judged)) in next
+        let mut error = LaneSquares::new(n);
+        let chunks = next
+            .as_chunks_mut::<LANES>()
+            .0
             .iter_mut()
-            .zip(error.iter_mut())
-            .zip(y)
-            .zip(k1)
-            .zip(k2)
-            .zip(weights.iter().zip(judged))
-        {
-            *e = 0.5 * (k1 + k2) * (w * judged);
-            *next = y + (1.5 * k1 + 0.5 * k2);
+            .zip(y.as_chunks::<LANES>().0)
+            .zip(k1.as_chunks::<LANES>().0)
+            .zip(k2.as_chunks::<LANES>().0)
+            .zip(weights.as_chunks::<LANES>().0.iter().zip(judged.as_chunks::<LANES>().0));
+        for (index, ((((next, y), k1), k2), (w, judged))) in chunks.enumerate() {
+            let mut e = [0.0; LANES];
+            for j in 0..LANES {
+                e[j] = 0.5 * (k1[j] + k2[j]) * (w[j] * judged[j]);
+                next[j] = y[j] + (1.5 * k1[j] + 0.5 * k2[j]);
+            }
+            error.add(index, &e);
         }
-        sum_of_squares(&error[..n])
+        error.sum()
     }
 }
 
 impl Stepper for Ros2 {
     fn init(&mut self, sys: &dyn OdeSystem, t0: f64, y0: &[f64]) {
         let n = y0.len();
-        let padded = n.next_multiple_of(PADDED_TO);
+        let padded = n.next_multiple_of(LANES);
         self.n = n;
         self.t = t0;
         self.y = vec![0.0; padded];
@@ -396,8 +392,6 @@ impl Stepper for Ros2 {
         self.tol.bind(sys);
         self.tol.scale.resize(padded, 1.0);
         self.weights = vec![0.0; padded];
-        self.scaled = vec![0.0; padded];
-        self.scaled_k1 = vec![0.0; padded];
         self.judged = (0..padded)
             .map(|i| {
                 if i < n && !sys.slaved(i, self.h) {
