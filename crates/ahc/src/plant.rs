@@ -306,7 +306,10 @@ impl Plant {
     /// The equations of one instant; `for_jacobian` takes the supply law without the pump's
     /// lower stop ([`Hpu::supply_rate_for_jacobian`](crate::hydraulics::hpu::Hpu::supply_rate_for_jacobian)).
     /// The sections' spring forces go to `spring[0..=n]` and the sheaves' net forces to
-    /// `net[1..=n]` ([`Rig::forces`]).
+    /// `net[1..=n]` ([`Rig::forces`]). Inlined into its callers (the right-hand side is the
+    /// hot one): the `Evaluation` then stays in registers, and the drive state's fields that
+    /// only a sample reads are never formed (2 % fewer instructions in LC1, bit for bit).
+    #[inline(always)]
     fn evaluate(
         &self,
         (y, u, heave): (&[f64], f64, MotionSample),
