@@ -11,25 +11,27 @@
 //! fewer instructions of a fixed-step run, and 7 % with their AVX2 copies and the sums of
 //! squares formed inside them (README "Integrator").
 
-/// `fn name(args) body` as above: not inlined, so that its slices stay known apart.
+/// `fn name(args) body` as above. Its two copies are not inlined, so that their slices stay
+/// known apart; the choice between them is, so a caller calls the copy it runs directly (a
+/// dispatching function in between passed every argument twice: 0.5 % of a fixed-step run's
+/// instructions).
 macro_rules! vector_pass {
     ($(#[$meta:meta])* fn $name:ident($($arg:ident: $ty:ty),* $(,)?) $body:block) => {
         vector_pass! { $(#[$meta])* fn $name($($arg: $ty),*) -> () $body }
     };
     ($(#[$meta:meta])* fn $name:ident($($arg:ident: $ty:ty),* $(,)?) -> $ret:ty $body:block) => {
         $(#[$meta])*
-        #[inline(never)]
+        #[inline(always)]
         #[allow(clippy::too_many_arguments)]
         pub(crate) fn $name($($arg: $ty),*) -> $ret {
-            #[inline(always)]
+            #[inline(never)]
             #[allow(clippy::too_many_arguments)]
             fn portable($($arg: $ty),*) -> $ret $body
             #[cfg(target_arch = "x86_64")]
             #[target_feature(enable = "avx2")]
+            #[inline(never)]
             #[allow(clippy::too_many_arguments)]
-            fn avx2($($arg: $ty),*) -> $ret {
-                portable($($arg),*)
-            }
+            fn avx2($($arg: $ty),*) -> $ret $body
             #[cfg(target_arch = "x86_64")]
             if std::arch::is_x86_feature_detected!("avx2") {
                 // SAFETY: the CPU has AVX2, checked on the line above.
