@@ -168,7 +168,7 @@ pub fn run(
 
 #[cfg(test)]
 mod tests {
-    use super::super::{Bdf, Dirk, Dopri5, ESDIRK4, SDIRK3};
+    use super::super::{Bdf, Dirk, Dopri5, ESDIRK4, Ros2, SDIRK3};
     use super::*;
 
     /// `ẏ = λ (y − cos t) − sin t` has the solution `y = cos t` for any λ; with λ = −1e4 it is
@@ -207,6 +207,35 @@ mod tests {
         }
         fn second_order(&self) -> usize {
             1
+        }
+    }
+
+    /// `ẏ = −y`: exact solution `e^{−t}`.
+    struct Decay;
+    impl OdeSystem for Decay {
+        fn dim(&self) -> usize {
+            1
+        }
+        fn rhs(&self, _t: f64, y: &[f64], dy: &mut [f64]) {
+            dy[0] = -y[0];
+        }
+    }
+
+    /// The oscillator beside a second one of twice its frequency, their second-order structure
+    /// declared: four states.
+    struct TwoOscillators;
+    impl OdeSystem for TwoOscillators {
+        fn dim(&self) -> usize {
+            4
+        }
+        fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
+            let (mut first, mut second) = ([0.0; 2], [0.0; 2]);
+            Oscillator.rhs(t, &[y[0], y[2]], &mut first);
+            Oscillator.rhs(t, &[y[1], y[3]], &mut second);
+            (dy[0], dy[1], dy[2], dy[3]) = (first[0], second[0], first[1], 4.0 * second[1]);
+        }
+        fn second_order(&self) -> usize {
+            2
         }
     }
 
@@ -405,6 +434,40 @@ mod tests {
         );
         assert!(full > 1e-9, "a fixed step has an error to compare: {full}");
         assert!((full - reduced).abs() < 1e-6 * full, "{full} vs {reduced}");
+    }
+
+    /// Source: ROS2 is second order (Verwer et al. 1999, for any `W`): halving h divides the
+    /// error by 4 (observed 2 ± 0.3), with no step split (the embedded error stays below its
+    /// limit at these steps). For 1, 2 and 4 states: the stepper pads its vectors with zeros to
+    /// whole chunks of four, so that is a padding of 3, 2 and none (the plant's odd dimensions
+    /// leave 1 or 3), and the system and the caller still see exactly their states.
+    #[test]
+    fn rosenbrock_is_second_order_whatever_its_padding() {
+        let order = |sys: &dyn OdeSystem, y0: &[f64], h: f64, exact: fn(f64) -> f64| {
+            let error = |h: f64| {
+                let mut stepper = Ros2::fixed(h);
+                let error = max_error(sys, &mut stepper, y0, 2.0, exact);
+                assert_eq!(stepper.y().len(), sys.dim());
+                assert_eq!(stepper.stats().rejected_steps, 0, "{} states", sys.dim());
+                error
+            };
+            let (e1, e2) = (error(h), error(h / 2.0));
+            ((e1 / e2).log2(), e1, e2)
+        };
+        let cosine = |t: f64| (2.0 * std::f64::consts::PI * t).cos();
+        for ((observed, e1, e2), states) in [
+            (order(&Decay, &[1.0], 2e-3, |t| (-t).exp()), 1),
+            (order(&Oscillator, &[1.0, 0.0], 2e-4, cosine), 2),
+            (
+                order(&TwoOscillators, &[1.0, 1.0, 0.0, 0.0], 2e-4, cosine),
+                4,
+            ),
+        ] {
+            assert!(
+                (observed - 2.0).abs() < 0.3,
+                "{states} states: observed order {observed} ({e1} → {e2})"
+            );
+        }
     }
 
     /// Source: the methods' orders at a fixed step — halving h divides the error by 2^p

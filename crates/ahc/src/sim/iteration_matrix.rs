@@ -85,6 +85,10 @@ impl IterationMatrix {
     /// Work space for `n` states of which the first `m` are positions; Jacobian entries at
     /// most `negligible` of their row's largest are left out ([`Coloring::learn`]).
     pub fn new(n: usize, m: usize, negligible: f64) -> Self {
+        debug_assert!(
+            2 * m <= n,
+            "each position has its velocity among the other states"
+        );
         IterationMatrix {
             n,
             m,
@@ -231,17 +235,17 @@ impl IterationMatrix {
         // column i of Rᵀ; the diagonal is written last, to be subtracted from 1.
         let transposed = self.lu.matrix(r);
         for (i, row) in jac[m * n..].chunks_exact(n).enumerate() {
-            let (rq, rr) = row.split_at(m);
+            let (j_rq, j_rr) = row.split_at(m);
             let mut column = transposed[i..].iter_mut().step_by(r);
-            // The shorter iterator first: `zip` would take one column entry too many.
-            for ((rr, rq), entry) in rr.iter().zip(rq).zip(column.by_ref()) {
+            // `column` last: `zip` polls it only for an entry the row has.
+            for ((rr, rq), entry) in j_rr.iter().zip(j_rq).zip(column.by_ref()) {
                 *entry = -g * rr - g * g * rq;
             }
-            for (rr, entry) in rr[m..].iter().zip(column) {
+            for (rr, entry) in j_rr[m..].iter().zip(column) {
                 *entry = -g * rr;
             }
-            let q_term = rq.get(i).map_or(0.0, |rq| g * g * rq);
-            transposed[i * r + i] = 1.0 - g * rr[i] - q_term;
+            let q_term = j_rq.get(i).map_or(0.0, |rq| g * g * rq);
+            transposed[i * r + i] = 1.0 - g * j_rr[i] - q_term;
         }
         let ok = self.lu.factor_matrix();
         self.g = f64::NAN;

@@ -103,11 +103,13 @@ pub struct Ros2 {
     stage: Vec<f64>,
     /// Steps since the last Jacobian (`u64::MAX`: none yet).
     since_jacobian: u64,
-    /// Weights of the misfit and error norms (the adaptive methods' default tolerances).
+    /// Weights of the misfit and error norms (the adaptive methods' default tolerances), the
+    /// padding's component scale 1.
     tol: Tolerance,
     /// Their inverse weights at the current point.
     weights: Vec<f64>,
-    /// 1 for a state the error test judges, 0 for a slaved one ([`OdeSystem::slaved`]).
+    /// 1 for a state the error test judges, 0 for a slaved one ([`OdeSystem::slaved`]) and
+    /// for the padding.
     judged: Vec<f64>,
     stats: SolverStats,
 }
@@ -311,6 +313,7 @@ vector_pass! {
         stage: &[f64],
         weights: &[f64],
     ) -> (f64, f64) {
+        debug_assert!(k2.len().is_multiple_of(LANES) && n <= k2.len(), "padded vectors");
         let gh = GAMMA * h * h;
         let (mut misfit, mut first) = (LaneSquares::new(n), LaneSquares::new(n));
         let chunks = k2
@@ -347,6 +350,7 @@ vector_pass! {
         weights: &[f64],
         judged: &[f64],
     ) -> f64 {
+        debug_assert!(next.len().is_multiple_of(LANES) && n <= next.len(), "padded vectors");
         let mut error = LaneSquares::new(n);
         let chunks = next
             .as_chunks_mut::<LANES>()
@@ -390,6 +394,7 @@ impl Stepper for Ros2 {
         self.stage = vec![0.0; padded];
         self.since_jacobian = u64::MAX;
         self.tol.bind(sys);
+        debug_assert_eq!(self.tol.scale.len(), n, "the system's dimension");
         self.tol.scale.resize(padded, 1.0);
         self.weights = vec![0.0; padded];
         self.judged = (0..padded)

@@ -5,9 +5,9 @@
 //! give the same bits: each operation rounds alike in every vector width, and Rust never fuses
 //! a multiplication and an addition or reorders a sum on its own.
 //!
-//! Such a pass is a function of slices that is not inlined: over a struct's `Vec` fields, or
-//! inlined into a caller that holds them, the compiler could not tell that two buffers do not
-//! overlap and checked before every loop at run time. As such passes, ROS2's loops took 2 %
+//! Each copy of such a pass is a function of slices that is not inlined: over a struct's `Vec`
+//! fields, or inlined into a caller that holds them, the compiler could not tell that two
+//! buffers do not overlap and checked before every loop at run time. As such passes, ROS2's loops took 2 %
 //! fewer instructions of a fixed-step run, and 7 % with their AVX2 copies and the sums of
 //! squares formed inside them (README "Integrator").
 
