@@ -199,7 +199,7 @@ impl Rig {
 
     /// Tension of section j at its upper end (`W + w/2`) and lower end (`max(0, W − w/2)`).
     pub fn upper_tension(&self, j: usize, spring: f64) -> f64 {
-        spring + self.half_weight[j]
+        top_of_section(spring, self.half_weight[j])
     }
     pub fn lower_tension(&self, j: usize, spring: f64) -> f64 {
         (spring - self.half_weight[j]).max(0.0)
@@ -221,8 +221,8 @@ impl Rig {
     fn sheave_tensions_with(&self, j: usize, spring: &[f64], half_weight: &[f64]) -> (f64, f64) {
         if self.reeving.is_crown(j) {
             (
-                spring[j - 1] + half_weight[j - 1],
-                spring[j] + half_weight[j],
+                top_of_section(spring[j - 1], half_weight[j - 1]),
+                top_of_section(spring[j], half_weight[j]),
             )
         } else {
             (spring[j - 1], spring[j])
@@ -288,4 +288,12 @@ impl Rig {
             payload_accel,
         }
     }
+}
+
+/// A section's tension at its upper end, its spring force plus half its apparent weight
+/// (SPEC §3): one formula for [`Rig::upper_tension`] and the crown sheaves' loads in
+/// [`Rig::forces`].
+#[inline(always)]
+fn top_of_section(spring: f64, half_weight: f64) -> f64 {
+    spring + half_weight
 }

@@ -85,6 +85,18 @@ pub(crate) fn rms_exceeds(sum: f64, n: usize, limit: f64) -> bool {
 /// Partial sums of [`LaneSquares`], and the chunk width of the vectors it sums.
 pub(crate) const LANES: usize = 4;
 
+/// `v` in whole chunks of [`LANES`]: a padded vector's passes run over these, with no tail.
+#[inline(always)]
+pub(crate) fn in_chunks(v: &[f64]) -> &[[f64; LANES]] {
+    v.as_chunks::<LANES>().0
+}
+
+/// [`in_chunks`] for a vector a pass writes.
+#[inline(always)]
+pub(crate) fn in_chunks_mut(v: &mut [f64]) -> &mut [[f64; LANES]] {
+    v.as_chunks_mut::<LANES>().0
+}
+
 /// `Σ v_i²` over the first `n` components of a vector passed [`LANES`] at a time, in
 /// [`LANES`] interleaved partial sums, the components past the last whole chunk added after
 /// them: independent sums vectorize, where one running sum waits for each addition before the
@@ -208,7 +220,7 @@ mod tests {
             let mut padded = v.clone();
             padded.resize(len.next_multiple_of(LANES) + LANES, 1e3);
             let mut sums = LaneSquares::new(len);
-            for (index, chunk) in padded.as_chunks::<LANES>().0.iter().enumerate() {
+            for (index, chunk) in in_chunks(&padded).iter().enumerate() {
                 sums.add(index, chunk);
             }
             let lanes = sums.sum();

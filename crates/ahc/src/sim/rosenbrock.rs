@@ -29,7 +29,7 @@
 //! quadratic through `y(t)` with slope `f(t, y)` and `y(t + h)`, second order like the method.
 
 use super::iteration_matrix::{Factored, IterationMatrix, KEEP_WITHIN};
-use super::norm::{LANES, LaneSquares, Tolerance, rms_exceeds};
+use super::norm::{LANES, LaneSquares, Tolerance, in_chunks, in_chunks_mut, rms_exceeds};
 use super::vector_pass::vector_pass;
 use super::{OdeSystem, SolverStats, Stepper, check_finite};
 use crate::{Error, Result};
@@ -316,14 +316,12 @@ vector_pass! {
         debug_assert!(k2.len().is_multiple_of(LANES) && n <= k2.len(), "padded vectors");
         let gh = GAMMA * h * h;
         let (mut misfit, mut first) = (LaneSquares::new(n), LaneSquares::new(n));
-        let chunks = k2
-            .as_chunks_mut::<LANES>()
-            .0
+        let chunks = in_chunks_mut(k2)
             .iter_mut()
-            .zip(k1.as_chunks::<LANES>().0)
-            .zip(f.as_chunks::<LANES>().0)
-            .zip(f_t.as_chunks::<LANES>().0)
-            .zip(stage.as_chunks::<LANES>().0.iter().zip(weights.as_chunks::<LANES>().0));
+            .zip(in_chunks(k1))
+            .zip(in_chunks(f))
+            .zip(in_chunks(f_t))
+            .zip(in_chunks(stage).iter().zip(in_chunks(weights)));
         for (index, ((((k2, k1), f), f_t), (stage, w))) in chunks.enumerate() {
             let (mut m, mut scaled_k1) = ([0.0; LANES], [0.0; LANES]);
             for j in 0..LANES {
@@ -352,14 +350,12 @@ vector_pass! {
     ) -> f64 {
         debug_assert!(next.len().is_multiple_of(LANES) && n <= next.len(), "padded vectors");
         let mut error = LaneSquares::new(n);
-        let chunks = next
-            .as_chunks_mut::<LANES>()
-            .0
+        let chunks = in_chunks_mut(next)
             .iter_mut()
-            .zip(y.as_chunks::<LANES>().0)
-            .zip(k1.as_chunks::<LANES>().0)
-            .zip(k2.as_chunks::<LANES>().0)
-            .zip(weights.as_chunks::<LANES>().0.iter().zip(judged.as_chunks::<LANES>().0));
+            .zip(in_chunks(y))
+            .zip(in_chunks(k1))
+            .zip(in_chunks(k2))
+            .zip(in_chunks(weights).iter().zip(in_chunks(judged)));
         for (index, ((((next, y), k1), k2), (w, judged))) in chunks.enumerate() {
             let mut e = [0.0; LANES];
             for j in 0..LANES {
