@@ -51,7 +51,7 @@ pub fn exit_code(e: &anyhow::Error) -> u8 {
     }
     if let Some(err) = library(e) {
         return match err {
-            ahc::Error::SolverFailed { .. } => 3,
+            ahc::Error::SolverFailed { .. } | ahc::Error::Stopped { .. } => 3,
             _ => 2,
         };
     }
@@ -91,6 +91,7 @@ pub fn error_json(e: &anyhow::Error) -> Value {
         Some(ahc::Error::SolverFailed { t, reason }) => {
             json!({ "kind": "solver_failed", "t": t, "reason": reason })
         }
+        Some(ahc::Error::Stopped { t }) => json!({ "kind": "stopped", "t": t }),
         None => match e.downcast_ref::<ahc_io::Error>() {
             Some(ahc_io::Error::BadInput {
                 key,

@@ -82,6 +82,10 @@ fn py_err(py: Python<'_>, e: ahc::Error) -> PyErr {
                 ("allowed", py.None()),
             ],
         ),
+        ahc::Error::Stopped { .. } => (
+            pyo3::exceptions::PyKeyboardInterrupt::new_err(message),
+            vec![],
+        ),
     };
     let value = err.value(py);
     for (name, v) in attrs {

@@ -35,6 +35,9 @@ pub enum Error {
     /// The integrator could not continue.
     #[error("solver failed at t = {t:.6} s: {reason}")]
     SolverFailed { t: f64, reason: String },
+    /// The caller's watch asked the run to stop ([`crate::watch`]), at simulated time `t`.
+    #[error("stopped at t = {t:.3} s at the caller's request")]
+    Stopped { t: f64 },
 }
 
 /// Result with the library's [`Error`].

@@ -6,8 +6,8 @@
 //! modules on lower floors, never one on its own floor or above; `tests/layers.rs` checks every
 //! `crate::` path against this list:
 //!
-//! 0. `error`, `schema`, `paper`, `streams`: errors, declared parameters, the paper's published
-//!    numbers, seeded random streams
+//! 0. `error`, `schema`, `paper`, `streams`, `watch`: errors, declared parameters, the paper's
+//!    published numbers, seeded random streams, a front end's watch over long runs
 //! 1. `sim`: integrators and their settings, no domain
 //! 2. `params`: the parameter set, plain data
 //! 3. `mechanics`, `hydraulics`, `environment`: the components, each a function of its inputs
@@ -36,5 +36,6 @@ pub mod scenario;
 pub mod schema;
 pub mod sim;
 pub mod streams;
+pub mod watch;
 
 pub use error::{Error, Result};

@@ -196,6 +196,20 @@ pub fn simulate(
     })
 }
 
+/// Simulated seconds [`simulate`] integrates for `scenario`: its run, and for LC1 the drum-held
+/// reference of the same length, what a front end's watch counts to
+/// ([`crate::watch::simulated`]).
+pub fn simulated_seconds(params: &Params, scenario: Scenario, duration_s: Option<f64>) -> f64 {
+    let lc = &params.load_cases;
+    match scenario {
+        Scenario::StaticHold => duration_s.unwrap_or(STATIC_HOLD_DURATION_S),
+        Scenario::DriveStep => duration_s.unwrap_or(DRIVE_STEP_DURATION_S),
+        Scenario::Heave => 2.0 * duration_s.unwrap_or(lc.heave_duration_s),
+        Scenario::Landing => duration_s.unwrap_or(lc.landing_duration_s),
+        Scenario::Sea => lc.sea_settling_s + duration_s.unwrap_or(lc.sea_duration_s),
+    }
+}
+
 /// A load case on an already chosen drive.
 fn load_case_run(
     drive: Params,

@@ -417,15 +417,22 @@ pub fn operability(
         .iter()
         .flat_map(|h| grid.tp_s.iter().map(move |t| (*h, *t)))
         .collect();
+    let watch = crate::watch::current();
     let mut cells: Vec<Cell> = Shard::indices(shard, points.len())
         .par_iter()
         .map(|&i| {
             let (hs, tp) = points[i];
-            let c = run_cell(&q, sheaves, i, hs, tp, duration_s);
+            let c = crate::watch::on_worker(watch.as_ref(), || {
+                run_cell(&q, sheaves, i, hs, tp, duration_s)
+            });
             progress();
             c
         })
         .collect();
+    // A stopped cell reads as failed; the grid as a whole did not run.
+    if watch.as_ref().is_some_and(|w| w.stop_requested()) {
+        return Err(Error::Stopped { t: 0.0 });
+    }
     if let Some(s) = scatter {
         for c in &mut cells {
             c.probability = Some(s.probability(c.hs_m, c.tp_s));

@@ -294,10 +294,12 @@ pub fn evaluate_points(
     shard: Option<Shard>,
     progress: &(dyn Fn() + Sync),
 ) -> Vec<Candidate> {
+    let watch = crate::watch::current();
     Shard::indices(shard, points.len())
         .par_iter()
         .map(|&i| {
-            let c = evaluate(p, catalog, &points[i], mode);
+            let c =
+                crate::watch::on_worker(watch.as_ref(), || evaluate(p, catalog, &points[i], mode));
             progress();
             c
         })

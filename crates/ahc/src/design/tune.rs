@@ -7,10 +7,13 @@ use crate::control::cascade::{Cascade, Gains};
 use crate::params::{ControlMode, GainSource, Params};
 use crate::plant::Plant;
 use crate::scenario::load_case::{self, LoadCase};
+use crate::watch::{self, Watch};
 use crate::{Error, Result};
-use argmin::core::{CostFunction, Executor, State};
+use argmin::core::observers::{Observe, ObserverMode};
+use argmin::core::{CostFunction, Executor, KV, State};
 use argmin::solver::neldermead::NelderMead;
 use serde::Serialize;
+use std::sync::Arc;
 
 /// Result of a tuning run.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -44,8 +47,9 @@ impl Problem<'_> {
         q
     }
 
-    /// LC1 efficiency, and whether every requirement passed.
-    fn evaluate(&self, g: &Gains) -> (f64, bool) {
+    /// LC1 efficiency, and whether every requirement passed; a run that fails counts as the
+    /// worst gains, one the caller stopped ends the search.
+    fn evaluate(&self, g: &Gains) -> Result<(f64, bool)> {
         self.runs.set(self.runs.get() + 1);
         match load_case::run(
             &self.params_with(g),
@@ -53,8 +57,9 @@ impl Problem<'_> {
             LoadCase::Heave,
             Some(self.duration_s),
         ) {
-            Ok((_, s)) => (s.efficiency_or_zero(), s.passed()),
-            Err(_) => (f64::NEG_INFINITY, false),
+            Ok((_, s)) => Ok((s.efficiency_or_zero(), s.passed())),
+            Err(e @ Error::Stopped { .. }) => Err(e),
+            Err(_) => Ok((f64::NEG_INFINITY, false)),
         }
     }
 
@@ -83,11 +88,11 @@ impl CostFunction for Problem<'_> {
 
     fn cost(&self, x: &Self::Param) -> std::result::Result<f64, argmin::core::Error> {
         let g = self.gains(x);
-        let (eta, ok) = self.evaluate(&g);
+        let (eta, ok) = self.evaluate(&g)?;
         if !ok || !eta.is_finite() {
             return Ok(10.0 - eta.max(-1.0));
         }
-        let (eta2, ok2) = self.evaluate(&doubled(&g));
+        let (eta2, ok2) = self.evaluate(&doubled(&g))?;
         Ok(if ok2 && eta2.is_finite() {
             -eta
         } else {
@@ -96,9 +101,43 @@ impl CostFunction for Problem<'_> {
     }
 }
 
+/// Tells this thread's watch ([`crate::watch`]) the simplex steps done of `total`.
+struct Iterations {
+    watch: Arc<dyn Watch>,
+    total: u64,
+}
+
+impl<I: State> Observe<I> for Iterations {
+    fn observe_iter(
+        &mut self,
+        state: &I,
+        _kv: &KV,
+    ) -> std::result::Result<(), argmin::core::Error> {
+        self.watch
+            .advanced(state.get_iter() as f64, self.total as f64);
+        Ok(())
+    }
+}
+
 /// Tune the gains of `sheaves` sheaves starting from the derived ones (`iterations` simplex
-/// steps, LC1 of `duration_s` in continuous mode).
+/// steps, LC1 of `duration_s` in continuous mode). A watch of the calling thread is told the
+/// simplex steps done, and its stop ends the search.
 pub fn tune(p: &Params, sheaves: u32, iterations: u64, duration_s: f64) -> Result<Tuned> {
+    match watch::current() {
+        Some(w) => watch::watched(w.clone(), || {
+            search(p, sheaves, iterations, duration_s, Some(w))
+        }),
+        None => search(p, sheaves, iterations, duration_s, None),
+    }
+}
+
+fn search(
+    p: &Params,
+    sheaves: u32,
+    iterations: u64,
+    duration_s: f64,
+    watch: Option<Arc<dyn Watch>>,
+) -> Result<Tuned> {
     let plant = Plant::hydraulic(p, sheaves)?;
     let derived = Cascade::new(&plant, &p.controller)
         .ok_or_else(|| Error::invalid("drive", "not hydraulic", "the hydraulic drive"))?
@@ -116,7 +155,7 @@ pub fn tune(p: &Params, sheaves: u32, iterations: u64, duration_s: f64) -> Resul
         derived.speed_loop_gain.ln(),
         derived.speed_integral_time_s.ln(),
     ];
-    let (derived_efficiency, _) = problem.evaluate(&derived);
+    let (derived_efficiency, _) = problem.evaluate(&derived)?;
     let simplex: Vec<Vec<f64>> = std::iter::once(x0.clone())
         .chain((0..3).map(|i| {
             let mut v = x0.clone();
@@ -124,14 +163,21 @@ pub fn tune(p: &Params, sheaves: u32, iterations: u64, duration_s: f64) -> Resul
             v
         }))
         .collect();
-    let failed = |e: argmin::core::Error| Error::SolverFailed {
-        t: 0.0,
-        reason: format!("tuning: {e}"),
+    let failed = |e: argmin::core::Error| match e.downcast::<Error>() {
+        Ok(stopped @ Error::Stopped { .. }) => stopped,
+        Ok(other) => Error::SolverFailed {
+            t: 0.0,
+            reason: format!("tuning: {other}"),
+        },
+        Err(e) => Error::SolverFailed {
+            t: 0.0,
+            reason: format!("tuning: {e}"),
+        },
     };
     let solver = NelderMead::new(simplex)
         .with_sd_tolerance(1e-4)
         .map_err(failed)?;
-    let result = Executor::new(
+    let mut executor = Executor::new(
         Problem {
             p,
             sheaves,
@@ -140,14 +186,20 @@ pub fn tune(p: &Params, sheaves: u32, iterations: u64, duration_s: f64) -> Resul
         },
         solver,
     )
-    .configure(|s| s.max_iters(iterations))
-    .run()
-    .map_err(failed)?;
+    .configure(|s| s.max_iters(iterations));
+    if let Some(watch) = watch {
+        let steps = Iterations {
+            watch,
+            total: iterations,
+        };
+        executor = executor.add_observer(steps, ObserverMode::Always);
+    }
+    let result = executor.run().map_err(failed)?;
     let state = result.state();
     let best = state.get_best_param().cloned().unwrap_or(x0);
     let tuned = problem.gains(&best);
-    let (tuned_efficiency, _) = problem.evaluate(&tuned);
-    let (doubled_gain_efficiency, _) = problem.evaluate(&doubled(&tuned));
+    let (tuned_efficiency, _) = problem.evaluate(&tuned)?;
+    let (doubled_gain_efficiency, _) = problem.evaluate(&doubled(&tuned))?;
     Ok(Tuned {
         sheaves,
         derived,

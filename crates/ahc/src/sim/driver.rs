@@ -154,6 +154,7 @@ pub fn run<S: OdeSystem, E: Schedule<S>>(
         while k as f64 * dt_out <= (t_end - t0) * (1.0 + 1e-12) && next(k) <= stepper.t() + 1e-12 {
             stepper.interpolate(sys, next(k), &mut buf);
             observe(next(k), &buf, sys, schedule)?;
+            crate::watch::reached(next(k), next(k) - t0)?;
             k += 1;
         }
         if stepper.t() >= event {
@@ -164,6 +165,7 @@ pub fn run<S: OdeSystem, E: Schedule<S>>(
     }
     let wall = start.elapsed().as_secs_f64();
     let simulated = t_end - t0;
+    crate::watch::finished(simulated);
     Ok(RunStats {
         integrator: output.integrator,
         solver: stepper.stats(),
