@@ -31,6 +31,9 @@ pub struct Common {
     /// Print exactly one JSON document on stdout.
     #[arg(long)]
     pub json: bool,
+    /// No progress on stderr (a bar on a terminal, a line every few seconds otherwise).
+    #[arg(long)]
+    pub quiet: bool,
 }
 
 impl Common {

@@ -497,6 +497,51 @@ fn progress_shows_when_piped() {
         &["optimize", "--sheaves", "3", "--out", out.to_str().unwrap()],
     );
     expect(&o, 0, "optimize: 1/1 candidates");
+    let quiet = ahc_in(
+        &dir,
+        &[
+            "optimize",
+            "--sheaves",
+            "3",
+            "--quiet",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+    );
+    assert_eq!(quiet.status.code(), Some(0), "{}", stderr(&quiet));
+    assert!(
+        !stderr(&quiet).contains("candidates,"),
+        "{}",
+        stderr(&quiet)
+    );
+}
+
+/// Class 8: a single run that takes more than a second shows progress too (in simulated
+/// seconds), a quick one does not, and `--quiet` silences it.
+#[test]
+fn long_single_runs_show_progress() {
+    let dir = temp_dir("progress-single");
+    let run = |scenario: &str, quiet: bool| {
+        let mut args = vec!["simulate", "--scenario", scenario, "--out", "o"];
+        if scenario == "sea" {
+            args.extend(["--set", "sea.kind=jonswap"]);
+        }
+        if quiet {
+            args.push("--quiet");
+        }
+        stderr(&ahc_in(&dir, &args))
+    };
+    let long = run("sea", false);
+    assert!(
+        long.contains("simulate sea: ") && long.contains("/1260 s simulated"),
+        "{long}"
+    );
+    assert!(
+        long.contains("simulate sea: 1260/1260 s simulated"),
+        "the last line: {long}"
+    );
+    assert!(!run("sea", true).contains("s simulated"));
+    assert!(!run("static-hold", false).contains("s simulated"));
 }
 
 /// Class 7: config and catalogue mistakes say where and what.

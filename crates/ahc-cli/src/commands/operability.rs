@@ -5,7 +5,7 @@
 use super::simulate::flag_names;
 use crate::cli::{Common, OperabilityArgs, OperabilitySweep};
 use crate::terminal::Table;
-use crate::terminal::progress::Progress;
+use crate::terminal::progress::{Progress, Show};
 use ahc::design::catalog::Catalog;
 use ahc::design::operability::{Grid, Operability, Scatter};
 use ahc::design::shard::Shard;
@@ -94,7 +94,8 @@ pub fn run(a: &OperabilityArgs) -> Result<()> {
     let (drive, sizing) = pipeline::drive(params, catalog, *sheaves)?;
     let mode = ControlMode::sampled_if(a.sweep.sampled);
     let cells = Shard::indices(shard, inputs.cells()).len();
-    let progress = Progress::new("operability", cells as u64, "sea states");
+    let show = Show::Now.unless(common.quiet);
+    let progress = Progress::start(show, "operability", cells as u64, "sea states");
     let start = Instant::now();
     let run = pipeline::OperabilityRun {
         grid,

@@ -3,7 +3,7 @@
 use crate::RequirementFailed;
 use crate::cli::{Common, OptimizeSweep};
 use crate::terminal::Table;
-use crate::terminal::progress::Progress;
+use crate::terminal::progress::{Progress, Show};
 use ahc::design::catalog::Catalog;
 use ahc::design::optimize::{Document, Optimization, ShardDocument};
 use ahc::design::shard::Shard;
@@ -27,6 +27,8 @@ pub struct Inputs {
     pub sheaves: Vec<u32>,
     pub space: bool,
     pub mode: ControlMode,
+    /// `--quiet`: no progress.
+    pub quiet: bool,
 }
 
 impl Inputs {
@@ -43,6 +45,7 @@ impl Inputs {
             sheaves,
             space: sweep.space,
             mode,
+            quiet: common.quiet,
         })
     }
 
@@ -54,7 +57,8 @@ impl Inputs {
 
 /// Run the sweep with a progress bar on stderr; returns the result and its wall time.
 fn sweep(i: &Inputs) -> (Optimization, f64) {
-    let progress = Progress::new("optimize", i.candidates(None) as u64, "candidates");
+    let show = Show::Now.unless(i.quiet);
+    let progress = Progress::start(show, "optimize", i.candidates(None) as u64, "candidates");
     let start = Instant::now();
     let o = pipeline::design_sweep(&i.params, &i.catalog, &i.sheaves, i.space, i.mode, &|| {
         progress.inc()
@@ -100,7 +104,12 @@ pub fn run(common: &Common, sweep: &OptimizeSweep, out: &Path, shard: Option<&st
 /// merge's to say.
 fn run_shard(common: &Common, i: &Inputs, shard: Shard, dir: RunDir) -> Result<()> {
     let picked = i.candidates(Some(shard));
-    let progress = Progress::new("optimize", picked as u64, "candidates");
+    let progress = Progress::start(
+        Show::Now.unless(i.quiet),
+        "optimize",
+        picked as u64,
+        "candidates",
+    );
     let start = Instant::now();
     let sweep = pipeline::design_shard(
         &i.params,

@@ -3,15 +3,18 @@
 use super::text::{measured, requirement_line, solver_line};
 use crate::RequirementFailed;
 use crate::cli::{Common, OneSheave, Scenario};
+use crate::terminal::progress::{Progress, Show};
 use ahc::pipeline::{self, Summary};
 use ahc::scenario::drive_step;
 use ahc::scenario::load_case::{self, LoadCase};
 use ahc::scenario::static_hold;
+use ahc::watch;
 use ahc_io::manifest::{entries_used, manifest};
 use ahc_io::scenario_files::write_scenario;
 use ahc_io::{RunDir, lists, load};
 use anyhow::Result;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// The library's scenario of a `--scenario` value.
 fn scenario_of(s: Scenario) -> pipeline::Scenario {
@@ -40,8 +43,19 @@ pub fn run(
     let name = scenario.name();
     let out = out.map_or_else(|| PathBuf::from("out").join(name), Path::to_path_buf);
     let dir = RunDir::prepare(&out)?;
-    let run = pipeline::simulate(&params, &catalog, scenario, sheaves, duration, command)
-        .map_err(|e| flag_names(e, duration, command))?;
+    let total = pipeline::simulated_seconds(&params, scenario, duration);
+    let show = Show::AfterASecond.unless(common.quiet);
+    let progress = Arc::new(Progress::start(
+        show,
+        &format!("simulate {name}"),
+        total.ceil() as u64,
+        "s simulated",
+    ));
+    let run = watch::simulated(progress.clone(), total, || {
+        pipeline::simulate(&params, &catalog, scenario, sheaves, duration, command)
+    });
+    progress.finish();
+    let run = run.map_err(|e| flag_names(e, duration, command))?;
     write_scenario(dir.path(), &run)?;
     if !common.json {
         match &run.summary {

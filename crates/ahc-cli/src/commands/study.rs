@@ -6,7 +6,7 @@
 use super::text::maybe;
 use crate::RequirementFailed;
 use crate::cli::{Common, SheaveList};
-use crate::terminal::progress::Progress;
+use crate::terminal::progress::{Progress, Show};
 use ahc::pipeline;
 use ahc_io::study::write_study;
 use ahc_io::{RunDir, lists, load};
@@ -22,7 +22,8 @@ pub fn run(common: &Common, sheaves: &SheaveList, target: &Path) -> Result<()> {
     let catalog = load::catalog(&sources)?;
     let sheaves = lists::sheave_list(sheaves.sheaves.as_deref())?;
     let dir = RunDir::prepare(target)?;
-    let progress = Progress::new("study", sheaves.len() as u64, "candidates");
+    let show = Show::Now.unless(common.quiet);
+    let progress = Progress::start(show, "study", sheaves.len() as u64, "candidates");
     let result = pipeline::study(&params, &catalog, &sheaves, &|| progress.inc());
     progress.finish();
     let result = result?;

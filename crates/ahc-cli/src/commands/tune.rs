@@ -1,18 +1,28 @@
 //! `ahc tune`: search the cascade gains for one configuration and print them as config keys.
 
 use crate::cli::{Common, OneSheave};
+use crate::terminal::progress::{Progress, Show};
+use ahc::watch;
 use ahc_io::{lists, load};
 use anyhow::Result;
+use std::sync::Arc;
 
 pub fn run(common: &Common, sheaves: &OneSheave, iterations: u64) -> Result<()> {
     let params = load::config(&common.sources())?;
     let sheaves = lists::single_sheave(sheaves.sheaves.as_deref(), &params)?;
     let catalog = load::catalog(&common.sources())?;
-    let t = ahc::pipeline::tune(&params, &catalog, sheaves, iterations, &|| {
-        eprintln!(
-            "tuning {sheaves} sheaves: up to {iterations} simplex steps of LC1 runs (continuous mode) …"
-        )
-    })?;
+    // Shown once the drive is chosen (bad input fails before any bar).
+    let progress = Arc::new(Progress::start(
+        Show::AfterASecond.unless(common.quiet),
+        &format!("tune {sheaves} sheaves (LC1 runs, continuous mode)"),
+        iterations,
+        "simplex steps",
+    ));
+    let t = watch::watched(progress.clone(), || {
+        ahc::pipeline::tune(&params, &catalog, sheaves, iterations, &|| {})
+    });
+    progress.finish();
+    let t = t?;
     if common.json {
         return crate::failure::print_json(&t);
     }
