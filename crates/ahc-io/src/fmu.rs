@@ -63,6 +63,22 @@ pub struct Exported {
     pub size_bytes: u64,
 }
 
+impl Exported {
+    /// What was written where, as `export-fmu --json` prints it and Python's `export_fmu`
+    /// returns it.
+    pub fn document(&self, out: &Path, binary: &Path) -> serde_json::Value {
+        serde_json::json!({
+            "fmu": out.display().to_string(),
+            "guid": self.contents.guid,
+            "sheaves": self.contents.sheaves,
+            "variables": self.contents.variables,
+            "continuous_states": self.contents.states,
+            "binary": binary.display().to_string(),
+            "size_bytes": self.size_bytes,
+        })
+    }
+}
+
 /// The FMU of design `sheaves` on the drive `rig.drive` selects, with the shared library
 /// `binary`, written to `out`.
 pub fn export(

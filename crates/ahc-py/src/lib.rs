@@ -2,228 +2,101 @@
 //! to ahc-io's `Sources` and lists, results to dicts and numpy arrays, errors to exceptions — and
 //! computes nothing itself: every number comes from `ahc::pipeline` on inputs ahc-io loads, as
 //! the CLI's do, so a summary here equals the CLI's `summary.json` bit for bit, and
-//! `study(out=...)` writes the CLI's files with the same writers. Runs release the interpreter
-//! (`Python::detach`), so several may run from Python threads at once.
+//! `study(out=...)` writes the CLI's files with the same writers. Long calls run on a worker
+//! thread without the interpreter (`watch`), so several may run from Python threads at once,
+//! a notebook shows their progress, and Ctrl-C stops them at once.
+//!
+//! The docstrings are the Python reference (`help(ahc.simulate)`); `python/ahc/__init__.pyi`
+//! types the same signatures.
 
 mod convert;
+mod errors;
+mod inputs;
+mod result;
+mod watch;
 
-use ahc::design::catalog::Catalog;
 use ahc::design::optimize::Document;
 use ahc::design::sizing::SizingOutcome;
 use ahc::params::{ControlMode, Params};
 use ahc::pipeline::{self, Scenario};
-use ahc_io::{Sources, lists, load};
-use convert::{config_of, json_to_py, sets_of, to_py};
-use numpy::PyArray1;
-use pyo3::create_exception;
-use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use ahc::watch::Watch;
+use ahc_io::load;
+use convert::json_to_py;
+use errors::{BadInput, SolverFailed, bad_argument, io_err, json_err, py_err};
+use inputs::{Inputs, checked_list, inputs, sheave_counts};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use result::RunResult;
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
+use watch::Shown;
 
-create_exception!(
-    ahc,
-    BadInput,
-    PyValueError,
-    "Bad input: `.key`, `.value` and `.allowed` say what to change."
-);
-create_exception!(
-    ahc,
-    SolverFailed,
-    PyRuntimeError,
-    "The solver failed: `.t` is the simulated time [s], `.reason` why."
-);
-
-/// The Python exception of a library error, with its fields as attributes.
-fn py_err(py: Python<'_>, e: ahc::Error) -> PyErr {
-    let message = e.to_string();
-    let (err, attrs): (PyErr, Vec<(&str, Py<PyAny>)>) = match e {
-        ahc::Error::SolverFailed { t, reason } => (
-            SolverFailed::new_err(message),
-            vec![("t", to_py(py, t)), ("reason", to_py(py, reason))],
-        ),
-        ahc::Error::InvalidParameter {
-            key,
-            value,
-            allowed,
-        } => (
-            BadInput::new_err(message),
-            vec![
-                ("key", to_py(py, key)),
-                ("value", to_py(py, value)),
-                ("allowed", to_py(py, allowed)),
-            ],
-        ),
-        ahc::Error::UnknownKey { key, suggestion } => (
-            BadInput::new_err(message),
-            vec![
-                ("key", to_py(py, key)),
-                ("value", py.None()),
-                ("allowed", to_py(py, suggestion.unwrap_or_default())),
-            ],
-        ),
-        ahc::Error::WrongType {
-            key,
-            found,
-            allowed,
-            ..
-        } => (
-            BadInput::new_err(message),
-            vec![
-                ("key", to_py(py, key)),
-                ("value", to_py(py, found)),
-                ("allowed", to_py(py, allowed)),
-            ],
-        ),
-        ahc::Error::Syntax { file, .. } | ahc::Error::Schema { file, .. } => (
-            BadInput::new_err(message),
-            vec![
-                ("key", to_py(py, file)),
-                ("value", py.None()),
-                ("allowed", py.None()),
-            ],
-        ),
-        ahc::Error::Stopped { .. } => (
-            pyo3::exceptions::PyKeyboardInterrupt::new_err(message),
-            vec![],
-        ),
-    };
-    let value = err.value(py);
-    for (name, v) in attrs {
-        let _ = value.setattr(name, v);
-    }
-    err
+/// `value` as Python objects (dicts, lists, floats) through its JSON form.
+fn py_of(py: Python<'_>, value: &impl serde::Serialize) -> PyResult<Py<PyAny>> {
+    json_to_py(py, &serde_json::to_value(value).map_err(json_err)?)
 }
 
-/// Bad input of the Python call itself (an argument, not a config key).
-fn bad_argument(py: Python<'_>, key: &str, value: String, allowed: &str) -> PyErr {
-    py_err(py, ahc::Error::invalid(key, value, allowed))
-}
-
-/// The Python exception of an ahc-io failure: the library's error as [`py_err`] makes it, bad
-/// input with its fields, and any other (a file that cannot be written, a figure that cannot be
-/// drawn) as an `OSError` with every cause in its message.
-fn io_err(py: Python<'_>, e: ahc_io::Error) -> PyErr {
-    match e {
-        ahc_io::Error::Ahc(lib) => py_err(py, lib),
-        ahc_io::Error::In { source, .. } => py_err(py, *source),
-        ahc_io::Error::BadInput {
-            message,
-            key,
-            value,
-            allowed,
-        } => {
-            let err = BadInput::new_err(message);
-            let v = err.value(py);
-            let _ = v.setattr("key", key);
-            let _ = v.setattr("value", value);
-            let _ = v.setattr("allowed", allowed);
-            err
-        }
-        e => pyo3::exceptions::PyOSError::new_err(e.chain()),
+/// A callback for a sweep's per-item hook: each finished item tells `watch` how many of
+/// `total` are done.
+fn counting(watch: &Arc<dyn Watch>, total: usize) -> impl Fn() + Sync + '_ {
+    let done = AtomicU64::new(0);
+    move || {
+        let k = done.fetch_add(1, Ordering::SeqCst) + 1;
+        watch.advanced(k as f64, total as f64);
     }
 }
 
-/// The inputs every function takes: the config (path, TOML text or dict), `set` overrides and
-/// a catalogue file, loaded as the CLI loads its flags.
-struct Inputs {
-    params: Params,
-    catalog: Catalog,
-    /// Where the inputs came from, as the manifests record it.
-    sources: Sources,
-}
-
-fn inputs(
-    py: Python<'_>,
-    config: Option<&Bound<'_, PyAny>>,
-    set: Option<&Bound<'_, PyAny>>,
-    catalog: Option<std::path::PathBuf>,
-) -> PyResult<Inputs> {
-    let sources = Sources {
-        config: config.map(config_of).transpose()?,
-        sets: set.map(sets_of).transpose()?.unwrap_or_default(),
-        catalog,
-    };
-    let params = load::config(&sources).map_err(|e| io_err(py, e))?;
-    let catalog = load::catalog(&sources).map_err(|e| io_err(py, e))?;
-    Ok(Inputs {
-        params,
-        catalog,
-        sources,
-    })
-}
-
-/// Sheave counts of `sheaves` (an int or a list of ints; default the paper's 3 … 13), checked
-/// as the CLI checks `--sheaves`.
-fn sheave_counts(py: Python<'_>, sheaves: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<u32>> {
-    let Some(s) = sheaves else {
-        return Ok(ahc::paper::SHEAVES.to_vec());
-    };
-    let counts: Vec<u32> = match s.extract::<u32>() {
-        Ok(n) => vec![n],
-        Err(_) => s.extract::<Vec<u32>>().map_err(|_| {
-            bad_argument(
-                py,
-                "sheaves",
-                s.to_string(),
-                "an odd int 3..41 or a list of them",
-            )
-        })?,
-    };
-    lists::check_sheaves("sheaves", &s.to_string(), counts).map_err(|e| io_err(py, e))
-}
-
-/// `values` of the list argument `name` (`hs`, `tp`), checked as the CLI checks `--hs`/`--tp`
-/// against config key `key`.
-fn checked_list(
-    py: Python<'_>,
-    name: &str,
-    values: Option<Vec<f64>>,
-    key: &str,
-) -> PyResult<Option<Vec<f64>>> {
-    values
-        .map(|v| lists::check_list(name, &format!("{v:?}"), v, key).map_err(|e| io_err(py, e)))
-        .transpose()
-}
-
-/// One simulated run: `.summary` (dict, the keys of `summary.json`), `.timeseries` (dict of
-/// numpy arrays, the columns of `timeseries.csv`), `.manifest` (dict), `.to_pandas()`.
-#[pyclass(module = "ahc", frozen, name = "Result")]
-struct RunResult {
-    #[pyo3(get)]
-    summary: Py<PyAny>,
-    #[pyo3(get)]
-    timeseries: Py<PyAny>,
-    #[pyo3(get)]
-    manifest: Py<PyAny>,
-    columns: Vec<String>,
-}
-
-#[pymethods]
-impl RunResult {
-    /// The time series as a pandas DataFrame, columns in the CSV's order (needs pandas).
-    fn to_pandas(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
-        let pandas = py.import("pandas")?;
-        let kwargs = PyDict::new(py);
-        kwargs.set_item("columns", self.columns.clone())?;
-        Ok(pandas
-            .getattr("DataFrame")?
-            .call((self.timeseries.bind(py),), Some(&kwargs))?
-            .unbind())
-    }
-
-    fn __repr__(&self, py: Python<'_>) -> String {
-        let s = self.summary.bind(py);
-        let scenario = s
-            .get_item("scenario")
-            .map(|v| v.to_string())
-            .unwrap_or_default();
-        format!("<ahc.Result {scenario}, {} columns>", self.columns.len())
-    }
-}
-
-/// Simulate `scenario` ("static-hold", "drive-step", "heave", "landing") for `sheaves`.
+/// Simulate one scenario of one design, as ``ahc simulate`` does.
+///
+/// Parameters
+/// ----------
+/// scenario : str
+///     ``"static-hold"`` (drum held: the uncompensated reference), ``"drive-step"`` (open-loop
+///     valve steps in still water), ``"heave"`` (LC1: hold the payload under ±1 m heave),
+///     ``"landing"`` (LC2: lower it 5 m onto the seabed) or ``"sea"`` (LC3: hold it in the
+///     configured irregular sea, e.g. ``set={"sea.kind": "jonswap"}``).
+/// sheaves : int, optional
+///     Odd sheave count 3 … 41 (default ``rig.sheaves`` of the config, 7).
+/// config : str, path or dict, optional
+///     A TOML file, TOML text, or a dict of tables (``{"heave": {"amplitude_m": 2}}``); keys it
+///     leaves out keep the embedded default (the paper's rig).
+/// set : dict or list of str, optional
+///     Overrides after ``config``: ``{"heave.amplitude_m": 2}`` or ``["heave.amplitude_m=2"]``.
+/// duration : float, optional
+///     Simulated time [s], 0 < duration ≤ 20000 (default: static-hold and heave 100 s, landing
+///     60 s, drive-step 8 s; for sea the record after ``load_cases.sea_settling_s``, 1200 s).
+/// command : float, optional
+///     drive-step only: the valve command of the steps, −1 … 1 (default 0.5).
+/// catalog : str or path, optional
+///     A component catalogue (TOML); each list it has replaces the embedded one.
+/// progress : bool or callable, optional
+///     Show progress (simulated seconds): ``None`` (default) shows a bar in a notebook once the
+///     call has taken a second, ``True`` also elsewhere (on stderr), ``False`` never; a callable
+///     is called as ``progress(done, total)``.
+///
+/// Returns
+/// -------
+/// ahc.Result
+///     ``.summary`` (the keys of ``summary.json``), ``.timeseries`` (numpy arrays of the
+///     ``timeseries.csv`` columns), ``.manifest``, ``.to_pandas()``, ``.plot()``.
+///
+/// Raises
+/// ------
+/// ahc.BadInput
+///     A value out of range, an unknown key or scenario (``.key``, ``.value``, ``.allowed``).
+/// ahc.SolverFailed
+///     The integrator could not go on (``.t`` [s], ``.reason``).
+/// KeyboardInterrupt
+///     Ctrl-C: the run stops within a fifth of a second.
+///
+/// Examples
+/// --------
+/// >>> run = ahc.simulate("heave", sheaves=7, set={"heave.amplitude_m": 1.5})
+/// >>> run.summary["compensation_efficiency"]
+/// 0.9968...
+/// >>> run.timeseries["payload_m"].max()
 #[pyfunction]
-#[pyo3(signature = (scenario, sheaves=None, config=None, set=None, duration=None, command=None, catalog=None))]
+#[pyo3(signature = (scenario, sheaves=None, config=None, set=None, duration=None, command=None, catalog=None, progress=None))]
 #[allow(clippy::too_many_arguments)]
 fn simulate(
     py: Python<'_>,
@@ -233,7 +106,8 @@ fn simulate(
     set: Option<&Bound<'_, PyAny>>,
     duration: Option<f64>,
     command: Option<f64>,
-    catalog: Option<std::path::PathBuf>,
+    catalog: Option<PathBuf>,
+    progress: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<RunResult> {
     let scenario = Scenario::from_name(scenario).map_err(|e| py_err(py, e))?;
     let Inputs {
@@ -242,39 +116,53 @@ fn simulate(
         sources,
     } = inputs(py, config, set, catalog)?;
     let n = sheaves.unwrap_or(params.rig.sheaves);
-    let run = py
-        .detach(|| pipeline::simulate(&params, &catalog, scenario, n, duration, command))
-        .map_err(|e| py_err(py, e))?;
-    let columns = ahc::scenario::timeseries::columns(&run.samples);
-    let timeseries = PyDict::new(py);
-    for c in &columns {
-        let values: Vec<f64> = run.samples.iter().map(|s| c.of(s)).collect();
-        timeseries.set_item(&c.name, PyArray1::from_vec(py, values))?;
-    }
+    let total = pipeline::simulated_seconds(&params, scenario, duration);
+    let shown = Shown::new(
+        py,
+        progress,
+        &format!("simulate {}", scenario.name()),
+        "s simulated",
+    )?;
+    let run = watch::run(py, &shown, |w| {
+        ahc::watch::simulated(w, total, || {
+            pipeline::simulate(&params, &catalog, scenario, n, duration, command)
+        })
+    })?
+    .map_err(|e| py_err(py, e))?;
     let manifest = ahc_io::manifest::manifest(
         &format!("ahc.simulate(\"{}\", sheaves={n})", scenario.name()),
         &sources,
         &params,
         ahc_io::manifest::entries_used(&run),
     );
-    Ok(RunResult {
-        summary: json_to_py(py, &serde_json::to_value(&run.summary).map_err(json_err)?)?,
-        timeseries: timeseries.into_any().unbind(),
-        manifest: json_to_py(py, &manifest)?,
-        columns: columns.into_iter().map(|c| c.name).collect(),
-    })
+    RunResult::of(py, &run, &manifest)
 }
 
-fn json_err(e: serde_json::Error) -> PyErr {
-    PyRuntimeError::new_err(format!("internal: {e}"))
-}
-
-/// `value` as Python objects (dicts, lists, floats) through its JSON form.
-fn py_of(py: Python<'_>, value: &impl serde::Serialize) -> PyResult<Py<PyAny>> {
-    json_to_py(py, &serde_json::to_value(value).map_err(json_err)?)
-}
-
-/// Static dimensioning for `sheaves` (paper §3.1, Table 3): a list of dicts.
+/// Static dimensioning per sheave count (paper §3.1, Table 3), as ``ahc static --json``.
+///
+/// Parameters
+/// ----------
+/// sheaves : int or list of int, optional
+///     Odd sheave counts 3 … 41 (default 3, 5, 7, 9, 11, 13).
+/// config, set
+///     As for :func:`simulate`.
+///
+/// Returns
+/// -------
+/// list of dict
+///     Per count: ``sheaves``, ``falls``, wire tensions [N] (``fall_tension_n``,
+///     ``lead_tension_n``, …), ``drum_torque_nm``, ``slip_limit_n``, ``slip_margin`` (≥ 1),
+///     ``d_over_d``, ``wire_safety_factor`` and the paper's Table 3 values under ``paper``.
+///
+/// Raises
+/// ------
+/// ahc.BadInput
+///     A sheave count that is even, out of range or given twice; a bad config value.
+///
+/// Examples
+/// --------
+/// >>> [round(d["fall_tension_n"]) for d in ahc.static(sheaves=[3, 7])]
+/// [43212, ...]
 #[pyfunction]
 #[pyo3(name = "static", signature = (sheaves=None, config=None, set=None))]
 fn static_(
@@ -288,8 +176,33 @@ fn static_(
     py_of(py, &designs)
 }
 
-/// Hydraulic sizing for `sheaves` (paper §4.1): a list of dicts, `{"sheaves", "error"}` for a
-/// count the catalogue cannot size.
+/// Hydraulic sizing from the catalogues per sheave count (paper §4.1, Table 2), as
+/// ``ahc size --json``.
+///
+/// Parameters
+/// ----------
+/// sheaves : int or list of int, optional
+///     Odd sheave counts 3 … 41 (default 3, 5, 7, 9, 11, 13).
+/// config, set, catalog
+///     As for :func:`simulate`.
+///
+/// Returns
+/// -------
+/// list of dict
+///     Per count the chain: ``gearbox`` (``name``, ``ratio``), ``motor`` (``count``,
+///     ``displacement_per_motor_cm3``), ``valves``, ``hpu``, ``duty`` (speeds [m/s], drum
+///     [rpm]), ``installed_power_kw``, ``hydraulic_cost``; ``{"sheaves", "error"}`` where the
+///     catalogue has no drive that fits.
+///
+/// Raises
+/// ------
+/// ahc.BadInput
+///     A bad sheave count, config value or catalogue.
+///
+/// Examples
+/// --------
+/// >>> ahc.size(sheaves=3)[0]["gearbox"]["ratio"]
+/// 16.0
 #[pyfunction]
 #[pyo3(signature = (sheaves=None, config=None, set=None, catalog=None))]
 fn size(
@@ -297,7 +210,7 @@ fn size(
     sheaves: Option<&Bound<'_, PyAny>>,
     config: Option<&Bound<'_, PyAny>>,
     set: Option<&Bound<'_, PyAny>>,
-    catalog: Option<std::path::PathBuf>,
+    catalog: Option<PathBuf>,
 ) -> PyResult<Py<PyAny>> {
     let i = inputs(py, config, set, catalog)?;
     let sized = pipeline::sizings(&i.params, &i.catalog, &sheave_counts(py, sheaves)?);
@@ -308,44 +221,130 @@ fn size(
     py_of(py, &rows)
 }
 
-/// Design optimization (paper §6.2): the document of `optimize.json` as a dict.
+/// Design optimization (paper §6.2, Table 4), as ``ahc optimize``: every candidate sized,
+/// simulated in LC1 and LC2 and costed; the cheapest that passes wins.
+///
+/// Parameters
+/// ----------
+/// sheaves : int or list of int, optional
+///     Odd sheave counts 3 … 41 (default 3, 5, 7, 9, 11, 13).
+/// config, set, catalog
+///     As for :func:`simulate`.
+/// space : bool
+///     Search sheave count × catalogue drum × gear ratio, not only the sheave counts.
+/// sampled : bool
+///     Simulate with the sampled 1 kHz controller (default: the continuous mode, faster).
+/// progress : bool or callable, optional
+///     As for :func:`simulate`, in candidates.
+///
+/// Returns
+/// -------
+/// dict
+///     The document of ``optimize.json``: ``candidates`` (each with ``sheaves``, ``cost``,
+///     ``feasible``, ``verdict``, ``lc1``/``lc2`` summaries), ``best``, ``wall_time_s``.
+///
+/// Raises
+/// ------
+/// ahc.BadInput
+///     A bad sheave count, config value or catalogue.
+/// KeyboardInterrupt
+///     Ctrl-C stops every candidate.
+///
+/// Examples
+/// --------
+/// >>> ahc.optimize(sheaves=[3, 5])["best"]["sheaves"]
+/// 3
 #[pyfunction]
-#[pyo3(signature = (sheaves=None, config=None, set=None, catalog=None, space=false, sampled=false))]
+#[pyo3(signature = (sheaves=None, config=None, set=None, catalog=None, space=false, sampled=false, progress=None))]
+#[allow(clippy::too_many_arguments)]
 fn optimize(
     py: Python<'_>,
     sheaves: Option<&Bound<'_, PyAny>>,
     config: Option<&Bound<'_, PyAny>>,
     set: Option<&Bound<'_, PyAny>>,
-    catalog: Option<std::path::PathBuf>,
+    catalog: Option<PathBuf>,
     space: bool,
     sampled: bool,
+    progress: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Py<PyAny>> {
     let i = inputs(py, config, set, catalog)?;
     let counts = sheave_counts(py, sheaves)?;
     let mode = ControlMode::sampled_if(sampled);
+    let total = pipeline::design_sweep_len(&counts, space, &i.catalog, None);
+    let shown = Shown::new(py, progress, "optimize", "candidates")?;
     let start = std::time::Instant::now();
-    let o =
-        py.detach(|| pipeline::design_sweep(&i.params, &i.catalog, &counts, space, mode, &|| {}));
+    let o = watch::run(py, &shown, |w| {
+        ahc::watch::watched(w.clone(), || {
+            pipeline::design_sweep(
+                &i.params,
+                &i.catalog,
+                &counts,
+                space,
+                mode,
+                &counting(&w, total),
+            )
+        })
+    })?;
     py_of(py, &Document::of(&o, start.elapsed().as_secs_f64()))
 }
 
-/// Operability (docs/seas.md §9): every (Hs, Tp) cell an LC3 run; the document of
-/// `operability.json` as a dict. `sheaves` one count (default `rig.sheaves`); `hs`, `tp` lists
-/// (default Hs 0.5…4 by 0.5, Tp 4…16 by 2, or the scatter's); `scatter` a CSV path.
+/// Operability (docs/seas.md §9), as ``ahc operability``: every (Hs, Tp) cell a load case 3
+/// run on one design; per cell η_rms and the first failed requirement.
+///
+/// Parameters
+/// ----------
+/// sheaves : int, optional
+///     One odd sheave count (default ``rig.sheaves``, 7).
+/// config, set, catalog
+///     As for :func:`simulate`.
+/// hs : list of float, optional
+///     Significant wave heights [m], each 0.05 … 20 (default 0.5 … 4 by 0.5, or the scatter's).
+/// tp : list of float, optional
+///     Peak periods [s], each 2 … 30 (default 4 … 16 by 2, or the scatter's).
+/// duration : float, optional
+///     Record of every cell after settling [s] (default ``load_cases.sea_duration_s``, 1200).
+/// scatter : str or path, optional
+///     A wave scatter diagram, CSV ``hs_m,tp_s,probability``: weights the passing cells into
+///     ``operability_percent``.
+/// sampled : bool
+///     Simulate with the sampled 1 kHz controller (default: the continuous mode).
+/// progress : bool or callable, optional
+///     As for :func:`simulate`, in sea states.
+///
+/// Returns
+/// -------
+/// dict
+///     The document of ``operability.json``: settings, ``cells`` (``hs_m``, ``tp_s``,
+///     ``simulated``, ``pass``, ``measured`` with ``rms_efficiency`` …, ``failing``), and
+///     ``operability_percent`` with a scatter.
+///
+/// Raises
+/// ------
+/// ahc.BadInput
+///     A bad sheave count, Hs or Tp list, duration, scatter file or config value.
+/// KeyboardInterrupt
+///     Ctrl-C stops every cell.
+///
+/// Examples
+/// --------
+/// >>> doc = ahc.operability(sheaves=7, hs=[1.0, 4.0], tp=[9.0], duration=60.0)
+/// >>> [c["pass"] for c in doc["cells"]]
+/// [True, False]
 #[pyfunction]
-#[pyo3(signature = (sheaves=None, config=None, set=None, catalog=None, hs=None, tp=None, duration=None, scatter=None, sampled=false))]
+#[pyo3(signature = (sheaves=None, config=None, set=None, catalog=None, hs=None, tp=None, duration=None, scatter=None, sampled=false, progress=None))]
 #[allow(clippy::too_many_arguments)]
 fn operability(
     py: Python<'_>,
     sheaves: Option<u32>,
     config: Option<&Bound<'_, PyAny>>,
     set: Option<&Bound<'_, PyAny>>,
-    catalog: Option<std::path::PathBuf>,
+    catalog: Option<PathBuf>,
     hs: Option<Vec<f64>>,
     tp: Option<Vec<f64>>,
     duration: Option<f64>,
-    scatter: Option<std::path::PathBuf>,
+    scatter: Option<PathBuf>,
     sampled: bool,
+    progress: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Py<PyAny>> {
     use ahc::design::operability::Grid;
     let i = inputs(py, config, set, catalog)?;
@@ -356,33 +355,221 @@ fn operability(
     let hs = checked_list(py, "hs", hs, "sea.significant_wave_height_m")?;
     let tp = checked_list(py, "tp", tp, "sea.peak_period_s")?;
     let grid = Grid::of(hs, tp, scatter.as_ref());
-    let mode = ControlMode::sampled_if(sampled);
     let run = pipeline::OperabilityRun {
         grid: &grid,
         duration_s: duration,
-        mode,
+        mode: ControlMode::sampled_if(sampled),
         scatter: scatter.as_ref(),
         shard: None,
     };
-    let o = py
-        .detach(|| pipeline::operability(&i.params, &i.catalog, n, &run, &|| {}))
-        .map_err(|e| py_err(py, e))?;
+    let shown = Shown::new(py, progress, "operability", "sea states")?;
+    let o = watch::run(py, &shown, |w| {
+        ahc::watch::watched(w.clone(), || {
+            let cells = counting(&w, grid.cells());
+            pipeline::operability(&i.params, &i.catalog, n, &run, &cells)
+        })
+    })?
+    .map_err(|e| py_err(py, e))?;
     py_of(py, &o)
 }
 
-/// The paper's whole study as data: static designs, sizings, the optimization and the chosen
-/// design's LC1 and LC2 summaries with the sampled controller (`chosen_reason` instead of
-/// `chosen` when no candidate passes). With `out`, also every file of `ahc study --out` —
-/// figures, `report.html`, `manifest.json` — under that directory (checked before any work).
+/// Tune the cascade gains of one design for LC1, as ``ahc tune``: Nelder–Mead on the three
+/// gains, keeping every LC1 requirement and a 6 dB gain margin (the doubled gains must pass).
+///
+/// Parameters
+/// ----------
+/// sheaves : int, optional
+///     One odd sheave count (default ``rig.sheaves``, 7).
+/// config, set, catalog
+///     As for :func:`simulate`.
+/// iterations : int
+///     Simplex steps, 1 … 10000 (default 40; each step is one or two LC1 runs).
+/// progress : bool or callable, optional
+///     As for :func:`simulate`, in simplex steps.
+///
+/// Returns
+/// -------
+/// dict
+///     ``sheaves``; ``derived`` and ``tuned`` gains (``position_gain_1_s`` [1/s],
+///     ``speed_loop_gain`` [-], ``speed_integral_time_s`` [s], ``anti_windup_time_s`` [s]);
+///     ``derived_efficiency``, ``tuned_efficiency``, ``doubled_gain_efficiency`` (LC1 η);
+///     ``evaluations`` (LC1 runs). Put the tuned gains in a config with
+///     ``controller.gains = "manual"``.
+///
+/// Raises
+/// ------
+/// ahc.BadInput
+///     A bad sheave count, iteration count, config value or catalogue.
+/// KeyboardInterrupt
+///     Ctrl-C stops the search.
+///
+/// Examples
+/// --------
+/// >>> t = ahc.tune(sheaves=3, iterations=10)
+/// >>> t["tuned_efficiency"] >= t["derived_efficiency"]
+/// True
 #[pyfunction]
-#[pyo3(signature = (sheaves=None, config=None, set=None, catalog=None, out=None))]
+#[pyo3(signature = (sheaves=None, config=None, set=None, catalog=None, iterations=40, progress=None))]
+#[allow(clippy::too_many_arguments)]
+fn tune(
+    py: Python<'_>,
+    sheaves: Option<u32>,
+    config: Option<&Bound<'_, PyAny>>,
+    set: Option<&Bound<'_, PyAny>>,
+    catalog: Option<PathBuf>,
+    iterations: u64,
+    progress: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Py<PyAny>> {
+    if !(1..=10_000).contains(&iterations) {
+        return Err(bad_argument(
+            py,
+            "iterations",
+            iterations.to_string(),
+            "1 <= iterations <= 10000",
+        ));
+    }
+    let i = inputs(py, config, set, catalog)?;
+    let n = sheaves.unwrap_or(i.params.rig.sheaves);
+    Params::check_sheaves("sheaves", n).map_err(|e| py_err(py, e))?;
+    let label = format!("tune {n} sheaves (LC1 runs)");
+    let shown = Shown::new(py, progress, &label, "simplex steps")?;
+    let t = watch::run(py, &shown, |w| {
+        ahc::watch::watched(w, || {
+            pipeline::tune(&i.params, &i.catalog, n, iterations, &|| {})
+        })
+    })?
+    .map_err(|e| py_err(py, e))?;
+    py_of(py, &t)
+}
+
+/// Export the plant of one design as an FMI 2.0 FMU (Model Exchange and Co-Simulation in one
+/// file), as ``ahc export-fmu``; the drive is chosen as :func:`simulate` chooses it.
+///
+/// Parameters
+/// ----------
+/// out : str or path
+///     The FMU file to write, ending in ``.fmu`` (an existing one is replaced, whole).
+/// sheaves : int, optional
+///     One odd sheave count (default ``rig.sheaves``, 7).
+/// config, set, catalog
+///     As for :func:`simulate`; the config becomes the FMU's parameters.
+/// binary : str or path, optional
+///     The FMU's shared library ``libahc_fmu.so`` (default: ``$AHC_FMU_LIBRARY``, else next to
+///     the ``ahc`` command on ``PATH`` or in its ``deps/``, where ``cargo build --release -p
+///     ahc-cli`` puts it).
+///
+/// Returns
+/// -------
+/// dict
+///     ``fmu`` (the path), ``guid``, ``sheaves``, ``variables``, ``continuous_states``,
+///     ``binary``, ``size_bytes`` — what ``ahc export-fmu --json`` prints.
+///
+/// Raises
+/// ------
+/// ahc.BadInput
+///     ``out`` not ending in ``.fmu``, no shared library found, a bad config value.
+/// OSError
+///     The file cannot be written.
+///
+/// Examples
+/// --------
+/// >>> ahc.export_fmu("out/ahc.fmu", sheaves=7)["variables"]
+/// 175
+#[pyfunction]
+#[pyo3(signature = (out, sheaves=None, config=None, set=None, catalog=None, binary=None))]
+fn export_fmu(
+    py: Python<'_>,
+    out: PathBuf,
+    sheaves: Option<u32>,
+    config: Option<&Bound<'_, PyAny>>,
+    set: Option<&Bound<'_, PyAny>>,
+    catalog: Option<PathBuf>,
+    binary: Option<PathBuf>,
+) -> PyResult<Py<PyAny>> {
+    use ahc_io::fmu;
+    fmu::check_out(&out).map_err(|e| io_err(py, e))?;
+    let i = inputs(py, config, set, catalog)?;
+    let n = sheaves.unwrap_or(i.params.rig.sheaves);
+    let binary = match binary {
+        Some(b) if b.is_file() => b,
+        Some(b) => {
+            let shown = b.display().to_string();
+            return Err(bad_argument(
+                py,
+                "binary",
+                shown,
+                "the path of libahc_fmu.so",
+            ));
+        }
+        None => fmu_binary(py)?,
+    };
+    let exported = py
+        .detach(|| fmu::export(&i.params, &i.catalog, n, &out, &binary))
+        .map_err(|e| io_err(py, e))?;
+    json_to_py(py, &exported.document(&out, &binary))
+}
+
+/// The FMU's shared library as the CLI finds it, with the `ahc` command on `PATH` as the
+/// executable it looks next to.
+fn fmu_binary(py: Python<'_>) -> PyResult<PathBuf> {
+    let on_path = std::env::var_os("PATH")
+        .map(|paths| {
+            std::env::split_paths(&paths)
+                .map(|d| d.join("ahc"))
+                .find(|p| p.is_file())
+        })
+        .unwrap_or_default();
+    let exe = on_path.unwrap_or_else(|| PathBuf::from("ahc"));
+    ahc_io::fmu::locate_binary(&exe).map_err(|e| io_err(py, e))
+}
+
+/// The paper's whole study as data, as ``ahc study``: static designs, sizings, the
+/// optimization, and the chosen design's LC1 and LC2 with the sampled controller.
+///
+/// Parameters
+/// ----------
+/// sheaves : int or list of int, optional
+///     Odd sheave counts 3 … 41 (default 3, 5, 7, 9, 11, 13).
+/// config, set, catalog
+///     As for :func:`simulate`.
+/// out : str or path, optional
+///     Also write every file of ``ahc study --out`` there — figures, ``report.html``,
+///     ``manifest.json`` — whole or not at all (checked before any work).
+/// progress : bool or callable, optional
+///     As for :func:`simulate`, in candidates.
+///
+/// Returns
+/// -------
+/// dict
+///     ``static``, ``sizing``, ``optimization`` (``optimize.json``), ``failures``, and
+///     ``chosen`` (``sheaves``, ``lc1``, ``lc2``, ``reference`` summaries) or
+///     ``chosen_reason``; ``out`` with ``out``.
+///
+/// Raises
+/// ------
+/// ahc.BadInput
+///     Bad input, or an ``out`` that is not a directory ahc may replace.
+/// ahc.SolverFailed
+///     A chosen run failed.
+/// OSError
+///     A file of ``out`` cannot be written.
+/// KeyboardInterrupt
+///     Ctrl-C stops the study.
+///
+/// Examples
+/// --------
+/// >>> ahc.study(sheaves=[3], out="out/study")["chosen"]["lc1"]["compensation_efficiency"]
+#[pyfunction]
+#[pyo3(signature = (sheaves=None, config=None, set=None, catalog=None, out=None, progress=None))]
+#[allow(clippy::too_many_arguments)]
 fn study(
     py: Python<'_>,
     sheaves: Option<&Bound<'_, PyAny>>,
     config: Option<&Bound<'_, PyAny>>,
     set: Option<&Bound<'_, PyAny>>,
-    catalog: Option<std::path::PathBuf>,
-    out: Option<std::path::PathBuf>,
+    catalog: Option<PathBuf>,
+    out: Option<PathBuf>,
+    progress: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Py<PyAny>> {
     let i = inputs(py, config, set, catalog)?;
     let counts = sheave_counts(py, sheaves)?;
@@ -392,9 +579,14 @@ fn study(
         .transpose()
         .map_err(|e| io_err(py, e))?;
     let start = std::time::Instant::now();
-    let r = py
-        .detach(|| pipeline::study(&i.params, &i.catalog, &counts, &|| {}))
-        .map_err(|e| py_err(py, e))?;
+    let shown = Shown::new(py, progress, "study", "candidates")?;
+    let r = watch::run(py, &shown, |w| {
+        ahc::watch::watched(w.clone(), || {
+            let candidates = counting(&w, counts.len());
+            pipeline::study(&i.params, &i.catalog, &counts, &candidates)
+        })
+    })?
+    .map_err(|e| py_err(py, e))?;
     if let Some(dir) = dir {
         let wall = start.elapsed().as_secs_f64();
         py.detach(|| ahc_io::study::write_study(dir, &r, &i.params, &i.sources, wall))
@@ -428,7 +620,18 @@ fn study(
     json_to_py(py, &doc)
 }
 
-/// The embedded default config (the paper's rig) as a dict, every key.
+/// The embedded default config (the paper's rig), as ``ahc init`` writes it.
+///
+/// Returns
+/// -------
+/// dict
+///     Every key, by section: ``{"rig": {"sheaves": 7, …}, "heave": {"amplitude_m": 1.0, …}}``;
+///     ``ahc.ConfigKey`` (in the stubs) lists the keys with their meaning and unit.
+///
+/// Examples
+/// --------
+/// >>> ahc.default_config()["payload"]["mass_kg"]
+/// 10000.0
 #[pyfunction]
 fn default_config(py: Python<'_>) -> PyResult<Py<PyAny>> {
     py_of(py, &Params::default())
@@ -445,6 +648,8 @@ fn _ahc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(size, m)?)?;
     m.add_function(wrap_pyfunction!(optimize, m)?)?;
     m.add_function(wrap_pyfunction!(operability, m)?)?;
+    m.add_function(wrap_pyfunction!(tune, m)?)?;
+    m.add_function(wrap_pyfunction!(export_fmu, m)?)?;
     m.add_function(wrap_pyfunction!(study, m)?)?;
     m.add_function(wrap_pyfunction!(default_config, m)?)?;
     Ok(())

@@ -1,4 +1,4 @@
-"""The Python module against the CLI and its own contract (issue 13).
+"""The Python module against the CLI: the same numbers, files and refusals.
 
 Run with the module installed (`maturin develop -m crates/ahc-py/Cargo.toml`) and the CLI built;
 `AHC_CLI` names the binary (default: target/release/ahc, else target/debug/ahc).
@@ -150,12 +150,6 @@ def test_example_script_runs():
     assert "compensation efficiency" in done.stdout and "all pass" in done.stdout
 
 
-def test_to_pandas_has_the_csv_columns():
-    pandas = pytest.importorskip("pandas")
-    run = ahc.simulate("static-hold", duration=10.0)
-    df = run.to_pandas()
-    assert isinstance(df, pandas.DataFrame)
-    assert list(df.columns) == list(run.timeseries) and len(df) == len(run.timeseries["t_s"])
 
 
 def test_study_writes_the_clis_files(tmp_path):
@@ -183,3 +177,33 @@ def test_operability_runs_the_grid_and_eta_falls_with_wave_height():
     with pytest.raises(ahc.BadInput) as e:
         ahc.operability(sheaves=4)
     assert e.value.key == "sheaves"
+
+
+def test_tune_and_export_fmu_take_the_clis_arguments(tmp_path):
+    doc = ahc.tune(sheaves=3, iterations=3, progress=False)
+    done = subprocess.run(
+        [cli(), "tune", "--sheaves", "3", "--iterations", "3", "--json"], capture_output=True, check=False
+    )
+    assert done.returncode == 0, done.stderr.decode()
+    assert doc == json.loads(done.stdout)
+    with pytest.raises(ahc.BadInput) as e:
+        ahc.tune(iterations=0)
+    assert e.value.key == "iterations"
+
+    binary = pathlib.Path(cli()).parent / "deps" / "libahc_fmu.so"
+    if not binary.is_file():
+        binary = pathlib.Path(cli()).parent / "libahc_fmu.so"
+    out = tmp_path / "ahc.fmu"
+    fmu = ahc.export_fmu(out, sheaves=7, binary=binary)
+    done = subprocess.run(
+        [cli(), "export-fmu", "--sheaves", "7", "--out", str(tmp_path / "cli.fmu"), "--json"],
+        capture_output=True, check=False,
+    )
+    assert done.returncode == 0, done.stderr.decode()
+    theirs = json.loads(done.stdout)
+    assert out.is_file() and fmu["fmu"] == str(out)
+    for key in ("guid", "sheaves", "variables", "continuous_states"):
+        assert fmu[key] == theirs[key], key
+    with pytest.raises(ahc.BadInput) as e:
+        ahc.export_fmu(tmp_path / "ahc.zip")
+    assert e.value.key == "--out"

@@ -3,7 +3,6 @@
 use crate::cli::{Common, OneSheave};
 use ahc_io::{fmu, lists, load};
 use anyhow::{Context, Result};
-use serde_json::json;
 use std::path::Path;
 
 pub fn run(common: &Common, sheaves: &OneSheave, out: &Path) -> Result<()> {
@@ -14,21 +13,14 @@ pub fn run(common: &Common, sheaves: &OneSheave, out: &Path) -> Result<()> {
     let catalog = load::catalog(&sources)?;
     let exe = std::env::current_exe().context("cannot locate the ahc executable")?;
     let binary = fmu::locate_binary(&exe)?;
+    let exported = fmu::export(&params, &catalog, sheaves, out, &binary)?;
+    if common.json {
+        return crate::failure::print_json(&exported.document(out, &binary));
+    }
     let fmu::Exported {
         contents,
         size_bytes,
-    } = fmu::export(&params, &catalog, sheaves, out, &binary)?;
-    if common.json {
-        return crate::failure::print_json(&json!({
-            "fmu": out.display().to_string(),
-            "guid": contents.guid,
-            "sheaves": contents.sheaves,
-            "variables": contents.variables,
-            "continuous_states": contents.states,
-            "binary": binary.display().to_string(),
-            "size_bytes": size_bytes,
-        }));
-    }
+    } = exported;
     println!(
         "{}: FMI 2.0 ME + CS, {} sheaves, {} variables, {} continuous states ({} kB; binary {})",
         out.display(),
