@@ -19,7 +19,8 @@
 //! - [`operability`]: an operability grid's document, CSV, heat map and table;
 //! - [`report`], [`study`]: the study's HTML report and every file of a study;
 //! - [`merge`]: the shard directories of a split sweep joined into one machine's result;
-//! - [`fmu`]: the `.fmu` archive of one design.
+//! - [`fmu`]: the `.fmu` archive of one design;
+//! - [`python_stub`]: the config keys' part of the Python module's type stubs.
 //!
 //! Failures are one enum, [`Error`], with the fields a front end maps to its own contract
 //! (exit codes and JSON documents in the CLI, exceptions in Python).
@@ -36,6 +37,7 @@ pub mod manifest;
 pub mod merge;
 pub mod operability;
 pub mod plots;
+pub mod python_stub;
 pub mod report;
 pub mod run_dir;
 pub mod scenario_files;
