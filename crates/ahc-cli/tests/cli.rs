@@ -405,7 +405,7 @@ fn csv_columns(path: &std::path::Path) -> (Vec<String>, Vec<Vec<f64>>) {
     (header, rows)
 }
 
-/// The SPEC §6 metrics in `summary.json` are recomputed from `timeseries.csv` alone (LC1 and
+/// The metrics of docs/model.md §9.2 in `summary.json` are recomputed from `timeseries.csv` alone (LC1 and
 /// LC2, 7 sheaves) and agree to round-off.
 #[test]
 fn load_case_metrics_are_recomputable_from_the_csv() {
@@ -511,7 +511,7 @@ fn load_case_metrics_are_recomputable_from_the_csv() {
         if scenario == "landing" {
             let first = seabed.iter().position(|f| *f > 0.0).expect("touches down");
             close(t[first] - 5.0, &s["lowering_time_s"], "lowering_time_s");
-            // SPEC §6a: the landed window opens 2 heave periods after first contact.
+            // docs/model.md §9.2: the landed window opens 2 heave periods after first contact.
             close(t[first] + 20.0, &s["window_start_s"], "window_start_s");
             close(
                 get("payload_velocity_m_s")[first].abs(),

@@ -144,7 +144,7 @@ fn a_too_stiff_run_stops_on_its_step_budget() {
     assert!(start.elapsed() < Duration::from_secs(20));
 }
 
-/// Class 2 (SPEC §6a): a metric that cannot be computed is `null` with a reason and fails its
+/// Class 2 (docs/outputs.md §5): a metric that cannot be computed is `null` with a reason and fails its
 /// requirement; no `inf`/`NaN` anywhere (before: an 8 s landing printed `inf`, wrote `null`).
 #[test]
 fn absent_metrics_are_null_with_a_reason() {

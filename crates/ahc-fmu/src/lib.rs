@@ -1,4 +1,4 @@
-//! FMI 2.0 export of the ahc plant (SPEC §12, docs/interfaces.md): one shared library that is
+//! FMI 2.0 export of the ahc plant (docs/interfaces.md §1–3): one shared library that is
 //! both a Model Exchange and a Co-Simulation FMU, and, as a Rust library, the variable table and
 //! the `modelDescription.xml` / `documentation/index.html` that `ahc export-fmu` packs with it.
 

@@ -37,7 +37,7 @@ pub enum Variability {
     Continuous,
 }
 
-/// The FMU's inputs (SPEC §12).
+/// The FMU's inputs (docs/interfaces.md §1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Input {
     ValveCommand,

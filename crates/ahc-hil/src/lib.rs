@@ -1,5 +1,5 @@
 //! `ahc serve`: the plant as a real-time Modbus TCP server for hardware-in-the-loop tests
-//! (SPEC §12; docs/interfaces.md, "HIL"). A plant thread advances an [`ahc::cosim::Session`] by
+//! (docs/interfaces.md §4). A plant thread advances an [`ahc::cosim::Session`] by
 //! a fixed step at absolute deadlines; a network thread answers Modbus TCP clients from a
 //! shared register bank laid out by one table ([`map::MAP`]).
 

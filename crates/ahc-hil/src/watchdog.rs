@@ -1,4 +1,4 @@
-//! The command watchdog (SPEC §12): while enabled, a valve command must arrive within the
+//! The command watchdog (docs/interfaces.md §4, "Watchdog"): while enabled, a valve command must arrive within the
 //! timeout (simulated time, so `--speed` scales it with the plant), or the valve goes to 0 and
 //! a fault latches until the reset coil is written.
 

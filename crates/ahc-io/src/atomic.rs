@@ -35,7 +35,7 @@ pub fn write_json(path: &Path, value: &impl serde::Serialize) -> Result<()> {
 }
 
 /// `value` as JSON, refused when it holds a bare `null`: every `null` must have a `reason` or a
-/// `<key>_reason` string next to it (SPEC §6a; serde writes `inf` and `NaN` as `null`, so this
+/// `<key>_reason` string next to it (docs/outputs.md §5; serde writes `inf` and `NaN` as `null`, so this
 /// also catches a non-finite number that slipped through).
 pub fn checked_json(value: &impl serde::Serialize) -> Result<serde_json::Value> {
     let v = serde_json::to_value(value)?;

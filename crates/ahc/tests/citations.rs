@@ -6,14 +6,53 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    files_with(dir, &["rs"], out);
+}
+
+/// Files under `dir` whose extension is one of `extensions`, build output left out.
+fn files_with(dir: &Path, extensions: &[&str], out: &mut Vec<PathBuf>) {
     for entry in fs::read_dir(dir).unwrap() {
         let path = entry.unwrap().path();
         if path.is_dir() {
-            rust_files(&path, out);
-        } else if path.extension().is_some_and(|e| e == "rs") {
+            if path.file_name().is_some_and(|n| n != "target") {
+                files_with(&path, extensions, out);
+            }
+        } else if path
+            .extension()
+            .is_some_and(|e| extensions.iter().any(|x| e == *x))
+        {
             out.push(path);
         }
     }
+}
+
+/// The code cites only what a user has: no design notes kept outside the repository (a
+/// `SPEC §n` or a `DESIGN` document), in the Rust, Python and stub files of every crate.
+#[test]
+fn no_citation_names_a_document_outside_the_repository() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let mut files = Vec::new();
+    files_with(&root.join("crates"), &["rs", "py", "pyi"], &mut files);
+    let this = Path::new(file!()).file_name().unwrap();
+    let outside: Vec<String> = files
+        .iter()
+        .filter(|f| f.file_name() != Some(this))
+        .flat_map(|f| {
+            let text = fs::read_to_string(f).unwrap();
+            text.lines()
+                .enumerate()
+                .filter(|(_, l)| {
+                    l.contains("SPEC §") || l.contains("DESIGN.md") || l.contains("DESIGN §")
+                })
+                .map(|(i, l)| format!("{}:{}: {}", f.display(), i + 1, l.trim()))
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    assert!(
+        outside.is_empty(),
+        "citations of documents outside the repository:\n{}",
+        outside.join("\n")
+    );
 }
 
 /// `(page, sections)` of every citation in `text`: the sections after `docs/<page>.md`, each

@@ -4,7 +4,7 @@
 use ahc::scenario::requirement::{Measured, Requirement};
 use ahc_io::display;
 
-/// `value unit`, or `– (reason)` when the metric could not be computed (SPEC §6a).
+/// `value unit`, or `– (reason)` when the metric could not be computed (docs/outputs.md §5).
 pub fn measured(m: &Measured, scale: f64, digits: usize, unit: &str) -> String {
     match m {
         Ok(v) => format!("{:.digits$}{unit}", v * scale),

@@ -1,5 +1,5 @@
 """The FMU under FMPy, the tool users have (docs/interfaces.md §4): it validates, and its
-Co-Simulation and Model Exchange runs give the native numbers (SPEC §12)."""
+Co-Simulation and Model Exchange runs give the native numbers (docs/interfaces.md §3)."""
 
 import time
 
