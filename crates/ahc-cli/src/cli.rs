@@ -169,6 +169,18 @@ pub enum Command {
     /// manifest.json, and prints the Hs × Tp table. Exit 0 also when cells fail (they are the
     /// result), 2 for bad input, 3 when the run itself failed. See docs/outputs.md §10.
     Operability(OperabilityArgs),
+    /// A subsea lift on one design: in air, through the splash zone, holding at every station
+    /// depth (with the hook's and the payload's feedback each), landing on the seabed at
+    /// `environment.water_depth_m` — every phase on the lift line `[line]` that puts the payload
+    /// where it starts, all on the drive the heaviest phase needs, in the configured sea
+    /// (`sea.kind = "sinusoid"` reads as JONSWAP).
+    ///
+    /// Writes DIR/lift.json (every phase's summary, line metrics and periods), lift.csv (one row
+    /// per phase and feedback), plots/lift_period|lift_amplification|lift_tension.svg|png,
+    /// lift.html and manifest.json, and prints the phase table. Exit 0 also when phases fail
+    /// requirements (they are the result), 2 for bad input, 3 when a run failed. See
+    /// docs/outputs.md §11 and docs/model.md §13.
+    Lift(LiftArgs),
     /// Write Slurm batch scripts that run a sweep as a job array of shards and merge them in a
     /// job that depends on it; `--submit` also submits them with sbatch.
     Slurm {
@@ -199,6 +211,32 @@ pub enum Command {
         #[arg(long, value_name = "FILE.fmu", default_value = "out/ahc.fmu")]
         out: PathBuf,
     },
+}
+
+/// The flags of `ahc lift`.
+#[derive(Debug, Args, Clone)]
+pub struct LiftArgs {
+    #[command(flatten)]
+    pub common: Common,
+    #[command(flatten)]
+    pub sheaves: OneSheave,
+    /// Station depths [m below the mean water level]: a list (`100,1000`) or a range
+    /// `a..b:step`; each above the seabed at `environment.water_depth_m` (3000 m by default,
+    /// where the landing runs).
+    #[arg(
+        long,
+        value_name = "LIST",
+        default_value = "100,500,1000,2000",
+        allow_hyphen_values = true
+    )]
+    pub depths: String,
+    /// Record of every hold (in air, stations) after settling [s], 0 < S <= 2e4 (default
+    /// `load_cases.sea_duration_s`, 1200 s).
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub duration: Option<f64>,
+    /// Output directory; written whole, or left as it was.
+    #[arg(long, value_name = "DIR", default_value = "out/lift")]
+    pub out: PathBuf,
 }
 
 /// The flags of `ahc operability`.
@@ -319,6 +357,11 @@ pub enum Scenario {
     Landing,
     /// Load case 3: hold the payload in the configured sea (`[sea]`, e.g. `--set sea.kind=jonswap`).
     Sea,
+    /// Load case 4: lower the payload on its lift line from in air through the splash zone at
+    /// `lift.splash_speed_m_s`, in the configured sea.
+    Splash,
+    /// Load case 3 on the lift line that hangs the payload at `lift.station_depth_m`.
+    Station,
 }
 
 /// `ahc serve` (docs/interfaces.md, "HIL").

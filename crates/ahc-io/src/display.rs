@@ -197,6 +197,7 @@ pub fn short_label(key: &str) -> Option<&'static str> {
         "landing_speed_m_s" => "landing",
         "peak_seabed_force_n" => "seabed",
         "lift_offs" => "lift-off",
+        "max_motor_speed_rad_s" => "over-speed",
         _ => return None,
     })
 }

@@ -17,6 +17,7 @@
 //! - [`display`], [`plots`], [`figures`], [`sea_figures`], [`heatmap`]: units and labels, the
 //!   chart engine with its embedded font, and the figures drawn with it;
 //! - [`operability`]: an operability grid's document, CSV, heat map and table;
+//! - [`lift`]: a subsea lift's document, CSV, figures, page and phase table;
 //! - [`report`], [`study`]: the study's HTML report and every file of a study;
 //! - [`merge`]: the shard directories of a split sweep joined into one machine's result;
 //! - [`fmu`]: the `.fmu` archive of one design;
@@ -31,6 +32,7 @@ mod error;
 pub mod figures;
 pub mod fmu;
 pub mod heatmap;
+pub mod lift;
 pub mod lists;
 pub mod load;
 pub mod manifest;

@@ -47,18 +47,26 @@ pub enum Scenario {
     Landing,
     /// Load case 3: hold the payload in the configured (irregular) sea (docs/seas.md §7).
     Sea,
+    /// Load case 4: lower the payload on a lift line from in air through the splash zone
+    /// (docs/model.md §13.3).
+    Splash,
+    /// Load case 3 on the lift line that hangs the payload at `lift.station_depth_m`
+    /// (docs/model.md §13.3).
+    Station,
 }
 
 impl Scenario {
-    pub const ALL: [Scenario; 5] = [
+    pub const ALL: [Scenario; 7] = [
         Scenario::StaticHold,
         Scenario::DriveStep,
         Scenario::Heave,
         Scenario::Landing,
         Scenario::Sea,
+        Scenario::Splash,
+        Scenario::Station,
     ];
 
-    /// The name the CLI and Python use (`static-hold`, `drive-step`, `heave`, `landing`).
+    /// The name the CLI and Python use (`static-hold`, `drive-step`, `heave`, `landing`, …).
     pub fn name(self) -> &'static str {
         match self {
             Scenario::StaticHold => "static-hold",
@@ -66,6 +74,19 @@ impl Scenario {
             Scenario::Heave => "heave",
             Scenario::Landing => "landing",
             Scenario::Sea => "sea",
+            Scenario::Splash => "splash",
+            Scenario::Station => "station",
+        }
+    }
+
+    /// The lift phase a scenario on the lift line stands for.
+    fn phase(self, p: &Params) -> Option<Phase> {
+        match self {
+            Scenario::Splash => Some(Phase::Splash),
+            Scenario::Station => Some(Phase::Station {
+                depth_m: p.lift.station_depth_m,
+            }),
+            _ => None,
         }
     }
 
@@ -78,7 +99,7 @@ impl Scenario {
                 Error::invalid(
                     "scenario",
                     format!("\"{name}\""),
-                    "one of static-hold, drive-step, heave, landing, sea",
+                    "one of static-hold, drive-step, heave, landing, sea, splash, station",
                 )
             })
     }
@@ -196,6 +217,14 @@ pub fn simulate(
             let (drive, sizing) = drive(params, catalog, sheaves)?;
             load_case_run(drive, sizing, sheaves, scenario, duration_s)?
         }
+        Scenario::Splash | Scenario::Station => {
+            let phase = scenario
+                .phase(params)
+                .expect("a lift scenario has its phase");
+            let on_line = phase.params(params)?;
+            let (drive, sizing) = drive(&sized_for_lift_sea(on_line, params), catalog, sheaves)?;
+            load_case_run(drive, sizing, sheaves, scenario, duration_s)?
+        }
     })
 }
 
@@ -209,7 +238,16 @@ pub fn simulated_seconds(params: &Params, scenario: Scenario, duration_s: Option
         Scenario::DriveStep => duration_s.unwrap_or(DRIVE_STEP_DURATION_S),
         Scenario::Heave => 2.0 * duration_s.unwrap_or(lc.heave_duration_s),
         Scenario::Landing => duration_s.unwrap_or(lc.landing_duration_s),
-        Scenario::Sea => lc.sea_settling_s + duration_s.unwrap_or(lc.sea_duration_s),
+        Scenario::Sea | Scenario::Station => {
+            lc.sea_settling_s + duration_s.unwrap_or(lc.sea_duration_s)
+        }
+        // The descent at its cruising speed: its ramps add a little.
+        Scenario::Splash => duration_s.unwrap_or(
+            lc.sea_settling_s
+                + (2.0 * params.lift.clearance_m + params.payload.height_m)
+                    / params.lift.splash_speed_m_s
+                + load_case::SPLASH_AFTER_S,
+        ),
     }
 }
 
@@ -223,7 +261,8 @@ fn load_case_run(
 ) -> Result<ScenarioRun> {
     let case = match scenario {
         Scenario::Landing => LoadCase::Landing,
-        Scenario::Sea => LoadCase::Sea,
+        Scenario::Sea | Scenario::Station => LoadCase::Sea,
+        Scenario::Splash => LoadCase::Splash,
         _ => LoadCase::Heave,
     };
     let (rec, s, reference) = load_case::run_with_reference(&drive, sheaves, case, duration_s)?;
@@ -570,6 +609,36 @@ pub struct LiftRun {
     /// The drive's sizing (for the phase that loads it most), when `rig.drive = "sized"`.
     pub sizing: Option<HydraulicSizing>,
     pub phases: Vec<PhaseRun>,
+    /// The line's fundamental period (bar with an end mass) from the shortest phase's line to
+    /// the deepest's.
+    pub period_curve: Vec<PeriodPoint>,
+    /// The periods holding the central 90 % of the lift's sea's energy, and its peak period [s]
+    /// (docs/model.md §13.3).
+    pub wave_band_s: (f64, f64),
+    pub peak_period_s: f64,
+}
+
+/// A point of [`LiftRun::period_curve`].
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct PeriodPoint {
+    pub line_length_m: f64,
+    pub natural_period_s: f64,
+}
+
+/// Points of [`LiftRun::period_curve`].
+const PERIOD_CURVE_POINTS: usize = 60;
+
+/// The periods between which the central 90 % of `spectrum`'s energy lies, shortest first
+/// (docs/model.md §13.3).
+fn wave_band(spectrum: &crate::environment::spectrum::Spectrum) -> (f64, f64) {
+    let (omega, energy) = spectrum.cumulative();
+    let m0 = *energy.last().unwrap_or(&0.0);
+    let at = |share: f64| {
+        let i = energy.partition_point(|e| *e < share * m0);
+        omega[i.min(omega.len() - 1)]
+    };
+    let period = |w: f64| 2.0 * std::f64::consts::PI / w;
+    (period(at(0.95)), period(at(0.05)))
 }
 
 impl LiftRun {
@@ -587,6 +656,20 @@ impl LiftRun {
             })
             .collect()
     }
+}
+
+/// `q` to be sized for the lift's sea when no design sea is set (docs/model.md §13.3): a lift
+/// runs in `params`'s irregular sea (the sinusoid read as JONSWAP), not the paper's sinusoid.
+fn sized_for_lift_sea(mut q: Params, params: &Params) -> Params {
+    let spectral = matches!(
+        crate::environment::irregular(params).sea.kind,
+        crate::params::SeaKind::Jonswap | crate::params::SeaKind::PiersonMoskowitz
+    );
+    if q.sizing.design_hs_m == 0.0 && spectral {
+        q.sizing.design_hs_m = params.sea.significant_wave_height_m;
+        q.sizing.design_tp_s = params.sea.peak_period_s;
+    }
+    q
 }
 
 /// A subsea lift (docs/model.md §13.3): in air, through the splash zone, at every station of
@@ -607,6 +690,14 @@ pub fn lift(
     use rayon::prelude::*;
     Params::check_sheaves("sheaves", sheaves)?;
     let duration_s = checked_duration(duration_s)?;
+    let sea = crate::environment::irregular(params);
+    let spectrum = crate::environment::motion::spectrum(&sea).ok_or_else(|| {
+        Error::invalid(
+            "sea.kind",
+            sea.sea.kind.name(),
+            "a spectral sea for a lift (jonswap or pierson-moskowitz)",
+        )
+    })?;
     let mut runs: Vec<(Phase, Feedback)> = vec![(Phase::InAir, params.controller.feedback)];
     runs.push((Phase::Splash, params.controller.feedback));
     for &depth_m in depths {
@@ -618,7 +709,8 @@ pub fn lift(
     let phase_params: Vec<Params> = runs
         .iter()
         .map(|(phase, feedback)| {
-            let mut q = phase.params(params)?;
+            // Every phase in the lift's sea, the landing too (docs/model.md §13.3).
+            let mut q = phase.params(&crate::environment::irregular(params))?;
             q.controller.feedback = *feedback;
             if *feedback == Feedback::Payload {
                 q.controller.mode = ControlMode::Sampled;
@@ -635,13 +727,7 @@ pub fn lift(
         .max_by(|a, b| a.0.total_cmp(&b.0))
         .map(|(_, q)| q.clone())
         .expect("a lift has phases");
-    // Sized for the lift's sea when no design sea is set (docs/model.md §13.3).
-    let mut heaviest = heaviest;
-    if heaviest.sizing.design_hs_m == 0.0 && params.sea.kind != crate::params::SeaKind::Sinusoid {
-        heaviest.sizing.design_hs_m = params.sea.significant_wave_height_m;
-        heaviest.sizing.design_tp_s = params.sea.peak_period_s;
-    }
-    let (drive, sizing) = drive(&heaviest, catalog, sheaves)?;
+    let (drive, sizing) = drive(&sized_for_lift_sea(heaviest, params), catalog, sheaves)?;
     let phases = runs
         .par_iter()
         .zip(phase_params.par_iter())
@@ -686,10 +772,47 @@ pub fn lift(
             })
         })
         .collect::<Result<Vec<_>>>()?;
+    let deepest = phases
+        .iter()
+        .max_by(|a, b| a.line_length_m.total_cmp(&b.line_length_m))
+        .expect("a lift has phases");
+    // The bar formula in closed form over the lengths: the payload's effective mass is the
+    // submerged one of the deepest phase (docs/model.md §13.1).
+    let l = &params.line;
+    let m_eff = {
+        let q = phase_params
+            .iter()
+            .max_by(|a, b| a.line.length_m.total_cmp(&b.line.length_m))
+            .expect("a lift has phases");
+        let lift = Rig::new(q, sheaves)?.lift.expect("every phase has a line");
+        lift.payload.mass + lift.payload.added_mass
+    };
+    let shortest = phases
+        .iter()
+        .map(|p| p.line_length_m)
+        .fold(f64::INFINITY, f64::min);
+    let period_curve = (0..PERIOD_CURVE_POINTS)
+        .map(|i| {
+            let share = i as f64 / (PERIOD_CURVE_POINTS - 1) as f64;
+            let length = shortest + share * (deepest.line_length_m - shortest);
+            PeriodPoint {
+                line_length_m: length,
+                natural_period_s: fundamental_period(
+                    length,
+                    l.mass_per_length_kg_m,
+                    l.axial_stiffness_n,
+                    m_eff,
+                ),
+            }
+        })
+        .collect();
     Ok(LiftRun {
         sheaves,
         depths_m: depths.to_vec(),
         sizing,
         phases,
+        period_curve,
+        wave_band_s: wave_band(&spectrum),
+        peak_period_s: spectrum.peak_period_s(),
     })
 }

@@ -2,6 +2,7 @@
 
 mod export_fmu;
 mod init;
+mod lift;
 mod merge;
 mod operability;
 mod optimize;
@@ -56,6 +57,7 @@ pub fn run(cli: Cli) -> Result<()> {
         } => optimize::run(&common, &sweep, &out, shard.as_deref()),
         Command::Merge { dirs, out, json } => merge::run(&dirs, &out, json),
         Command::Operability(args) => operability::run(&args),
+        Command::Lift(args) => lift::run(&args),
         Command::Slurm { sweep } => slurm::run(&sweep),
         Command::Tune {
             common,

@@ -24,6 +24,8 @@ fn scenario_of(s: Scenario) -> pipeline::Scenario {
         Scenario::Heave => pipeline::Scenario::Heave,
         Scenario::Landing => pipeline::Scenario::Landing,
         Scenario::Sea => pipeline::Scenario::Sea,
+        Scenario::Splash => pipeline::Scenario::Splash,
+        Scenario::Station => pipeline::Scenario::Station,
     }
 }
 
@@ -61,7 +63,7 @@ pub fn run(
         match &run.summary {
             Summary::StaticHold(s) => print_static_hold(s),
             Summary::DriveStep(s) => print_drive_step(s),
-            Summary::LoadCase(s) => print_load_case(s),
+            Summary::LoadCase(s) => print_load_case(s, &run),
         }
     }
     let target = dir.target().to_path_buf();
@@ -205,18 +207,56 @@ fn print_drive_step(s: &drive_step::Summary) {
     println!("{}", solver_line(&s.solver));
 }
 
-fn print_load_case(s: &load_case::Summary) {
-    let name = match s.scenario {
-        LoadCase::Heave => "heave (LC1)",
-        LoadCase::Landing => "landing (LC2)",
-        LoadCase::Sea => "sea (LC3)",
-        LoadCase::Splash => "splash (LC4)",
+/// The lift line's tensions, slack and snap events and motions (docs/model.md §13.3).
+fn print_line(l: &ahc::scenario::lift::LineMetrics) {
+    println!(
+        "  line tension hook / payload {:.1} .. {:.1} / {:.1} .. {:.1} kN (static {:.1} / {:.1}), payload ≥ {:.0} % of static",
+        l.top_tension_n.min / 1e3,
+        l.top_tension_n.max / 1e3,
+        l.payload_tension_n.min / 1e3,
+        l.payload_tension_n.max / 1e3,
+        l.static_top_tension_n / 1e3,
+        l.static_payload_tension_n / 1e3,
+        100.0 * l.min_payload_tension_ratio
+    );
+    println!(
+        "  slack / snap events       {} / {} (largest snap {:.1} kN)",
+        l.slack_events,
+        l.snap_events,
+        l.max_snap_tension_n / 1e3
+    );
+    println!(
+        "  significant motion (4σ)   hook {:.1} mm, payload {:.1} mm: payload/hook {:.2}",
+        l.hook_significant_m * 1e3,
+        l.payload_significant_m * 1e3,
+        l.payload_over_hook
+    );
+}
+
+fn print_load_case(s: &load_case::Summary, run: &pipeline::ScenarioRun) {
+    let name = match (run.scenario, s.scenario) {
+        (pipeline::Scenario::Station, _) => format!(
+            "station (LC3 at {} m)",
+            ahc_io::display::tick(run.params.lift.station_depth_m)
+        ),
+        (_, LoadCase::Heave) => "heave (LC1)".into(),
+        (_, LoadCase::Landing) => "landing (LC2)".into(),
+        (_, LoadCase::Sea) => "sea (LC3)".into(),
+        (_, LoadCase::Splash) => "splash (LC4)".into(),
     };
     let w = &s.window;
     println!(
         "{name} — {} sheaves, {:.0} s, {}",
         s.sheaves, s.duration_s, s.controller
     );
+    let line = &run.params.line;
+    if line.length_m > 0.0 {
+        println!(
+            "  lift line                 {:.1} m, {} feedback",
+            line.length_m,
+            run.params.controller.feedback.name()
+        );
+    }
     let g = &s.gains;
     println!(
         "  gains: K_θ {:.3} 1/s, K_ω {:.3}, T_i {:.4} s",
@@ -286,6 +326,9 @@ fn print_load_case(s: &load_case::Summary) {
             measured(&m.hpu_peak_power_w, 1e-3, 1, " kW"),
             measured(&m.energy_per_hour_j, 1.0 / 3.6e6, 1, " kWh")
         );
+    }
+    if let Some(l) = &s.line {
+        print_line(l);
     }
     println!(
         "  wire tension min / max    {:.1} / {:.1} kN, ≥ {:.0} % of static, min slip margin {:.3}",

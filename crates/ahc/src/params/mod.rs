@@ -266,6 +266,7 @@ section! {
         splash_speed_m_s: f64 = 0.5, closed(0.01, 5.0), "lowering speed through the splash zone [m/s]", "assumed: a usual crane speed through the splash zone";
         splash_accel_m_s2: f64 = 0.2, closed(0.01, 5.0), "largest acceleration of the lowering through the splash zone [m/s²]", "assumed";
         landing_height_m: f64 = 5.0, closed(0.5, 100.0), "height of the payload's bottom above the seabed when the landing at depth starts [m]", "paper §2: a 5 m lowering";
+        station_depth_m: f64 = 1000.0, closed(1.0, 1e4), "depth of the payload's bottom below the mean water level in `simulate --scenario station`, above the seabed [m]", "assumed: a mid-depth station of docs/model.md §13";
     }
 }
 
