@@ -53,8 +53,10 @@ fn counting(watch: &Arc<dyn Watch>, total: usize) -> impl Fn() + Sync + '_ {
 /// scenario : str
 ///     ``"static-hold"`` (drum held: the uncompensated reference), ``"drive-step"`` (open-loop
 ///     valve steps in still water), ``"heave"`` (LC1: hold the payload under ±1 m heave),
-///     ``"landing"`` (LC2: lower it 5 m onto the seabed) or ``"sea"`` (LC3: hold it in the
-///     configured irregular sea, e.g. ``set={"sea.kind": "jonswap"}``).
+///     ``"landing"`` (LC2: lower it 5 m onto the seabed), ``"sea"`` (LC3: hold it in the
+///     configured irregular sea, e.g. ``set={"sea.kind": "jonswap"}``), ``"splash"`` (LC4:
+///     lower it on its lift line from in air through the splash zone) or ``"station"`` (LC3 on
+///     the lift line that hangs it at ``lift.station_depth_m``).
 /// sheaves : int, optional
 ///     Odd sheave count 3 … 41 (default ``rig.sheaves`` of the config, 7).
 /// config : str, path or dict, optional
@@ -373,6 +375,76 @@ fn operability(
     py_of(py, &o)
 }
 
+/// A subsea lift on one design, as ``ahc lift`` (docs/model.md §13.3): in air, through the
+/// splash zone, holding at every station depth with the hook's and the payload's feedback,
+/// and landing on the seabed at ``environment.water_depth_m`` — every phase on the lift line
+/// that puts the payload where it starts, all on the drive the heaviest phase needs, in the
+/// configured sea.
+///
+/// Parameters
+/// ----------
+/// sheaves : int, optional
+///     One odd sheave count (default ``rig.sheaves``, 7; a lift usually needs 3 or 5).
+/// config, set, catalog
+///     As for :func:`simulate`.
+/// depths : list of float
+///     Station depths [m below the mean water level], each above the seabed (default
+///     100, 500, 1000, 2000).
+/// duration : float, optional
+///     Record of every hold after its settling [s] (default ``load_cases.sea_duration_s``).
+/// progress : bool or callable, optional
+///     As for :func:`simulate`, in phases.
+///
+/// Returns
+/// -------
+/// dict
+///     The document of ``lift.json``: ``sizing``, ``phases`` (each with ``label``,
+///     ``feedback``, ``line_length_m``, ``natural_period_s``, ``lumped_period_s`` and its
+///     load case's ``summary`` with the ``line`` block), ``period_curve``, ``wave_band_s``,
+///     ``peak_period_s``.
+///
+/// Raises
+/// ------
+/// ahc.BadInput
+///     A bad sheave count, a station at or below the seabed, a bad duration or config value.
+/// ahc.SolverFailed
+///     A phase's simulation failed (with the time and the reason).
+/// KeyboardInterrupt
+///     Ctrl-C stops every phase.
+///
+/// Examples
+/// --------
+/// >>> doc = ahc.lift(sheaves=3, depths=[500.0], duration=60.0)
+/// >>> [(p["label"], p["feedback"]) for p in doc["phases"]][2]
+/// ('station 500 m', 'hook')
+#[pyfunction]
+#[pyo3(signature = (sheaves=None, config=None, set=None, catalog=None, depths=None, duration=None, progress=None))]
+#[allow(clippy::too_many_arguments)]
+fn lift(
+    py: Python<'_>,
+    sheaves: Option<u32>,
+    config: Option<&Bound<'_, PyAny>>,
+    set: Option<&Bound<'_, PyAny>>,
+    catalog: Option<PathBuf>,
+    depths: Option<Vec<f64>>,
+    duration: Option<f64>,
+    progress: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Py<PyAny>> {
+    let i = inputs(py, config, set, catalog)?;
+    let n = sheaves.unwrap_or(i.params.rig.sheaves);
+    let depths = depths.unwrap_or_else(|| vec![100.0, 500.0, 1000.0, 2000.0]);
+    let phases = 3 + 2 * depths.len();
+    let shown = Shown::new(py, progress, "lift", "phases")?;
+    let run = watch::run(py, &shown, |w| {
+        ahc::watch::watched(w.clone(), || {
+            let done = counting(&w, phases);
+            pipeline::lift(&i.params, &i.catalog, n, &depths, duration, &done)
+        })
+    })?
+    .map_err(|e| py_err(py, e))?;
+    py_of(py, &run)
+}
+
 /// Tune the cascade gains of one design for LC1, as ``ahc tune``: Nelder–Mead on the three
 /// gains, keeping every LC1 requirement and a 6 dB gain margin (the doubled gains must pass).
 ///
@@ -648,6 +720,7 @@ fn _ahc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(size, m)?)?;
     m.add_function(wrap_pyfunction!(optimize, m)?)?;
     m.add_function(wrap_pyfunction!(operability, m)?)?;
+    m.add_function(wrap_pyfunction!(lift, m)?)?;
     m.add_function(wrap_pyfunction!(tune, m)?)?;
     m.add_function(wrap_pyfunction!(export_fmu, m)?)?;
     m.add_function(wrap_pyfunction!(study, m)?)?;

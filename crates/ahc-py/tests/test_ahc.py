@@ -179,6 +179,30 @@ def test_operability_runs_the_grid_and_eta_falls_with_wave_height():
     assert e.value.key == "sheaves"
 
 
+def without_wall_times(v):
+    """`v` without what depends on the wall clock (wall times and real-time factors)."""
+    if isinstance(v, dict):
+        return {k: without_wall_times(x) for k, x in v.items() if k not in ("wall_time_s", "real_time_factor")}
+    if isinstance(v, list):
+        return [without_wall_times(x) for x in v]
+    return v
+
+
+def test_lift_gives_the_clis_document(tmp_path):
+    doc = ahc.lift(sheaves=3, depths=[200.0], duration=10.0, progress=False)
+    done = subprocess.run(
+        [cli(), "lift", "--sheaves", "3", "--depths", "200", "--duration", "10", "--json", "--out", str(tmp_path / "lift")],
+        capture_output=True,
+        check=False,
+    )
+    assert done.returncode == 0, done.stderr.decode()
+    assert without_wall_times(doc) == without_wall_times(json.loads(done.stdout))
+    assert [p["feedback"] for p in doc["phases"]] == ["hook", "hook", "hook", "payload", "hook"]
+    with pytest.raises(ahc.BadInput) as e:
+        ahc.lift(sheaves=3, depths=[5000.0])
+    assert e.value.key == "depths"
+
+
 def test_tune_and_export_fmu_take_the_clis_arguments(tmp_path):
     doc = ahc.tune(sheaves=3, iterations=3, progress=False)
     done = subprocess.run(

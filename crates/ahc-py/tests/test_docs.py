@@ -8,7 +8,7 @@ import pytest
 
 import ahc
 
-FUNCTIONS = ["simulate", "static", "size", "optimize", "operability", "tune", "export_fmu", "study", "default_config"]
+FUNCTIONS = ["simulate", "static", "size", "optimize", "operability", "lift", "tune", "export_fmu", "study", "default_config"]
 STUBS = pathlib.Path(ahc.__file__).with_name("__init__.pyi")
 
 
@@ -24,7 +24,7 @@ def test_every_function_has_a_full_docstring(name):
 
 def test_simulate_names_every_scenario_and_the_units():
     doc = inspect.getdoc(ahc.simulate)
-    for scenario in ("static-hold", "drive-step", "heave", "landing", "sea"):
+    for scenario in ("static-hold", "drive-step", "heave", "landing", "sea", "splash", "station"):
         assert f'"{scenario}"' in doc
     assert "[s]" in doc and "progress" in doc and "KeyboardInterrupt" in doc
 

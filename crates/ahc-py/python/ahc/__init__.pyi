@@ -165,6 +165,8 @@ class LiftConfig(TypedDict, total=False):
     splash_accel_m_s2: float
     # height of the payload's bottom above the seabed when the landing at depth starts [m]; 0.5 <= value <= 100
     landing_height_m: float
+    # depth of the payload's bottom below the mean water level in `simulate --scenario station`, above the seabed [m]; 1 <= value <= 10000
+    station_depth_m: float
 
 class HeaveConfig(TypedDict, total=False):
     """Keys of `[heave]`."""
@@ -357,6 +359,10 @@ class ControllerConfig(TypedDict, total=False):
     flow_feedforward: bool
     # back-calculation time constant of the PI anti-windup [s]; 0.0001 <= value <= 1000
     anti_windup_time_s: float
+    # time constant of the payload feedback's drift correction, at least 4 times its acoustic delay (controller.feedback = payload) [s]; 1 <= value <= 10000
+    payload_feedback_time_s: float
+    # hook: hold the hook (the block) still from the MRU and the drum encoder, as real AHC does; payload: also correct the payload's slow drift from an acoustic position reading (sampled controller; docs/model.md §13.4); one of hook, payload
+    feedback: Literal["hook", "payload"]
 
 class SensorsConfig(TypedDict, total=False):
     """Keys of `[sensors]`."""
@@ -381,6 +387,12 @@ class SensorsConfig(TypedDict, total=False):
     mru_delay_s: float
     # extrapolate the MRU heave over sensors.mru_delay_s (position, velocity and the acceleration over the latency) to recover its loss; true or false
     mru_prediction: bool
+    # update period of the acoustic payload position (controller.feedback = payload); 0 = no such sensor [s]; 0 <= value <= 60
+    acoustic_update_s: float
+    # white noise on the acoustic payload position [m]; 0 <= value <= 10
+    acoustic_noise_m: float
+    # speed of sound in sea water: an acoustic reading from depth d is 2 d / c old [s]; 1000 <= value <= 2000
+    sound_speed_m_s: float
 
 class LoadCasesConfig(TypedDict, total=False):
     """Keys of `[load_cases]`."""
@@ -564,6 +576,8 @@ ConfigKey = Literal[
     "lift.splash_accel_m_s2",
     # height of the payload's bottom above the seabed when the landing at depth starts [m]; 0.5 <= value <= 100
     "lift.landing_height_m",
+    # depth of the payload's bottom below the mean water level in `simulate --scenario station`, above the seabed [m]; 1 <= value <= 10000
+    "lift.station_depth_m",
     # rig heave amplitude A [m]; 0 <= value <= 20
     "heave.amplitude_m",
     # rig heave frequency f [Hz]; up to 2 Hz, past the resonances of 9 sheaves and more; 0.01 <= value <= 2
@@ -712,6 +726,10 @@ ConfigKey = Literal[
     "controller.flow_feedforward",
     # back-calculation time constant of the PI anti-windup [s]; 0.0001 <= value <= 1000
     "controller.anti_windup_time_s",
+    # time constant of the payload feedback's drift correction, at least 4 times its acoustic delay (controller.feedback = payload) [s]; 1 <= value <= 10000
+    "controller.payload_feedback_time_s",
+    # hook: hold the hook (the block) still from the MRU and the drum encoder, as real AHC does; payload: also correct the payload's slow drift from an acoustic position reading (sampled controller; docs/model.md §13.4); one of hook, payload
+    "controller.feedback",
     # delay of every measurement [s]; 0 <= value <= 2
     "sensors.delay_s",
     # white noise (standard deviation) on the MRU heave position [m]; 0 <= value <= 10
@@ -732,6 +750,12 @@ ConfigKey = Literal[
     "sensors.mru_delay_s",
     # extrapolate the MRU heave over sensors.mru_delay_s (position, velocity and the acceleration over the latency) to recover its loss; true or false
     "sensors.mru_prediction",
+    # update period of the acoustic payload position (controller.feedback = payload); 0 = no such sensor [s]; 0 <= value <= 60
+    "sensors.acoustic_update_s",
+    # white noise on the acoustic payload position [m]; 0 <= value <= 10
+    "sensors.acoustic_noise_m",
+    # speed of sound in sea water: an acoustic reading from depth d is 2 d / c old [s]; 1000 <= value <= 2000
+    "sensors.sound_speed_m_s",
     # load case 1 length: ≥ 6 heave periods [s]; 1 <= value <= 20000
     "load_cases.heave_duration_s",
     # load case 2 length [s]; 1 <= value <= 20000
@@ -961,6 +985,34 @@ class OperabilityDoc(TypedDict, total=False):
     cells: list[Cell]
     operability_percent: float
 
+class PhaseRun(TypedDict, total=False):
+    """One phase of ``lift.json``."""
+
+    phase: str
+    depth_m: float
+    label: str
+    feedback: Literal["hook", "payload"]
+    line_length_m: float
+    elements: int
+    natural_period_s: float
+    lumped_period_s: float
+    summary: dict[str, Any]
+
+class PeriodPoint(TypedDict):
+    line_length_m: float
+    natural_period_s: float
+
+class LiftDoc(TypedDict, total=False):
+    """``lift.json``."""
+
+    sheaves: int
+    depths_m: list[float]
+    sizing: dict[str, Any]
+    phases: list[PhaseRun]
+    period_curve: list[PeriodPoint]
+    wave_band_s: list[float]
+    peak_period_s: float
+
 class Tuned(TypedDict):
     """What :func:`tune` found."""
 
@@ -1088,6 +1140,17 @@ def operability(
     progress: Progress = None,
 ) -> OperabilityDoc:
     """Operability (docs/seas.md §9): each (Hs, Tp) cell a load-case-3 run; the document of ``operability.json``."""
+
+def lift(
+    sheaves: Optional[int] = None,
+    config: Config = None,
+    set: Set = None,
+    catalog: Optional[Path] = None,
+    depths: Optional[Sequence[float]] = None,
+    duration: Optional[float] = None,
+    progress: Progress = None,
+) -> LiftDoc:
+    """A subsea lift (docs/model.md §13.3): in air, splash zone, stations with both feedbacks, landing; the document of ``lift.json``."""
 
 def tune(
     sheaves: Optional[int] = None,
