@@ -56,6 +56,12 @@ pub fn write_perf_md(bench: &str, cases: &[Case]) {
     let Ok(path) = std::env::var("AHC_PERF_MD") else {
         return;
     };
+    // Cargo runs a bench in its crate's directory; a relative path means the workspace's.
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .join(path)
+        .display()
+        .to_string();
     let (open, close) = (
         format!("<!-- bench:{bench} -->"),
         format!("<!-- /bench:{bench} -->"),
