@@ -86,13 +86,14 @@ fn table(cases: &[Case]) -> String {
         let st = c.stats.solver;
         let _ = writeln!(
             s,
-            "| {} | `{}` | {:.0}× ({:.0}–{:.0}, {} runs) | {:.0} s | {} | {} | {} | {} | {} |",
+            "| {} | `{}` | {:.0}× ({:.0}–{:.0}, {} run{}) | {:.0} s | {} | {} | {} | {} | {} |",
             c.name,
             c.stats.integrator.method.name(),
             c.factors[1],
             c.factors[0],
             c.factors[2],
             c.runs,
+            if c.runs == 1 { "" } else { "s" },
             c.stats.simulated_time_s,
             st.steps,
             st.rejected_steps,
