@@ -11,7 +11,8 @@ use ahc::design::optimize::{Candidate, Optimization};
 use ahc::design::sizing::HydraulicSizing;
 use ahc::design::statics::StaticDesign;
 use ahc::paper;
-use ahc::params::Params;
+use ahc::control::cascade::Gains;
+use ahc::params::{GainSource, Params};
 use ahc::scenario::load_case::Summary;
 use ahc::scenario::static_hold;
 use std::fmt::Write;
@@ -33,9 +34,19 @@ pub struct Study<'a> {
     pub wall_time_s: f64,
 }
 
+impl Study<'_> {
+    /// The parameters of the runs the report describes: the chosen design's, or without one
+    /// the config every candidate was sized from.
+    fn ran(&self) -> &Params {
+        self.chosen.as_ref().map_or(self.params, |c| c.params)
+    }
+}
+
 /// The chosen design and its load-case runs with the sampled controller.
 pub struct Chosen<'a> {
     pub best: &'a Candidate,
+    /// The parameters its runs used: the config with the sized drive and sheave count put in.
+    pub params: &'a Params,
     pub lc1: &'a Summary,
     pub lc2: &'a Summary,
     pub reference: &'a static_hold::Summary,
@@ -146,30 +157,53 @@ fn verdict(c: &Candidate) -> String {
     format!("fails: {}", failed.join("; "))
 }
 
-/// Every config key after overlays with its value and meaning (from the schema), so a report
-/// says what it was computed from.
-fn inputs(h: &mut String, p: &Params) -> Result<()> {
-    let mut flat = Vec::new();
-    // TOML keeps the structs' field order (the config file's order); JSON maps would sort.
-    flatten("", &toml::Value::try_from(p)?, &mut flat);
-    let rows: Vec<(&str, Vec<String>)> = flat
+/// Every key of `ran` (the parameters the described runs used) with its value and meaning
+/// (from the schema), so a report says what it was computed from; a value that differs from
+/// the `config`'s (the sized drive, the chosen sheave count) says what the config had. With
+/// derived gains the three manual gain keys show the gains the runs derived, `gains`.
+fn inputs(h: &mut String, ran: &Params, config: &Params, gains: Option<Gains>) -> Result<()> {
+    let configured: std::collections::HashMap<String, String> =
+        flat_params(config)?.into_iter().collect();
+    let derived: Vec<(&str, f64)> = match gains {
+        Some(g) if ran.controller.gains == GainSource::Derived => vec![
+            ("controller.position_gain_1_s", g.position_gain_1_s),
+            ("controller.speed_loop_gain", g.speed_loop_gain),
+            ("controller.speed_integral_time_s", g.speed_integral_time_s),
+        ],
+        _ => vec![],
+    };
+    let rows: Vec<(&str, Vec<String>)> = flat_params(ran)?
         .into_iter()
         .map(|(key, value)| {
             let doc = ahc::params::SCHEMA.iter().find(|d| d.key == key);
-            (
-                "",
-                vec![
-                    key,
-                    value,
-                    doc.map_or(String::new(), |d| d.meaning.to_string()),
-                ],
-            )
+            let meaning = doc.map_or(String::new(), |d| d.meaning.to_string());
+            if let Some((_, g)) = derived.iter().find(|(k, _)| *k == key) {
+                let note = format!(
+                    "{meaning}; derived for this drive (controller.gains = derived), the key's {value} is not used"
+                );
+                return ("changed", vec![key, display::number(*g), note]);
+            }
+            match configured.get(&key) {
+                Some(c) if *c != value => {
+                    let note = format!("{meaning} (config: {c})");
+                    ("changed", vec![key, value, note])
+                }
+                _ => ("", vec![key, value, meaning]),
+            }
         })
         .collect();
     h.push_str("<div class=\"inputs\">");
     table(h, &["key".into(), "value".into(), "meaning".into()], &rows);
     h.push_str("</div>");
     Ok(())
+}
+
+/// `section.key` and value of every parameter, in the config file's order (TOML keeps the
+/// structs' field order; JSON maps would sort).
+pub fn flat_params(p: &Params) -> Result<Vec<(String, String)>> {
+    let mut flat = Vec::new();
+    flatten("", &toml::Value::try_from(p)?, &mut flat);
+    Ok(flat)
 }
 
 /// `section.key = value` of every leaf of `v`, in serialization order.
@@ -511,15 +545,38 @@ pub fn report(s: &Study) -> Result<String> {
          <li>Critically lapped servo valves with a regularized square root, motor chambers with leakage, cross-port relief at {:.0} bar and a fading bulk modulus near the vapour pressure.</li>\
          <li>The cascade adds a valve-flow feed-forward that inverts the orifice law at the measured load pressure; the paper's plain cascade is available (<code>controller.flow_feedforward = false</code>).</li>\
          </ul></section>",
-        s.params.sheave.friction_velocity_m_s, s.params.motor.relief_pressure_bar,
+        s.ran().sheave.friction_velocity_m_s,
+        s.ran().motor.relief_pressure_bar,
     );
-    let _ = write!(
-        h,
-        "<section id=\"inputs\"><h2>Inputs</h2><p>Every config key after defaults, the config file and overlays (ahc {}); \
-         the chosen design's drive is sized from these (section Hydraulic sizing).</p>",
-        env!("CARGO_PKG_VERSION")
-    );
-    inputs(&mut h, s.params)?;
+    match &s.chosen {
+        Some(c) => {
+            let _ = write!(
+                h,
+                "<section id=\"inputs\"><h2>Inputs</h2><p>Every parameter of the chosen design's runs (LC1, LC2, the operability overview; ahc {}): \
+                 the config after defaults, the config file and overlays, with the {} sheaves and the drive sized for them put in. \
+                 Shaded rows hold what the runs used in place of the config: the sheave count and the sized drive (the meaning ends with the config's value) \
+                 and, with derived gains, the gains derived for this drive; the operability overview runs these with the continuous controller and its own records (section Operability).</p>",
+                env!("CARGO_PKG_VERSION"),
+                c.best.point.sheaves,
+            );
+        }
+        None => {
+            let _ = write!(
+                h,
+                "<section id=\"inputs\"><h2>Inputs</h2><p>Every config key after defaults, the config file and overlays (ahc {}): \
+                 each candidate's drive is sized from these (section Hydraulic sizing).</p>",
+                env!("CARGO_PKG_VERSION")
+            );
+        }
+    }
+    // LC1 and LC2 run one drive, so one set of derived gains; were they to differ the table
+    // would show neither.
+    let gains = s
+        .chosen
+        .as_ref()
+        .filter(|c| c.lc1.gains == c.lc2.gains)
+        .map(|c| c.lc1.gains);
+    inputs(&mut h, s.ran(), s.params, gains)?;
     h.push_str("</section></body></html>\n");
     Ok(h)
 }
@@ -551,9 +608,9 @@ fn operability_section(h: &mut String, s: &Study, o: &Result<Operability, ahc::E
         display::tick(o.settling_s),
         o.seed,
         o.controller,
-        esc(&s.params.vessel.rao),
-        display::quantity("rms_efficiency", s.params.load_cases.min_rms_efficiency),
-        display::tick(s.params.load_cases.sea_duration_s),
+        esc(&s.ran().vessel.rao),
+        display::quantity("rms_efficiency", s.ran().load_cases.min_rms_efficiency),
+        display::tick(s.ran().load_cases.sea_duration_s),
     );
     figure(
         h,

@@ -42,6 +42,7 @@ pub fn write_study(
         optimization: opt,
         chosen: result.chosen.as_ref().map(|c| Chosen {
             best: &opt.candidates[c.candidate],
+            params: &c.lc1.params,
             lc1: c.lc1(),
             lc2: c.lc2(),
             reference: c.reference(),
