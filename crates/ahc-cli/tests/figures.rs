@@ -119,3 +119,38 @@ fn report_speaks_in_display_units_and_says_what_it_was_computed_from() {
     // The font travels once in the page head, not once per inline figure.
     assert_eq!(html.matches("@font-face").count(), 1);
 }
+
+/// LC2's figures mark first contact (the summary's touchdown time) and the seabed force its
+/// limit; LC1's drum-held payload lies wide and pale under the rig heave, which stays on top.
+#[test]
+fn load_case_figures_mark_contact_and_limits_and_keep_the_heave_visible() {
+    let dir = run("landing", &["simulate", "--scenario", "landing"]);
+    let summary: serde_json::Value =
+        serde_json::from_str(&read(&dir.join("summary.json"))).unwrap();
+    let touchdown = summary["touchdown_time_s"].as_f64().expect("a touchdown");
+    let contact = format!("first contact {touchdown:.2} s");
+    let zoom = read(&dir.join("plots/touchdown_zoom.svg"));
+    assert!(zoom.contains(&contact), "touchdown zoom lacks {contact:?}");
+    let force = read(&dir.join("plots/seabed_force.svg"));
+    let limit = summary["requirements"]["peak_seabed_force_n"]["limit"]
+        .as_f64()
+        .unwrap();
+    // (SVG text escapes the apostrophe of "payload's".)
+    let want = format!("submerged weight {:.2} kN", limit / 1e3);
+    assert!(force.contains(&want), "seabed force lacks {want:?}");
+    assert!(force.contains(&contact));
+
+    let dir = run("heave", &["simulate", "--scenario", "heave"]);
+    let pos = read(&dir.join("plots/payload_position.svg"));
+    // The drum-held payload (wide, pale red) is drawn before the heave's dark line.
+    let held = pos
+        .find("opacity=\"0.35\" stroke=\"#D62728\" stroke-width=\"7\"")
+        .expect("the drum-held payload wide and pale");
+    let heave = pos
+        .find("opacity=\"1\" stroke=\"#3C3C3C\" stroke-width=\"2\"")
+        .expect("the rig heave as a dark line");
+    assert!(
+        held < heave,
+        "the heave is drawn under the drum-held payload"
+    );
+}

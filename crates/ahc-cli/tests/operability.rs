@@ -258,4 +258,6 @@ fn the_sea_scenario_writes_its_spectrum_and_histogram() {
     );
     let hist = std::fs::read_to_string(dir.join("plots/residual_histogram.svg")).unwrap();
     assert!(hist.contains("significant residual"));
+    // The tail beyond 4σ, a few samples in a thousand, shows on a log axis.
+    assert!(hist.contains("share of the record [%], log"));
 }

@@ -5,7 +5,7 @@
 
 use crate::Result;
 use crate::display::{self, BAR, KN, KNM, M, MM, PERCENT, Unit};
-use crate::plots::{Band, Chart, Level, PALETTE, Series, Stroke, write_chart};
+use crate::plots::{Band, Chart, Level, Marker, PALETTE, Series, Stroke, write_chart};
 use ahc::paper;
 use ahc::params::{Params, SeaKind};
 use ahc::plant::{HydraulicSample, Sample};
@@ -15,6 +15,7 @@ use std::path::Path;
 const GREY: RGBColor = RGBColor(120, 120, 120);
 const BROWN: RGBColor = RGBColor(120, 80, 40);
 const BLACK: RGBColor = RGBColor(0, 0, 0);
+const DARK_GREY: RGBColor = RGBColor(60, 60, 60);
 
 /// Most points a curve keeps: a 960-pixel-wide chart shows no more, and the report stays small.
 const MAX_POINTS: usize = 2400;
@@ -25,8 +26,12 @@ const MAX_POINTS: usize = 2400;
 pub enum Run {
     /// LC1: position stabilization under heave, with the drum-held run for contrast.
     Heave,
-    /// LC2: lowering onto the seabed; the touchdown time centres the zoom.
-    Landing { touchdown_s: f64 },
+    /// LC2: lowering onto the seabed; the touchdown time centres the zoom, the seabed force
+    /// figure draws the requirement's limit on the peak force when there is one.
+    Landing {
+        touchdown_s: f64,
+        seabed_limit_n: Option<f64>,
+    },
     /// Open-loop valve steps to ±`command` (−1…1), heave off.
     DriveStep { command: f64 },
     /// Drum held, rig heaving: the uncompensated reference.
@@ -263,10 +268,19 @@ pub fn write_figures(
     let mut pos = chart(title(what), "position", M, position);
 
     match run {
-        Run::Landing { touchdown_s } => {
+        Run::Landing {
+            touchdown_s,
+            seabed_limit_n,
+        } => {
             let seabed = params.seabed.position_m;
             pos.levels.push(seabed_level(seabed));
             put("payload_position", pos)?;
+            // The instant the summary's landing metrics are taken at (its touchdown time).
+            let contact = ahc::scenario::metrics::first_contact(samples).map(|s| Marker {
+                name: format!("first contact {} s", display::fixed(s.t, 2)),
+                x: s.t,
+                color: DARK_GREY,
+            });
             let mut zoom = chart(
                 title("touchdown (zoom)"),
                 "position",
@@ -285,19 +299,30 @@ pub fn write_figures(
                 ],
             );
             zoom.levels.push(seabed_level(seabed));
+            zoom.markers.extend(contact.clone());
             zoom.x_range = Some((touchdown_s - 2.0, touchdown_s + 3.0));
             put("touchdown_zoom", zoom)?;
-            put(
-                "seabed_force",
-                chart(
-                    title("seabed force"),
-                    "force",
-                    KN,
-                    vec![series("seabed force", samples, BROWN, Stroke::Solid, |s| {
-                        Some(KN.scale * s.seabed_force)
-                    })],
-                ),
-            )?;
+            let mut force = chart(
+                title("seabed force"),
+                "force",
+                KN,
+                vec![series("seabed force", samples, BROWN, Stroke::Solid, |s| {
+                    Some(KN.scale * s.seabed_force)
+                })],
+            );
+            // Drawn however far above the curve it lies: how far is the margin the figure shows.
+            if let Some(n) = seabed_limit_n {
+                force.levels.push(Level {
+                    name: format!(
+                        "limit: the payload's submerged weight {}",
+                        display::in_unit(KN, n)
+                    ),
+                    y: KN.scale * n,
+                    color: PALETTE[1],
+                });
+            }
+            force.markers.extend(contact);
+            put("seabed_force", force)?;
         }
         Run::Heave => {
             put("payload_position", pos)?;
@@ -432,9 +457,15 @@ pub fn write_figures(
 /// `reference`, the payload and its reference (with a controller).
 fn position_series(run: Run, samples: &[Sample], reference: Option<&[Sample]>) -> Vec<Series> {
     let mut position = Vec::new();
-    // Heave wide and pale underneath: the drum-held payload follows it and would hide it.
+    // The drum-held payload follows the heave within a few per cent: it goes wide and pale
+    // underneath and the heave as a thin dark line on top, so both stay visible. Without it
+    // the heave is the wide curve the payload is compared with.
     if samples.iter().any(|s| s.heave != 0.0) {
-        position.push(series(run.heave(), samples, GREY, Stroke::Wide, |s| {
+        let (color, stroke) = match reference {
+            Some(_) => (DARK_GREY, Stroke::Solid),
+            None => (GREY, Stroke::Wide),
+        };
+        position.push(series(run.heave(), samples, color, stroke, |s| {
             Some(s.heave)
         }));
     }
@@ -443,7 +474,7 @@ fn position_series(run: Run, samples: &[Sample], reference: Option<&[Sample]>) -
             "payload x (drum held)",
             r,
             PALETTE[1],
-            Stroke::Solid,
+            Stroke::Wide,
             |s| Some(s.payload),
         ));
     }

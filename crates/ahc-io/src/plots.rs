@@ -51,7 +51,9 @@ pub struct Band {
     pub color: RGBColor,
 }
 
-/// A vertical reference line: a value marked on the x axis (±significant residual).
+/// A vertical reference line: a value marked on the x axis (±significant residual, first
+/// contact).
+#[derive(Clone)]
 pub struct Marker {
     pub name: String,
     pub x: f64,

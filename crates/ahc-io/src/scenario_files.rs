@@ -24,6 +24,7 @@ pub fn write_scenario(dir: &Path, run: &ScenarioRun) -> Result<()> {
                 .as_ref()
                 .and_then(|l| l.touchdown_time_s.clone().ok())
                 .unwrap_or(s.duration_s / 2.0),
+            seabed_limit_n: s.requirements.peak_seabed_force_n.as_ref().map(|r| r.limit),
         },
         (Summary::LoadCase(_), _) => figures::Run::Heave,
         (Summary::DriveStep(_), _) => figures::Run::DriveStep {

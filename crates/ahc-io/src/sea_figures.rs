@@ -135,7 +135,8 @@ fn spectrum_chart(s: &SeaSpectra, title: &impl Fn(&str) -> String) -> Chart {
     }
 }
 
-/// Share of the record's samples per residual bin [%], ± the significant residual (4σ).
+/// Share of the record's samples per residual bin [%] on a log axis, so the tail beyond ± the
+/// significant residual (4σ), a few samples in a thousand, shows beside the peak's tens of %.
 fn histogram_chart(samples: &[Sample], m: &SeaMetrics, title: &impl Fn(&str) -> String) -> Chart {
     let record = within(samples, (m.record_start_s, f64::INFINITY));
     let res: Vec<f64> = record.iter().map(|s| MM.scale * sea::residual(s)).collect();
@@ -148,7 +149,7 @@ fn histogram_chart(samples: &[Sample], m: &SeaMetrics, title: &impl Fn(&str) -> 
         counts[i] += 1;
     }
     let n = res.len().max(1) as f64;
-    let bins = counts
+    let bins: Vec<(f64, f64, f64)> = counts
         .iter()
         .enumerate()
         .map(|(i, c)| {
@@ -156,11 +157,15 @@ fn histogram_chart(samples: &[Sample], m: &SeaMetrics, title: &impl Fn(&str) -> 
             (a, a + width, PERCENT.scale * *c as f64 / n)
         })
         .collect();
+    // From the decade below one sample's share (the rarest bin) to twice the peak.
+    let one = PERCENT.scale / n;
+    let peak = bins.iter().fold(one, |a, b| a.max(b.2));
+    let y_range = (10f64.powf(one.log10().floor() - 1.0), 2.0 * peak);
     let name = format!("± significant residual (4σ) {} mm", display::number(sig));
     Chart {
         title: title("residual x − x_ref"),
         x_label: "residual x − x_ref [mm]".into(),
-        y_label: "share of the record [%]".into(),
+        y_label: "share of the record [%], log".into(),
         histogram: Some(Histogram {
             name: format!(
                 "{} samples after {} s settling",
@@ -178,6 +183,8 @@ fn histogram_chart(samples: &[Sample], m: &SeaMetrics, title: &impl Fn(&str) -> 
                 color: RGBColor(214, 39, 40),
             })
             .collect(),
+        y_range: Some(y_range),
+        log_y: true,
         ..Chart::default()
     }
 }
