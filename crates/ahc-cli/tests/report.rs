@@ -1,12 +1,21 @@
 //! `report.html` as its reader meets it: every value comes from the runs it describes (the
-//! Inputs table against the study's manifest and the chosen design's own files).
+//! Inputs table against the study's manifest and the chosen design's own files), and the page
+//! reads at 600, 1200 and 1920 px — by its layout rules, and, where Chromium is installed
+//! (`AHC_REQUIRE_CHROMIUM=1` makes it required, as in CI), as Chromium renders it.
 
 use ahc::design::catalog::Catalog;
+use ahc_io::plots;
+use ahc_io::report::layout;
 use serde_json::Value;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
+
+/// Smallest figure text a reader gets [CSS px].
+const MIN_TEXT_PX: f64 = 11.0;
+/// The widths the report is checked at [px].
+const WIDTHS: [u32; 3] = [600, 1200, 1920];
 
 /// One study (the default config and sheave counts) for every test of this file.
 fn study() -> &'static Path {
@@ -44,7 +53,9 @@ struct Row {
 
 /// The Inputs table by key.
 fn inputs(html: &str) -> HashMap<String, Row> {
-    let at = html.find("<section id=\"inputs\">").expect("an Inputs section");
+    let at = html
+        .find("<section id=\"inputs\">")
+        .expect("an Inputs section");
     let section = &html[at..];
     let section = &section[..section.find("</section>").unwrap()];
     section
@@ -86,7 +97,7 @@ fn same(cell: &str, v: &Value) -> bool {
     match v {
         Value::String(s) => cell == s,
         Value::Number(n) => cell.parse::<f64>().ok() == n.as_f64(),
-        other => cell == other.to_string(),
+        other => serde_json::from_str::<Value>(cell).ok().as_ref() == Some(other),
     }
 }
 
@@ -138,7 +149,10 @@ fn inputs_are_the_chosen_designs_runs() {
     // The chosen design's own run directories agree.
     let lc1 = json(&dir.join("heave/summary.json"));
     assert_eq!(lc1["sheaves"].as_u64(), Some(n));
-    assert_eq!(json(&dir.join("landing/summary.json"))["sheaves"].as_u64(), Some(n));
+    assert_eq!(
+        json(&dir.join("landing/summary.json"))["sheaves"].as_u64(),
+        Some(n)
+    );
     let derived = [
         "position_gain_1_s",
         "speed_loop_gain",
@@ -178,4 +192,145 @@ fn inputs_are_the_chosen_designs_runs() {
     }
     // The default config's rig.sheaves (7) and Table 2 drive are not the chosen design's.
     assert!(changed >= 6, "{changed} values differ from the config");
+}
+
+/// The font size every `<text>` of the report's inline SVGs is drawn at [px of the canvas]:
+/// plotters writes `font-size` as the pixel size / 1.24 (see plots::font_css).
+fn svg_text_px(html: &str) -> Vec<u32> {
+    html.split("font-size=\"")
+        .skip(1)
+        .map(|s| {
+            let size: f64 = s[..s.find('"').unwrap()].parse().unwrap();
+            (size * 1.24).round() as u32
+        })
+        .collect()
+}
+
+/// The page's rules keep it readable: a viewport meta, figures one per row until two fit at the
+/// width whose smallest text still reads at 11 px, wide tables in their own scroll box.
+#[test]
+fn layout_rules_keep_the_report_readable() {
+    let html = read(&study().join("report.html"));
+    assert!(
+        html.contains("<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">")
+    );
+    assert!(html.contains(".grid{display:grid;grid-template-columns:minmax(0,1fr)"));
+    assert!(html.contains(&format!(
+        "@media (min-width:{}rem){{.grid{{grid-template-columns:repeat(2,minmax(0,1fr))}}}}",
+        layout::TWO_COLUMNS_REM
+    )));
+    assert!(html.contains(&format!("min-width:{}rem", layout::FIGURE_MIN_REM)));
+    // Every table sits in its scroll box.
+    assert_eq!(
+        html.matches("<table>").count(),
+        html.matches("<div class=\"scroll\"><table>").count()
+    );
+
+    let smallest = svg_text_px(&html).into_iter().min().expect("figure text");
+    assert!(
+        smallest >= plots::LABEL_PX - 1,
+        "smallest figure text {smallest} px"
+    );
+    let canvas = f64::from(plots::SIZE.0);
+    // At any common width, not only the three checked by Chromium.
+    for w in (320..=2560).step_by(8) {
+        let shown = layout::figure_px(f64::from(w));
+        let em = plots::em_of(smallest) * shown / canvas;
+        assert!(
+            em >= MIN_TEXT_PX,
+            "at {w} px a figure is {shown:.0} px wide: its {smallest} px text reads at {em:.1} px"
+        );
+    }
+    // The one-per-row figure of a 600 px screen fits it: no sideways scroll there.
+    assert!(layout::figure_px(600.0) <= 600.0 - 2.0 * layout::NARROW_PAD_REM * 16.0 + 0.01);
+}
+
+fn chromium() -> Option<&'static str> {
+    ["chromium", "chromium-browser", "google-chrome"]
+        .into_iter()
+        .find(|b| {
+            Command::new(b)
+                .arg("--version")
+                .output()
+                .is_ok_and(|o| o.status.success())
+        })
+}
+
+/// What Chromium measures of the page at `width`: page scroll width and window width, the
+/// sizing table's scroll width and box width, and the smallest figure text as displayed
+/// (font-size × the SVG's display scale, before the font's size-adjust) [CSS px].
+fn measure(browser: &str, page: &Path, width: u32) -> [f64; 5] {
+    let script = "<script>(function(){\
+        var min=1e9;document.querySelectorAll('figure svg').forEach(function(s){\
+        var k=s.getBoundingClientRect().width/s.viewBox.baseVal.width;\
+        s.querySelectorAll('text').forEach(function(t){\
+        min=Math.min(min,parseFloat(getComputedStyle(t).fontSize)*k);});});\
+        var z=document.querySelector('#sizing .scroll');\
+        document.body.setAttribute('data-measured',[document.documentElement.scrollWidth,\
+        window.innerWidth,z.scrollWidth,z.clientWidth,min].join(' '));})()</script></body>";
+    let probe = page.with_file_name(format!("probe-{width}.html"));
+    std::fs::write(&probe, read(page).replace("</body>", script)).unwrap();
+    let out = Command::new(browser)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--hide-scrollbars",
+            &format!("--window-size={width},1200"),
+            "--dump-dom",
+        ])
+        .arg(format!("file://{}", probe.display()))
+        .output()
+        .expect("run chromium");
+    let dom = String::from_utf8_lossy(&out.stdout);
+    let at = dom
+        .find("data-measured=\"")
+        .unwrap_or_else(|| panic!("no measurement: {}", String::from_utf8_lossy(&out.stderr)))
+        + 15;
+    let v: Vec<f64> = dom[at..at + dom[at..].find('"').unwrap()]
+        .split(' ')
+        .map(|x| x.parse().unwrap())
+        .collect();
+    [v[0], v[1], v[2], v[3], v[4]]
+}
+
+/// As Chromium renders it: no page-wide sideways scroll, the sizing table whole from 1200 px
+/// on, and figure text ≥ 11 px, at 600, 1200 and 1920 px.
+#[test]
+fn chromium_renders_the_report_readable_at_three_widths() {
+    let Some(browser) = chromium() else {
+        assert!(
+            std::env::var_os("AHC_REQUIRE_CHROMIUM").is_none(),
+            "AHC_REQUIRE_CHROMIUM is set but no chromium runs"
+        );
+        eprintln!("skipped: no chromium on PATH");
+        return;
+    };
+    let page = study().join("report.html");
+    let html = read(&page);
+    // The size-adjust of the figures' font (plots::font_css) scales its glyphs.
+    let adjust: f64 = {
+        let at = html.find("size-adjust:").unwrap() + 12;
+        html[at..at + html[at..].find('%').unwrap()]
+            .parse::<f64>()
+            .unwrap()
+    } / 100.0;
+    for w in WIDTHS {
+        let [page_w, window_w, table_w, box_w, text] = measure(browser, &page, w);
+        assert!(
+            page_w <= window_w,
+            "{w} px: the page scrolls sideways ({page_w} > {window_w})"
+        );
+        if w >= 1200 {
+            assert!(
+                table_w <= box_w,
+                "{w} px: the sizing table is cut ({table_w} > {box_w})"
+            );
+        }
+        assert!(
+            text * adjust >= MIN_TEXT_PX,
+            "{w} px: figure text at {:.1} px",
+            text * adjust
+        );
+    }
 }

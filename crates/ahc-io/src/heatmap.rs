@@ -76,9 +76,9 @@ fn ink(c: RGBColor) -> RGBColor {
     if lum > 140.0 { BLACK } else { WHITE }
 }
 
-/// Canvas layout [px]: title strip, left (row labels, axis title), right (colour bar), bottom
-/// (column labels, axis title, legend).
-const TOP: i32 = 76;
+/// Canvas layout [px]: title strip (title, subtitle and, below them, the colour bar's title),
+/// left (row labels, axis title), right (colour bar), bottom (column labels, axis title, legend).
+const TOP: i32 = 100;
 const LEFT: i32 = 96;
 const RIGHT: i32 = 130;
 const BOTTOM: i32 = 96;

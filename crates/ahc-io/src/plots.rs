@@ -108,10 +108,12 @@ pub const PALETTE: [RGBColor; 8] = [
 
 /// Canvas of every chart [px].
 pub const SIZE: (u32, u32) = (960, 540);
-/// Font sizes [px]: title, axis titles, tick and legend labels.
-pub const TITLE_PX: u32 = 22;
-pub const AXIS_PX: u32 = 17;
-pub const LABEL_PX: u32 = 15;
+/// Font sizes [px]: title, axis titles, tick and legend labels. The report shows a chart about
+/// 560 px wide (one column on a 600 px screen, each of two columns on a wider one; see
+/// `report::layout`), 0.58 of the canvas: these sizes keep its smallest text above 11 px there.
+pub const TITLE_PX: u32 = 24;
+pub const AXIS_PX: u32 = 22;
+pub const LABEL_PX: u32 = 22;
 /// Family name the charts ask for; plotters (layout) and the SVG `@font-face` both resolve it to
 /// the embedded font.
 pub const FAMILY: &str = "sans-serif";
@@ -131,6 +133,13 @@ fn face() -> &'static FontRef<'static> {
 /// Whether the embedded font draws `c` (else a chart must not use it).
 pub fn has_glyph(c: char) -> bool {
     face().glyph_id(c).0 != 0
+}
+
+/// The em [px] of text drawn at `px`: the font is scaled so that ascent − descent is `px`, as
+/// in the PNG and, through [`font_css`]'s `size-adjust`, in the SVG.
+pub fn em_of(px: u32) -> f64 {
+    let f = face();
+    f64::from(px) * f64::from(f.units_per_em().unwrap_or(1000.0) / f.height_unscaled())
 }
 
 pub fn register_font() {
@@ -436,7 +445,7 @@ fn legend_entries(chart: &Chart) -> Vec<(&str, Mark)> {
 
 /// Legend geometry [px]: mark length, gaps, row height, side margin.
 const MARK_W: i32 = 30;
-const ROW_H: i32 = 22;
+const ROW_H: i32 = 30;
 const SIDE: i32 = 16;
 
 /// The legend laid out in rows under the chart, where it never covers data: each entry's
@@ -517,8 +526,8 @@ impl Figure for Chart {
             .margin(10)
             // Room for half of the last x tick label, which is centred on the right edge.
             .margin_right(34)
-            .x_label_area_size(46)
-            .y_label_area_size(72);
+            .x_label_area_size(60)
+            .y_label_area_size(96);
         if self.log_y {
             let c = builder
                 .build_cartesian_2d(x0..x1, (y0..y1).log_scale())

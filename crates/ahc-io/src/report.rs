@@ -6,12 +6,12 @@ use crate::display;
 use crate::display::grouped;
 use crate::operability;
 use crate::plots;
+use ahc::control::cascade::Gains;
 use ahc::design::operability::Operability;
 use ahc::design::optimize::{Candidate, Optimization};
 use ahc::design::sizing::HydraulicSizing;
 use ahc::design::statics::StaticDesign;
 use ahc::paper;
-use ahc::control::cascade::Gains;
 use ahc::params::{GainSource, Params};
 use ahc::scenario::load_case::Summary;
 use ahc::scenario::static_hold;
@@ -224,21 +224,67 @@ fn flatten(prefix: &str, v: &toml::Value, out: &mut Vec<(String, String)>) {
     }
 }
 
+/// The page's widths [rem of 16 px]: the body's largest width and side padding (smaller on a
+/// narrow screen), the gap between figures, the page width from which figures go two per row,
+/// the smallest width a figure is shown at (narrower, it scrolls sideways in its own box), and
+/// the screen width below which the padding shrinks.
+pub mod layout {
+    pub const BODY_MAX_REM: f64 = 80.0;
+    pub const PAD_REM: f64 = 1.2;
+    pub const NARROW_PAD_REM: f64 = 0.6;
+    pub const NARROW_REM: f64 = 40.0;
+    pub const GAP_REM: f64 = 1.0;
+    pub const TWO_COLUMNS_REM: f64 = 72.0;
+    pub const FIGURE_MIN_REM: f64 = 34.0;
+    pub const PX_PER_REM: f64 = 16.0;
+
+    /// Width [px] of one figure on a screen `screen_px` wide.
+    pub fn figure_px(screen_px: f64) -> f64 {
+        let pad = if screen_px <= NARROW_REM * PX_PER_REM {
+            NARROW_PAD_REM
+        } else {
+            PAD_REM
+        };
+        let body = screen_px.min(BODY_MAX_REM * PX_PER_REM) - 2.0 * pad * PX_PER_REM;
+        let column = if screen_px >= TWO_COLUMNS_REM * PX_PER_REM {
+            (body - GAP_REM * PX_PER_REM) / 2.0
+        } else {
+            body
+        };
+        column.max(FIGURE_MIN_REM * PX_PER_REM)
+    }
+}
+
+/// The page's style sheet. Figures are one per row until two fit at [`layout::FIGURE_MIN_REM`]
+/// each, where their smallest text still reads at 11 px (plots::LABEL_PX); wide tables scroll
+/// inside their own box with the row names held in view, and on a narrow screen their text and
+/// padding shrink (and the Inputs table's words may break) so that the tables fit a 600 px
+/// screen.
+fn style() -> String {
+    use layout::*;
+    format!(
+        "body{{font-family:system-ui,-apple-system,'Segoe UI',sans-serif;max-width:{BODY_MAX_REM}rem;margin:2rem auto;padding:0 {PAD_REM}rem;color:#1d1d1f;line-height:1.45}}\
+         h1{{margin-bottom:.2rem}}h2{{margin-top:2.4rem;border-bottom:2px solid #e5e5e5;padding-bottom:.3rem}}\
+         table{{border-collapse:collapse;margin:.8rem 0 1.2rem;font-size:.92rem}}td,th{{border:1px solid #d5d5d5;padding:.28rem .6rem;text-align:right}}\
+         th{{background:#f4f4f6}}td:first-child,th:first-child{{text-align:left}}#optimization table:first-of-type td:last-child,#optimization table:first-of-type th:last-child{{text-align:left}}tr.paper td{{color:#777;font-style:italic}}\
+         td{{background:#fff}}tr.best td{{background:#eaf6ea;font-weight:600}}tr.fail td{{background:#fdecec}}tr.changed td{{background:#fff4d6}}.mark.unseen{{visibility:hidden}}\
+         figure{{margin:1rem 0;min-width:0;overflow-x:auto}}figure svg{{display:block;box-sizing:border-box;width:100%;min-width:{FIGURE_MIN_REM}rem;height:auto;border:1px solid #eee}}figcaption{{color:#555;font-size:.9rem}}\
+         .grid{{display:grid;grid-template-columns:minmax(0,1fr);gap:{GAP_REM}rem}}.note{{color:#555}}.kpi{{font-size:1.15rem}}\
+         .scroll{{overflow-x:auto;max-width:100%}}.scroll td:first-child,.scroll th:first-child{{position:sticky;left:0;z-index:1}}\
+         .inputs td:nth-child(2){{text-align:left;font-family:ui-monospace,monospace}}.inputs td:last-child,.inputs th{{text-align:left}}.inputs td:last-child{{min-width:18rem}}#optimization td:last-child{{min-width:16rem}}\
+         td{{white-space:nowrap}}td:first-child,#optimization td:last-child,.inputs td:last-child{{white-space:normal}}\
+         @media (min-width:{TWO_COLUMNS_REM}rem){{.grid{{grid-template-columns:repeat(2,minmax(0,1fr))}}}}\
+         @media (max-width:{NARROW_REM}rem){{body{{padding:0 {NARROW_PAD_REM}rem}}table{{font-size:.8rem}}td,th{{padding:.2rem .35rem}}.inputs td{{overflow-wrap:anywhere;white-space:normal}}.inputs td:first-child{{min-width:8rem}}.inputs td:nth-child(2){{min-width:4.5rem}}.inputs td:last-child{{min-width:12rem}}}}"
+    )
+}
+
 pub fn report(s: &Study) -> Result<String> {
-    let mut h = String::from(concat!(
-        "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>ahc study report</title><style>",
-        "body{font-family:system-ui,-apple-system,'Segoe UI',sans-serif;max-width:75rem;margin:2rem auto;padding:0 1.2rem;color:#1d1d1f;line-height:1.45}",
-        "h1{margin-bottom:.2rem}h2{margin-top:2.4rem;border-bottom:2px solid #e5e5e5;padding-bottom:.3rem}",
-        "table{border-collapse:collapse;margin:.8rem 0 1.2rem;font-size:.92rem}td,th{border:1px solid #d5d5d5;padding:.28rem .6rem;text-align:right}",
-        "th{background:#f4f4f6}td:first-child,th:first-child{text-align:left}#optimization table:first-of-type td:last-child,#optimization table:first-of-type th:last-child{text-align:left}tr.paper td{color:#777;font-style:italic}",
-        "tr.best td{background:#eaf6ea;font-weight:600}tr.fail td{background:#fdecec}.mark.unseen{visibility:hidden}",
-        "figure{margin:1rem 0}figure svg{width:100%;height:auto;border:1px solid #eee}figcaption{color:#555;font-size:.9rem}",
-        ".grid{display:grid;grid-template-columns:1fr 1fr;gap:1rem}.note{color:#555}.kpi{font-size:1.15rem}",
-        // Wide tables scroll inside their box on a narrow page; figures go one per row there.
-        ".scroll{overflow-x:auto;max-width:100%}.inputs td:nth-child(2){text-align:left;font-family:ui-monospace,monospace}.inputs td:last-child,.inputs th{text-align:left}.inputs td:last-child{min-width:18rem}#optimization td:last-child{min-width:16rem}",
-        "td{white-space:nowrap}td:first-child,#optimization td:last-child,.inputs td:last-child{white-space:normal}",
-        "@media (max-width:50rem){.grid{grid-template-columns:1fr}}",
-    ));
+    let mut h = format!(
+        "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
+         <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\
+         <title>ahc study report</title><style>{}",
+        style()
+    );
     // The figures' embedded font, once for every inline SVG (see plots::font_css).
     let _ = write!(
         h,
@@ -415,22 +461,26 @@ pub fn report(s: &Study) -> Result<String> {
             ),
             (
                 "",
-                srow("servo valves", &|z| {
+                srow("servo valves × nominal flow [l/min]", &|z| {
+                    format!("{} × {:.0}", z.valves.count, z.valves.nominal_flow_l_min)
+                }),
+            ),
+            // Count and flow apart from the pressure keep the cells narrow: the table of all
+            // counts 3 … 13 fits a 1200 px page.
+            (
+                "",
+                srow("HPUs × flow [l/min]", &|z| {
                     format!(
-                        "{} × {:.0} l/min",
-                        z.valves.count, z.valves.nominal_flow_l_min
+                        "{} × {:.0}",
+                        z.hpu.count,
+                        z.hpu.flow_l_min / f64::from(z.hpu.count)
                     )
                 }),
             ),
             (
                 "",
-                srow("HPUs", &|z| {
-                    format!(
-                        "{} × {:.0} bar / {:.0} l/min",
-                        z.hpu.count,
-                        z.hpu.pressure_bar,
-                        z.hpu.flow_l_min / f64::from(z.hpu.count)
-                    )
+                srow("HPU pressure [bar]", &|z| {
+                    format!("{:.0}", z.hpu.pressure_bar)
                 }),
             ),
             (
