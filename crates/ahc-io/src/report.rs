@@ -6,12 +6,13 @@ use crate::display;
 use crate::display::grouped;
 use crate::operability;
 use crate::plots;
+use ahc::control::cascade::Gains;
 use ahc::design::operability::Operability;
 use ahc::design::optimize::{Candidate, Optimization};
 use ahc::design::sizing::HydraulicSizing;
 use ahc::design::statics::StaticDesign;
 use ahc::paper;
-use ahc::params::Params;
+use ahc::params::{GainSource, Params};
 use ahc::scenario::load_case::Summary;
 use ahc::scenario::static_hold;
 use std::fmt::Write;
@@ -33,9 +34,19 @@ pub struct Study<'a> {
     pub wall_time_s: f64,
 }
 
+impl Study<'_> {
+    /// The parameters of the runs the report describes: the chosen design's, or without one
+    /// the config every candidate was sized from.
+    fn ran(&self) -> &Params {
+        self.chosen.as_ref().map_or(self.params, |c| c.params)
+    }
+}
+
 /// The chosen design and its load-case runs with the sampled controller.
 pub struct Chosen<'a> {
     pub best: &'a Candidate,
+    /// The parameters its runs used: the config with the sized drive and sheave count put in.
+    pub params: &'a Params,
     pub lc1: &'a Summary,
     pub lc2: &'a Summary,
     pub reference: &'a static_hold::Summary,
@@ -146,30 +157,53 @@ fn verdict(c: &Candidate) -> String {
     format!("fails: {}", failed.join("; "))
 }
 
-/// Every config key after overlays with its value and meaning (from the schema), so a report
-/// says what it was computed from.
-fn inputs(h: &mut String, p: &Params) -> Result<()> {
-    let mut flat = Vec::new();
-    // TOML keeps the structs' field order (the config file's order); JSON maps would sort.
-    flatten("", &toml::Value::try_from(p)?, &mut flat);
-    let rows: Vec<(&str, Vec<String>)> = flat
+/// Every key of `ran` (the parameters the described runs used) with its value and meaning
+/// (from the schema), so a report says what it was computed from; a value that differs from
+/// the `config`'s (the sized drive, the chosen sheave count) says what the config had. With
+/// derived gains the three manual gain keys show the gains the runs derived, `gains`.
+fn inputs(h: &mut String, ran: &Params, config: &Params, gains: Option<Gains>) -> Result<()> {
+    let configured: std::collections::HashMap<String, String> =
+        flat_params(config)?.into_iter().collect();
+    let derived: Vec<(&str, f64)> = match gains {
+        Some(g) if ran.controller.gains == GainSource::Derived => vec![
+            ("controller.position_gain_1_s", g.position_gain_1_s),
+            ("controller.speed_loop_gain", g.speed_loop_gain),
+            ("controller.speed_integral_time_s", g.speed_integral_time_s),
+        ],
+        _ => vec![],
+    };
+    let rows: Vec<(&str, Vec<String>)> = flat_params(ran)?
         .into_iter()
         .map(|(key, value)| {
             let doc = ahc::params::SCHEMA.iter().find(|d| d.key == key);
-            (
-                "",
-                vec![
-                    key,
-                    value,
-                    doc.map_or(String::new(), |d| d.meaning.to_string()),
-                ],
-            )
+            let meaning = doc.map_or(String::new(), |d| d.meaning.to_string());
+            if let Some((_, g)) = derived.iter().find(|(k, _)| *k == key) {
+                let note = format!(
+                    "{meaning}; derived for this drive (controller.gains = derived), the key's {value} is not used"
+                );
+                return ("changed", vec![key, display::number(*g), note]);
+            }
+            match configured.get(&key) {
+                Some(c) if *c != value => {
+                    let note = format!("{meaning} (config: {c})");
+                    ("changed", vec![key, value, note])
+                }
+                _ => ("", vec![key, value, meaning]),
+            }
         })
         .collect();
     h.push_str("<div class=\"inputs\">");
     table(h, &["key".into(), "value".into(), "meaning".into()], &rows);
     h.push_str("</div>");
     Ok(())
+}
+
+/// `section.key` and value of every parameter, in the config file's order (TOML keeps the
+/// structs' field order; JSON maps would sort).
+pub fn flat_params(p: &Params) -> Result<Vec<(String, String)>> {
+    let mut flat = Vec::new();
+    flatten("", &toml::Value::try_from(p)?, &mut flat);
+    Ok(flat)
 }
 
 /// `section.key = value` of every leaf of `v`, in serialization order.
@@ -190,21 +224,67 @@ fn flatten(prefix: &str, v: &toml::Value, out: &mut Vec<(String, String)>) {
     }
 }
 
+/// The page's widths [rem of 16 px]: the body's largest width and side padding (smaller on a
+/// narrow screen), the gap between figures, the page width from which figures go two per row,
+/// the smallest width a figure is shown at (narrower, it scrolls sideways in its own box), and
+/// the screen width below which the padding shrinks.
+pub mod layout {
+    pub const BODY_MAX_REM: f64 = 80.0;
+    pub const PAD_REM: f64 = 1.2;
+    pub const NARROW_PAD_REM: f64 = 0.6;
+    pub const NARROW_REM: f64 = 40.0;
+    pub const GAP_REM: f64 = 1.0;
+    pub const TWO_COLUMNS_REM: f64 = 72.0;
+    pub const FIGURE_MIN_REM: f64 = 34.0;
+    pub const PX_PER_REM: f64 = 16.0;
+
+    /// Width [px] of one figure on a screen `screen_px` wide.
+    pub fn figure_px(screen_px: f64) -> f64 {
+        let pad = if screen_px <= NARROW_REM * PX_PER_REM {
+            NARROW_PAD_REM
+        } else {
+            PAD_REM
+        };
+        let body = screen_px.min(BODY_MAX_REM * PX_PER_REM) - 2.0 * pad * PX_PER_REM;
+        let column = if screen_px >= TWO_COLUMNS_REM * PX_PER_REM {
+            (body - GAP_REM * PX_PER_REM) / 2.0
+        } else {
+            body
+        };
+        column.max(FIGURE_MIN_REM * PX_PER_REM)
+    }
+}
+
+/// The page's style sheet. Figures are one per row until two fit at [`layout::FIGURE_MIN_REM`]
+/// each, where their smallest text still reads at 11 px (plots::LABEL_PX); wide tables scroll
+/// inside their own box with the row names held in view, and on a narrow screen their text and
+/// padding shrink (and the Inputs table's words may break) so that the tables fit a 600 px
+/// screen.
+fn style() -> String {
+    use layout::*;
+    format!(
+        "body{{font-family:system-ui,-apple-system,'Segoe UI',sans-serif;max-width:{BODY_MAX_REM}rem;margin:2rem auto;padding:0 {PAD_REM}rem;color:#1d1d1f;line-height:1.45}}\
+         h1{{margin-bottom:.2rem}}h2{{margin-top:2.4rem;border-bottom:2px solid #e5e5e5;padding-bottom:.3rem}}\
+         table{{border-collapse:collapse;margin:.8rem 0 1.2rem;font-size:.92rem}}td,th{{border:1px solid #d5d5d5;padding:.28rem .6rem;text-align:right}}\
+         th{{background:#f4f4f6}}td:first-child,th:first-child{{text-align:left}}#optimization table:first-of-type td:last-child,#optimization table:first-of-type th:last-child{{text-align:left}}tr.paper td{{color:#777;font-style:italic}}\
+         td{{background:#fff}}tr.best td{{background:#eaf6ea;font-weight:600}}tr.fail td{{background:#fdecec}}tr.changed td{{background:#fff4d6}}.mark.unseen{{visibility:hidden}}\
+         figure{{margin:1rem 0;min-width:0;overflow-x:auto}}figure svg{{display:block;box-sizing:border-box;width:100%;min-width:{FIGURE_MIN_REM}rem;height:auto;border:1px solid #eee}}figcaption{{color:#555;font-size:.9rem}}\
+         .grid{{display:grid;grid-template-columns:minmax(0,1fr);gap:{GAP_REM}rem}}.note{{color:#555}}.kpi{{font-size:1.15rem}}\
+         .scroll{{overflow-x:auto;max-width:100%}}.scroll td:first-child,.scroll th:first-child{{position:sticky;left:0;z-index:1}}\
+         .inputs td:nth-child(2){{text-align:left;font-family:ui-monospace,monospace}}.inputs td:last-child,.inputs th{{text-align:left}}.inputs td:last-child{{min-width:18rem}}#optimization td:last-child{{min-width:16rem}}\
+         td{{white-space:nowrap}}td:first-child,#optimization td:last-child,.inputs td:last-child{{white-space:normal}}\
+         @media (min-width:{TWO_COLUMNS_REM}rem){{.grid{{grid-template-columns:repeat(2,minmax(0,1fr))}}}}\
+         @media (max-width:{NARROW_REM}rem){{body{{padding:0 {NARROW_PAD_REM}rem}}table{{font-size:.8rem}}td,th{{padding:.2rem .35rem}}.inputs td{{overflow-wrap:anywhere;white-space:normal}}.inputs td:first-child{{min-width:8rem}}.inputs td:nth-child(2){{min-width:4.5rem}}.inputs td:last-child{{min-width:12rem}}}}"
+    )
+}
+
 pub fn report(s: &Study) -> Result<String> {
-    let mut h = String::from(concat!(
-        "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>ahc study report</title><style>",
-        "body{font-family:system-ui,-apple-system,'Segoe UI',sans-serif;max-width:75rem;margin:2rem auto;padding:0 1.2rem;color:#1d1d1f;line-height:1.45}",
-        "h1{margin-bottom:.2rem}h2{margin-top:2.4rem;border-bottom:2px solid #e5e5e5;padding-bottom:.3rem}",
-        "table{border-collapse:collapse;margin:.8rem 0 1.2rem;font-size:.92rem}td,th{border:1px solid #d5d5d5;padding:.28rem .6rem;text-align:right}",
-        "th{background:#f4f4f6}td:first-child,th:first-child{text-align:left}#optimization table:first-of-type td:last-child,#optimization table:first-of-type th:last-child{text-align:left}tr.paper td{color:#777;font-style:italic}",
-        "tr.best td{background:#eaf6ea;font-weight:600}tr.fail td{background:#fdecec}.mark.unseen{visibility:hidden}",
-        "figure{margin:1rem 0}figure svg{width:100%;height:auto;border:1px solid #eee}figcaption{color:#555;font-size:.9rem}",
-        ".grid{display:grid;grid-template-columns:1fr 1fr;gap:1rem}.note{color:#555}.kpi{font-size:1.15rem}",
-        // Wide tables scroll inside their box on a narrow page; figures go one per row there.
-        ".scroll{overflow-x:auto;max-width:100%}.inputs td:nth-child(2){text-align:left;font-family:ui-monospace,monospace}.inputs td:last-child,.inputs th{text-align:left}.inputs td:last-child{min-width:18rem}#optimization td:last-child{min-width:16rem}",
-        "td{white-space:nowrap}td:first-child,#optimization td:last-child,.inputs td:last-child{white-space:normal}",
-        "@media (max-width:50rem){.grid{grid-template-columns:1fr}}",
-    ));
+    let mut h = format!(
+        "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
+         <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\
+         <title>ahc study report</title><style>{}",
+        style()
+    );
     // The figures' embedded font, once for every inline SVG (see plots::font_css).
     let _ = write!(
         h,
@@ -381,22 +461,26 @@ pub fn report(s: &Study) -> Result<String> {
             ),
             (
                 "",
-                srow("servo valves", &|z| {
+                srow("servo valves × nominal flow [l/min]", &|z| {
+                    format!("{} × {:.0}", z.valves.count, z.valves.nominal_flow_l_min)
+                }),
+            ),
+            // Count and flow apart from the pressure keep the cells narrow: the table of all
+            // counts 3 … 13 fits a 1200 px page.
+            (
+                "",
+                srow("HPUs × flow [l/min]", &|z| {
                     format!(
-                        "{} × {:.0} l/min",
-                        z.valves.count, z.valves.nominal_flow_l_min
+                        "{} × {:.0}",
+                        z.hpu.count,
+                        z.hpu.flow_l_min / f64::from(z.hpu.count)
                     )
                 }),
             ),
             (
                 "",
-                srow("HPUs", &|z| {
-                    format!(
-                        "{} × {:.0} bar / {:.0} l/min",
-                        z.hpu.count,
-                        z.hpu.pressure_bar,
-                        z.hpu.flow_l_min / f64::from(z.hpu.count)
-                    )
+                srow("HPU pressure [bar]", &|z| {
+                    format!("{:.0}", z.hpu.pressure_bar)
                 }),
             ),
             (
@@ -511,15 +595,38 @@ pub fn report(s: &Study) -> Result<String> {
          <li>Critically lapped servo valves with a regularized square root, motor chambers with leakage, cross-port relief at {:.0} bar and a fading bulk modulus near the vapour pressure.</li>\
          <li>The cascade adds a valve-flow feed-forward that inverts the orifice law at the measured load pressure; the paper's plain cascade is available (<code>controller.flow_feedforward = false</code>).</li>\
          </ul></section>",
-        s.params.sheave.friction_velocity_m_s, s.params.motor.relief_pressure_bar,
+        s.ran().sheave.friction_velocity_m_s,
+        s.ran().motor.relief_pressure_bar,
     );
-    let _ = write!(
-        h,
-        "<section id=\"inputs\"><h2>Inputs</h2><p>Every config key after defaults, the config file and overlays (ahc {}); \
-         the chosen design's drive is sized from these (section Hydraulic sizing).</p>",
-        env!("CARGO_PKG_VERSION")
-    );
-    inputs(&mut h, s.params)?;
+    match &s.chosen {
+        Some(c) => {
+            let _ = write!(
+                h,
+                "<section id=\"inputs\"><h2>Inputs</h2><p>Every parameter of the chosen design's runs (LC1, LC2, the operability overview; ahc {}): \
+                 the config after defaults, the config file and overlays, with the {} sheaves and the drive sized for them put in. \
+                 Shaded rows hold what the runs used in place of the config: the sheave count and the sized drive (the meaning ends with the config's value) \
+                 and, with derived gains, the gains derived for this drive; the operability overview runs these with the continuous controller and its own records (section Operability).</p>",
+                env!("CARGO_PKG_VERSION"),
+                c.best.point.sheaves,
+            );
+        }
+        None => {
+            let _ = write!(
+                h,
+                "<section id=\"inputs\"><h2>Inputs</h2><p>Every config key after defaults, the config file and overlays (ahc {}): \
+                 each candidate's drive is sized from these (section Hydraulic sizing).</p>",
+                env!("CARGO_PKG_VERSION")
+            );
+        }
+    }
+    // LC1 and LC2 run one drive, so one set of derived gains; were they to differ the table
+    // would show neither.
+    let gains = s
+        .chosen
+        .as_ref()
+        .filter(|c| c.lc1.gains == c.lc2.gains)
+        .map(|c| c.lc1.gains);
+    inputs(&mut h, s.ran(), s.params, gains)?;
     h.push_str("</section></body></html>\n");
     Ok(h)
 }
@@ -551,9 +658,9 @@ fn operability_section(h: &mut String, s: &Study, o: &Result<Operability, ahc::E
         display::tick(o.settling_s),
         o.seed,
         o.controller,
-        esc(&s.params.vessel.rao),
-        display::quantity("rms_efficiency", s.params.load_cases.min_rms_efficiency),
-        display::tick(s.params.load_cases.sea_duration_s),
+        esc(&s.ran().vessel.rao),
+        display::quantity("rms_efficiency", s.ran().load_cases.min_rms_efficiency),
+        display::tick(s.ran().load_cases.sea_duration_s),
     );
     figure(
         h,
