@@ -34,6 +34,7 @@ pub fn clap_error(e: &clap::Error) -> ahc_io::Error {
         key: text(ContextKind::InvalidArg),
         value: text(ContextKind::InvalidValue),
         allowed: text(ContextKind::ValidValue),
+        file: None,
     }
 }
 
@@ -97,6 +98,7 @@ pub fn error_json(e: &anyhow::Error) -> Value {
                 key,
                 value,
                 allowed,
+                file,
                 ..
             }) => {
                 let mut v = json!({ "kind": "bad_input" });
@@ -104,6 +106,9 @@ pub fn error_json(e: &anyhow::Error) -> Value {
                     if let Some(f) = f {
                         v[k] = json!(f);
                     }
+                }
+                if let Some(file) = file {
+                    v["file"] = json!(file);
                 }
                 v
             }

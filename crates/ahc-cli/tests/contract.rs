@@ -606,6 +606,28 @@ fn config_mistakes_are_explained() {
     expect(&o, 2, "a name no other motor entry has");
 }
 
+/// A config or catalogue file that is not UTF-8 text names its kind of file in `--json`'s
+/// `file`, as a TOML syntax error does, next to the flag and the path.
+#[test]
+fn a_file_that_is_not_text_is_named_in_json() {
+    let dir = temp_dir("not-text");
+    for (flag, command, file) in [
+        ("--config", "static", "config"),
+        ("--catalog", "size", "catalogue"),
+    ] {
+        let f = dir.join(format!("{file}.toml"));
+        std::fs::write(&f, b"[payload]\nmass_kg = 1\xff\n").unwrap();
+        let o = ahc_in(&dir, &[command, flag, f.to_str().unwrap(), "--json"]);
+        assert_eq!(o.status.code(), Some(2), "{flag}: {}", stderr(&o));
+        let e = &stdout_json(&o)["error"];
+        assert_eq!(e["kind"], "bad_input", "{e}");
+        assert_eq!(e["file"], file, "{e}");
+        assert_eq!(e["key"], flag, "{e}");
+        assert_eq!(e["value"], f.to_str().unwrap(), "{e}");
+        assert!(e["message"].as_str().unwrap().contains("line 2"), "{e}");
+    }
+}
+
 /// Class 2: a sheave count the paper's Table 3 lacks has no `paper` column, not a bare `null`.
 #[test]
 fn counts_beyond_the_paper_have_no_paper_column() {

@@ -28,6 +28,9 @@ pub enum Error {
         key: Option<String>,
         value: Option<String>,
         allowed: Option<String>,
+        /// The kind of input file that cannot be read as text (`config`, `catalogue`, `scatter
+        /// diagram`), as the library's syntax errors name it.
+        file: Option<&'static str>,
     },
     /// A file or directory that cannot be read or written.
     #[error("cannot {action} {}", path.display())]
@@ -83,6 +86,7 @@ impl Error {
             key: Some(key.to_string()),
             value: Some(value.to_string()),
             allowed: Some(allowed),
+            file: None,
         }
     }
 
@@ -93,6 +97,7 @@ impl Error {
             key: None,
             value: None,
             allowed: None,
+            file: None,
         }
     }
 

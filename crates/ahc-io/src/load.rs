@@ -70,28 +70,32 @@ pub fn scatter(path: &Path, key: &str) -> Result<Scatter> {
 }
 
 /// The text of the file `key` names, or bad input naming the key, the path and, for invalid
-/// UTF-8, where it breaks.
-pub fn read_text(path: &Path, what: &str, key: &str) -> Result<String> {
-    let refuse = |message: String| Error::BadInput {
+/// UTF-8, the kind of file (`what`, as a syntax error names it) and where it breaks.
+pub fn read_text(path: &Path, what: &'static str, key: &str) -> Result<String> {
+    let refuse = |message: String, file| Error::BadInput {
         key: Some(key.to_string()),
         value: Some(path.display().to_string()),
         allowed: Some(format!("a readable UTF-8 {what} file")),
         message,
+        file,
     };
     let bytes = std::fs::read(path).map_err(|e| {
-        refuse(format!(
-            "cannot read {what} {} (`{key}`): {e}",
-            path.display()
-        ))
+        refuse(
+            format!("cannot read {what} {} (`{key}`): {e}", path.display()),
+            None,
+        )
     })?;
     String::from_utf8(bytes).map_err(|e| {
         let at = e.utf8_error().valid_up_to();
         let text = String::from_utf8_lossy(&e.as_bytes()[..at]).into_owned();
-        refuse(format!(
-            "{what} {} (`{key}`) is not UTF-8 text: invalid byte at offset {at}{}",
-            path.display(),
-            ahc::params::position(&text, Some(at..at))
-        ))
+        refuse(
+            format!(
+                "{what} {} (`{key}`) is not UTF-8 text: invalid byte at offset {at}{}",
+                path.display(),
+                ahc::params::position(&text, Some(at..at))
+            ),
+            Some(what),
+        )
     })
 }
 

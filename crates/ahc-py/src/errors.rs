@@ -96,6 +96,7 @@ pub fn io_err(py: Python<'_>, e: ahc_io::Error) -> PyErr {
             key,
             value,
             allowed,
+            ..
         } => {
             let err = BadInput::new_err(message);
             let v = err.value(py);

@@ -82,6 +82,7 @@ fn failure(e: ahc_hil::Error) -> anyhow::Error {
             key: Some("--allow".into()),
             value: None,
             allowed: Some(format!("CIDR[,CIDR…], e.g. {ALLOW_EXAMPLE}")),
+            file: None,
         }
         .into(),
         ahc_hil::Error::Plant(e) => e.into(),

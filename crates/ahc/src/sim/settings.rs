@@ -112,6 +112,29 @@ impl Solver {
 mod tests {
     use super::*;
 
+    /// Source: docs/solver.md §2.1 and §7.1: the budget is `max_steps_per_s` per simulated
+    /// second, never fewer than 10,000 steps a run, and the settings table says so.
+    #[test]
+    fn the_step_budget_has_its_documented_floor() {
+        let lean = Solver {
+            max_steps_per_s: 100.0,
+            ..Solver::default()
+        };
+        assert_eq!(lean.output(1.0).max_steps, 10_000);
+        assert_eq!(lean.output(1000.0).max_steps, 100_000);
+        assert_eq!(
+            Solver::default().output(0.1).max_steps,
+            MIN_STEP_BUDGET as u64
+        );
+        let doc = include_str!("../../../../docs/solver.md");
+        let row = doc
+            .lines()
+            .find(|l| l.starts_with("| `max_steps_per_s` |"))
+            .expect("the settings table has a max_steps_per_s row");
+        assert!(row.contains("at least 10,000 steps a run"), "{row}");
+        assert!(doc.contains("max(solver.max_steps_per_s × duration, 10,000)"));
+    }
+
     /// Source: the rule of `Solver::resolved` (docs/solver.md §2.2): `auto` is the BDF at a
     /// tenth of both tolerances under the continuous controller and SDIRK3 at them elsewhere; a
     /// method asked for by name keeps its tolerances; the scaled ones stop at the schema's
