@@ -210,13 +210,25 @@ pub fn case_label(key: &str) -> String {
     }
 }
 
-/// The value and limit of requirement `key`, both in one unit (picked from the larger); `–`
-/// for a value that could not be computed.
+/// The value and limit of requirement `key`, both in one unit (picked from the larger), with
+/// the digits that tell them apart when they differ (`97.9996 %` against `98.0000 %`, not
+/// `98 %` twice); `–` for a value that could not be computed.
 pub fn requirement_values(key: &str, r: &Requirement) -> (String, String) {
     let value = r.value.unwrap_or(0.0);
     let u = unit(key, value.abs().max(r.limit.abs()));
-    let shown = r.value.map_or("–".to_string(), |v| in_unit(u, v));
-    (shown, in_unit(u, r.limit))
+    let Some(v) = r.value else {
+        return ("–".to_string(), in_unit(u, r.limit));
+    };
+    let shown = (in_unit(u, v), in_unit(u, r.limit));
+    if shown.0 != shown.1 || v == r.limit {
+        return shown;
+    }
+    let (a, b) = ahc::scenario::requirement::distinct(v * u.scale, r.limit * u.scale);
+    let with_unit = |n: String| match u.symbol {
+        "" => n,
+        s => format!("{n} {s}"),
+    };
+    (with_unit(a), with_unit(b))
 }
 
 /// A failed valve-stroke requirement at its end stop: "1.0 (limit 1.0)" reads like a pass, so
@@ -332,6 +344,26 @@ mod tests {
             ("303 bar".into(), "280 bar".into())
         );
         assert_eq!(verdict("x", &Requirement::at_least(2.0, 1.0)), "pass");
+    }
+
+    /// A failing value that rounds to its limit in four digits gets the digits that show it
+    /// (the terminal, the report and the failure lists all read these).
+    #[test]
+    fn a_failing_value_does_not_read_as_its_limit() {
+        let r = Requirement::at_least(0.979996, 0.98);
+        assert_eq!(
+            requirement_values("compensation_efficiency", &r),
+            ("97.9996 %".into(), "98.0000 %".into())
+        );
+        assert_eq!(
+            failure("lc1.compensation_efficiency", &r),
+            "LC1 compensation efficiency 97.9996 % (limit 98.0000 %)"
+        );
+        let dp = Requirement::below(28.00004e6, 28e6);
+        assert_eq!(
+            requirement_values("max_pressure_difference_pa", &dp),
+            ("280.0004 bar".into(), "280.0000 bar".into())
+        );
     }
 
     /// Source: the notation a tolerance is written in the config.

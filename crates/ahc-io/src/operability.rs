@@ -7,6 +7,7 @@ use crate::Result;
 use crate::display::{self, PERCENT};
 use crate::heatmap::{HeatCell, HeatMap};
 use crate::plots::write_chart;
+use crate::timeseries::csv_number;
 use crate::{write_atomic, write_json};
 use ahc::design::operability::{Cell, Operability};
 use serde_json::json;
@@ -157,18 +158,18 @@ pub fn csv(o: &Operability) -> Result<Vec<u8>> {
         "probability",
         "steps",
     ])?;
-    let num = |v: &Result<f64, String>| v.as_ref().map_or(String::new(), |v| format!("{v:?}"));
+    let num = |v: &Result<f64, String>| v.as_ref().map_or(String::new(), |v| csv_number(*v));
     for c in &o.cells {
         w.write_record([
-            format!("{:?}", c.hs_m),
-            format!("{:?}", c.tp_s),
-            format!("{:?}", c.steepness),
+            csv_number(c.hs_m),
+            csv_number(c.tp_s),
+            csv_number(c.steepness),
             c.simulated.to_string(),
             c.pass.to_string(),
             num(&c.rms_efficiency),
             num(&c.significant_residual_m),
             c.failing.clone().unwrap_or_default(),
-            c.probability.map_or(String::new(), |p| format!("{p:?}")),
+            c.probability.map_or(String::new(), csv_number),
             c.steps.to_string(),
         ])?;
     }
@@ -235,5 +236,49 @@ pub fn heat_map(o: &Operability) -> HeatMap {
         scale_label: "η_rms [%]".into(),
         fail_legend: "fails a requirement (named)".into(),
         blank_legend: "not simulated: steeper than 0.1, waves break".into(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ahc::design::operability::Grid;
+
+    /// `operability.csv` writes a zero without its sign (`-0.0` is rounding noise) and every
+    /// number as a float.
+    #[test]
+    fn the_csv_writes_no_negative_zero() {
+        let cell = Cell {
+            index: 0,
+            hs_m: 1.0,
+            tp_s: 8.0,
+            steepness: 0.01,
+            simulated: true,
+            pass: true,
+            rms_efficiency: Ok(-0.0),
+            significant_residual_m: Ok(-0.0),
+            failing: None,
+            probability: Some(-0.0),
+            steps: 3,
+        };
+        let o = Operability {
+            sheaves: 7,
+            grid: Grid {
+                hs_m: vec![1.0],
+                tp_s: vec![8.0],
+            },
+            duration_s: 30.0,
+            settling_s: 60.0,
+            seed: 7,
+            spectrum: "jonswap".into(),
+            controller: "continuous".into(),
+            shard: None,
+            cells: vec![cell],
+            operability_percent: None,
+        };
+        let text = String::from_utf8(csv(&o).unwrap()).unwrap();
+        let row = text.lines().nth(1).unwrap();
+        assert_eq!(row, "1.0,8.0,0.01,true,true,0.0,0.0,,0.0,3");
+        assert!(!text.contains("-0"), "{text}");
     }
 }

@@ -6,6 +6,7 @@ use crate::Result;
 use crate::display::{self, MM, PERCENT};
 use crate::figures::{Run, within};
 use crate::plots::{Chart, Histogram, Marker, PALETTE, Series, Stroke, write_chart};
+use crate::timeseries::csv_number;
 use ahc::params::Params;
 use ahc::plant::Sample;
 use ahc::scenario::sea::{self, SeaMetrics, SeaSpectra};
@@ -72,9 +73,9 @@ fn spectrum_csv(s: &SeaSpectra) -> Result<Vec<u8>> {
     }
     w.write_record(&header)?;
     for (k, (om, re)) in s.omega_rad_s.iter().zip(&s.realized_m2_s_rad).enumerate() {
-        let mut row = vec![format!("{om:?}"), format!("{re:?}")];
+        let mut row = vec![csv_number(*om), csv_number(*re)];
         if let Some(t) = &s.target_m2_s_rad {
-            row.push(format!("{:?}", t[k]));
+            row.push(csv_number(t[k]));
         }
         w.write_record(&row)?;
     }

@@ -280,7 +280,8 @@ fn run_cell(p: &Params, sheaves: u32, index: usize, hs_m: f64, tp_s: f64, durati
         steps: 0,
     };
     if steepness > MAX_STEEPNESS {
-        let why = format!("steepness {steepness:.3} > {MAX_STEEPNESS}: the waves would break");
+        let (s, limit) = crate::scenario::requirement::distinct(steepness, MAX_STEEPNESS);
+        let why = format!("steepness {s} > {limit}: the waves would break");
         cell.rms_efficiency = Err(why.clone());
         cell.significant_residual_m = Err(why.clone());
         cell.failing = Some(why);
@@ -548,5 +549,26 @@ mod tests {
         let mut other = parts.clone();
         other[0].seed = 8;
         assert!(merge(other).is_err());
+    }
+
+    /// A cell too steep to run writes its steepness and the limit alike: four significant
+    /// digits, more where fewer would show one number on both sides of the `>`.
+    #[test]
+    fn breaking_cells_write_steepness_and_limit_alike() {
+        let p = Params::default();
+        let g = p.environment.gravity_m_s2;
+        let cell = run_cell(&p, 7, 0, 4.0, 4.0, 30.0);
+        assert!(!cell.simulated);
+        assert_eq!(
+            cell.failing.as_deref(),
+            Some("steepness 0.1601 > 0.1000: the waves would break")
+        );
+        let tp: f64 = 5.0;
+        let hs = 0.10004 * g * tp * tp / (2.0 * std::f64::consts::PI);
+        let cell = run_cell(&p, 7, 0, hs, tp, 30.0);
+        assert_eq!(
+            cell.failing.as_deref(),
+            Some("steepness 0.10004 > 0.10000: the waves would break")
+        );
     }
 }

@@ -83,18 +83,55 @@ impl Requirement {
         self
     }
 
-    /// One line for a failure list: `name = value (limit L)` or `name: reason`.
+    /// One line for a failure list: `name reason (value V, limit L)`, `name = V (limit L)` or
+    /// `name: not computed (reason)`. Value and limit are written alike and far enough that a
+    /// failing value never reads as its limit; a value exactly at a limit it must stay below
+    /// says so.
     pub fn failure_text(&self, name: &str) -> String {
-        match (&self.reason, self.value) {
-            (Some(r), Some(v)) => format!("{name} {r} (value {v:.4}, limit {:.4})", self.limit),
-            (Some(r), None) => format!("{name}: not computed ({r})"),
-            (None, v) => format!(
-                "{name} = {:.4} (limit {:.4})",
-                v.unwrap_or(f64::NAN),
-                self.limit
-            ),
+        let Some(v) = self.value else {
+            let why = self.reason.as_deref().unwrap_or("no value");
+            return format!("{name}: not computed ({why})");
+        };
+        let (value, limit) = distinct(v, self.limit);
+        let against = if v == self.limit && !self.pass {
+            format!("at its limit {limit}, which it must stay below")
+        } else {
+            format!("limit {limit}")
+        };
+        match &self.reason {
+            Some(r) => format!("{name} {r} (value {value}, {against})"),
+            None => format!("{name} = {value} ({against})"),
         }
     }
+}
+
+/// `value` and `limit` with the same decimals: four significant digits of the larger, and more
+/// where fewer would show two different numbers as one (`0.97996` against `0.98` reads
+/// `0.97996, 0.98000`, not `0.9800, 0.9800`); never `-0`.
+pub fn distinct(value: f64, limit: f64) -> (String, String) {
+    let magnitude = value.abs().max(limit.abs());
+    let lead = if magnitude > 0.0 && magnitude.is_finite() {
+        magnitude.log10().floor() as i32
+    } else {
+        0
+    };
+    let first = (3 - lead).max(0) as usize;
+    let unsigned = |s: String| match s.strip_prefix('-') {
+        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+        _ => s,
+    };
+    // 17 more decimals than four significant digits tell any two distinct doubles apart.
+    let mut shown = (String::new(), String::new());
+    for decimals in first..=first + 17 {
+        shown = (
+            unsigned(format!("{value:.decimals$}")),
+            unsigned(format!("{limit:.decimals$}")),
+        );
+        if shown.0 != shown.1 || value == limit {
+            break;
+        }
+    }
+    shown
 }
 
 /// Write `(key, metric)` pairs as map entries: `key: value`, or `key: null` and
@@ -159,5 +196,39 @@ mod tests {
                 .failure_text("max_valve_stroke")
                 .contains("saturated")
         );
+    }
+
+    /// A failing value never reads as its limit: a valve at its end stop says it sits at the
+    /// limit it must stay below (two equal numbers alone read like a pass), a value just short
+    /// of its limit gets the digits that show the difference, and both are written alike.
+    #[test]
+    fn a_failing_value_reads_apart_from_its_limit() {
+        assert_eq!(
+            Requirement::below(1.0, 1.0)
+                .explained("saturated")
+                .failure_text("lc3.max_valve_stroke"),
+            "lc3.max_valve_stroke saturated (value 1.000, at its limit 1.000, which it must stay below)"
+        );
+        assert_eq!(
+            Requirement::at_least(0.979996, 0.98).failure_text("compensation_efficiency"),
+            "compensation_efficiency = 0.979996 (limit 0.980000)"
+        );
+        assert_eq!(
+            Requirement::at_most(1.00004, 1.0).failure_text("x"),
+            "x = 1.00004 (limit 1.00000)"
+        );
+        assert_eq!(
+            Requirement::at_most(30.3e6, 28e6).failure_text("max_pressure_difference_pa"),
+            "max_pressure_difference_pa = 30300000 (limit 28000000)"
+        );
+        assert_eq!(distinct(-1e-9, 0.5), ("0.0000".into(), "0.5000".into()));
+        assert_eq!(
+            Requirement::below(Err("no contact".to_string()), 1.0).failure_text("lift_offs"),
+            "lift_offs: not computed (no contact)"
+        );
+        for (v, l) in [(0.1 + 0.2, 0.3), (1e-7, 1.0000001e-7), (2e9, 2e9 + 1.0)] {
+            let (a, b) = distinct(v, l);
+            assert_ne!(a, b, "{v} vs {l}");
+        }
     }
 }
