@@ -690,3 +690,66 @@ fn study_report_is_complete() {
         assert!(dir.join(f).exists(), "{f}");
     }
 }
+
+/// docs/model.md §8.2: under `rig.drive = "sized"` a changed heave sizes another drive, and
+/// `simulate` says which one it ran (stderr, `summary.json`, `--json`, the manifest) and that it
+/// was sized for this run's heave, naming the default heave's drive.
+#[test]
+fn simulate_names_the_drive_it_ran() {
+    let run = |name: &str, sets: &[&str]| {
+        let dir = temp_dir(name);
+        let out = dir.join("run");
+        let mut args = vec!["simulate", "--scenario", "drive-step", "--json"];
+        for s in sets {
+            args.extend(["--set", s]);
+        }
+        args.extend(["--out", out.to_str().unwrap()]);
+        let o = ahc(&args);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        let read = |f: &str| -> serde_json::Value {
+            serde_json::from_str(&std::fs::read_to_string(out.join(f)).unwrap()).unwrap()
+        };
+        let printed: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        let (summary, manifest) = (read("summary.json"), read("manifest.json"));
+        assert_eq!(printed["drive"], summary["drive"]);
+        assert_eq!(manifest["drive"], summary["drive"]);
+        (stderr(&o), summary["drive"].clone())
+    };
+    let (line, drive) = run("drive-default", &[]);
+    assert_eq!(drive["source"], "sized");
+    assert_eq!(drive["sized_for"]["heave"], "[heave] 1 m at 0.1 Hz");
+    assert_eq!(drive["sized_for"]["this_runs_heave"], false);
+    for key in ["gear_ratio", "gearbox", "sheaves"] {
+        assert!(drive.get(key).is_some(), "{key}: {drive}");
+    }
+    for part in ["valves", "motors", "hpus"] {
+        assert!(drive[part]["name"].is_string() && drive[part]["count"].is_u64());
+    }
+    let valve = drive["valves"]["name"].as_str().unwrap();
+    assert!(
+        line.contains("drive: sized from the catalogue: ") && line.contains(valve),
+        "{line}"
+    );
+    assert!(!line.contains("this run's heave"), "{line}");
+
+    let (line, bigger) = run("drive-heave", &["heave.amplitude_m=1.5"]);
+    let f = &bigger["sized_for"];
+    assert_eq!(f["heave"], "[heave] 1.5 m at 0.1 Hz");
+    assert_eq!(f["this_runs_heave"], true);
+    assert_ne!(
+        bigger["valves"], drive["valves"],
+        "a larger heave needs more flow"
+    );
+    let other = f["default_heave_drive"].as_str().unwrap();
+    assert!(other.contains(valve), "{other}");
+    assert!(
+        line.contains("this run's heave") && line.contains(other),
+        "{line}"
+    );
+
+    let (line, config) = run("drive-config", &["rig.drive=\"config\""]);
+    assert_eq!(config["source"], "config");
+    assert!(config.get("sized_for").is_none() && config["valves"].get("name").is_none());
+    assert_eq!(config["gear_ratio"], 23.2);
+    assert!(line.contains("drive: rig.drive = \"config\""), "{line}");
+}

@@ -36,6 +36,21 @@ pub fn sizing_entries(s: &HydraulicSizing) -> Value {
     json!(s.entries())
 }
 
+/// The manifest of one simulated scenario: [`manifest`] with the catalogue entries it used
+/// and `drive`, the drive it ran ([`ahc::design::drive::DriveUsed`]), when it has one.
+pub fn scenario_manifest(
+    command: &str,
+    sources: &Sources,
+    params: &Params,
+    run: &ScenarioRun,
+) -> Value {
+    let mut m = manifest(command, sources, params, entries_used(run));
+    if let Some(drive) = &run.drive {
+        m["drive"] = json!(drive);
+    }
+    m
+}
+
 /// The catalogue entries a simulated run used.
 pub fn entries_used(run: &ScenarioRun) -> Value {
     entries_used_by(run.sizing.as_ref(), run.scenario != Scenario::StaticHold)

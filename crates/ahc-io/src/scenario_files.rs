@@ -8,10 +8,20 @@ use crate::{Result, sea_figures, write_atomic, write_json};
 use ahc::pipeline::{self, ScenarioRun, Summary};
 use std::path::Path;
 
+/// The document of `summary.json` (and of `simulate --json`, and Python's `Result.summary`):
+/// the scenario's summary and, for a run with a drive, `drive`, the drive it ran.
+pub fn summary_document(run: &ScenarioRun) -> Result<serde_json::Value> {
+    let mut doc = serde_json::to_value(&run.summary)?;
+    if let (Some(drive), Some(map)) = (&run.drive, doc.as_object_mut()) {
+        map.insert("drive".into(), serde_json::to_value(drive)?);
+    }
+    Ok(doc)
+}
+
 /// `timeseries.csv`, `summary.json` and `plots/` of one run into `dir`.
 pub fn write_scenario(dir: &Path, run: &ScenarioRun) -> Result<()> {
     write_atomic(&dir.join("timeseries.csv"), &timeseries_csv(&run.samples)?)?;
-    write_json(&dir.join("summary.json"), &run.summary)?;
+    write_json(&dir.join("summary.json"), &summary_document(run)?)?;
     let sea = match &run.summary {
         Summary::LoadCase(s) if run.scenario == pipeline::Scenario::Sea => s.sea.as_ref(),
         _ => None,

@@ -129,11 +129,11 @@ fn simulate(
         })
     })?
     .map_err(|e| py_err(py, e))?;
-    let manifest = ahc_io::manifest::manifest(
+    let manifest = ahc_io::manifest::scenario_manifest(
         &format!("ahc.simulate(\"{}\", sheaves={n})", scenario.name()),
         &sources,
         &params,
-        ahc_io::manifest::entries_used(&run),
+        &run,
     );
     RunResult::of(py, &run, &manifest)
 }

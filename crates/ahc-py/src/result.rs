@@ -3,7 +3,7 @@
 //! matplotlib are at home.
 
 use crate::convert::json_to_py;
-use crate::errors::json_err;
+use crate::errors::io_err;
 use ahc::pipeline::ScenarioRun;
 use numpy::PyArray1;
 use pyo3::prelude::*;
@@ -49,7 +49,8 @@ impl RunResult {
             let values: Vec<f64> = run.samples.iter().map(|s| c.of(s)).collect();
             timeseries.set_item(&c.name, PyArray1::from_vec(py, values))?;
         }
-        let summary = json_to_py(py, &serde_json::to_value(&run.summary).map_err(json_err)?)?;
+        let document = ahc_io::scenario_files::summary_document(run).map_err(|e| io_err(py, e))?;
+        let summary = json_to_py(py, &document)?;
         Ok(RunResult {
             summary: views(py)?.call_method1("Summary", (summary,))?.unbind(),
             timeseries: timeseries.into_any().unbind(),

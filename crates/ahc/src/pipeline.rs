@@ -4,6 +4,7 @@
 //! Python module hands them over as dicts and arrays; neither computes physics.
 
 use crate::design::catalog::Catalog;
+use crate::design::drive::DriveUsed;
 use crate::design::operability::{self as operability_grid, Grid, Operability, Scatter};
 use crate::design::optimize::{
     DesignPoint, Optimization, ShardSweep, evaluate_shard, grid_points, optimize, sheave_points,
@@ -113,6 +114,8 @@ pub struct ScenarioRun {
     pub params: Params,
     /// The catalogue drive of `rig.drive = "sized"`, if the scenario has a drive.
     pub sizing: Option<HydraulicSizing>,
+    /// The drive the run simulated and what it was sized for, if the scenario has a drive.
+    pub drive: Option<DriveUsed>,
     /// The drive-step amplitude, when the scenario is drive-step.
     pub command: Option<f64>,
     pub samples: Vec<Sample>,
@@ -164,11 +167,12 @@ pub fn simulate(
     if !(-1.0..=1.0).contains(&u) {
         return Err(Error::invalid("command", u, "-1 <= command <= 1"));
     }
-    let run = |params: Params, sizing, samples, summary, reference| ScenarioRun {
+    let run = |params: Params, sizing, drive, samples, summary, reference| ScenarioRun {
         scenario,
         sheaves,
         params,
         sizing,
+        drive,
         command: (scenario == Scenario::DriveStep).then_some(u),
         samples,
         summary,
@@ -181,6 +185,7 @@ pub fn simulate(
             run(
                 params.clone(),
                 None,
+                None,
                 rec.samples,
                 Summary::StaticHold(s),
                 None,
@@ -188,13 +193,22 @@ pub fn simulate(
         }
         Scenario::DriveStep => {
             let (drive, sizing) = drive(params, catalog, sheaves)?;
+            let used = DriveUsed::of(params, catalog, sheaves, &drive, sizing.as_ref())?;
             let duration = duration_s.unwrap_or(DRIVE_STEP_DURATION_S);
             let (rec, s) = drive_step::run(&drive, sheaves, duration, &CommandProfile::step(u))?;
-            run(drive, sizing, rec.samples, Summary::DriveStep(s), None)
+            run(
+                drive,
+                sizing,
+                Some(used),
+                rec.samples,
+                Summary::DriveStep(s),
+                None,
+            )
         }
         Scenario::Heave | Scenario::Landing | Scenario::Sea => {
             let (drive, sizing) = drive(params, catalog, sheaves)?;
-            load_case_run(drive, sizing, sheaves, scenario, duration_s)?
+            let used = DriveUsed::of(params, catalog, sheaves, &drive, sizing.as_ref())?;
+            load_case_run(drive, sizing, used, sheaves, scenario, duration_s)?
         }
     })
 }
@@ -213,10 +227,11 @@ pub fn simulated_seconds(params: &Params, scenario: Scenario, duration_s: Option
     }
 }
 
-/// A load case on an already chosen drive.
+/// A load case on an already chosen drive (`used` describes it).
 fn load_case_run(
     drive: Params,
     sizing: Option<HydraulicSizing>,
+    used: DriveUsed,
     sheaves: u32,
     scenario: Scenario,
     duration_s: Option<f64>,
@@ -232,6 +247,7 @@ fn load_case_run(
         sheaves,
         params: drive,
         sizing,
+        drive: Some(used),
         command: None,
         samples: rec.samples,
         summary: Summary::LoadCase(Box::new(s)),
@@ -530,14 +546,16 @@ fn chosen_runs(params: &Params, catalog: &Catalog, o: &Optimization, i: usize) -
     })?;
     let drive = sizing.apply(params, catalog);
     let n = best.point.sheaves;
+    let used = DriveUsed::of(params, catalog, n, &drive, Some(&sizing))?;
     let lc1 = load_case_run(
         drive.clone(),
         Some(sizing.clone()),
+        used.clone(),
         n,
         Scenario::Heave,
         None,
     )?;
-    let lc2 = load_case_run(drive, Some(sizing), n, Scenario::Landing, None)?;
+    let lc2 = load_case_run(drive, Some(sizing), used, n, Scenario::Landing, None)?;
     Ok(Chosen {
         candidate: i,
         lc1,

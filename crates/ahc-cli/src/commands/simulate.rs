@@ -4,13 +4,14 @@ use super::text::{measured, requirement_line, solver_line};
 use crate::RequirementFailed;
 use crate::cli::{Common, OneSheave, Scenario};
 use crate::terminal::progress::{Progress, Show};
+use ahc::design::drive::DriveUsed;
 use ahc::pipeline::{self, Summary};
 use ahc::scenario::drive_step;
 use ahc::scenario::load_case::{self, LoadCase};
 use ahc::scenario::static_hold;
 use ahc::watch;
-use ahc_io::manifest::{entries_used, manifest};
-use ahc_io::scenario_files::write_scenario;
+use ahc_io::manifest::scenario_manifest;
+use ahc_io::scenario_files::{summary_document, write_scenario};
 use ahc_io::{RunDir, lists, load};
 use anyhow::Result;
 use std::path::{Path, PathBuf};
@@ -56,6 +57,9 @@ pub fn run(
     });
     progress.finish();
     let run = run.map_err(|e| flag_names(e, duration, command))?;
+    if let Some(drive) = &run.drive {
+        eprintln!("{}", drive_line(drive));
+    }
     write_scenario(dir.path(), &run)?;
     if !common.json {
         match &run.summary {
@@ -65,14 +69,14 @@ pub fn run(
         }
     }
     let target = dir.target().to_path_buf();
-    dir.commit(manifest(
+    dir.commit(scenario_manifest(
         &format!("simulate --scenario {name}"),
         &sources,
         &params,
-        entries_used(&run),
+        &run,
     ))?;
     if common.json {
-        crate::failure::print_json(&run.summary)?;
+        crate::failure::print_json(&summary_document(&run)?)?;
     }
     eprintln!(
         "wrote {}/ (timeseries.csv, summary.json, plots/, manifest.json)",
@@ -84,6 +88,35 @@ pub fn run(
     } else {
         Err(RequirementFailed(failed.join("; ")).into())
     }
+}
+
+/// The drive a run simulated, in one line for stderr: its components, what it was sized for,
+/// and, when that was this run's own `[heave]`, that another heave sizes another drive.
+pub(super) fn drive_line(d: &DriveUsed) -> String {
+    let Some(f) = &d.sized_for else {
+        return format!(
+            "drive: rig.drive = \"config\", the config's keys: {}",
+            d.components()
+        );
+    };
+    let mut line = format!(
+        "drive: sized from the catalogue: {}; for {} ({:.3} m/s heave + {} m/s lowering)",
+        d.components(),
+        f.heave,
+        f.heave_speed_m_s,
+        f.lowering_speed_m_s
+    );
+    if f.this_runs_heave {
+        line.push_str(
+            ", this run's heave, not the default 1 m at 0.1 Hz: another [heave] sizes another \
+             drive (and derives its gains), rig.drive = \"config\" keeps one",
+        );
+        match &f.default_heave_drive {
+            Some(other) => line.push_str(&format!("; the default heave's drive: {other}")),
+            None => line.push_str("; here the default heave's drive is the same"),
+        }
+    }
+    line
 }
 
 /// The library names the run's `duration` and `command`; on the command line they are flags.

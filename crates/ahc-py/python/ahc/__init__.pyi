@@ -813,6 +813,37 @@ class Range(TypedDict):
     mean: float
     max: float
 
+class DriveParts(TypedDict, total=False):
+    """Valves, motors or HPUs of a drive: ``name`` only when sized from the catalogue."""
+
+    name: str
+    count: int
+    nominal_flow_l_min: float
+    displacement_cm3: float
+    supply_pressure_bar: float
+
+class SizedFor(TypedDict, total=False):
+    """The duty a catalogue drive was sized for (docs/model.md §8.2)."""
+
+    heave: str
+    heave_speed_m_s: float
+    heave_accel_m_s2: float
+    lowering_speed_m_s: float
+    this_runs_heave: bool
+    default_heave_drive: str
+
+class Drive(TypedDict, total=False):
+    """The drive a run simulated (docs/outputs.md §5)."""
+
+    source: str
+    sheaves: int
+    gear_ratio: float
+    gearbox: str
+    valves: DriveParts
+    motors: DriveParts
+    hpus: DriveParts
+    sized_for: SizedFor
+
 class SummaryDict(TypedDict, total=False):
     """A run's ``summary.json`` (docs/outputs.md §5); which keys appear depends on the scenario."""
 
@@ -864,6 +895,8 @@ class SummaryDict(TypedDict, total=False):
     speed_tracking_rms_rad_s: float
     requirements: dict[str, Requirement]
     solver: SolverStats
+    # every scenario with a drive
+    drive: Drive
 
 class Summary(dict[str, Any]):
     """A run's summary (the keys of :class:`SummaryDict`), shown as a table in a notebook."""

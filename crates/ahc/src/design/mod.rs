@@ -3,6 +3,7 @@
 
 pub mod catalog;
 pub mod cost;
+pub mod drive;
 pub mod operability;
 pub mod optimize;
 pub mod shard;
