@@ -1,6 +1,6 @@
-//! The `.fmu` archive of one design: where the FMU's shared library is found, and the zip
-//! written whole (a temporary file renamed into place, so a failed export leaves an earlier FMU
-//! as it was).
+//! The `.fmu` archive of one design: where the FMU's shared library comes from (a file, or the
+//! copy a release `ahc` carries), and the zip written whole (a temporary file renamed into
+//! place, so a failed export leaves an earlier FMU as it was).
 
 use crate::{Error, Result};
 use ahc::design::catalog::Catalog;
@@ -24,7 +24,46 @@ pub fn check_out(out: &Path) -> Result<()> {
     Ok(())
 }
 
-/// The shared library of the FMU: `$AHC_FMU_LIBRARY`, or `libahc_fmu.so` next to the
+/// The FMU's shared library: a file, or the bytes the `ahc` executable `exe` carries.
+#[derive(Debug, Clone)]
+pub enum Library {
+    File(PathBuf),
+    Embedded { exe: PathBuf, bytes: &'static [u8] },
+}
+
+impl Library {
+    /// Where the library came from, as `export-fmu --json`'s `binary` says it.
+    pub fn describe(&self) -> String {
+        match self {
+            Library::File(path) => path.display().to_string(),
+            Library::Embedded { exe, .. } => format!("(embedded in {})", exe.display()),
+        }
+    }
+
+    fn bytes(&self) -> Result<std::borrow::Cow<'static, [u8]>> {
+        match self {
+            Library::File(path) => std::fs::read(path)
+                .map(Into::into)
+                .map_err(|e| Error::bad_message(format!("cannot read {}: {e}", path.display()))),
+            Library::Embedded { bytes, .. } => Ok((*bytes).into()),
+        }
+    }
+}
+
+/// The FMU's shared library for the executable `exe`: `$AHC_FMU_LIBRARY` if set, else the
+/// copy `exe` carries (`embedded`: a release build's, docs/development.md §4), else
+/// `libahc_fmu.so` next to `exe` or in its `deps/` directory ([`locate_binary`]).
+pub fn locate_library(exe: &Path, embedded: Option<&'static [u8]>) -> Result<Library> {
+    match (std::env::var_os(LIBRARY_ENV), embedded) {
+        (None, Some(bytes)) => Ok(Library::Embedded {
+            exe: exe.to_path_buf(),
+            bytes,
+        }),
+        _ => locate_binary(exe).map(Library::File),
+    }
+}
+
+/// The shared library of the FMU as a file: `$AHC_FMU_LIBRARY`, or `libahc_fmu.so` next to the
 /// executable `exe` or in its `deps/` directory (where cargo puts it when it builds the `ahc`
 /// binary: the binary depends on `ahc-fmu` through this crate, so cargo builds its cdylib too).
 pub fn locate_binary(exe: &Path) -> Result<PathBuf> {
@@ -48,8 +87,10 @@ pub fn locate_binary(exe: &Path) -> Result<PathBuf> {
         .cloned()
         .ok_or_else(|| {
             Error::bad_message(format!(
-                "the FMU binary {LIBRARY} is not next to {} (looked in {} and {}): build it with \
-             `cargo build --release -p ahc-cli` (or `-p ahc-fmu`), or set {LIBRARY_ENV}",
+                "the FMU binary {LIBRARY} is not next to {} (looked in {} and {}), and this \
+                 build carries none (only release builds do): build with \
+                 `cargo build --release -p ahc-cli` or install with \
+                 `cargo install --path crates/ahc-cli`, or set {LIBRARY_ENV}",
                 exe.display(),
                 candidates[0].display(),
                 candidates[1].display()
@@ -66,43 +107,42 @@ pub struct Exported {
 impl Exported {
     /// What was written where, as `export-fmu --json` prints it and Python's `export_fmu`
     /// returns it.
-    pub fn document(&self, out: &Path, binary: &Path) -> serde_json::Value {
+    pub fn document(&self, out: &Path, library: &Library) -> serde_json::Value {
         serde_json::json!({
             "fmu": out.display().to_string(),
             "guid": self.contents.guid,
             "sheaves": self.contents.sheaves,
             "variables": self.contents.variables,
             "continuous_states": self.contents.states,
-            "binary": binary.display().to_string(),
+            "binary": library.describe(),
             "size_bytes": self.size_bytes,
         })
     }
 }
 
 /// The FMU of design `sheaves` on the drive `rig.drive` selects, with the shared library
-/// `binary`, written to `out`.
+/// `library`, written to `out`.
 pub fn export(
     params: &Params,
     catalog: &Catalog,
     sheaves: u32,
     out: &Path,
-    binary: &Path,
+    library: &Library,
 ) -> Result<Exported> {
     let (drive, _) = ahc::pipeline::drive(params, catalog, sheaves)?;
     let contents = ahc_fmu::package::contents(&drive, sheaves)?;
-    let size_bytes = write(out, &contents, binary)?;
+    let size_bytes = write(out, &contents, &library.bytes()?)?;
     Ok(Exported {
         contents,
         size_bytes,
     })
 }
 
-/// Write the FMU to `out`; returns its size in bytes.
-fn write(out: &Path, contents: &Contents, binary: &Path) -> Result<u64> {
+/// Write the FMU with the shared library `library` to `out`; returns its size in bytes.
+fn write(out: &Path, contents: &Contents, library: &[u8]) -> Result<u64> {
     let cannot = |what: &str, path: &Path, e: std::io::Error| {
         Error::bad_message(format!("cannot {what} {}: {e}", path.display()))
     };
-    let library = std::fs::read(binary).map_err(|e| cannot("read", binary, e))?;
     let dir = out
         .parent()
         .filter(|d| !d.as_os_str().is_empty())
@@ -123,7 +163,7 @@ fn write(out: &Path, contents: &Contents, binary: &Path) -> Result<u64> {
             .iter()
             .map(|(name, bytes)| (name.clone(), bytes.as_slice()))
             .collect();
-        entries.push((binary_path(), &library));
+        entries.push((binary_path(), library));
         for (name, bytes) in entries {
             let options = if name == binary_path() {
                 deflated.unix_permissions(0o755)
@@ -144,4 +184,24 @@ fn write(out: &Path, contents: &Contents, binary: &Path) -> Result<u64> {
     Ok(std::fs::metadata(out)
         .map_err(Error::io("read", out))?
         .len())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A release binary's own library comes before any file beside it, and says where it came
+    /// from; without one, the search for the file names what to build.
+    #[test]
+    fn the_library_the_binary_carries_comes_first() {
+        if std::env::var_os(LIBRARY_ENV).is_some() {
+            return;
+        }
+        let exe = std::env::temp_dir().join("ahc-fmu-lookup-none").join("ahc");
+        let lib = locate_library(&exe, Some(b"\x7fELF")).unwrap();
+        assert_eq!(lib.describe(), format!("(embedded in {})", exe.display()));
+        assert_eq!(lib.bytes().unwrap().as_ref(), b"\x7fELF");
+        let e = locate_library(&exe, None).unwrap_err().to_string();
+        assert!(e.contains("cargo install --path crates/ahc-cli"), "{e}");
+    }
 }

@@ -503,10 +503,11 @@ fn export_fmu(
         }
         None => fmu_binary(py)?,
     };
+    let library = fmu::Library::File(binary);
     let exported = py
-        .detach(|| fmu::export(&i.params, &i.catalog, n, &out, &binary))
+        .detach(|| fmu::export(&i.params, &i.catalog, n, &out, &library))
         .map_err(|e| io_err(py, e))?;
-    json_to_py(py, &exported.document(&out, &binary))
+    json_to_py(py, &exported.document(&out, &library))
 }
 
 /// The FMU's shared library as the CLI finds it, with the `ahc` command on `PATH` as the

@@ -5,6 +5,13 @@ use ahc_io::{fmu, lists, load};
 use anyhow::{Context, Result};
 use std::path::Path;
 
+/// The FMU's shared library this binary carries: a release build's, made by `build.rs`.
+#[cfg(ahc_fmu_embedded)]
+const EMBEDDED: Option<&[u8]> = Some(include_bytes!(concat!(env!("OUT_DIR"), "/libahc_fmu.so")));
+/// A debug build carries none; `libahc_fmu.so` lies beside it.
+#[cfg(not(ahc_fmu_embedded))]
+const EMBEDDED: Option<&[u8]> = None;
+
 pub fn run(common: &Common, sheaves: &OneSheave, out: &Path) -> Result<()> {
     fmu::check_out(out)?;
     let sources = common.sources();
@@ -12,10 +19,10 @@ pub fn run(common: &Common, sheaves: &OneSheave, out: &Path) -> Result<()> {
     let sheaves = lists::single_sheave(sheaves.sheaves.as_deref(), &params)?;
     let catalog = load::catalog(&sources)?;
     let exe = std::env::current_exe().context("cannot locate the ahc executable")?;
-    let binary = fmu::locate_binary(&exe)?;
-    let exported = fmu::export(&params, &catalog, sheaves, out, &binary)?;
+    let library = fmu::locate_library(&exe, EMBEDDED)?;
+    let exported = fmu::export(&params, &catalog, sheaves, out, &library)?;
     if common.json {
-        return crate::failure::print_json(&exported.document(out, &binary));
+        return crate::failure::print_json(&exported.document(out, &library));
     }
     let fmu::Exported {
         contents,
@@ -28,7 +35,7 @@ pub fn run(common: &Common, sheaves: &OneSheave, out: &Path) -> Result<()> {
         contents.variables,
         contents.states,
         size_bytes / 1000,
-        binary.display()
+        library.describe()
     );
     Ok(())
 }

@@ -1,6 +1,8 @@
 """Fixtures: the FMU as `ahc export-fmu` writes it, and native runs of the same CLI.
 
 `AHC_CLI` names the release `ahc` binary (`.ci/run` sets it); default target/release/ahc.
+`AHC_FMU_EMBEDDED=1` asks that the export used the shared library the binary carries (`.ci/run`
+runs the suite with the binary copied alone into an empty directory, as `cargo install` leaves it).
 """
 
 import csv
@@ -26,7 +28,10 @@ def ahc(*args):
 @pytest.fixture(scope="session")
 def fmu(tmp_path_factory):
     path = tmp_path_factory.mktemp("fmu") / "ahc.fmu"
-    ahc("export-fmu", "--sheaves", str(SHEAVES), "--out", str(path))
+    doc = ahc("export-fmu", "--sheaves", str(SHEAVES), "--out", str(path))
+    if os.environ.get("AHC_FMU_EMBEDDED") == "1":
+        assert doc["binary"] == f"(embedded in {CLI})", doc
+        assert not (pathlib.Path(CLI).parent / "libahc_fmu.so").exists()
     return str(path)
 
 
