@@ -609,10 +609,14 @@ fn study(
     }
     match &r.chosen {
         Some(c) => {
+            // The documents of `heave/summary.json` and `landing/summary.json`, drive included.
+            let summary = |run: &pipeline::ScenarioRun| {
+                ahc_io::scenario_files::summary_document(run).map_err(|e| io_err(py, e))
+            };
             doc["chosen"] = serde_json::json!({
                 "sheaves": c.lc1.sheaves,
-                "lc1": c.lc1(),
-                "lc2": c.lc2(),
+                "lc1": summary(&c.lc1)?,
+                "lc2": summary(&c.lc2)?,
                 "reference": c.reference(),
             })
         }

@@ -85,6 +85,27 @@ def test_bad_input_names_the_key():
     assert e.value.key == "payload.mass_kg"
 
 
+@pytest.mark.parametrize(
+    "given, meant",
+    [
+        ("payload.mass", "payload.mass_kg"),
+        ("wire.diameter", "wire.diameter_m"),
+        ("valve.rated_flow", "valve.nominal_flow_l_min"),
+    ],
+)
+def test_an_unknown_key_suggests_the_key_of_its_table_as_the_cli_does(given, meant):
+    """A key without its unit suffix (or in other words) suggests the one key of its table it
+    starts or shares a word with, in `.allowed`, as the CLI's "did you mean"; a dict config and
+    `set=` alike."""
+    section, leaf = given.split(".")
+    for kwargs in ({"set": {given: 1}}, {"config": {section: {leaf: 1}}}):
+        with pytest.raises(ahc.BadInput) as e:
+            ahc.static(sheaves=7, **kwargs)
+        assert e.value.key == given, kwargs
+        assert e.value.allowed == meant, kwargs
+        assert f"did you mean `{meant}`?" in str(e.value)
+
+
 def test_solver_failure_carries_the_time():
     stiff = {"solver.method": "dopri5", "motor.bulk_modulus_bar": 25000, "motor.chamber_volume_l": 0.01}
     with pytest.raises(ahc.SolverFailed) as e:

@@ -357,6 +357,10 @@ class ControllerConfig(TypedDict, total=False):
     flow_feedforward: bool
     # back-calculation time constant of the PI anti-windup [s]; 0.0001 <= value <= 1000
     anti_windup_time_s: float
+    # time constant of the payload feedback's drift correction, at least 4 times its acoustic delay (controller.feedback = payload) [s]; 1 <= value <= 10000
+    payload_feedback_time_s: float
+    # hook: hold the hook (the block) still from the MRU and the drum encoder, as real AHC does; payload: also correct the payload's slow drift from an acoustic position reading (sampled controller; docs/model.md §13.4); one of hook, payload
+    feedback: Literal["hook", "payload"]
 
 class SensorsConfig(TypedDict, total=False):
     """Keys of `[sensors]`."""
@@ -381,6 +385,12 @@ class SensorsConfig(TypedDict, total=False):
     mru_delay_s: float
     # extrapolate the MRU heave over sensors.mru_delay_s (position, velocity and the acceleration over the latency) to recover its loss; true or false
     mru_prediction: bool
+    # update period of the acoustic payload position (controller.feedback = payload); 0 = no such sensor [s]; 0 <= value <= 60
+    acoustic_update_s: float
+    # white noise on the acoustic payload position [m]; 0 <= value <= 10
+    acoustic_noise_m: float
+    # speed of sound in sea water: an acoustic reading from depth d is 2 d / c old [s]; 1000 <= value <= 2000
+    sound_speed_m_s: float
 
 class LoadCasesConfig(TypedDict, total=False):
     """Keys of `[load_cases]`."""
@@ -712,6 +722,10 @@ ConfigKey = Literal[
     "controller.flow_feedforward",
     # back-calculation time constant of the PI anti-windup [s]; 0.0001 <= value <= 1000
     "controller.anti_windup_time_s",
+    # time constant of the payload feedback's drift correction, at least 4 times its acoustic delay (controller.feedback = payload) [s]; 1 <= value <= 10000
+    "controller.payload_feedback_time_s",
+    # hook: hold the hook (the block) still from the MRU and the drum encoder, as real AHC does; payload: also correct the payload's slow drift from an acoustic position reading (sampled controller; docs/model.md §13.4); one of hook, payload
+    "controller.feedback",
     # delay of every measurement [s]; 0 <= value <= 2
     "sensors.delay_s",
     # white noise (standard deviation) on the MRU heave position [m]; 0 <= value <= 10
@@ -732,6 +746,12 @@ ConfigKey = Literal[
     "sensors.mru_delay_s",
     # extrapolate the MRU heave over sensors.mru_delay_s (position, velocity and the acceleration over the latency) to recover its loss; true or false
     "sensors.mru_prediction",
+    # update period of the acoustic payload position (controller.feedback = payload); 0 = no such sensor [s]; 0 <= value <= 60
+    "sensors.acoustic_update_s",
+    # white noise on the acoustic payload position [m]; 0 <= value <= 10
+    "sensors.acoustic_noise_m",
+    # speed of sound in sea water: an acoustic reading from depth d is 2 d / c old [s]; 1000 <= value <= 2000
+    "sensors.sound_speed_m_s",
     # load case 1 length: ≥ 6 heave periods [s]; 1 <= value <= 20000
     "load_cases.heave_duration_s",
     # load case 2 length [s]; 1 <= value <= 20000
