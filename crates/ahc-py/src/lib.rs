@@ -131,11 +131,11 @@ fn simulate(
         })
     })?
     .map_err(|e| py_err(py, e))?;
-    let manifest = ahc_io::manifest::manifest(
+    let manifest = ahc_io::manifest::scenario_manifest(
         &format!("ahc.simulate(\"{}\", sheaves={n})", scenario.name()),
         &sources,
         &params,
-        ahc_io::manifest::entries_used(&run),
+        &run,
     );
     RunResult::of(py, &run, &manifest)
 }
@@ -575,10 +575,11 @@ fn export_fmu(
         }
         None => fmu_binary(py)?,
     };
+    let library = fmu::Library::File(binary);
     let exported = py
-        .detach(|| fmu::export(&i.params, &i.catalog, n, &out, &binary))
+        .detach(|| fmu::export(&i.params, &i.catalog, n, &out, &library))
         .map_err(|e| io_err(py, e))?;
-    json_to_py(py, &exported.document(&out, &binary))
+    json_to_py(py, &exported.document(&out, &library))
 }
 
 /// The FMU's shared library as the CLI finds it, with the `ahc` command on `PATH` as the
@@ -680,10 +681,14 @@ fn study(
     }
     match &r.chosen {
         Some(c) => {
+            // The documents of `heave/summary.json` and `landing/summary.json`, drive included.
+            let summary = |run: &pipeline::ScenarioRun| {
+                ahc_io::scenario_files::summary_document(run).map_err(|e| io_err(py, e))
+            };
             doc["chosen"] = serde_json::json!({
                 "sheaves": c.lc1.sheaves,
-                "lc1": c.lc1(),
-                "lc2": c.lc2(),
+                "lc1": summary(&c.lc1)?,
+                "lc2": summary(&c.lc2)?,
                 "reference": c.reference(),
             })
         }
