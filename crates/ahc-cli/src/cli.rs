@@ -96,7 +96,8 @@ pub enum Command {
               value_parser = clap::value_parser!(u64).range(1..=10_000))]
         iterations: u64,
     },
-    /// Simulate a scenario; writes DIR/timeseries.csv, summary.json, plots/ and manifest.json.
+    /// Simulate a scenario; writes DIR/timeseries.csv (or .parquet), summary.json, plots/ and
+    /// manifest.json.
     Simulate {
         #[command(flatten)]
         common: Common,
@@ -113,6 +114,10 @@ pub enum Command {
         /// drive-step: valve command of the steps, −1..1 (default 0.5).
         #[arg(long, value_name = "U", allow_hyphen_values = true)]
         command: Option<f64>,
+        /// Time-series file: csv (timeseries.csv) or parquet (timeseries.parquet, columnar and
+        /// compressed, about a tenth of the CSV).
+        #[arg(long, value_enum, default_value_t = Format::Csv)]
+        format: Format,
         /// Output directory [default: out/<scenario>]; written whole, or left as it was.
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
@@ -302,6 +307,15 @@ pub struct SlurmFlags {
     /// Submit the jobs with sbatch after writing the scripts.
     #[arg(long)]
     pub submit: bool,
+}
+
+/// `simulate --format`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    /// timeseries.csv: one text row per sample.
+    Csv,
+    /// timeseries.parquet: Parquet doubles, zstd-compressed.
+    Parquet,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

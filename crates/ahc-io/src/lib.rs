@@ -25,6 +25,7 @@
 //! (exit codes and JSON documents in the CLI, exceptions in Python).
 
 pub mod atomic;
+pub mod columnar;
 pub mod display;
 mod error;
 pub mod figures;
@@ -40,6 +41,7 @@ pub mod report;
 pub mod run_dir;
 pub mod scenario_files;
 pub mod sea_figures;
+pub mod series_file;
 pub mod sources;
 pub mod study;
 pub mod timeseries;

@@ -204,8 +204,8 @@ fn hashes(dir: &Path) -> Result<std::collections::BTreeMap<String, String>> {
                 stack.push(path);
             } else {
                 let rel = path.strip_prefix(dir).unwrap_or(&path);
-                let bytes = std::fs::read(&path).map_err(Error::io("read", &path))?;
-                out.insert(rel.to_string_lossy().replace('\\', "/"), sha256(&bytes));
+                let hash = sha256_file(&path).map_err(Error::io("read", &path))?;
+                out.insert(rel.to_string_lossy().replace('\\', "/"), hash);
             }
         }
     }
@@ -215,9 +215,27 @@ fn hashes(dir: &Path) -> Result<std::collections::BTreeMap<String, String>> {
 /// `sha256:<hex>` of `bytes`.
 pub fn sha256(bytes: &[u8]) -> String {
     use sha2::{Digest, Sha256};
-    let hex: String = Sha256::digest(bytes)
-        .iter()
-        .map(|b| format!("{b:02x}"))
-        .collect();
+    hex(&Sha256::digest(bytes))
+}
+
+/// `sha256:<hex>` of the file at `path`, read in blocks: a long run's time series is never
+/// held in memory whole.
+fn sha256_file(path: &Path) -> std::io::Result<String> {
+    use sha2::{Digest, Sha256};
+    use std::io::Read;
+    let mut file = std::fs::File::open(path)?;
+    let mut hasher = Sha256::new();
+    let mut block = vec![0u8; 1 << 16];
+    loop {
+        let n = file.read(&mut block)?;
+        if n == 0 {
+            return Ok(hex(&hasher.finalize()));
+        }
+        hasher.update(&block[..n]);
+    }
+}
+
+fn hex(digest: &[u8]) -> String {
+    let hex: String = digest.iter().map(|b| format!("{b:02x}")).collect();
     format!("sha256:{hex}")
 }

@@ -8,9 +8,16 @@ use crate::{Result, sea_figures, write_atomic, write_json};
 use ahc::pipeline::{self, ScenarioRun, Summary};
 use std::path::Path;
 
-/// `timeseries.csv`, `summary.json` and `plots/` of one run into `dir`.
+/// `timeseries.csv`, `summary.json` and `plots/` of one run whose samples were all kept into
+/// `dir`.
 pub fn write_scenario(dir: &Path, run: &ScenarioRun) -> Result<()> {
     write_atomic(&dir.join("timeseries.csv"), &timeseries_csv(&run.samples)?)?;
+    write_results(dir, run)
+}
+
+/// `summary.json` and `plots/` of one run into `dir`, its time series written already (as the
+/// run produced it); the figures are drawn from the kept samples.
+pub fn write_results(dir: &Path, run: &ScenarioRun) -> Result<()> {
     write_json(&dir.join("summary.json"), &run.summary)?;
     let sea = match &run.summary {
         Summary::LoadCase(s) if run.scenario == pipeline::Scenario::Sea => s.sea.as_ref(),
@@ -39,7 +46,11 @@ pub fn write_scenario(dir: &Path, run: &ScenarioRun) -> Result<()> {
         run.reference.as_ref().map(|(r, _)| r.as_slice()),
     )?;
     if let Some(m) = sea {
-        sea_figures::write_sea_figures(dir, kind, &run.params, &run.samples, m)?;
+        let spectra = match &run.spectra {
+            Some(s) => s.clone(),
+            None => ahc::scenario::sea::spectra(&run.params, &run.samples, m.record_start_s)?,
+        };
+        sea_figures::write_sea_figures(dir, kind, &spectra, &run.samples, m)?;
     }
     Ok(())
 }

@@ -43,19 +43,19 @@ pub fn run_kind(params: &Params, samples: &[Sample], m: &SeaMetrics) -> Run {
     }
 }
 
-/// `DIR/spectrum.csv` and `DIR/plots/heave_spectrum.*`, `DIR/plots/residual_histogram.*`.
+/// `DIR/spectrum.csv` and `DIR/plots/heave_spectrum.*`, `DIR/plots/residual_histogram.*`: the
+/// spectra of the whole record, the histogram of the kept samples.
 pub fn write_sea_figures(
     dir: &Path,
     run: Run,
-    params: &Params,
+    spectra: &SeaSpectra,
     samples: &[Sample],
     m: &SeaMetrics,
 ) -> Result<()> {
-    let spectra = sea::spectra(params, samples, m.record_start_s)?;
-    crate::write_atomic(&dir.join("spectrum.csv"), &spectrum_csv(&spectra)?)?;
+    crate::write_atomic(&dir.join("spectrum.csv"), &spectrum_csv(spectra)?)?;
     let plots = dir.join("plots");
     let title = |what: &str| format!("{}: {what}", run.title());
-    write_chart(&plots, "heave_spectrum", &spectrum_chart(&spectra, &title))?;
+    write_chart(&plots, "heave_spectrum", &spectrum_chart(spectra, &title))?;
     write_chart(
         &plots,
         "residual_histogram",

@@ -16,12 +16,16 @@ use crate::params::{ControlMode, DriveSource, Params};
 use crate::plant::Sample;
 use crate::scenario::drive_step::{self, CommandProfile};
 use crate::scenario::load_case::{self, LoadCase};
+use crate::scenario::sea::{SeaSpectra, SpectrumRecord};
+use crate::scenario::sink::{Discard, Keep, Sink, Tee};
 use crate::scenario::static_hold;
+use crate::sim::{check_kept, output_rows};
 use crate::{Error, Result};
 use serde::Serialize;
 
-/// Longest simulated time of one run [s] (5.6 h; with the 1,000,000-sample cap a run past
-/// 1e4 s needs a longer `solver.output_interval_s`).
+/// Longest simulated time of one run [s] (5.6 h; a run whose samples are all kept records at
+/// most [`crate::sim::MAX_SAMPLES`], so past 1e4 s it needs a longer
+/// `solver.output_interval_s`; a streamed run does not).
 pub const MAX_DURATION_S: f64 = 2e4;
 /// Default simulated time of static-hold [s]: 3 heave periods to settle + 3 evaluated, margin.
 pub const STATIC_HOLD_DURATION_S: f64 = 100.0;
@@ -112,10 +116,40 @@ pub struct ScenarioRun {
     pub sizing: Option<HydraulicSizing>,
     /// The drive-step amplitude, when the scenario is drive-step.
     pub command: Option<f64>,
+    /// The kept samples: all of them, or every [`ScenarioRun::kept_every`]-th of a long
+    /// streamed run.
     pub samples: Vec<Sample>,
+    /// How many recorded samples each kept one stands for (1: the whole record).
+    pub kept_every: usize,
     pub summary: Summary,
     /// LC1's uncompensated reference run (drum held) and its summary, for contrast.
     pub reference: Option<(Vec<Sample>, static_hold::Summary)>,
+    /// LC3's realized and target crane-tip heave spectra, from every sample of the record.
+    pub spectra: Option<SeaSpectra>,
+}
+
+/// What a run keeps of its samples besides streaming them into a sink.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Keeping {
+    /// Every sample (arrays, reports): at most [`crate::sim::MAX_SAMPLES`] of them.
+    All,
+    /// At most this many, every k-th of a longer run (figures): memory bounded whatever the
+    /// duration.
+    AtMost(usize),
+}
+
+impl Keeping {
+    /// The store for a run of `duration_s` recorded every `interval_s`, or the cap it passes.
+    fn store(self, duration_s: f64, interval_s: f64) -> Result<Keep> {
+        let n = output_rows(duration_s, interval_s) as usize;
+        match self {
+            Keeping::All => {
+                check_kept(duration_s, interval_s)?;
+                Ok(Keep::all(n))
+            }
+            Keeping::AtMost(most) => Ok(Keep::at_most(most, n)),
+        }
+    }
 }
 
 /// `duration_s` checked: positive, finite, at most [`MAX_DURATION_S`] (front ends may check
@@ -146,7 +180,7 @@ pub fn drive(
 
 /// Simulate `scenario` for `sheaves` (defaults: [`STATIC_HOLD_DURATION_S`],
 /// [`DRIVE_STEP_DURATION_S`], the load cases' config durations; `command` only for drive-step,
-/// default [`DRIVE_STEP_COMMAND`]).
+/// default [`DRIVE_STEP_COMMAND`]), every sample kept.
 pub fn simulate(
     params: &Params,
     catalog: &Catalog,
@@ -155,70 +189,130 @@ pub fn simulate(
     duration_s: Option<f64>,
     command: Option<f64>,
 ) -> Result<ScenarioRun> {
+    let what = Simulation {
+        scenario,
+        sheaves,
+        duration_s,
+        command,
+    };
+    simulate_into(params, catalog, &what, &mut Discard, Keeping::All)
+}
+
+/// One scenario to simulate: what [`simulate`] takes besides the design.
+#[derive(Debug, Clone, Copy)]
+pub struct Simulation {
+    pub scenario: Scenario,
+    pub sheaves: u32,
+    pub duration_s: Option<f64>,
+    pub command: Option<f64>,
+}
+
+/// [`simulate`] with every sample streamed into `sink` as the run produces it (a front end's
+/// time-series writer) and only what `keeping` asks kept in the result.
+pub fn simulate_into(
+    params: &Params,
+    catalog: &Catalog,
+    what: &Simulation,
+    sink: &mut dyn Sink,
+    keeping: Keeping,
+) -> Result<ScenarioRun> {
+    let Simulation {
+        scenario,
+        sheaves,
+        duration_s,
+        command,
+    } = *what;
     Params::check_sheaves("sheaves", sheaves)?;
     let duration_s = checked_duration(duration_s)?;
     let u = command.unwrap_or(DRIVE_STEP_COMMAND);
     if !(-1.0..=1.0).contains(&u) {
         return Err(Error::invalid("command", u, "-1 <= command <= 1"));
     }
-    let run = |params: Params, sizing, samples, summary, reference| ScenarioRun {
+    let interval = params.solver.output_interval_s;
+    let run = |params: Params, sizing, keep: Keep, summary| ScenarioRun {
         scenario,
         sheaves,
         params,
         sizing,
         command: (scenario == Scenario::DriveStep).then_some(u),
-        samples,
+        kept_every: keep.every(),
+        samples: keep.samples,
         summary,
-        reference,
+        reference: None,
+        spectra: None,
     };
     Ok(match scenario {
         Scenario::StaticHold => {
             let duration = duration_s.unwrap_or(STATIC_HOLD_DURATION_S);
-            let (rec, s) = static_hold::run(params, sheaves, duration)?;
-            run(
-                params.clone(),
-                None,
-                rec.samples,
-                Summary::StaticHold(s),
-                None,
-            )
+            let mut keep = keeping.store(duration, interval)?;
+            let s = static_hold::run_into(params, sheaves, duration, &mut Tee(&mut keep, sink))?;
+            run(params.clone(), None, keep, Summary::StaticHold(s))
         }
         Scenario::DriveStep => {
             let (drive, sizing) = drive(params, catalog, sheaves)?;
             let duration = duration_s.unwrap_or(DRIVE_STEP_DURATION_S);
-            let (rec, s) = drive_step::run(&drive, sheaves, duration, &CommandProfile::step(u))?;
-            run(drive, sizing, rec.samples, Summary::DriveStep(s), None)
+            let mut keep = keeping.store(duration, interval)?;
+            let profile = CommandProfile::step(u);
+            let s = drive_step::run_into(
+                &drive,
+                sheaves,
+                duration,
+                &profile,
+                &mut Tee(&mut keep, sink),
+            )?;
+            run(drive, sizing, keep, Summary::DriveStep(s))
         }
         Scenario::Heave | Scenario::Landing | Scenario::Sea => {
             let (drive, sizing) = drive(params, catalog, sheaves)?;
-            load_case_run(drive, sizing, sheaves, scenario, duration_s)?
+            load_case_run(drive, sizing, sheaves, scenario, duration_s, sink, keeping)?
         }
     })
 }
 
-/// A load case on an already chosen drive.
+/// A load case on an already chosen drive, its samples into `sink`, what `keeping` asks kept.
 fn load_case_run(
     drive: Params,
     sizing: Option<HydraulicSizing>,
     sheaves: u32,
     scenario: Scenario,
     duration_s: Option<f64>,
+    sink: &mut dyn Sink,
+    keeping: Keeping,
 ) -> Result<ScenarioRun> {
     let case = match scenario {
         Scenario::Landing => LoadCase::Landing,
         Scenario::Sea => LoadCase::Sea,
         _ => LoadCase::Heave,
     };
-    let (rec, s, reference) = load_case::run_with_reference(&drive, sheaves, case, duration_s)?;
+    let setup = load_case::Setup::new(&drive, sheaves, case, duration_s)?;
+    let interval = drive.solver.output_interval_s;
+    let mut keep = keeping.store(setup.duration_s, interval)?;
+    let mut held = match case {
+        LoadCase::Heave => keeping.store(setup.duration_s, interval)?,
+        _ => Keep::all(0),
+    };
+    let mut spectrum = (case == LoadCase::Sea)
+        .then(|| SpectrumRecord::new(&drive, drive.load_cases.sea_settling_s));
+    let (s, reference) = match &mut spectrum {
+        Some(spectrum) => setup.run(&mut Tee(&mut Tee(&mut keep, spectrum), sink), &mut held)?,
+        None => setup.run(&mut Tee(&mut keep, sink), &mut held)?,
+    };
+    let spectra = match &spectrum {
+        // The spectrum the figures show is the configured sea's, as the front ends name it.
+        Some(r) => Some(r.finish(&drive)?),
+        None => None,
+    };
     Ok(ScenarioRun {
         scenario,
         sheaves,
         params: drive,
         sizing,
         command: None,
-        samples: rec.samples,
+        kept_every: keep.every(),
+        samples: keep.samples,
         summary: Summary::LoadCase(Box::new(s)),
-        reference: reference.map(|(r, s)| (r.samples, s)),
+        reference: reference.map(|s| (held.samples, s)),
+        spectra,
     })
 }
 
@@ -519,8 +613,18 @@ fn chosen_runs(params: &Params, catalog: &Catalog, o: &Optimization, i: usize) -
         n,
         Scenario::Heave,
         None,
+        &mut Discard,
+        Keeping::All,
     )?;
-    let lc2 = load_case_run(drive, Some(sizing), n, Scenario::Landing, None)?;
+    let lc2 = load_case_run(
+        drive,
+        Some(sizing),
+        n,
+        Scenario::Landing,
+        None,
+        &mut Discard,
+        Keeping::All,
+    )?;
     Ok(Chosen {
         candidate: i,
         lc1,

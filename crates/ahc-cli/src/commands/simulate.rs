@@ -2,13 +2,14 @@
 
 use super::text::{measured, requirement_line, solver_line};
 use crate::RequirementFailed;
-use crate::cli::{Common, OneSheave, Scenario};
-use ahc::pipeline::{self, Summary};
+use crate::cli::{Common, Format, OneSheave, Scenario};
+use ahc::pipeline::{self, Keeping, Simulation, Summary};
 use ahc::scenario::drive_step;
 use ahc::scenario::load_case::{self, LoadCase};
 use ahc::scenario::static_hold;
 use ahc_io::manifest::{entries_used, manifest};
-use ahc_io::scenario_files::write_scenario;
+use ahc_io::scenario_files::write_results;
+use ahc_io::series_file::{self, SeriesFile};
 use ahc_io::{RunDir, lists, load};
 use anyhow::Result;
 use std::path::{Path, PathBuf};
@@ -24,25 +25,52 @@ fn scenario_of(s: Scenario) -> pipeline::Scenario {
     }
 }
 
-pub fn run(
-    common: &Common,
-    sheaves: &OneSheave,
-    scenario: Scenario,
-    duration: Option<f64>,
-    command: Option<f64>,
-    out: Option<&Path>,
-) -> Result<()> {
+/// Most samples a run keeps for its figures: a longer run's are drawn from every k-th sample,
+/// so its memory stays bounded whatever its length (docs/outputs.md §4.1). The default LC3
+/// record (1,260 s at 10 ms) is kept whole.
+const FIGURE_SAMPLES: usize = 150_000;
+
+/// What `simulate` runs and how it writes the time series.
+pub struct What {
+    pub scenario: Scenario,
+    pub duration: Option<f64>,
+    pub command: Option<f64>,
+    pub format: Format,
+}
+
+pub fn run(common: &Common, sheaves: &OneSheave, what: What, out: Option<&Path>) -> Result<()> {
+    let (duration, command) = (what.duration, what.command);
     let sources = common.sources();
     let params = load::config(&sources)?;
     let sheaves = lists::single_sheave(sheaves.sheaves.as_deref(), &params)?;
     let catalog = load::catalog(&sources)?;
-    let scenario = scenario_of(scenario);
+    let scenario = scenario_of(what.scenario);
     let name = scenario.name();
     let out = out.map_or_else(|| PathBuf::from("out").join(name), Path::to_path_buf);
     let dir = RunDir::prepare(&out)?;
-    let run = pipeline::simulate(&params, &catalog, scenario, sheaves, duration, command)
-        .map_err(|e| flag_names(e, duration, command))?;
-    write_scenario(dir.path(), &run)?;
+    let format = match what.format {
+        Format::Csv => series_file::Format::Csv,
+        Format::Parquet => series_file::Format::Parquet,
+    };
+    let mut series = SeriesFile::create(dir.path(), format)?;
+    let simulation = Simulation {
+        scenario,
+        sheaves,
+        duration_s: duration,
+        command,
+    };
+    let keeping = Keeping::AtMost(FIGURE_SAMPLES);
+    let run = match pipeline::simulate_into(&params, &catalog, &simulation, &mut series, keeping) {
+        Ok(run) => run,
+        Err(e) => {
+            return Err(match series.take_failure() {
+                Some(failure) => failure.into(),
+                None => flag_names(e, duration, command),
+            });
+        }
+    };
+    series.finish()?;
+    write_results(dir.path(), &run)?;
     if !common.json {
         match &run.summary {
             Summary::StaticHold(s) => print_static_hold(s),
@@ -61,8 +89,9 @@ pub fn run(
         crate::failure::print_json(&run.summary)?;
     }
     eprintln!(
-        "wrote {}/ (timeseries.csv, summary.json, plots/, manifest.json)",
-        target.display()
+        "wrote {}/ ({}, summary.json, plots/, manifest.json)",
+        target.display(),
+        format.file_name()
     );
     let failed = run.summary.failures();
     if failed.is_empty() {

@@ -287,13 +287,13 @@ fn run_cell(p: &Params, sheaves: u32, index: usize, hs_m: f64, tp_s: f64, durati
         return cell;
     }
     cell.simulated = true;
-    match load_case::run(
+    match load_case::summary(
         &cell_params(p, hs_m, tp_s, duration_s),
         sheaves,
         LoadCase::Sea,
         None,
     ) {
-        Ok((_, s)) => {
+        Ok(s) => {
             let failures = s.requirements.failures();
             cell.pass = failures.is_empty();
             cell.failing = failures.into_iter().next();

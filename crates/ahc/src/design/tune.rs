@@ -47,13 +47,13 @@ impl Problem<'_> {
     /// LC1 efficiency, and whether every requirement passed.
     fn evaluate(&self, g: &Gains) -> (f64, bool) {
         self.runs.set(self.runs.get() + 1);
-        match load_case::run(
+        match load_case::summary(
             &self.params_with(g),
             self.sheaves,
             LoadCase::Heave,
             Some(self.duration_s),
         ) {
-            Ok((_, s)) => (s.efficiency_or_zero(), s.passed()),
+            Ok(s) => (s.efficiency_or_zero(), s.passed()),
             Err(_) => (f64::NEG_INFINITY, false),
         }
     }

@@ -2,6 +2,7 @@
 //! command for one period) or continuous (the law inside the equations, integrator as a state).
 
 use super::Recording;
+use super::sink::{Keep, Sink};
 use crate::control::cascade::{Cascade, Output};
 use crate::control::sensors::{Measurement, Sensors};
 use crate::control::trajectory::Reference;
@@ -177,6 +178,26 @@ pub fn run(
     y0: &[f64],
     duration_s: f64,
 ) -> Result<Recording> {
+    crate::sim::check_kept(duration_s, p.solver.output_interval_s)?;
+    let output = p.solver.output(duration_s);
+    let mut keep = Keep::all(output.samples(duration_s));
+    let stats = run_into(p, plant, motion, reference, y0, duration_s, &mut keep)?;
+    Ok(Recording {
+        samples: keep.samples,
+        stats,
+    })
+}
+
+/// [`run`] with every output sample handed to `sink` as it is produced, none kept.
+pub fn run_into(
+    p: &Params,
+    plant: &Plant,
+    motion: &mut RigMotion,
+    reference: &Reference,
+    y0: &[f64],
+    duration_s: f64,
+    sink: &mut dyn Sink,
+) -> Result<crate::sim::RunStats> {
     let cascade = Cascade::new(plant, &p.controller)
         .ok_or_else(|| Error::invalid("drive", "not hydraulic", "the hydraulic drive"))?;
     let drum_side = DrumSide::new(plant, reference);
@@ -187,7 +208,6 @@ pub fn run(
         .resolved(p.controller.mode == ControlMode::Continuous);
     let mut stepper = sim::stepper(&solver);
     let output = solver.output(duration_s);
-    let mut samples = Vec::with_capacity(output.samples(duration_s));
     let mut record = |t: f64, y: &[f64], mut s: Sample, out: Output| -> Result<()> {
         super::run::check_divergence(&s)?;
         if let Some(h) = s.hydraulic.as_mut() {
@@ -199,8 +219,7 @@ pub fn run(
             motor_angle_ref: out.angle_ref,
             motor_speed_ref: out.speed_ref,
         });
-        samples.push(s);
-        Ok(())
+        sink.push(&s)
     };
     let stats = match p.controller.mode {
         ControlMode::Sampled => {
@@ -252,5 +271,5 @@ pub fn run(
             )?
         }
     };
-    Ok(Recording { samples, stats })
+    Ok(stats)
 }

@@ -2,13 +2,15 @@
 //! command profile (hold, haul in, pay out, hold) so pressures, flows, speeds and the relief and
 //! cavitation limits can be looked at before a controller exists.
 
-use super::metrics::{Range, SeabedContact, max_motor_speed};
-use super::{Recording, simulate_with};
+use super::metrics::{Contact, Range, SeabedContact};
+use super::online::{Extent, Largest, Smallest};
+use super::sink::{Keep, Sink, Tee};
+use super::{Recording, simulate_into};
 use crate::Result;
 use crate::environment::RigMotion;
 use crate::params::Params;
-use crate::plant::{Driven, Plant};
-use crate::sim::{RunStats, Schedule};
+use crate::plant::{Driven, Plant, Sample};
+use crate::sim::{RunStats, Schedule, check_kept, output_rows};
 use serde::Serialize;
 
 /// Piecewise-constant valve command: `(from time [s], command)`, sorted by time.
@@ -114,114 +116,197 @@ pub fn run(
     duration_s: f64,
     profile: &CommandProfile,
 ) -> Result<(Recording, Summary)> {
+    check_kept(duration_s, p.solver.output_interval_s)?;
+    let mut keep = Keep::all(output_rows(duration_s, p.solver.output_interval_s) as usize);
+    let summary = run_into(p, sheaves, duration_s, profile, &mut keep)?;
+    let rec = Recording {
+        samples: keep.samples,
+        stats: summary.solver,
+    };
+    Ok((rec, summary))
+}
+
+/// [`run`] with every sample handed to `sink` as it is produced, the summary computed from
+/// the same stream.
+pub fn run_into(
+    p: &Params,
+    sheaves: u32,
+    duration_s: f64,
+    profile: &CommandProfile,
+    sink: &mut dyn Sink,
+) -> Result<Summary> {
     let mut still = p.clone();
     still.heave.amplitude_m = 0.0;
     let plant = Plant::hydraulic(&still, sheaves)?;
     let mut motion = RigMotion::from_params(&still)?;
     let mut schedule = Breakpoints { profile };
     let start = motion.at(0.0);
-    let rec = simulate_with(
+    let mut record = DriveRecord::default();
+    let stats = simulate_into(
         &plant,
         &mut motion,
         &plant.initial_state(start),
         &p.solver,
         duration_s,
         &mut schedule,
+        &mut Tee(&mut record, sink),
     )?;
-    let summary = summarize(p, &plant, &rec, duration_s, profile);
-    Ok((rec, summary))
+    Ok(record.finish(p, &plant, duration_s, profile, stats))
 }
 
-fn summarize(
-    p: &Params,
-    plant: &Plant,
-    rec: &Recording,
-    duration_s: f64,
-    profile: &CommandProfile,
-) -> Summary {
-    let dt = p.solver.output_interval_s;
-    let landing_speed_limit_m_s = p.load_cases.max_landing_speed_m_s;
-    let h = || rec.samples.iter().filter_map(|s| s.hydraulic.as_ref());
-    let max = |it: &mut dyn Iterator<Item = f64>| it.fold(f64::NEG_INFINITY, f64::max);
-    let motor = match &plant.drive {
-        crate::plant::DrumDrive::Hydraulic(d) => d.motor,
-        _ => unreachable!("drive-step always builds the hydraulic plant"),
-    };
-    let tensions = || {
-        rec.samples
-            .iter()
-            .flat_map(|s| s.wire_tension.iter().copied())
-    };
-    let dt_slack = rec
-        .samples
-        .iter()
+/// The extremes of an open-loop run, fed one sample at a time.
+#[derive(Debug, Clone)]
+struct DriveRecord {
+    payload: Extent,
+    pressure_a: Extent,
+    pressure_b: Extent,
+    supply: Extent,
+    max_dp: Largest,
+    max_relief_flow: Largest,
+    min_pressure: Smallest,
+    cavitating: usize,
+    top_speed: Largest,
+    max_stroke: Largest,
+    max_hpu_flow: Largest,
+    max_hpu_power: Largest,
+    max_tension: Largest,
+    min_tension: Smallest,
+    max_torque: Largest,
+    slack: usize,
+    contact: Contact,
+}
+
+impl Default for DriveRecord {
+    fn default() -> Self {
+        let low = Largest(f64::NEG_INFINITY);
+        DriveRecord {
+            payload: Extent::default(),
+            pressure_a: Extent::default(),
+            pressure_b: Extent::default(),
+            supply: Extent::default(),
+            max_dp: low,
+            max_relief_flow: low,
+            min_pressure: Smallest(f64::INFINITY),
+            cavitating: 0,
+            top_speed: Largest(0.0),
+            max_stroke: low,
+            max_hpu_flow: low,
+            max_hpu_power: low,
+            max_tension: low,
+            min_tension: Smallest(f64::INFINITY),
+            max_torque: low,
+            slack: 0,
+            contact: Contact::default(),
+        }
+    }
+}
+
+impl Sink for DriveRecord {
+    fn push(&mut self, s: &Sample) -> Result<()> {
+        self.payload.push(s.payload);
+        if let Some(h) = &s.hydraulic {
+            self.pressure_a.push(h.pressure_a);
+            self.pressure_b.push(h.pressure_b);
+            self.supply.push(h.supply_pressure);
+            self.max_dp.push((h.pressure_a - h.pressure_b).abs());
+            self.max_relief_flow.push(h.relief_flow.abs());
+            self.min_pressure.push(h.pressure_a.min(h.pressure_b));
+            self.cavitating += usize::from(h.cavitating);
+            self.top_speed.push(h.motor_speed.abs());
+            self.max_stroke.push(h.valve_stroke.abs());
+            self.max_hpu_flow.push(h.hpu_flow);
+            self.max_hpu_power.push(h.hpu_power);
+        }
+        for t in &s.wire_tension {
+            self.max_tension.push(*t);
+            self.min_tension.push(*t);
+        }
         // Slack = the spring carries nothing (a wire cannot push; docs/model.md §2–4).
-        .filter(|s| s.wire_force.iter().any(|w| *w <= 0.0))
-        .count() as f64
-        * dt;
-    let max_dp = max(&mut h().map(|s| (s.pressure_a - s.pressure_b).abs()));
-    let cavitation = h().filter(|s| s.cavitating).count() as f64 * dt;
-    let mut flags = Vec::new();
-    if dt_slack > 0.0 {
-        flags.push(format!("a wire section was slack for {dt_slack:.2} s"));
+        self.slack += usize::from(s.wire_force.iter().any(|w| *w <= 0.0));
+        self.max_torque.push(s.drum_torque.abs());
+        self.contact.push(s);
+        Ok(())
     }
-    if max_dp >= motor.relief_pressure {
-        flags.push(format!(
-            "the load pressure reached {:.0} bar, at or above the relief setting {:.0} bar",
-            max_dp / 1e5,
-            motor.relief_pressure / 1e5
-        ));
-    }
-    if cavitation > 0.0 {
-        flags.push(format!(
-            "a motor chamber was in the cavitation zone for {cavitation:.2} s"
-        ));
-    }
-    let top_speed = max_motor_speed(&rec.samples);
-    if top_speed > motor.max_speed {
-        flags.push(format!(
-            "the motors ran at {:.0} % of their catalogue maximum speed ({:.0} rpm)",
-            100.0 * top_speed / motor.max_speed,
-            motor.max_speed * 30.0 / std::f64::consts::PI
-        ));
-    }
-    let contact = SeabedContact::of(&rec.samples, plant.rig.submerged_weight());
-    if let Some(c) = contact.filter(|c| {
-        c.contact_speed_m_s > landing_speed_limit_m_s || c.peak_seabed_force_ratio > 1.0
-    }) {
-        flags.push(format!(
-            "the payload hit the seabed at {:.2} m/s (soft landing: at most {landing_speed_limit_m_s} m/s), \
-             pushed back with {:.1} times its submerged weight",
-            c.contact_speed_m_s, c.peak_seabed_force_ratio
-        ));
-    }
-    Summary {
-        scenario: "drive-step",
-        sheaves: plant.rig.reeving.sheaves as u32,
-        duration_s,
-        profile: profile.clone(),
-        payload_m: Range::of(rec.samples.iter().map(|s| s.payload)),
-        pressure_a_pa: Range::of(h().map(|s| s.pressure_a)),
-        pressure_b_pa: Range::of(h().map(|s| s.pressure_b)),
-        supply_pressure_pa: Range::of(h().map(|s| s.supply_pressure)),
-        max_pressure_difference_pa: max_dp,
-        relief_pressure_pa: motor.relief_pressure,
-        max_relief_flow_m3_s: max(&mut h().map(|s| s.relief_flow.abs())),
-        min_pressure_pa: h()
-            .map(|s| s.pressure_a.min(s.pressure_b))
-            .fold(f64::INFINITY, f64::min),
-        vapour_pressure_pa: motor.vapour_pressure,
-        cavitation_time_s: cavitation,
-        max_motor_speed_rad_s: top_speed,
-        motor_speed_limit_rad_s: motor.max_speed,
-        seabed_contact: contact,
-        max_valve_stroke: max(&mut h().map(|s| s.valve_stroke.abs())),
-        max_hpu_flow_m3_s: max(&mut h().map(|s| s.hpu_flow)),
-        max_hpu_power_w: max(&mut h().map(|s| s.hpu_power)),
-        max_wire_force_n: max(&mut tensions()),
-        min_wire_force_n: tensions().fold(f64::INFINITY, f64::min),
-        max_drum_torque_nm: max(&mut rec.samples.iter().map(|s| s.drum_torque.abs())),
-        flags,
-        solver: rec.stats,
+}
+
+impl DriveRecord {
+    fn finish(
+        &self,
+        p: &Params,
+        plant: &Plant,
+        duration_s: f64,
+        profile: &CommandProfile,
+        solver: RunStats,
+    ) -> Summary {
+        let dt = p.solver.output_interval_s;
+        let landing_speed_limit_m_s = p.load_cases.max_landing_speed_m_s;
+        let motor = match &plant.drive {
+            crate::plant::DrumDrive::Hydraulic(d) => d.motor,
+            _ => unreachable!("drive-step always builds the hydraulic plant"),
+        };
+        let dt_slack = self.slack as f64 * dt;
+        let max_dp = self.max_dp.0;
+        let cavitation = self.cavitating as f64 * dt;
+        let mut flags = Vec::new();
+        if dt_slack > 0.0 {
+            flags.push(format!("a wire section was slack for {dt_slack:.2} s"));
+        }
+        if max_dp >= motor.relief_pressure {
+            flags.push(format!(
+                "the load pressure reached {:.0} bar, at or above the relief setting {:.0} bar",
+                max_dp / 1e5,
+                motor.relief_pressure / 1e5
+            ));
+        }
+        if cavitation > 0.0 {
+            flags.push(format!(
+                "a motor chamber was in the cavitation zone for {cavitation:.2} s"
+            ));
+        }
+        let top_speed = self.top_speed.0;
+        if top_speed > motor.max_speed {
+            flags.push(format!(
+                "the motors ran at {:.0} % of their catalogue maximum speed ({:.0} rpm)",
+                100.0 * top_speed / motor.max_speed,
+                motor.max_speed * 30.0 / std::f64::consts::PI
+            ));
+        }
+        let contact = self.contact.contact(plant.rig.submerged_weight());
+        if let Some(c) = contact.filter(|c| {
+            c.contact_speed_m_s > landing_speed_limit_m_s || c.peak_seabed_force_ratio > 1.0
+        }) {
+            flags.push(format!(
+                "the payload hit the seabed at {:.2} m/s (soft landing: at most {landing_speed_limit_m_s} m/s), \
+                 pushed back with {:.1} times its submerged weight",
+                c.contact_speed_m_s, c.peak_seabed_force_ratio
+            ));
+        }
+        Summary {
+            scenario: "drive-step",
+            sheaves: plant.rig.reeving.sheaves as u32,
+            duration_s,
+            profile: profile.clone(),
+            payload_m: self.payload.range(),
+            pressure_a_pa: self.pressure_a.range(),
+            pressure_b_pa: self.pressure_b.range(),
+            supply_pressure_pa: self.supply.range(),
+            max_pressure_difference_pa: max_dp,
+            relief_pressure_pa: motor.relief_pressure,
+            max_relief_flow_m3_s: self.max_relief_flow.0,
+            min_pressure_pa: self.min_pressure.0,
+            vapour_pressure_pa: motor.vapour_pressure,
+            cavitation_time_s: cavitation,
+            max_motor_speed_rad_s: top_speed,
+            motor_speed_limit_rad_s: motor.max_speed,
+            seabed_contact: contact,
+            max_valve_stroke: self.max_stroke.0,
+            max_hpu_flow_m3_s: self.max_hpu_flow.0,
+            max_hpu_power_w: self.max_hpu_power.0,
+            max_wire_force_n: self.max_tension.0,
+            min_wire_force_n: self.min_tension.0,
+            max_drum_torque_nm: self.max_torque.0,
+            flags,
+            solver,
+        }
     }
 }

@@ -4,6 +4,7 @@
 //! own metrics.
 
 use super::metrics::Range;
+use super::online::{Deviation, Extent};
 use crate::mechanics::Lift;
 use crate::params::Params;
 use crate::plant::Sample;
@@ -131,47 +132,75 @@ pub struct LineMetrics {
 impl LineMetrics {
     /// The line's metrics of `samples` (those with line data), `None` without a line.
     pub fn of(samples: &[Sample], lift: Option<&Lift>) -> Option<LineMetrics> {
-        let lift = lift?;
-        let lines: Vec<(f64, &crate::plant::LineSample, f64)> = samples
-            .iter()
-            .filter_map(|s| s.line.as_ref().map(|l| (s.t, l, s.payload)))
+        let mut r = LineRecord::default();
+        samples.iter().for_each(|s| r.push(s));
+        r.finish(lift)
+    }
+}
+
+/// [`LineMetrics`] fed one sample at a time; a snap's peak is followed for the second after
+/// the line re-tensions, so only the snaps of the last second are open.
+#[derive(Debug, Clone, Default)]
+pub struct LineRecord {
+    previous: Option<f64>,
+    slack_events: usize,
+    /// Re-tensioning times and the largest payload tension since each, within a second.
+    open: Vec<(f64, f64)>,
+    snaps: Vec<f64>,
+    top: Extent,
+    payload_tension: Extent,
+    hook: Deviation,
+    payload: Deviation,
+}
+
+impl LineRecord {
+    pub fn push(&mut self, s: &Sample) {
+        let Some(l) = &s.line else {
+            return;
+        };
+        let is = l.payload_tension;
+        if let Some(was) = self.previous {
+            if was > 0.0 && is <= 0.0 {
+                self.slack_events += 1;
+            }
+            if was <= 0.0 && is > 0.0 {
+                self.open.push((s.t, 0.0));
+            }
+        }
+        self.previous = Some(is);
+        let (done, open): (Vec<_>, Vec<_>) = self.open.drain(..).partition(|(t0, _)| s.t > t0 + 1.0);
+        self.snaps.extend(done.into_iter().map(|(_, peak)| peak));
+        self.open = open
+            .into_iter()
+            .map(|(t0, peak)| (t0, f64::max(peak, is)))
             .collect();
-        if lines.is_empty() {
+        self.top.push(l.top_tension);
+        self.payload_tension.push(is);
+        self.hook.push(l.hook);
+        self.payload.push(s.payload);
+    }
+
+    /// The metrics, `None` without a line or without line samples.
+    pub fn finish(&self, lift: Option<&Lift>) -> Option<LineMetrics> {
+        let lift = lift?;
+        if self.hook.is_empty() {
             return None;
         }
         let static_payload = lift.static_tension[lift.nodes() - 1];
-        let mut slack_events = 0;
-        let mut snaps: Vec<f64> = Vec::new();
-        for w in lines.windows(2) {
-            let (was, is) = (w[0].1.payload_tension, w[1].1.payload_tension);
-            if was > 0.0 && is <= 0.0 {
-                slack_events += 1;
-            }
-            if was <= 0.0 && is > 0.0 {
-                let t0 = w[1].0;
-                let peak = lines
-                    .iter()
-                    .filter(|(t, _, _)| *t >= t0 && *t <= t0 + 1.0)
-                    .map(|(_, l, _)| l.payload_tension)
-                    .fold(0.0, f64::max);
-                snaps.push(peak);
-            }
-        }
-        let significant = |v: &mut dyn Iterator<Item = f64>| {
-            let v: Vec<f64> = v.collect();
-            let mean = v.iter().sum::<f64>() / v.len() as f64;
-            4.0 * (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / v.len() as f64).sqrt()
-        };
-        let hook = significant(&mut lines.iter().map(|(_, l, _)| l.hook));
-        let payload = significant(&mut lines.iter().map(|(_, _, x)| *x));
-        let payload_tension = Range::of(lines.iter().map(|(_, l, _)| l.payload_tension));
+        let snaps: Vec<f64> = (self.snaps.iter().copied())
+            .chain(self.open.iter().map(|(_, peak)| *peak))
+            .collect();
+        let significant = |d: &Deviation| 4.0 * d.mean_std().1;
+        let hook = significant(&self.hook);
+        let payload = significant(&self.payload);
+        let payload_tension = self.payload_tension.range();
         Some(LineMetrics {
-            top_tension_n: Range::of(lines.iter().map(|(_, l, _)| l.top_tension)),
+            top_tension_n: self.top.range(),
             min_payload_tension_ratio: payload_tension.min / static_payload,
             payload_tension_n: payload_tension,
             static_top_tension_n: lift.static_tension[0],
             static_payload_tension_n: static_payload,
-            slack_events,
+            slack_events: self.slack_events,
             snap_events: snaps.len(),
             max_snap_tension_n: snaps.iter().copied().fold(0.0, f64::max),
             hook_significant_m: hook,

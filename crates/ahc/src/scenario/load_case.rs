@@ -4,21 +4,20 @@
 use super::Recording;
 use super::closed_loop;
 use super::lift::LineMetrics;
-use super::metrics::{
-    Range, RunMetrics, SeabedContact, Window, WindowMetrics, first_contact, max_motor_speed,
-};
+use super::load_case_record::LoadCaseRecord;
+use super::metrics::{Range, SeabedContact, WindowMetrics};
 use super::requirement::{self, Measured, Requirement, serialize_measured};
 use super::sea::SeaMetrics;
+use super::sink::{Discard, Keep, Sink, Tee};
 use super::static_hold::{self, WireRequirements};
 use crate::Result;
-use crate::control::cascade::{Cascade, Gains};
+use crate::control::cascade::Gains;
 use crate::control::trajectory::Reference;
 use crate::environment::RigMotion;
-use crate::params::{ControlMode, Params, SeaKind};
-use crate::plant::{Plant, Sample};
-use crate::sim::RunStats;
+use crate::params::{Params, SeaKind};
+use crate::plant::Plant;
+use crate::sim::{RunStats, output_rows};
 use serde::Serialize;
-use std::f64::consts::PI;
 
 /// Which load case.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -176,32 +175,6 @@ impl Serialize for Landing {
     }
 }
 
-impl Landing {
-    fn of(samples: &[Sample], lowering_start_s: f64, duration_s: f64) -> Landing {
-        let Some(contact) = first_contact(samples) else {
-            let why = format!("no seabed contact within the run ({duration_s:.1} s)");
-            return Landing {
-                lowering_time_s: Err(why.clone()),
-                landing_speed_m_s: Err(why.clone()),
-                touchdown_time_s: Err(why.clone()),
-                lift_offs: Err(why),
-            };
-        };
-        let after: Vec<bool> = samples
-            .iter()
-            .filter(|s| s.t >= contact.t)
-            .map(|s| s.seabed_force > 0.0)
-            .collect();
-        let lift_offs = after.windows(2).filter(|w| w[0] && !w[1]).count();
-        Landing {
-            lowering_time_s: Ok(contact.t - lowering_start_s),
-            landing_speed_m_s: Ok(contact.payload_velocity.abs()),
-            touchdown_time_s: Ok(contact.t),
-            lift_offs: Ok(lift_offs as f64),
-        }
-    }
-}
-
 /// docs/model.md §9 metrics of one load-case run (SI, units in the key names).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
@@ -284,6 +257,17 @@ pub fn run(
     Ok((rec, summary))
 }
 
+/// [`run`] for its summary alone: no sample is kept (sweeps, tuning, operability cells).
+pub fn summary(
+    p: &Params,
+    sheaves: u32,
+    case: LoadCase,
+    duration_s: Option<f64>,
+) -> Result<Summary> {
+    let (summary, _) = Setup::new(p, sheaves, case, duration_s)?.run(&mut Discard, &mut Discard)?;
+    Ok(summary)
+}
+
 /// The uncompensated run of LC1 (drum held), kept for figures and reports.
 pub type ReferenceRun = (Recording, static_hold::Summary);
 
@@ -296,223 +280,130 @@ pub fn run_with_reference(
     case: LoadCase,
     duration_s: Option<f64>,
 ) -> Result<(Recording, Summary, Option<ReferenceRun>)> {
-    let sea;
-    let p = match case {
-        LoadCase::Sea | LoadCase::Splash => {
-            sea = crate::environment::irregular(p);
-            &sea
-        }
-        LoadCase::Heave | LoadCase::Landing => p,
+    let setup = Setup::new(p, sheaves, case, duration_s)?;
+    crate::sim::check_kept(setup.duration_s, p.solver.output_interval_s)?;
+    let mut keep = Keep::all(setup.samples());
+    let mut held = Keep::all(setup.samples());
+    let (summary, reference) = setup.run(&mut keep, &mut held)?;
+    let rec = Recording {
+        samples: keep.samples,
+        stats: summary.solver,
     };
-    let plant = Plant::hydraulic(p, sheaves)?;
-    let lc = &p.load_cases;
-    let (reference, duration_s) = match case {
-        LoadCase::Heave => (Reference::hold(), duration_s.unwrap_or(lc.heave_duration_s)),
-        LoadCase::Landing => (
-            Reference::lowering(&p.lowering, super::lowering_distance(p))?,
-            duration_s.unwrap_or(lc.landing_duration_s),
-        ),
-        LoadCase::Sea => (
-            Reference::hold(),
-            lc.sea_settling_s + duration_s.unwrap_or(lc.sea_duration_s),
-        ),
-        LoadCase::Splash => {
-            let l = &p.lift;
-            let distance = 2.0 * l.clearance_m + p.payload.height_m;
-            let r = Reference::descent(
-                lc.sea_settling_s,
-                distance,
-                l.splash_speed_m_s,
-                l.splash_accel_m_s2,
-            );
-            let end = r.end_time().unwrap_or(lc.sea_settling_s);
-            (r, duration_s.unwrap_or(end + SPLASH_AFTER_S))
-        }
-    };
-    let mut motion = RigMotion::from_params(p)?;
-    if let Some(end) = motion.end_s()
-        && duration_s > end + 1e-9
-    {
-        return Err(crate::Error::invalid(
-            "sea.file",
-            format!("a record of {end} s"),
-            format!("a record covering the run's {duration_s} s"),
-        ));
-    }
-    let y0 = plant.steady_state(motion.at(0.0), 0.0);
-    let rec = closed_loop::run(p, &plant, &mut motion, &reference, &y0, duration_s)?;
-    let held = match case {
-        LoadCase::Heave => Some(static_hold::run(p, sheaves, duration_s)?),
-        LoadCase::Landing | LoadCase::Sea | LoadCase::Splash => None,
-    };
-    let uncompensated = held.as_ref().map(|(_, s)| Uncompensated {
-        payload_peak_to_peak_m: s.window.payload_peak_to_peak_m.clone(),
-        compensation_efficiency: s.window.compensation_efficiency.clone(),
+    let reference = reference.map(|s| {
+        let rec = Recording {
+            samples: held.samples,
+            stats: s.solver,
+        };
+        (rec, s)
     });
-    let period_s = motion.period_s(1.0 / p.heave.frequency_hz);
-    let summary = summarize(p, &plant, &rec, case, &reference, period_s, uncompensated)?;
-    Ok((rec, summary, held))
+    Ok((rec, summary, reference))
 }
 
-/// Metrics from the recorded samples alone (as a reader of `timeseries.csv` would compute
-/// them), windows counted in heave periods of `period_s`.
-pub fn summarize(
-    p: &Params,
-    plant: &Plant,
-    rec: &Recording,
+/// A load case ready to run: its sea, plant, reference and length, known before the first
+/// sample so that a front end can size what it keeps.
+pub struct Setup {
+    params: Params,
+    sheaves: u32,
     case: LoadCase,
-    reference: &Reference,
-    period_s: f64,
-    uncompensated: Option<Uncompensated>,
-) -> Result<Summary> {
-    let duration_s = rec.stats.simulated_time_s;
-    // LC3 judges the record after its run-in (docs/seas.md §7): the start from rest in a sea
-    // already moving is not part of the sea state.
-    let samples: &[Sample] = match case {
-        LoadCase::Sea => {
-            let start = p.load_cases.sea_settling_s - 1e-9;
-            &rec.samples[rec.samples.partition_point(|s| s.t < start)..]
-        }
-        _ => &rec.samples,
-    };
-    let window = match case {
-        LoadCase::Heave | LoadCase::Sea | LoadCase::Splash => Window::LastPeriods,
-        LoadCase::Landing => Window::AfterContact,
-    };
-    let sea = (case == LoadCase::Sea).then(|| {
-        SeaMetrics::of(
-            samples,
-            p.load_cases.sea_settling_s,
-            p.solver.output_interval_s,
-        )
-    });
-    let m = RunMetrics::of(
-        samples,
-        duration_s,
-        period_s,
-        window,
-        &plant.rig.static_tensions()?,
-    );
-    let h = || samples.iter().filter_map(|s| s.hydraulic.as_ref());
-    let dt = p.solver.output_interval_s;
-    let landing = reference
-        .start_time()
-        .map(|t0| Landing::of(samples, t0, duration_s));
-    let start = (case == LoadCase::Heave).then(|| start_transient(samples, &m.window));
-    let max_stroke = h().map(|s| s.valve_stroke.abs()).fold(0.0, f64::max);
-    let max_dp = h()
-        .map(|s| (s.pressure_a - s.pressure_b).abs())
-        .fold(0.0, f64::max);
-    let cavitation = h().filter(|s| s.cavitating).count() as f64 * dt;
-    let tracking = samples
-        .iter()
-        .filter_map(|s| {
-            Some((s.control?.motor_speed_ref - s.hydraulic.as_ref()?.motor_speed).powi(2))
-        })
-        .sum::<f64>();
-    let lc = &p.load_cases;
-    let submerged_weight = plant.rig.payload_weight();
-    let top_speed = max_motor_speed(samples);
-    let requirements = Requirements {
-        compensation_efficiency: (case == LoadCase::Heave).then(|| {
-            Requirement::at_least(
-                &m.window.compensation_efficiency,
-                lc.min_compensation_efficiency,
-            )
-        }),
-        rms_efficiency: sea
-            .as_ref()
-            .map(|s| Requirement::at_least(&s.rms_efficiency, lc.min_rms_efficiency)),
-        lowering_time_s: landing
-            .as_ref()
-            .map(|l| Requirement::below(&l.lowering_time_s, lc.max_lowering_time_s)),
-        landing_speed_m_s: landing
-            .as_ref()
-            .map(|l| Requirement::at_most(&l.landing_speed_m_s, lc.max_landing_speed_m_s)),
-        peak_seabed_force_n: (case == LoadCase::Landing)
-            .then(|| Requirement::at_most(m.peak_seabed_force_n, submerged_weight)),
-        lift_offs: landing.as_ref().map(|l| {
-            Requirement::at_most(&l.lift_offs, 0.0)
-                .explained("bounced: the payload lifted off the seabed after touchdown")
-        }),
-        wire: WireRequirements::check(p, &m),
-        max_valve_stroke: Requirement::below(max_stroke, 1.0)
-            .explained("saturated: the valves reached full stroke"),
-        max_pressure_difference_pa: Requirement::below(max_dp, p.motor.relief_pressure_bar * 1e5)
-            .explained("reached the relief setting"),
-        cavitation_time_s: Requirement::at_most(cavitation, 0.0)
-            .explained("a motor chamber entered the cavitation zone"),
-        max_motor_speed_rad_s: Requirement::at_most(top_speed, p.motor.max_speed_rpm * PI / 30.0)
-            .explained("over-speed: the motors ran above their catalogue maximum speed"),
-    };
-    Ok(Summary {
-        scenario: case,
-        sheaves: plant.rig.reeving.sheaves as u32,
-        duration_s,
-        controller: match (p.controller.mode, p.controller.flow_feedforward) {
-            (ControlMode::Sampled, true) => "sampled cascade P-PI with valve-flow feed-forward",
-            (ControlMode::Sampled, false) => "sampled plain cascade P-PI (paper)",
-            (ControlMode::Continuous, true) => {
-                "continuous cascade P-PI with valve-flow feed-forward"
-            }
-            (ControlMode::Continuous, false) => "continuous plain cascade P-PI (paper)",
-        },
-        gains: Cascade::new(plant, &p.controller)
-            .map(|c| c.gains)
-            .unwrap_or_default(),
-        window: m.window,
-        uncompensated,
-        start,
-        landing,
-        sea_kind: (case == LoadCase::Sea).then_some(p.sea.kind),
-        sea,
-        peak_seabed_force_n: m.peak_seabed_force_n,
-        seabed_contact: match case {
-            LoadCase::Landing => None,
-            _ => SeabedContact::of(samples, submerged_weight),
-        },
-        line: LineMetrics::of(samples, plant.rig.lift.as_ref()),
-        max_wire_force_n: m.max_wire_force_n,
-        min_wire_force_n: m.min_wire_force_n,
-        min_tension_ratio: m.min_tension_ratio,
-        min_slip_margin: m.min_slip_margin,
-        max_drum_torque_nm: m.max_drum_torque_nm,
-        wire_tension_n: m.wire_tension_n,
-        max_pressure_pa: h()
-            .map(|s| s.pressure_a.max(s.pressure_b))
-            .fold(0.0, f64::max),
-        max_pressure_difference_pa: max_dp,
-        cavitation_time_s: cavitation,
-        max_valve_stroke: max_stroke,
-        max_motor_speed_rad_s: top_speed,
-        speed_tracking_rms_rad_s: (tracking / samples.len().max(1) as f64).sqrt(),
-        requirements,
-        solver: rec.stats,
-    })
+    plant: Plant,
+    reference: Reference,
+    motion: RigMotion,
+    /// The run's whole length (LC3: run-in and record) [s].
+    pub duration_s: f64,
 }
 
-/// LC1's start transient from the recorded payload and reference.
-fn start_transient(samples: &[Sample], window: &WindowMetrics) -> StartTransient {
-    let error = |s: &Sample| (s.payload - s.control.map_or(0.0, |c| c.payload_ref)).abs();
-    let before = window.window_start_s.clone().unwrap_or(f64::INFINITY);
-    let start_deviation = samples
-        .iter()
-        .filter(|s| s.t < before)
-        .map(error)
-        .fold(0.0, f64::max);
-    let settling = match samples.iter().rposition(|s| error(s) > POSITION_BAND_M) {
-        None => samples
-            .first()
-            .map(|s| s.t)
-            .ok_or_else(|| "no samples".to_string()),
-        Some(i) if i + 1 < samples.len() => Ok(samples[i + 1].t),
-        Some(_) => Err(format!(
-            "the payload is outside the ±{:.0} mm band at the end of the run",
-            POSITION_BAND_M * 1e3
-        )),
-    };
-    StartTransient {
-        start_deviation_m: Ok(start_deviation),
-        settling_time_s: settling,
+impl Setup {
+    /// `duration_s` as for [`run_with_reference`].
+    pub fn new(p: &Params, sheaves: u32, case: LoadCase, duration_s: Option<f64>) -> Result<Setup> {
+        let p = match case {
+            LoadCase::Sea | LoadCase::Splash => crate::environment::irregular(p),
+            LoadCase::Heave | LoadCase::Landing => p.clone(),
+        };
+        let plant = Plant::hydraulic(&p, sheaves)?;
+        let lc = &p.load_cases;
+        let (reference, duration_s) = match case {
+            LoadCase::Heave => (Reference::hold(), duration_s.unwrap_or(lc.heave_duration_s)),
+            LoadCase::Landing => (
+                Reference::lowering(&p.lowering, super::lowering_distance(&p))?,
+                duration_s.unwrap_or(lc.landing_duration_s),
+            ),
+            LoadCase::Sea => (
+                Reference::hold(),
+                lc.sea_settling_s + duration_s.unwrap_or(lc.sea_duration_s),
+            ),
+            LoadCase::Splash => {
+                let l = &p.lift;
+                let distance = 2.0 * l.clearance_m + p.payload.height_m;
+                let r = Reference::descent(
+                    lc.sea_settling_s,
+                    distance,
+                    l.splash_speed_m_s,
+                    l.splash_accel_m_s2,
+                );
+                let end = r.end_time().unwrap_or(lc.sea_settling_s);
+                (r, duration_s.unwrap_or(end + SPLASH_AFTER_S))
+            }
+        };
+        let motion = RigMotion::from_params(&p)?;
+        if let Some(end) = motion.end_s()
+            && duration_s > end + 1e-9
+        {
+            return Err(crate::Error::invalid(
+                "sea.file",
+                format!("a record of {end} s"),
+                format!("a record covering the run's {duration_s} s"),
+            ));
+        }
+        Ok(Setup {
+            params: p,
+            sheaves,
+            case,
+            plant,
+            reference,
+            motion,
+            duration_s,
+        })
+    }
+
+    /// The parameters the run uses (LC3 and LC4: an irregular sea).
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// How many samples the run records.
+    pub fn samples(&self) -> usize {
+        output_rows(self.duration_s, self.params.solver.output_interval_s) as usize
+    }
+
+    /// Run it: every sample into `sink` as it is produced, the summary computed from the same
+    /// stream; LC1's drum-held reference run into `reference`.
+    pub fn run(
+        mut self,
+        sink: &mut dyn Sink,
+        reference: &mut dyn Sink,
+    ) -> Result<(Summary, Option<static_hold::Summary>)> {
+        let (p, plant, duration_s) = (&self.params, &self.plant, self.duration_s);
+        let y0 = plant.steady_state(self.motion.at(0.0), 0.0);
+        let period_s = self.motion.period_s(1.0 / p.heave.frequency_hz);
+        let mut record =
+            LoadCaseRecord::new(p, plant, self.case, &self.reference, duration_s, period_s);
+        let stats = closed_loop::run_into(
+            p,
+            plant,
+            &mut self.motion,
+            &self.reference,
+            &y0,
+            duration_s,
+            &mut Tee(&mut record, sink),
+        )?;
+        let held = match self.case {
+            LoadCase::Heave => Some(static_hold::run_into(p, self.sheaves, duration_s, reference)?),
+            LoadCase::Landing | LoadCase::Sea | LoadCase::Splash => None,
+        };
+        let uncompensated = held.as_ref().map(|s| Uncompensated {
+            payload_peak_to_peak_m: s.window.payload_peak_to_peak_m.clone(),
+            compensation_efficiency: s.window.compensation_efficiency.clone(),
+        });
+        Ok((record.finish(stats, uncompensated)?, held))
     }
 }

@@ -1,17 +1,16 @@
-//! docs/model.md §9 metrics, computed from recorded samples only (so they can be recomputed from the CSV).
+//! docs/model.md §9 metrics, computed from recorded samples only (so they can be recomputed from
+//! the CSV), fed one sample at a time as the run produces them (docs/outputs.md §4.1).
 
+use super::online::{Extent, Largest, Smallest};
 use super::requirement::{Measured, serialize_measured};
 use crate::plant::Sample;
 use serde::Serialize;
 
 /// Peak-to-peak of `values`.
 pub fn peak_to_peak(values: impl IntoIterator<Item = f64>) -> f64 {
-    let (lo, hi) = values
-        .into_iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-            (lo.min(v), hi.max(v))
-        });
-    if hi >= lo { hi - lo } else { 0.0 }
+    let mut e = Extent::default();
+    values.into_iter().for_each(|v| e.push(v));
+    e.peak_to_peak()
 }
 
 /// Heave periods evaluated at the end of a hold (docs/model.md §9: the last 3, after ≥ 3 of settling).
@@ -33,6 +32,11 @@ pub enum Window {
 impl Window {
     /// Start of the window in a run of `duration_s`, or why there is none.
     pub fn start(&self, samples: &[Sample], duration_s: f64, period_s: f64) -> Measured {
+        self.start_after(first_contact(samples).map(|s| s.t), duration_s, period_s)
+    }
+
+    /// [`Window::start`] from the time of first seabed contact alone (`None`: none).
+    pub fn start_after(&self, contact_s: Option<f64>, duration_s: f64, period_s: f64) -> Measured {
         match self {
             Window::LastPeriods => {
                 let needed = 2.0 * EVALUATION_PERIODS * period_s;
@@ -46,10 +50,10 @@ impl Window {
                 Ok(duration_s - EVALUATION_PERIODS * period_s)
             }
             Window::AfterContact => {
-                let contact = first_contact(samples).ok_or_else(|| {
+                let contact = contact_s.ok_or_else(|| {
                     format!("no seabed contact within the run ({duration_s:.1} s)")
                 })?;
-                let start = contact.t + LANDED_SETTLING_PERIODS * period_s;
+                let start = contact + LANDED_SETTLING_PERIODS * period_s;
                 if duration_s - start + 1e-9 < period_s {
                     return Err(format!(
                         "less than one heave period ({period_s:.1} s) between first contact \
@@ -80,15 +84,51 @@ pub struct SeabedContact {
 impl SeabedContact {
     /// The contact in `samples`, `None` when the payload never touched.
     pub fn of(samples: &[Sample], submerged_weight_n: f64) -> Option<SeabedContact> {
-        let first = first_contact(samples)?;
-        let peak = samples
-            .iter()
-            .filter(|s| s.t >= first.t)
-            .map(|s| s.seabed_force)
-            .fold(0.0, f64::max);
+        let mut c = Contact::default();
+        samples.iter().for_each(|s| c.push(s));
+        c.contact(submerged_weight_n)
+    }
+}
+
+/// The first seabed contact of a stream and the largest seabed force from it on.
+#[derive(Debug, Clone, Copy)]
+pub struct Contact {
+    /// Time and `|ẋ|` of the first sample in contact.
+    pub first: Option<(f64, f64)>,
+    peak: Largest,
+}
+
+impl Default for Contact {
+    fn default() -> Self {
+        Contact {
+            first: None,
+            peak: Largest(0.0),
+        }
+    }
+}
+
+impl Contact {
+    pub fn push(&mut self, s: &Sample) {
+        if self.first.is_none() && s.seabed_force > 0.0 {
+            self.first = Some((s.t, s.payload_velocity.abs()));
+        }
+        if self.first.is_some() {
+            self.peak.push(s.seabed_force);
+        }
+    }
+
+    /// Time of first contact, if any.
+    pub fn time(&self) -> Option<f64> {
+        self.first.map(|f| f.0)
+    }
+
+    /// The contact, `None` when the payload never touched.
+    pub fn contact(&self, submerged_weight_n: f64) -> Option<SeabedContact> {
+        let (t, speed) = self.first?;
+        let peak = self.peak.0;
         Some(SeabedContact {
-            contact_time_s: first.t,
-            contact_speed_m_s: first.payload_velocity.abs(),
+            contact_time_s: t,
+            contact_speed_m_s: speed,
             peak_seabed_force_n: peak,
             peak_seabed_force_ratio: peak / submerged_weight_n,
         })
@@ -134,25 +174,9 @@ pub struct Range {
 
 impl Range {
     pub fn of(values: impl IntoIterator<Item = f64>) -> Range {
-        let (mut min, mut max, mut sum, mut n) = (f64::INFINITY, f64::NEG_INFINITY, 0.0, 0usize);
-        for v in values {
-            min = min.min(v);
-            max = max.max(v);
-            sum += v;
-            n += 1;
-        }
-        if n == 0 {
-            return Range {
-                min: 0.0,
-                max: 0.0,
-                mean: 0.0,
-            };
-        }
-        Range {
-            min,
-            max,
-            mean: sum / n as f64,
-        }
+        let mut e = Extent::default();
+        values.into_iter().for_each(|v| e.push(v));
+        e.range()
     }
 }
 
@@ -223,29 +247,90 @@ impl RunMetrics {
         window: Window,
         static_tension_n: &[f64],
     ) -> Self {
-        let t0 = window.start(samples, duration_s, heave_period_s);
-        let pp = |f: fn(&Sample) -> f64| -> Measured {
-            let t0 = t0.clone()?;
-            Ok(peak_to_peak(
-                samples.iter().filter(|s| s.t >= t0 - 1e-9).map(f),
-            ))
-        };
-        let heave_pp = pp(|s| s.heave);
-        let payload_pp = pp(|s| s.payload);
+        let mut m = RunRecord::new(window, duration_s, heave_period_s);
+        samples.iter().for_each(|s| m.push(s));
+        m.finish(static_tension_n)
+    }
+}
+
+/// [`RunMetrics`] fed one sample at a time: the window's start is known from the duration
+/// (the last periods) or from first contact (after contact) before the samples it covers.
+#[derive(Debug, Clone)]
+pub struct RunRecord {
+    window: Window,
+    duration_s: f64,
+    period_s: f64,
+    contact: Contact,
+    heave: Extent,
+    payload: Extent,
+    wire: Vec<Extent>,
+    slip: Smallest,
+    torque: Largest,
+    seabed: Largest,
+}
+
+impl RunRecord {
+    pub fn new(window: Window, duration_s: f64, period_s: f64) -> Self {
+        RunRecord {
+            window,
+            duration_s,
+            period_s,
+            contact: Contact::default(),
+            heave: Extent::default(),
+            payload: Extent::default(),
+            wire: Vec::new(),
+            slip: Smallest(f64::INFINITY),
+            torque: Largest(0.0),
+            seabed: Largest(0.0),
+        }
+    }
+
+    /// The first seabed contact and the peak force from it on.
+    pub fn contact(&self) -> &Contact {
+        &self.contact
+    }
+
+    /// The window's start so far: final for the last periods, and after first contact.
+    fn start(&self) -> Measured {
+        self.window
+            .start_after(self.contact.time(), self.duration_s, self.period_s)
+    }
+
+    pub fn push(&mut self, s: &Sample) {
+        self.contact.push(s);
+        if let Ok(t0) = self.start()
+            && s.t >= t0 - 1e-9
+        {
+            self.heave.push(s.heave);
+            self.payload.push(s.payload);
+        }
+        if self.wire.is_empty() {
+            self.wire = vec![Extent::default(); s.wire_tension.len()];
+        }
+        for (e, t) in self.wire.iter_mut().zip(&s.wire_tension) {
+            e.push(*t);
+        }
+        self.slip.push(s.slip_margin);
+        self.torque.push(s.drum_torque.abs());
+        self.seabed.push(s.seabed_force);
+    }
+
+    /// The metrics; `static_tension_n` is the static upper-end tension of every section.
+    pub fn finish(&self, static_tension_n: &[f64]) -> RunMetrics {
+        let t0 = self.start();
+        let pp = |e: &Extent| -> Measured { t0.clone().map(|_| e.peak_to_peak()) };
+        let heave_pp = pp(&self.heave);
+        let payload_pp = pp(&self.payload);
         let efficiency = match (&payload_pp, &heave_pp) {
             (Ok(x), Ok(z)) => compensation_efficiency(*x, *z),
             (Err(e), _) | (_, Err(e)) => Err(e.clone()),
         };
-        let sections = samples.first().map_or(0, |s| s.wire_tension.len());
-        let wire_tension_n: Vec<Range> = (0..sections)
-            .map(|j| Range::of(samples.iter().map(|s| s.wire_tension[j])))
-            .collect();
+        let wire_tension_n: Vec<Range> = self.wire.iter().map(Extent::range).collect();
         let min_tension_ratio = wire_tension_n
             .iter()
             .zip(static_tension_n)
             .map(|(r, t)| if *t > 0.0 { r.min / t } else { 1.0 })
             .fold(f64::INFINITY, f64::min);
-        let max = |it: &mut dyn Iterator<Item = f64>| it.fold(0.0, f64::max);
         RunMetrics {
             window: WindowMetrics {
                 window_start_s: t0,
@@ -253,7 +338,7 @@ impl RunMetrics {
                 payload_peak_to_peak_m: payload_pp,
                 compensation_efficiency: efficiency,
             },
-            max_wire_force_n: max(&mut wire_tension_n.iter().map(|r| r.max)),
+            max_wire_force_n: wire_tension_n.iter().map(|r| r.max).fold(0.0, f64::max),
             min_wire_force_n: wire_tension_n
                 .iter()
                 .map(|r| r.min)
@@ -264,12 +349,9 @@ impl RunMetrics {
                 1.0
             },
             wire_tension_n,
-            min_slip_margin: samples
-                .iter()
-                .map(|s| s.slip_margin)
-                .fold(f64::INFINITY, f64::min),
-            max_drum_torque_nm: max(&mut samples.iter().map(|s| s.drum_torque.abs())),
-            peak_seabed_force_n: max(&mut samples.iter().map(|s| s.seabed_force)),
+            min_slip_margin: self.slip.0,
+            max_drum_torque_nm: self.torque.0,
+            peak_seabed_force_n: self.seabed.0,
         }
     }
 }

@@ -4,14 +4,18 @@ pub mod closed_loop;
 pub mod drive_step;
 pub mod lift;
 pub mod load_case;
+mod load_case_record;
 pub mod metrics;
+pub mod online;
 pub mod requirement;
 mod run;
 pub mod sea;
+pub mod sink;
 pub mod static_hold;
 pub mod timeseries;
 
-pub use run::{Recording, simulate, simulate_with};
+pub use load_case_record::LoadCaseRecord;
+pub use run::{Recording, simulate, simulate_into, simulate_with};
 
 use crate::Result;
 use crate::control::trajectory::Reference;

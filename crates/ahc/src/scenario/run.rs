@@ -1,5 +1,6 @@
-//! Run a plant from an initial state and keep every output sample.
+//! Run a plant from an initial state, every output sample into a sink or kept.
 
+use super::sink::{Keep, Sink};
 use crate::environment::RigMotion;
 use crate::params::Solver;
 use crate::plant::{Driven, Plant, Sample};
@@ -49,19 +50,44 @@ pub fn simulate_with(
     duration_s: f64,
     schedule: &mut impl for<'a> Schedule<Driven<'a>>,
 ) -> Result<Recording> {
+    check_duration(duration_s)?;
+    sim::check_kept(duration_s, settings.output_interval_s)?;
+    let mut keep = Keep::all(settings.output(duration_s).samples(duration_s));
+    let stats = simulate_into(plant, motion, y0, settings, duration_s, schedule, &mut keep)?;
+    Ok(Recording {
+        samples: keep.samples,
+        stats,
+    })
+}
+
+/// A run's length: finite and positive.
+fn check_duration(duration_s: f64) -> Result<()> {
     if !(duration_s.is_finite() && duration_s > 0.0) {
         return Err(Error::invalid("duration", duration_s, "> 0 s"));
     }
+    Ok(())
+}
+
+/// [`simulate_with`] with every output sample handed to `sink` as it is produced, none kept.
+pub fn simulate_into(
+    plant: &Plant,
+    motion: &mut RigMotion,
+    y0: &[f64],
+    settings: &Solver,
+    duration_s: f64,
+    schedule: &mut impl for<'a> Schedule<Driven<'a>>,
+    sink: &mut dyn Sink,
+) -> Result<RunStats> {
+    check_duration(duration_s)?;
     let settings = settings.resolved(false);
     let mut stepper = sim::stepper(&settings);
     let output = settings.output(duration_s);
-    let mut samples = Vec::with_capacity(output.samples(duration_s));
     let mut driven = Driven {
         plant,
         valve_command: 0.0,
         motion,
     };
-    let stats = sim::run(
+    sim::run(
         &mut driven,
         stepper.as_mut(),
         schedule,
@@ -72,9 +98,7 @@ pub fn simulate_with(
         |t, y, driven, _| {
             let s = driven.sample(t, y);
             check_divergence(&s)?;
-            samples.push(s);
-            Ok(())
+            sink.push(&s)
         },
-    )?;
-    Ok(Recording { samples, stats })
+    )
 }

@@ -1,13 +1,14 @@
 //! `static-hold`: drum held, rig heaving (docs/model.md §9 "uncompensated reference").
 
-use super::metrics::{Range, RunMetrics, SeabedContact, Window, WindowMetrics};
+use super::metrics::{Range, RunMetrics, RunRecord, SeabedContact, Window, WindowMetrics};
 use super::requirement::{self, Requirement};
-use super::{Recording, simulate};
+use super::sink::{Keep, Sink, Tee};
+use super::{Recording, simulate_into};
 use crate::Result;
 use crate::environment::RigMotion;
 use crate::params::Params;
-use crate::plant::{DrumDrive, Plant};
-use crate::sim::RunStats;
+use crate::plant::{DrumDrive, Plant, Sample};
+use crate::sim::{NoEvents, RunStats, check_kept, output_rows};
 use serde::Serialize;
 
 /// Smallest tension as a share of its static value that still counts as "not slack"
@@ -80,32 +81,67 @@ pub struct Summary {
 
 /// Run `static-hold` for `sheaves` over `duration_s`.
 pub fn run(p: &Params, sheaves: u32, duration_s: f64) -> Result<(Recording, Summary)> {
-    let plant = Plant::new(p, sheaves, DrumDrive::Held)?;
-    let mut motion = RigMotion::from_params(p)?;
-    let y0 = plant.initial_state(motion.at(0.0));
-    let rec = simulate(&plant, &mut motion, &y0, &p.solver, duration_s)?;
-    let period_s = motion.period_s(1.0 / p.heave.frequency_hz);
-    let summary = summarize(p, &plant, &rec, duration_s, period_s)?;
+    check_kept(duration_s, p.solver.output_interval_s)?;
+    let mut keep = Keep::all(output_rows(duration_s, p.solver.output_interval_s) as usize);
+    let summary = run_into(p, sheaves, duration_s, &mut keep)?;
+    let rec = Recording {
+        samples: keep.samples,
+        stats: summary.solver,
+    };
     Ok((rec, summary))
 }
 
-/// Metrics of a recorded run (only from the samples, as a CSV reader would compute them), its
-/// windows counted in heave periods of `period_s`.
-pub fn summarize(
+/// [`run`] with every sample handed to `sink` as it is produced, the summary computed from
+/// the same stream.
+pub fn run_into(p: &Params, sheaves: u32, duration_s: f64, sink: &mut dyn Sink) -> Result<Summary> {
+    let plant = Plant::new(p, sheaves, DrumDrive::Held)?;
+    let mut motion = RigMotion::from_params(p)?;
+    let y0 = plant.initial_state(motion.at(0.0));
+    let period_s = motion.period_s(1.0 / p.heave.frequency_hz);
+    let mut record = HoldRecord {
+        run: RunRecord::new(Window::LastPeriods, duration_s, period_s),
+    };
+    let stats = simulate_into(
+        &plant,
+        &mut motion,
+        &y0,
+        &p.solver,
+        duration_s,
+        &mut NoEvents,
+        &mut Tee(&mut record, sink),
+    )?;
+    record.finish(p, &plant, duration_s, stats)
+}
+
+/// The metrics of an uncompensated run, fed one sample at a time.
+struct HoldRecord {
+    run: RunRecord,
+}
+
+impl Sink for HoldRecord {
+    fn push(&mut self, s: &Sample) -> Result<()> {
+        self.run.push(s);
+        Ok(())
+    }
+}
+
+impl HoldRecord {
+    fn finish(&self, p: &Params, plant: &Plant, duration_s: f64, stats: RunStats) -> Result<Summary> {
+        let m = self.run.finish(&plant.rig.static_tensions()?);
+        let contact = self.run.contact().contact(plant.rig.submerged_weight());
+        Ok(summary(p, plant, duration_s, m, contact, stats))
+    }
+}
+
+fn summary(
     p: &Params,
     plant: &Plant,
-    rec: &Recording,
     duration_s: f64,
-    period_s: f64,
-) -> Result<Summary> {
-    let m = RunMetrics::of(
-        &rec.samples,
-        duration_s,
-        period_s,
-        Window::LastPeriods,
-        &plant.rig.static_tensions()?,
-    );
-    Ok(Summary {
+    m: RunMetrics,
+    seabed_contact: Option<SeabedContact>,
+    solver: RunStats,
+) -> Summary {
+    Summary {
         scenario: "static-hold",
         sheaves: plant.rig.reeving.sheaves as u32,
         duration_s,
@@ -117,8 +153,8 @@ pub fn summarize(
         min_tension_ratio: m.min_tension_ratio,
         max_drum_torque_nm: m.max_drum_torque_nm,
         max_seabed_force_n: m.peak_seabed_force_n,
-        seabed_contact: SeabedContact::of(&rec.samples, plant.rig.submerged_weight()),
+        seabed_contact,
         min_slip_margin: m.min_slip_margin,
-        solver: rec.stats,
-    })
+        solver,
+    }
 }

@@ -39,10 +39,28 @@ pub trait Schedule<S: ?Sized> {
     fn apply(&mut self, t: f64, y: &[f64], system: &mut S);
 }
 
-/// Most output samples one run may record, the one at its start included: bounds memory
-/// (≈ 0.5 GB of samples and a CSV of similar size) whatever `solver.output_interval_s` and the
-/// duration are.
+/// Most output samples a run whose record is kept in memory may record, the one at its start
+/// included: bounds the memory of the kept samples (≈ 0.5 GB) whatever
+/// `solver.output_interval_s` and the duration are. A run whose samples stream into a sink has
+/// no such bound.
 pub const MAX_SAMPLES: f64 = 1e6;
+
+/// Refuse a run of `duration_s` every `interval_s` whose kept record would pass
+/// [`MAX_SAMPLES`], naming the smallest interval for that duration.
+pub fn check_kept(duration_s: f64, interval_s: f64) -> Result<()> {
+    if output_rows(duration_s, interval_s) > MAX_SAMPLES {
+        return Err(crate::Error::invalid(
+            "solver.output_interval_s",
+            interval_s,
+            format!(
+                ">= {:.3e} s for this {:.0} s run (at most {MAX_SAMPLES:.0} samples)",
+                duration_s / (MAX_SAMPLES - 1.0),
+                duration_s
+            ),
+        ));
+    }
+    Ok(())
+}
 
 /// Samples a run of `duration_s` records every `interval_s`: the start, every whole interval,
 /// and the end when it falls between two.
@@ -90,8 +108,8 @@ impl<S: ?Sized> Schedule<S> for NoEvents {
 }
 
 /// Integrate from `(t0, y0)` to `t_end`, calling `observe(t, y, system, schedule)` every
-/// `output.interval_s` (and at `t_end`) with the inputs held at `t`; refuses a grid of more than
-/// [`MAX_SAMPLES`] samples and stops with the time and reason when the step budget runs out.
+/// `output.interval_s` (and at `t_end`) with the inputs held at `t`; stops with the time and
+/// reason when the step budget runs out.
 /// Steps end exactly on the schedule's events, where it sets the inputs. `observe` may stop
 /// the run with an error (e.g. a divergence check).
 #[allow(clippy::too_many_arguments)]
@@ -106,17 +124,6 @@ pub fn run<S: OdeSystem, E: Schedule<S>>(
     mut observe: impl FnMut(f64, &[f64], &mut S, &E) -> Result<()>,
 ) -> Result<RunStats> {
     let dt_out = output.interval_s;
-    if output_rows(t_end - t0, dt_out) > MAX_SAMPLES {
-        return Err(crate::Error::invalid(
-            "solver.output_interval_s",
-            dt_out,
-            format!(
-                ">= {:.3e} s for this {:.0} s run (at most {MAX_SAMPLES:.0} samples)",
-                (t_end - t0) / (MAX_SAMPLES - 1.0),
-                t_end - t0
-            ),
-        ));
-    }
     let start = Instant::now();
     schedule.apply(t0, y0, sys);
     stepper.init(sys, t0, y0);
@@ -180,8 +187,8 @@ mod tests {
     use super::*;
 
     /// Source: counting the grid. A run records its start, every whole interval and its end:
-    /// 1e4 s at 10 ms is 1,000,001 samples, one past the cap, and is refused; one interval
-    /// shorter is exactly the cap and runs.
+    /// 1e4 s at 10 ms is 1,000,001 samples, one past the cap of a kept record, and is refused
+    /// for one; one interval shorter is exactly the cap. A streamed run records them all.
     #[test]
     fn the_sample_cap_counts_every_row() {
         assert_eq!(output_rows(1.0, 0.25), 5.0);
@@ -205,11 +212,13 @@ mod tests {
             )
             .map(|_| rows)
         };
-        assert!(run_for(1e4, &mut stepper).is_err());
+        assert!(check_kept(1e4, 0.01).is_err());
+        assert!(check_kept(1e4 - 0.01, 0.01).is_ok());
         assert_eq!(
             run_for(1e4 - 0.01, &mut stepper).unwrap(),
             MAX_SAMPLES as u64
         );
+        assert_eq!(run_for(1e4, &mut stepper).unwrap(), MAX_SAMPLES as u64 + 1);
     }
 
     /// `ẏ = λ (y − cos t) − sin t` has the solution `y = cos t` for any λ; with λ = −1e4 it is

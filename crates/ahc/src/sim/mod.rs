@@ -19,7 +19,9 @@ mod vector_pass;
 pub use bdf::Bdf;
 pub use dirk::Dirk;
 pub use dopri5::Dopri5;
-pub use driver::{Integrator, MAX_SAMPLES, NoEvents, Output, RunStats, Schedule, output_rows, run};
+pub use driver::{
+    Integrator, MAX_SAMPLES, NoEvents, Output, RunStats, Schedule, check_kept, output_rows, run,
+};
 pub use rosenbrock::Ros2;
 pub use settings::{
     AUTO_BDF_TOLERANCE_SHARE, MIN_ABS_TOL, MIN_REL_TOL, MIN_STEP_BUDGET, Method, Solver,
