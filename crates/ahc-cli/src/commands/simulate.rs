@@ -3,16 +3,19 @@
 use super::text::{measured, requirement_line, solver_line};
 use crate::RequirementFailed;
 use crate::cli::{Common, Format, OneSheave, Scenario};
+use crate::terminal::progress::{Progress, Show};
 use ahc::pipeline::{self, Keeping, Simulation, Summary};
 use ahc::scenario::drive_step;
 use ahc::scenario::load_case::{self, LoadCase};
 use ahc::scenario::static_hold;
+use ahc::watch;
 use ahc_io::manifest::{entries_used, manifest};
 use ahc_io::scenario_files::write_results;
 use ahc_io::series_file::{self, SeriesFile};
 use ahc_io::{RunDir, lists, load};
 use anyhow::Result;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// The library's scenario of a `--scenario` value.
 fn scenario_of(s: Scenario) -> pipeline::Scenario {
@@ -60,7 +63,19 @@ pub fn run(common: &Common, sheaves: &OneSheave, what: What, out: Option<&Path>)
         command,
     };
     let keeping = Keeping::AtMost(FIGURE_SAMPLES);
-    let run = match pipeline::simulate_into(&params, &catalog, &simulation, &mut series, keeping) {
+    let total = pipeline::simulated_seconds(&params, scenario, duration);
+    let show = Show::AfterASecond.unless(common.quiet);
+    let progress = Arc::new(Progress::start(
+        show,
+        &format!("simulate {name}"),
+        total.ceil() as u64,
+        "s simulated",
+    ));
+    let run = watch::simulated(progress.clone(), total, || {
+        pipeline::simulate_into(&params, &catalog, &simulation, &mut series, keeping)
+    });
+    progress.finish();
+    let run = match run {
         Ok(run) => run,
         Err(e) => {
             return Err(match series.take_failure() {

@@ -123,7 +123,8 @@ pub struct LineMetrics {
     pub slack_events: usize,
     pub snap_events: usize,
     pub max_snap_tension_n: f64,
-    /// Significant (4σ) motion of the hook and of the payload, and their ratio.
+    /// Significant (4σ) motion of the hook and of the payload about the reference, and their
+    /// ratio.
     pub hook_significant_m: f64,
     pub payload_significant_m: f64,
     pub payload_over_hook: f64,
@@ -176,8 +177,10 @@ impl LineRecord {
             .collect();
         self.top.push(l.top_tension);
         self.payload_tension.push(is);
-        self.hook.push(l.hook);
-        self.payload.push(s.payload);
+        // Motions about the reference: a descent is not a payload's motion.
+        let reference = s.control.map_or(0.0, |c| c.payload_ref);
+        self.hook.push(l.hook - reference);
+        self.payload.push(s.payload - reference);
     }
 
     /// The metrics, `None` without a line or without line samples.

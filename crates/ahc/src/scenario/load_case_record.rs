@@ -175,7 +175,10 @@ impl<'a> LoadCaseRecord<'a> {
             lowering_start_s: reference.start_time(),
             run,
             sea: (case == LoadCase::Sea).then(|| SeaRecord::new(settling, p.solver.output_interval_s)),
-            landing: reference.start_time().map(|_| LandingRecord::default()),
+            // The splash's descent has a start time too, but only LC2 lands (docs/model.md §9).
+            landing: (reference.start_time())
+                .filter(|_| case == LoadCase::Landing)
+                .map(|_| LandingRecord::default()),
             start,
             line: LineRecord::default(),
             max_stroke: Largest(0.0),
