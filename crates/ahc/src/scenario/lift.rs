@@ -169,7 +169,8 @@ impl LineRecord {
             }
         }
         self.previous = Some(is);
-        let (done, open): (Vec<_>, Vec<_>) = self.open.drain(..).partition(|(t0, _)| s.t > t0 + 1.0);
+        let (done, open): (Vec<_>, Vec<_>) =
+            self.open.drain(..).partition(|(t0, _)| s.t > t0 + 1.0);
         self.snaps.extend(done.into_iter().map(|(_, peak)| peak));
         self.open = open
             .into_iter()

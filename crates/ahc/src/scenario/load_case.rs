@@ -397,7 +397,12 @@ impl Setup {
             &mut Tee(&mut record, sink),
         )?;
         let held = match self.case {
-            LoadCase::Heave => Some(static_hold::run_into(p, self.sheaves, duration_s, reference)?),
+            LoadCase::Heave => Some(static_hold::run_into(
+                p,
+                self.sheaves,
+                duration_s,
+                reference,
+            )?),
             LoadCase::Landing | LoadCase::Sea | LoadCase::Splash => None,
         };
         let uncompensated = held.as_ref().map(|s| Uncompensated {

@@ -174,7 +174,8 @@ impl<'a> LoadCaseRecord<'a> {
             },
             lowering_start_s: reference.start_time(),
             run,
-            sea: (case == LoadCase::Sea).then(|| SeaRecord::new(settling, p.solver.output_interval_s)),
+            sea: (case == LoadCase::Sea)
+                .then(|| SeaRecord::new(settling, p.solver.output_interval_s)),
             // The splash's descent has a start time too, but only LC2 lands (docs/model.md §9).
             landing: (reference.start_time())
                 .filter(|_| case == LoadCase::Landing)
@@ -308,7 +309,8 @@ impl Sink for LoadCaseRecord<'_> {
             self.top_speed.push(h.motor_speed.abs());
             self.cavitating += usize::from(h.cavitating);
             if let Some(c) = s.control {
-                self.tracking.push((c.motor_speed_ref - h.motor_speed).powi(2));
+                self.tracking
+                    .push((c.motor_speed_ref - h.motor_speed).powi(2));
             }
         }
         Ok(())

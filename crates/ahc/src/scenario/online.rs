@@ -167,6 +167,9 @@ mod tests {
         let mean = v.iter().sum::<f64>() / v.len() as f64;
         let std = (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / v.len() as f64).sqrt();
         assert_eq!(d.mean_std(), (mean, std));
-        assert_eq!(Sum::default().sum.to_bits(), [0f64; 0].iter().sum::<f64>().to_bits());
+        assert_eq!(
+            Sum::default().sum.to_bits(),
+            [0f64; 0].iter().sum::<f64>().to_bits()
+        );
     }
 }

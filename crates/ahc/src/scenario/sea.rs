@@ -402,7 +402,9 @@ mod tests {
     #[test]
     fn streamed_welch_is_the_batch_one() {
         for len in [5, 700, 1024, 1500, 12_345] {
-            let x: Vec<f64> = (0..len).map(|i| (0.31 * i as f64).sin() + 1e-3 * i as f64).collect();
+            let x: Vec<f64> = (0..len)
+                .map(|i| (0.31 * i as f64).sin() + 1e-3 * i as f64)
+                .collect();
             let mut w = Welch::new(0.1, 1024);
             x.iter().for_each(|v| w.push(*v));
             assert_eq!(w.finish(), welch(&x, 0.1, 1024), "{len}");

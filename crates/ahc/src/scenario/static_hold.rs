@@ -126,7 +126,13 @@ impl Sink for HoldRecord {
 }
 
 impl HoldRecord {
-    fn finish(&self, p: &Params, plant: &Plant, duration_s: f64, stats: RunStats) -> Result<Summary> {
+    fn finish(
+        &self,
+        p: &Params,
+        plant: &Plant,
+        duration_s: f64,
+        stats: RunStats,
+    ) -> Result<Summary> {
         let m = self.run.finish(&plant.rig.static_tensions()?);
         let contact = self.run.contact().contact(plant.rig.submerged_weight());
         Ok(summary(p, plant, duration_s, m, contact, stats))
