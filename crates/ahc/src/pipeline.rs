@@ -22,13 +22,14 @@ use crate::scenario::load_case::{self, LoadCase};
 use crate::scenario::sea::{SeaSpectra, SpectrumRecord};
 use crate::scenario::sink::{Discard, Keep, Sink, Tee};
 use crate::scenario::static_hold;
-use crate::sim::{check_kept, output_rows};
+use crate::sim::{check_kept, check_streamed, output_rows};
 use crate::{Error, Result};
 use serde::Serialize;
 
 /// Longest simulated time of one run [s] (5.6 h; a run whose samples are all kept records at
 /// most [`crate::sim::MAX_SAMPLES`], so past 1e4 s it needs a longer
-/// `solver.output_interval_s`; a streamed run does not).
+/// `solver.output_interval_s`; a streamed run at most [`crate::sim::MAX_STREAMED_SAMPLES`],
+/// every 2 ms over 2e4 s).
 pub const MAX_DURATION_S: f64 = 2e4;
 /// Default simulated time of static-hold [s]: 3 heave periods to settle + 3 evaluated, margin.
 pub const STATIC_HOLD_DURATION_S: f64 = 100.0;
@@ -150,7 +151,10 @@ impl Keeping {
                 check_kept(duration_s, interval_s)?;
                 Ok(Keep::all(n))
             }
-            Keeping::AtMost(most) => Ok(Keep::at_most(most, n)),
+            Keeping::AtMost(most) => {
+                check_streamed(duration_s, interval_s)?;
+                Ok(Keep::at_most(most, n))
+            }
         }
     }
 }

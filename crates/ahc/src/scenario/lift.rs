@@ -155,6 +155,15 @@ pub struct LineRecord {
 }
 
 impl LineRecord {
+    /// Room reserved for `expected` line samples.
+    pub fn with_capacity(expected: usize) -> Self {
+        LineRecord {
+            hook: Deviation::with_capacity(expected),
+            payload: Deviation::with_capacity(expected),
+            ..LineRecord::default()
+        }
+    }
+
     pub fn push(&mut self, s: &Sample) {
         let Some(l) = &s.line else {
             return;

@@ -344,6 +344,7 @@ impl Setup {
                 (r, duration_s.unwrap_or(end + SPLASH_AFTER_S))
             }
         };
+        crate::sim::check_streamed(duration_s, p.solver.output_interval_s)?;
         let motion = RigMotion::from_params(&p)?;
         if let Some(end) = motion.end_s()
             && duration_s > end + 1e-9

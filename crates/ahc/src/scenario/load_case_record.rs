@@ -17,7 +17,7 @@ use crate::control::cascade::Cascade;
 use crate::control::trajectory::Reference;
 use crate::params::{ControlMode, Params};
 use crate::plant::{Plant, Sample};
-use crate::sim::RunStats;
+use crate::sim::{RunStats, output_rows};
 use std::f64::consts::PI;
 
 /// LC2's touchdown and the lift-offs after it.
@@ -155,6 +155,9 @@ impl<'a> LoadCaseRecord<'a> {
         };
         let run = RunRecord::new(window, duration_s, period_s);
         let settling = p.load_cases.sea_settling_s;
+        let dt = p.solver.output_interval_s;
+        // The whole run's samples: at least as many as the record holds.
+        let expected = output_rows(duration_s, dt) as usize;
         let start = (case == LoadCase::Heave).then(|| {
             StartRecord::new(
                 window
@@ -174,14 +177,16 @@ impl<'a> LoadCaseRecord<'a> {
             },
             lowering_start_s: reference.start_time(),
             run,
-            sea: (case == LoadCase::Sea)
-                .then(|| SeaRecord::new(settling, p.solver.output_interval_s)),
+            sea: (case == LoadCase::Sea).then(|| SeaRecord::new(settling, dt, expected)),
             // The splash's descent has a start time too, but only LC2 lands (docs/model.md §9).
             landing: (reference.start_time())
                 .filter(|_| case == LoadCase::Landing)
                 .map(|_| LandingRecord::default()),
             start,
-            line: LineRecord::default(),
+            line: match plant.rig.lift {
+                Some(_) => LineRecord::with_capacity(expected),
+                None => LineRecord::default(),
+            },
             max_stroke: Largest(0.0),
             max_dp: Largest(0.0),
             max_pressure: Largest(0.0),

@@ -112,6 +112,14 @@ pub struct Deviation {
 }
 
 impl Deviation {
+    /// Room for `expected` values reserved at once: a growing store would overshoot it by up
+    /// to twice and copy itself on the way.
+    pub fn with_capacity(expected: usize) -> Self {
+        Deviation {
+            values: Vec::with_capacity(expected),
+        }
+    }
+
     pub fn push(&mut self, v: f64) {
         self.values.push(v);
     }

@@ -65,7 +65,7 @@ pub fn residual(s: &Sample) -> f64 {
 impl SeaMetrics {
     /// From the samples at and after `record_start_s`, `dt` apart.
     pub fn of(samples: &[Sample], record_start_s: f64, dt: f64) -> SeaMetrics {
-        let mut m = SeaRecord::new(record_start_s, dt);
+        let mut m = SeaRecord::new(record_start_s, dt, samples.len());
         samples.iter().for_each(|s| m.push(s));
         m.finish()
     }
@@ -90,13 +90,13 @@ pub struct SeaRecord {
 }
 
 impl SeaRecord {
-    /// The record from `record_start_s` on, samples `dt` apart.
-    pub fn new(record_start_s: f64, dt: f64) -> Self {
+    /// The record from `record_start_s` on, samples `dt` apart, room for `expected` of them.
+    pub fn new(record_start_s: f64, dt: f64, expected: usize) -> Self {
         SeaRecord {
             record_start_s,
             dt,
-            heave: Deviation::default(),
-            residual: Deviation::default(),
+            heave: Deviation::with_capacity(expected),
+            residual: Deviation::with_capacity(expected),
             residual_square: Sum::default(),
             max_residual: Largest(0.0),
             lead_max: Largest(f64::MIN),

@@ -41,20 +41,34 @@ pub trait Schedule<S: ?Sized> {
 
 /// Most output samples a run whose record is kept in memory may record, the one at its start
 /// included: bounds the memory of the kept samples (≈ 0.5 GB) whatever
-/// `solver.output_interval_s` and the duration are. A run whose samples stream into a sink has
-/// no such bound.
+/// `solver.output_interval_s` and the duration are (docs/outputs.md §4.1).
 pub const MAX_SAMPLES: f64 = 1e6;
+
+/// Most output samples a run whose samples stream into a sink may record: its metrics' standard
+/// deviations keep 8 bytes a sample each (docs/outputs.md §4.1), so this bounds what a streamed
+/// run holds (≈ 160 MB) whatever the interval is; 2e4 s at 2 ms.
+pub const MAX_STREAMED_SAMPLES: f64 = 1e7;
 
 /// Refuse a run of `duration_s` every `interval_s` whose kept record would pass
 /// [`MAX_SAMPLES`], naming the smallest interval for that duration.
 pub fn check_kept(duration_s: f64, interval_s: f64) -> Result<()> {
-    if output_rows(duration_s, interval_s) > MAX_SAMPLES {
+    check_rows(duration_s, interval_s, MAX_SAMPLES)
+}
+
+/// Refuse a streamed run of `duration_s` every `interval_s` that would pass
+/// [`MAX_STREAMED_SAMPLES`], naming the smallest interval for that duration.
+pub fn check_streamed(duration_s: f64, interval_s: f64) -> Result<()> {
+    check_rows(duration_s, interval_s, MAX_STREAMED_SAMPLES)
+}
+
+fn check_rows(duration_s: f64, interval_s: f64, most: f64) -> Result<()> {
+    if output_rows(duration_s, interval_s) > most {
         return Err(crate::Error::invalid(
             "solver.output_interval_s",
             interval_s,
             format!(
-                ">= {:.3e} s for this {:.0} s run (at most {MAX_SAMPLES:.0} samples)",
-                duration_s / (MAX_SAMPLES - 1.0),
+                ">= {:.3e} s for this {:.0} s run (at most {most:.0} samples)",
+                duration_s / (most - 1.0),
                 duration_s
             ),
         ));

@@ -20,7 +20,8 @@ pub use bdf::Bdf;
 pub use dirk::Dirk;
 pub use dopri5::Dopri5;
 pub use driver::{
-    Integrator, MAX_SAMPLES, NoEvents, Output, RunStats, Schedule, check_kept, output_rows, run,
+    Integrator, MAX_SAMPLES, MAX_STREAMED_SAMPLES, NoEvents, Output, RunStats, Schedule,
+    check_kept, check_streamed, output_rows, run,
 };
 pub use rosenbrock::Ros2;
 pub use settings::{
