@@ -118,7 +118,7 @@ pub enum Command {
         #[arg(long, value_name = "U", allow_hyphen_values = true)]
         command: Option<f64>,
         /// Time-series file: csv (timeseries.csv) or parquet (timeseries.parquet, columnar and
-        /// compressed, about a tenth of the CSV).
+        /// compressed, about an eighth of the CSV; docs/outputs.md §4.2).
         #[arg(long, value_enum, default_value_t = Format::Csv)]
         format: Format,
         /// Output directory [default: out/<scenario>]; written whole, or left as it was.
@@ -317,7 +317,7 @@ pub struct SlurmFlags {
 pub enum Format {
     /// timeseries.csv: one text row per sample.
     Csv,
-    /// timeseries.parquet: Parquet doubles, zstd-compressed.
+    /// timeseries.parquet: Parquet, time as doubles and signals as floats, zstd-compressed.
     Parquet,
 }
 

@@ -690,3 +690,56 @@ fn study_report_is_complete() {
         assert!(dir.join(f).exists(), "{f}");
     }
 }
+
+/// `--format parquet` writes `timeseries.parquet` in place of the CSV (docs/outputs.md §4.2):
+/// the manifest lists it with its digest, the summary is the CSV run's but for wall time, and
+/// the file is a fraction of the CSV; a format it does not know is bad input naming the flag.
+#[test]
+fn simulate_writes_parquet_on_request() {
+    let dir = temp_dir("parquet");
+    let run = |format: &str| {
+        let out = dir.join(format);
+        let o = ahc(&[
+            "simulate",
+            "--scenario",
+            "landing",
+            "--quiet",
+            "--format",
+            format,
+            "--out",
+            out.to_str().unwrap(),
+            "--json",
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{format}: {}", stderr(&o));
+        let mut summary: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        let solver = summary["solver"].as_object_mut().unwrap();
+        solver.remove("wall_time_s");
+        solver.remove("real_time_factor");
+        (out, summary)
+    };
+    let (csv, csv_summary) = run("csv");
+    let (parquet, parquet_summary) = run("parquet");
+    assert_eq!(csv_summary, parquet_summary);
+    assert!(!parquet.join("timeseries.csv").exists());
+    let file = parquet.join("timeseries.parquet");
+    let bytes = std::fs::read(&file).unwrap();
+    assert_eq!(&bytes[..4], b"PAR1");
+    assert_eq!(&bytes[bytes.len() - 4..], b"PAR1");
+    let manifest: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(parquet.join("manifest.json")).unwrap()).unwrap();
+    assert!(
+        manifest["outputs"]["timeseries.parquet"]
+            .as_str()
+            .is_some_and(|h| h.starts_with("sha256:")),
+        "{manifest}"
+    );
+    let csv_len = std::fs::metadata(csv.join("timeseries.csv")).unwrap().len();
+    assert!(
+        (bytes.len() as u64) * 5 <= csv_len,
+        "{} B of Parquet against {csv_len} B of CSV",
+        bytes.len()
+    );
+    let o = ahc(&["simulate", "--scenario", "landing", "--format", "arrow"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("--format"), "{}", stderr(&o));
+}

@@ -3,8 +3,7 @@
 //! the run produces the samples, so the memory held is one group whatever the run's length.
 //!
 //! A float keeps 7 significant digits, finer than the integrator's tolerances resolve; the
-//! digits past them are the integration's noise, which no codec compresses, and a double's
-//! share of them would make the file a third of the CSV instead of a tenth.
+//! digits past them are the integration's noise, which no codec compresses.
 
 use crate::timeseries::finite;
 use crate::{Error, Result};
@@ -78,8 +77,9 @@ impl<W: Write + Send> ParquetRows<W> {
             .set_encoding(Encoding::BYTE_STREAM_SPLIT)
             .set_created_by(format!("ahc {}", env!("CARGO_PKG_VERSION")))
             .build();
-        self.writer =
-            Some(SerializedFileWriter::new(out, Arc::new(schema), Arc::new(props)).map_err(render)?);
+        self.writer = Some(
+            SerializedFileWriter::new(out, Arc::new(schema), Arc::new(props)).map_err(render)?,
+        );
         self.group = vec![Vec::with_capacity(GROUP_ROWS); self.columns.len()];
         Ok(())
     }
@@ -128,9 +128,10 @@ impl<W: Write + Send> ParquetRows<W> {
     pub fn finish(mut self) -> Result<W> {
         self.start(&[])?;
         self.flush()?;
-        let writer = self.writer.take().ok_or_else(|| {
-            Error::Internal("a Parquet writer finished twice".into())
-        })?;
+        let writer = self
+            .writer
+            .take()
+            .ok_or_else(|| Error::Internal("a Parquet writer finished twice".into()))?;
         writer.into_inner().map_err(render)
     }
 }
@@ -138,4 +139,88 @@ impl<W: Write + Send> ParquetRows<W> {
 /// The Parquet writer's error by its message.
 fn render(e: parquet::errors::ParquetError) -> Error {
     Error::Render(format!("parquet: {e}"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::timeseries::timeseries_csv;
+    use ahc::design::catalog::Catalog;
+    use ahc::params::Params;
+    use ahc::pipeline::{Scenario, simulate};
+    use parquet::file::reader::{FileReader, SerializedFileReader};
+    use parquet::record::Field;
+
+    /// Source: docs/outputs.md §4.2. A run's samples written as Parquet, over two row groups, read
+    /// back with the crate's reader: the CSV's header as column names in its order, `t_s` a
+    /// double to the last bit, every other column the sample's value as a float.
+    #[test]
+    fn parquet_round_trips_the_csv_columns() {
+        let p = Params::default();
+        let run = simulate(
+            &p,
+            &Catalog::embedded(),
+            Scenario::Heave,
+            7,
+            Some(20.0),
+            None,
+        )
+        .unwrap();
+        // Enough rows for a second row group: the run's samples again, later.
+        let mut samples = run.samples.clone();
+        while samples.len() <= GROUP_ROWS {
+            let shift = samples.last().unwrap().t + 0.01;
+            samples.extend(run.samples.iter().map(|s| {
+                let mut s = s.clone();
+                s.t += shift;
+                s
+            }));
+        }
+        let path = std::env::temp_dir().join(format!("ahc-parquet-{}.parquet", std::process::id()));
+        let mut rows = ParquetRows::new(std::fs::File::create(&path).unwrap());
+        for s in &samples {
+            rows.push(s).unwrap();
+        }
+        rows.finish().unwrap().sync_all().unwrap();
+
+        let reader = SerializedFileReader::new(std::fs::File::open(&path).unwrap()).unwrap();
+        assert_eq!(reader.metadata().num_row_groups(), 2);
+        let csv = timeseries_csv(&run.samples).unwrap();
+        let header: Vec<String> = String::from_utf8(csv)
+            .unwrap()
+            .lines()
+            .next()
+            .unwrap()
+            .split(',')
+            .map(str::to_string)
+            .collect();
+        let schema = reader.metadata().file_metadata().schema_descr();
+        let names: Vec<String> = schema
+            .columns()
+            .iter()
+            .map(|c| c.name().to_string())
+            .collect();
+        assert_eq!(names, header);
+        let columns = columns(&samples);
+        let mut n = 0;
+        for (row, s) in reader.get_row_iter(None).unwrap().zip(&samples) {
+            let row = row.unwrap();
+            for ((name, field), c) in row.get_column_iter().zip(&columns) {
+                assert_eq!(name, &c.name);
+                match field {
+                    Field::Double(v) => {
+                        assert_eq!(c.name, "t_s");
+                        assert_eq!(v.to_bits(), s.t.to_bits());
+                    }
+                    Field::Float(v) => {
+                        assert_eq!(v.to_bits(), (c.of(s) as f32).to_bits(), "{name}")
+                    }
+                    other => panic!("{name}: {other:?}"),
+                }
+            }
+            n += 1;
+        }
+        assert_eq!(n, samples.len());
+        std::fs::remove_file(&path).unwrap();
+    }
 }

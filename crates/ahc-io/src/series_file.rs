@@ -13,11 +13,11 @@ use std::path::{Path, PathBuf};
 /// How a run's time series is written.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Format {
-    /// Text, one row per sample: readable anywhere, about 700 bytes a sample.
+    /// Text, one row per sample: readable anywhere, about 700 bytes a sample with 7 sheaves.
     #[default]
     Csv,
-    /// Columnar Parquet doubles, zstd-compressed: a fraction of the CSV's size, read by pandas
-    /// through pyarrow.
+    /// Columnar Parquet, the time as doubles and the signals as floats, zstd-compressed: about
+    /// an eighth of the CSV, read by pandas through pyarrow (docs/outputs.md §4.2).
     Parquet,
 }
 
