@@ -8,7 +8,8 @@
 //!
 //! 0. `error`, `schema`, `paper`, `streams`, `watch`: errors, declared parameters, the paper's
 //!    published numbers, seeded random streams, a front end's watch over long runs
-//! 1. `sim`: integrators and their settings, no domain
+//! 1. `sim`, `extremes`: integrators and their settings; extreme-value statistics of maxima.
+//!    No domain
 //! 2. `params`: the parameter set, plain data
 //! 3. `mechanics`, `hydraulics`, `environment`: the components, each a function of its inputs
 //! 4. `plant`: the assembled equations with explicit inputs
@@ -26,6 +27,7 @@ pub mod cosim;
 pub mod design;
 pub mod environment;
 mod error;
+pub mod extremes;
 pub mod hydraulics;
 pub mod mechanics;
 pub mod paper;

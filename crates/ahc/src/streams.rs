@@ -16,6 +16,8 @@ pub enum Stream {
     SensorNoise,
     /// The acoustic payload position's noise.
     AcousticNoise,
+    /// The bootstrap's resampling of maxima (docs/seas.md §10).
+    Bootstrap,
 }
 
 /// The generator of `stream` for `seed`: the same pair, the same numbers.
