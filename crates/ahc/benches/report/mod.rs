@@ -56,6 +56,12 @@ pub fn write_perf_md(bench: &str, cases: &[Case]) {
     let Ok(path) = std::env::var("AHC_PERF_MD") else {
         return;
     };
+    // Cargo runs a bench in its crate's directory; a relative path means the workspace's.
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .join(path)
+        .display()
+        .to_string();
     let (open, close) = (
         format!("<!-- bench:{bench} -->"),
         format!("<!-- /bench:{bench} -->"),
@@ -80,13 +86,14 @@ fn table(cases: &[Case]) -> String {
         let st = c.stats.solver;
         let _ = writeln!(
             s,
-            "| {} | `{}` | {:.0}× ({:.0}–{:.0}, {} runs) | {:.0} s | {} | {} | {} | {} | {} |",
+            "| {} | `{}` | {:.0}× ({:.0}–{:.0}, {} run{}) | {:.0} s | {} | {} | {} | {} | {} |",
             c.name,
             c.stats.integrator.method.name(),
             c.factors[1],
             c.factors[0],
             c.factors[2],
             c.runs,
+            if c.runs == 1 { "" } else { "s" },
             c.stats.simulated_time_s,
             st.steps,
             st.rejected_steps,
