@@ -2,16 +2,17 @@
 
 use super::text::{measured, requirement_line, solver_line};
 use crate::RequirementFailed;
-use crate::cli::{Common, OneSheave, Scenario};
+use crate::cli::{Common, Format, OneSheave, Scenario};
 use crate::terminal::progress::{Progress, Show};
 use ahc::design::drive::DriveUsed;
-use ahc::pipeline::{self, Summary};
+use ahc::pipeline::{self, Keeping, Simulation, Summary};
 use ahc::scenario::drive_step;
 use ahc::scenario::load_case::{self, LoadCase};
 use ahc::scenario::static_hold;
 use ahc::watch;
 use ahc_io::manifest::scenario_manifest;
-use ahc_io::scenario_files::{summary_document, write_scenario};
+use ahc_io::scenario_files::{summary_document, write_results};
+use ahc_io::series_file::{self, SeriesFile};
 use ahc_io::{RunDir, lists, load};
 use anyhow::Result;
 use std::path::{Path, PathBuf};
@@ -30,22 +31,41 @@ fn scenario_of(s: Scenario) -> pipeline::Scenario {
     }
 }
 
-pub fn run(
-    common: &Common,
-    sheaves: &OneSheave,
-    scenario: Scenario,
-    duration: Option<f64>,
-    command: Option<f64>,
-    out: Option<&Path>,
-) -> Result<()> {
+/// Most samples a run keeps for its figures: a longer run's are drawn from every k-th sample,
+/// so its memory stays bounded whatever its length (docs/outputs.md §4.1). The default LC3
+/// record (1,260 s at 10 ms) is kept whole.
+const FIGURE_SAMPLES: usize = 150_000;
+
+/// What `simulate` runs and how it writes the time series.
+pub struct What {
+    pub scenario: Scenario,
+    pub duration: Option<f64>,
+    pub command: Option<f64>,
+    pub format: Format,
+}
+
+pub fn run(common: &Common, sheaves: &OneSheave, what: What, out: Option<&Path>) -> Result<()> {
+    let (duration, command) = (what.duration, what.command);
     let sources = common.sources();
     let params = load::config(&sources)?;
     let sheaves = lists::single_sheave(sheaves.sheaves.as_deref(), &params)?;
     let catalog = load::catalog(&sources)?;
-    let scenario = scenario_of(scenario);
+    let scenario = scenario_of(what.scenario);
     let name = scenario.name();
     let out = out.map_or_else(|| PathBuf::from("out").join(name), Path::to_path_buf);
     let dir = RunDir::prepare(&out)?;
+    let format = match what.format {
+        Format::Csv => series_file::Format::Csv,
+        Format::Parquet => series_file::Format::Parquet,
+    };
+    let mut series = SeriesFile::create(dir.path(), format)?;
+    let simulation = Simulation {
+        scenario,
+        sheaves,
+        duration_s: duration,
+        command,
+    };
+    let keeping = Keeping::AtMost(FIGURE_SAMPLES);
     let total = pipeline::simulated_seconds(&params, scenario, duration);
     let show = Show::AfterASecond.unless(common.quiet);
     let progress = Arc::new(Progress::start(
@@ -55,14 +75,23 @@ pub fn run(
         "s simulated",
     ));
     let run = watch::simulated(progress.clone(), total, || {
-        pipeline::simulate(&params, &catalog, scenario, sheaves, duration, command)
+        pipeline::simulate_into(&params, &catalog, &simulation, &mut series, keeping)
     });
     progress.finish();
-    let run = run.map_err(|e| flag_names(e, duration, command))?;
+    let run = match run {
+        Ok(run) => run,
+        Err(e) => {
+            return Err(match series.take_failure() {
+                Some(failure) => failure.into(),
+                None => flag_names(e, duration, command),
+            });
+        }
+    };
     if let Some(drive) = &run.drive {
         eprintln!("{}", drive_line(drive));
     }
-    write_scenario(dir.path(), &run)?;
+    series.finish()?;
+    write_results(dir.path(), &run)?;
     if !common.json {
         match &run.summary {
             Summary::StaticHold(s) => print_static_hold(s),
@@ -81,8 +110,9 @@ pub fn run(
         crate::failure::print_json(&summary_document(&run)?)?;
     }
     eprintln!(
-        "wrote {}/ (timeseries.csv, summary.json, plots/, manifest.json)",
-        target.display()
+        "wrote {}/ ({}, summary.json, plots/, manifest.json)",
+        target.display(),
+        format.file_name()
     );
     let failed = run.summary.failures();
     if failed.is_empty() {

@@ -51,13 +51,13 @@ impl Problem<'_> {
     /// worst gains, one the caller stopped ends the search.
     fn evaluate(&self, g: &Gains) -> Result<(f64, bool)> {
         self.runs.set(self.runs.get() + 1);
-        match load_case::run(
+        match load_case::summary(
             &self.params_with(g),
             self.sheaves,
             LoadCase::Heave,
             Some(self.duration_s),
         ) {
-            Ok((_, s)) => Ok((s.efficiency_or_zero(), s.passed())),
+            Ok(s) => Ok((s.efficiency_or_zero(), s.passed())),
             Err(e @ Error::Stopped { .. }) => Err(e),
             Err(_) => Ok((f64::NEG_INFINITY, false)),
         }
