@@ -111,7 +111,9 @@ pub const SIZE: (u32, u32) = (960, 540);
 /// Font sizes [px]: title, axis titles, tick and legend labels. The report shows a chart about
 /// 560 px wide (one column on a 600 px screen, each of two columns on a wider one; see
 /// `report::layout`), 0.58 of the canvas: these sizes keep its smallest text above 11 px there.
-pub const TITLE_PX: u32 = 24;
+/// The title stays at the labels' size: the longest titles (a sea run's with its crane-tip Hs)
+/// already fill the canvas.
+pub const TITLE_PX: u32 = 22;
 pub const AXIS_PX: u32 = 22;
 pub const LABEL_PX: u32 = 22;
 /// Family name the charts ask for; plotters (layout) and the SVG `@font-face` both resolve it to
