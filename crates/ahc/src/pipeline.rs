@@ -298,9 +298,12 @@ pub fn simulate_into(
         Scenario::Heave | Scenario::Landing | Scenario::Sea => {
             let (drive, sizing) = drive(params, catalog, sheaves)?;
             let used = DriveUsed::of(params, catalog, sheaves, &drive, sizing.as_ref())?;
-            load_case_run(
-                drive, sizing, used, sheaves, scenario, duration_s, sink, keeping,
-            )?
+            let on = OnDrive {
+                params: drive,
+                sizing,
+                used,
+            };
+            load_case_run(on, sheaves, scenario, duration_s, sink, keeping)?
         }
         Scenario::Splash | Scenario::Station => {
             let phase = scenario
@@ -309,9 +312,12 @@ pub fn simulate_into(
             let on_line = sized_for_lift_sea(phase.params(params)?, params);
             let (drive, sizing) = drive(&on_line, catalog, sheaves)?;
             let used = DriveUsed::of(&on_line, catalog, sheaves, &drive, sizing.as_ref())?;
-            load_case_run(
-                drive, sizing, used, sheaves, scenario, duration_s, sink, keeping,
-            )?
+            let on = OnDrive {
+                params: drive,
+                sizing,
+                used,
+            };
+            load_case_run(on, sheaves, scenario, duration_s, sink, keeping)?
         }
     })
 }
@@ -342,9 +348,7 @@ pub fn simulated_seconds(params: &Params, scenario: Scenario, duration_s: Option
 /// A load case on an already chosen drive (`used` describes it), its samples into `sink`, what
 /// `keeping` asks kept.
 fn load_case_run(
-    drive: Params,
-    sizing: Option<HydraulicSizing>,
-    used: DriveUsed,
+    on: OnDrive,
     sheaves: u32,
     scenario: Scenario,
     duration_s: Option<f64>,
@@ -357,6 +361,11 @@ fn load_case_run(
         Scenario::Splash => LoadCase::Splash,
         _ => LoadCase::Heave,
     };
+    let OnDrive {
+        params: drive,
+        sizing,
+        used,
+    } = on;
     let setup = load_case::Setup::new(&drive, sheaves, case, duration_s)?;
     let interval = drive.solver.output_interval_s;
     let mut keep = keeping.store(setup.duration_s, interval)?;
@@ -388,6 +397,15 @@ fn load_case_run(
         reference: reference.map(|s| (held.samples, s)),
         spectra,
     })
+}
+
+/// The parameters a run simulates with its drive put in, the catalogue sizing it came from
+/// (`rig.drive = "sized"`), and the drive as a run reports it.
+#[derive(Debug, Clone)]
+struct OnDrive {
+    params: Params,
+    sizing: Option<HydraulicSizing>,
+    used: DriveUsed,
 }
 
 /// The chosen design's load cases with the sampled controller.
@@ -682,26 +700,20 @@ fn chosen_runs(params: &Params, catalog: &Catalog, o: &Optimization, i: usize) -
     let drive = sizing.apply(params, catalog);
     let n = best.point.sheaves;
     let used = DriveUsed::of(params, catalog, n, &drive, Some(&sizing))?;
+    let on = OnDrive {
+        params: drive,
+        sizing: Some(sizing),
+        used,
+    };
     let lc1 = load_case_run(
-        drive.clone(),
-        Some(sizing.clone()),
-        used.clone(),
+        on.clone(),
         n,
         Scenario::Heave,
         None,
         &mut Discard,
         Keeping::All,
     )?;
-    let lc2 = load_case_run(
-        drive,
-        Some(sizing),
-        used,
-        n,
-        Scenario::Landing,
-        None,
-        &mut Discard,
-        Keeping::All,
-    )?;
+    let lc2 = load_case_run(on, n, Scenario::Landing, None, &mut Discard, Keeping::All)?;
     Ok(Chosen {
         candidate: i,
         lc1,
