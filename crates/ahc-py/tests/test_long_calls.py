@@ -26,9 +26,10 @@ def test_progress_reaches_the_total_in_order():
 def test_progress_outside_a_notebook_is_off_by_default_and_a_line_when_asked(capfd):
     ahc.simulate("static-hold", duration=60.0)
     assert capfd.readouterr().err == ""
-    ahc.simulate("sea", set={"sea.kind": "jonswap"}, duration=300.0, progress=True)
+    # Long enough to outlast the second a call runs before its progress shows, on a fast host.
+    ahc.simulate("sea", set={"sea.kind": "jonswap"}, duration=6000.0, progress=True)
     err = capfd.readouterr().err
-    assert "simulate sea: " in err and "/360 s simulated" in err
+    assert "simulate sea: " in err and "/6060 s simulated" in err
 
 
 def test_ctrl_c_stops_a_long_call_within_a_fifth_of_a_second():
