@@ -9,6 +9,7 @@ use crate::{Result, write_atomic, write_json};
 use ahc::params::Feedback;
 use ahc::pipeline::{LiftRun, PhaseRun};
 use ahc::scenario::lift::Phase;
+use plotters::style::RGBColor;
 use serde_json::json;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -228,14 +229,14 @@ fn stations(run: &LiftRun, feedback: Feedback) -> Vec<(f64, &PhaseRun)> {
     v
 }
 
-/// Curve styles of the two feedbacks: the hook's solid, the payload's dashed.
-fn styled(feedback: Feedback) -> (RgbIndex, Stroke) {
+/// Curve styles of the two feedbacks, as a palette colour and a stroke: the hook's solid, the
+/// payload's dashed.
+fn styled(feedback: Feedback) -> (RGBColor, Stroke) {
     match feedback {
-        Feedback::Hook => (0, Stroke::Solid),
-        Feedback::Payload => (1, Stroke::Dashed),
+        Feedback::Hook => (PALETTE[0], Stroke::Solid),
+        Feedback::Payload => (PALETTE[1], Stroke::Dashed),
     }
 }
-type RgbIndex = usize;
 
 /// Natural period against line length (docs/model.md §13.1): the bar formula as a curve, the
 /// lumped model's own period at every phase's line, and the lift's sea's band.
@@ -249,6 +250,16 @@ fn period_chart(run: &LiftRun) -> Chart {
     lumped.sort_by(|a, b| a.0.total_cmp(&b.0));
     lumped.dedup_by(|a, b| (a.0 - b.0).abs() < 1e-6);
     let (lo, hi) = run.wave_band_s;
+    // Both edges under one name: one legend entry.
+    let band = |y| Level {
+        name: format!(
+            "sea's band: 90 % of its energy, {}–{} s",
+            fixed(lo, 1),
+            fixed(hi, 1)
+        ),
+        y,
+        color: PALETTE[2],
+    };
     let top = run
         .period_curve
         .iter()
@@ -277,24 +288,8 @@ fn period_chart(run: &LiftRun) -> Chart {
             },
         ],
         levels: vec![
-            Level {
-                name: format!(
-                    "sea's band: 90 % of its energy, {}–{} s",
-                    fixed(lo, 1),
-                    fixed(hi, 1)
-                ),
-                y: lo,
-                color: PALETTE[2],
-            },
-            Level {
-                name: format!(
-                    "sea's band: 90 % of its energy, {}–{} s",
-                    fixed(lo, 1),
-                    fixed(hi, 1)
-                ),
-                y: hi,
-                color: PALETTE[2],
-            },
+            band(lo),
+            band(hi),
             Level {
                 name: format!("peak period T_p {} s", tick(run.peak_period_s)),
                 y: run.peak_period_s,
@@ -318,7 +313,7 @@ fn amplification_chart(run: &LiftRun) -> Chart {
                     .into_iter()
                     .filter_map(|(d, p)| Some((d, p.summary.line.as_ref()?.payload_over_hook)))
                     .collect(),
-                color: PALETTE[color],
+                color,
                 stroke,
             }
         })
@@ -364,7 +359,7 @@ fn tension_chart(run: &LiftRun) -> Chart {
                         Some((*d, PERCENT.scale * ratio))
                     })
                     .collect(),
-                color: PALETTE[color],
+                color,
                 stroke,
             });
         }
