@@ -178,7 +178,8 @@ pub enum Command {
     /// depth (with the hook's and the payload's feedback each), landing on the seabed at
     /// `environment.water_depth_m` — every phase on the lift line `[line]` that puts the payload
     /// where it starts, all on the drive the heaviest phase needs, in the configured sea
-    /// (`sea.kind = "sinusoid"` reads as JONSWAP).
+    /// (`sea.kind = "sinusoid"` reads as JONSWAP). The embedded catalogue sizes the default
+    /// sea's lift drive for 3 sheaves (`--sheaves 3`), not for the rig's default 7.
     ///
     /// Writes DIR/lift.json (every phase's summary, line metrics and periods), lift.csv (one row
     /// per phase and feedback), plots/lift_period|lift_amplification|lift_tension.svg|png,

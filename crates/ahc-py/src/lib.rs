@@ -384,7 +384,8 @@ fn operability(
 /// Parameters
 /// ----------
 /// sheaves : int, optional
-///     One odd sheave count (default ``rig.sheaves``, 7; a lift usually needs 3 or 5).
+///     One odd sheave count (default ``rig.sheaves``, 7; the embedded catalogue sizes the
+///     default sea's lift drive for 3).
 /// config, set, catalog
 ///     As for :func:`simulate`.
 /// depths : list of float

@@ -273,8 +273,9 @@ pub fn size(p: &Params, catalog: &Catalog, sheaves: u32) -> Result<HydraulicSizi
         Error::invalid(
             "catalogue",
             format!("{sheaves} sheaves: {what}"),
-            "a drive the catalogue can build: a lighter payload (payload.mass_kg), more sheaves to \
-             share the load (rig.sheaves or --sheaves), a slower duty (heave.*, lowering.max_speed_m_s, \
+            "a drive the catalogue can build: a lighter payload (payload.mass_kg), another sheave \
+             count (rig.sheaves or --sheaves: more share the load, fewer slow the drum), a slower \
+             duty (heave.*, sea.*, sizing.design_hs_m, lowering.max_speed_m_s, \
              sizing.include_lowering), larger parts (--catalog), or the drive as configured \
              (rig.drive = \"config\")",
         )
