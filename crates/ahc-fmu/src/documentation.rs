@@ -1,5 +1,5 @@
 //! `documentation/index.html` of the FMU and the variable table of docs/interfaces.md, both
-//! from the variable table (DESIGN: generate, don't copy).
+//! from the variable table, generated rather than copied so that they cannot drift apart.
 
 use crate::model_description::{escape, value_text};
 use crate::variables::{Causality, NOT_PARAMETERS, RENAMED_OUTPUTS, Role, Table, Type};

@@ -1,5 +1,5 @@
-//! docs/interfaces.md shows the variable table the FMU is made from (DESIGN: generate, don't
-//! copy): this test fails when they differ; `AHC_BLESS=1 cargo test -p ahc-fmu --test docs`
+//! docs/interfaces.md shows the variable table the FMU is made from (generated from it, not
+//! copied): this test fails when they differ; `AHC_BLESS=1 cargo test -p ahc-fmu --test docs`
 //! rewrites the table in the document.
 
 use ahc::design::catalog::Catalog;

@@ -9,8 +9,8 @@ use ahc::design::operability::Scatter;
 use ahc::params::Params;
 use std::path::Path;
 
-/// The embedded default overlaid with the config and then every set (DESIGN: "Every command
-/// takes `--set KEY=VALUE`, after `--config`"); a library error names the input it was found in.
+/// The embedded default overlaid with the config and then every `--set KEY=VALUE`, in that
+/// order (docs/outputs.md §2); a library error names the input it was found in.
 pub fn config(sources: &Sources) -> Result<Params> {
     let text = match &sources.config {
         Some(Config::File(path)) => Some(read_text(path, "config", "--config")?),

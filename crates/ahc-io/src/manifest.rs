@@ -1,4 +1,4 @@
-//! `manifest.json` of a run directory (DESIGN, "Outputs"): what made these files — the ahc
+//! `manifest.json` of a run directory (docs/outputs.md §9): what made these files — the ahc
 //! version, the command line, the resolved config (every key, after the config and the sets),
 //! the catalogue entries used, the seeds; [`crate::RunDir::commit`] adds the output hashes.
 

@@ -26,24 +26,31 @@ fn files_with(dir: &Path, extensions: &[&str], out: &mut Vec<PathBuf>) {
     }
 }
 
-/// The code cites only what a user has: no design notes kept outside the repository (a
-/// `SPEC §n` or a `DESIGN` document), in the Rust, Python and stub files of every crate.
+/// The code cites only what a user has: no design notes kept outside the repository (the
+/// project's specification or design document, by section or by name), in the Rust, Python
+/// and stub files of every crate.
 #[test]
 fn no_citation_names_a_document_outside_the_repository() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
     let mut files = Vec::new();
     files_with(&root.join("crates"), &["rs", "py", "pyi"], &mut files);
-    let this = Path::new(file!()).file_name().unwrap();
+    // Spelled in parts so that this file does not cite them itself.
+    let (spec, design) = (["SP", "EC"].concat(), ["DES", "IGN"].concat());
+    let cited = [
+        format!("{spec} §"),
+        format!("{spec}.md"),
+        format!("{design}.md"),
+        format!("{design} §"),
+        format!("{design}:"),
+        format!("{design}, "),
+    ];
     let outside: Vec<String> = files
         .iter()
-        .filter(|f| f.file_name() != Some(this))
         .flat_map(|f| {
             let text = fs::read_to_string(f).unwrap();
             text.lines()
                 .enumerate()
-                .filter(|(_, l)| {
-                    l.contains("SPEC §") || l.contains("DESIGN.md") || l.contains("DESIGN §")
-                })
+                .filter(|(_, l)| cited.iter().any(|c| l.contains(c.as_str())))
                 .map(|(i, l)| format!("{}:{}: {}", f.display(), i + 1, l.trim()))
                 .collect::<Vec<_>>()
         })

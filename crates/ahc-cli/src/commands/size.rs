@@ -24,7 +24,7 @@ pub fn run(common: &Common, sheaves: &SheaveList) -> Result<()> {
     } else {
         print!("{}", render(&results, &params));
     }
-    // DESIGN: a command that finds nothing to do is not ok.
+    // A command that finds nothing to do has failed (docs/outputs.md §3: exit 1).
     let not_sized: Vec<String> = results
         .iter()
         .filter_map(|(n, r)| r.as_ref().err().map(|e| format!("{n} sheaves: {e}")))
