@@ -5,10 +5,13 @@
 
 use crate::display::{PERCENT, failure, fixed, short_label, tick};
 use crate::plots::{Chart, Level, PALETTE, Series, Stroke, write_chart};
+use crate::report::esc;
 use crate::{Result, write_atomic, write_json};
 use ahc::params::Feedback;
 use ahc::pipeline::{LiftRun, PhaseRun};
 use ahc::scenario::lift::Phase;
+// The slack criterion every load case judges a wire by: taut at 10 % of its static tension.
+use ahc::scenario::static_hold::MIN_TENSION_RATIO;
 use plotters::style::RGBColor;
 use serde_json::json;
 use std::fmt::Write as _;
@@ -18,11 +21,6 @@ use std::path::Path;
 pub const PERIOD_FIGURE: &str = "lift_period";
 pub const AMPLIFICATION_FIGURE: &str = "lift_amplification";
 pub const TENSION_FIGURE: &str = "lift_tension";
-
-/// Smallest payload tension over its static value that counts as taut: below it the line is
-/// judged slack (DNV-RP-N103's slack criterion: the hydrodynamic force at most 90 % of the
-/// static weight).
-pub const SLACK_LIMIT_RATIO: f64 = 0.1;
 
 /// `lift.json`, `lift.csv`, `plots/lift_*.{svg,png}` and `lift.html` of `run` into `dir`.
 pub fn write_lift(dir: &Path, run: &LiftRun, wall_time_s: Option<f64>) -> Result<()> {
@@ -366,9 +364,9 @@ fn tension_chart(run: &LiftRun) -> Chart {
     }
     let limit = format!(
         "slack limit: {} % of static",
-        fixed(PERCENT.scale * SLACK_LIMIT_RATIO, 0)
+        fixed(PERCENT.scale * MIN_TENSION_RATIO, 0)
     );
-    let near = lowest < 0.5 * (1.0 + SLACK_LIMIT_RATIO);
+    let near = lowest < 0.5 * (1.0 + MIN_TENSION_RATIO);
     let mut levels = vec![Level {
         name: "static (wet weight)".into(),
         y: PERCENT.scale,
@@ -379,7 +377,7 @@ fn tension_chart(run: &LiftRun) -> Chart {
     if near {
         levels.push(Level {
             name: limit,
-            y: PERCENT.scale * SLACK_LIMIT_RATIO,
+            y: PERCENT.scale * MIN_TENSION_RATIO,
             color: PALETTE[1],
         });
     } else {
@@ -409,13 +407,6 @@ pub fn drive_text(sz: &ahc::design::sizing::HydraulicSizing) -> String {
         sz.hpu.name,
         fixed(sz.installed_power_kw, 0)
     )
-}
-
-/// Text for HTML.
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
 }
 
 /// `lift.html`: the settings, the phase table and the three figures, readable at any width.
@@ -458,19 +449,11 @@ fn html(run: &LiftRun) -> String {
         fixed(run.wave_band_s.1, 1)
     );
     let (header, rows) = table(run);
-    h.push_str("<div class=\"scroll\"><table><tr>");
-    for c in &header {
-        let _ = write!(h, "<th>{}</th>", esc(c));
-    }
-    h.push_str("</tr>");
-    for (pass, r) in &rows {
-        h.push_str(if *pass { "<tr>" } else { "<tr class=\"fail\">" });
-        for c in r {
-            let _ = write!(h, "<td>{}</td>", esc(c));
-        }
-        h.push_str("</tr>");
-    }
-    h.push_str("</table></div>");
+    let rows: Vec<(&str, Vec<String>)> = rows
+        .into_iter()
+        .map(|(pass, r)| (if pass { "" } else { "fail" }, r))
+        .collect();
+    crate::report::table(&mut h, &header, &rows);
     for (name, caption) in [
         (
             PERIOD_FIGURE,

@@ -52,7 +52,7 @@ pub struct Chosen<'a> {
     pub reference: &'a static_hold::Summary,
 }
 
-fn esc(s: &str) -> String {
+pub(crate) fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
@@ -71,7 +71,7 @@ fn cost_cell(v: Option<f64>) -> String {
 
 /// A table: header cells, then rows of (class, cells). It scrolls sideways inside its own box
 /// when the page is narrower than the table, instead of being cut off.
-fn table(h: &mut String, header: &[String], rows: &[(&str, Vec<String>)]) {
+pub(crate) fn table(h: &mut String, header: &[String], rows: &[(&str, Vec<String>)]) {
     table_with(h, header, rows, esc);
 }
 
