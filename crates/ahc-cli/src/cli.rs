@@ -174,9 +174,11 @@ pub enum Command {
     /// manifest.json, and prints the Hs × Tp table. Exit 0 also when cells fail (they are the
     /// result), 2 for bad input, 3 when the run itself failed. See docs/outputs.md §10.
     Operability(OperabilityArgs),
-    /// A subsea lift on one design: in air, through the splash zone, holding at every station
-    /// depth (with the hook's and the payload's feedback each), landing on the seabed at
-    /// `environment.water_depth_m` — every phase on the lift line `[line]` that puts the payload
+    /// A subsea lift on one design: in air, the splash zone, stations at depth, the landing.
+    ///
+    /// In air, through the splash zone, holding at every station depth (with the hook's and
+    /// the payload's feedback each), landing on the seabed at `environment.water_depth_m` —
+    /// every phase on the lift line `[line]` that puts the payload
     /// where it starts, all on the drive the heaviest phase needs, in the configured sea
     /// (`sea.kind = "sinusoid"` reads as JONSWAP). The embedded catalogue sizes the default
     /// sea's lift drive for 3 sheaves (`--sheaves 3`), not for the rig's default 7.
