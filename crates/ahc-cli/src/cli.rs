@@ -189,6 +189,22 @@ pub enum Command {
     /// requirements (they are the result), 2 for bad input, 3 when a run failed. See
     /// docs/outputs.md §11 and docs/model.md §13.
     Lift(LiftArgs),
+    /// A lift plan: per phase and peak period the largest Hs every criterion allows (OPLIM).
+    ///
+    /// Each phase (`--phases`: sea, in-air, splash, station, station:DEPTH_M, landing) runs on
+    /// the lift line that puts the payload where it starts and on the lift's drive, as `ahc
+    /// lift` runs it. At each sea state it runs `plan.seeds` seeds with random amplitudes over
+    /// `load_cases.reference_period_s` (3 h) after the run-in, fits a Gumbel distribution to
+    /// each response's maxima and judges the criteria (slack, DAF, line and wire capacity,
+    /// snap loads, contact speed) on the most probable maxima; a bisection on Hs to
+    /// `plan.resolution_m` finds OPLIM. With an α table, OPWF = α·OPLIM; with a scatter
+    /// diagram, the share of it in which the lift may start.
+    ///
+    /// Writes DIR/plan.json (every sea state run: criteria, extremes, every seed's maxima),
+    /// plan.csv (one row per phase and Tp), seeds.csv, plots/plan_oplim.svg|png, plan.html and
+    /// manifest.json. Exit 0 also when a phase allows no sea state (OPLIM 0 is a result), 2
+    /// for bad input, 3 when a run failed. See docs/plan.md and docs/outputs.md §12.
+    Plan(PlanArgs),
     /// Write Slurm batch scripts that run a sweep as a job array of shards and merge them in a
     /// job that depends on it; `--submit` also submits them with sbatch.
     Slurm {
@@ -245,6 +261,63 @@ pub struct LiftArgs {
     /// Output directory; written whole, or left as it was.
     #[arg(long, value_name = "DIR", default_value = "out/lift")]
     pub out: PathBuf,
+}
+
+/// The flags of `ahc plan`.
+#[derive(Debug, Args, Clone)]
+pub struct PlanArgs {
+    #[command(flatten)]
+    pub common: Common,
+    #[command(flatten)]
+    pub sweep: PlanSweep,
+    /// Run only shard K of N (1-based) of the phase × Tp cells; `ahc merge` joins the shards.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<String>,
+    /// Output directory; written whole, or left as it was.
+    #[arg(long, value_name = "DIR", default_value = "out/plan")]
+    pub out: PathBuf,
+}
+
+/// What a lift plan runs (`ahc plan`, `ahc slurm plan`).
+#[derive(Debug, Args, Clone, PartialEq)]
+pub struct PlanSweep {
+    #[command(flatten)]
+    pub sheaves: OneSheave,
+    /// Phases, comma-separated: sea (load case 3 on the rig), in-air, splash, station (at
+    /// `lift.station_depth_m`), station:DEPTH_M, landing (at `environment.water_depth_m`).
+    #[arg(long, value_name = "LIST", default_value = "splash,station,landing")]
+    pub phases: String,
+    /// Peak periods [s]: a list (`6,8,10`) or a range `a..b:step`.
+    #[arg(
+        long,
+        value_name = "LIST",
+        default_value = "6,8,10",
+        allow_hyphen_values = true
+    )]
+    pub tp: String,
+    /// Run only these Hs [m] (a list or a range) at every phase and Tp instead of the
+    /// bisection: the seed sweep of given sea states.
+    #[arg(long, value_name = "LIST", allow_hyphen_values = true)]
+    pub hs: Option<String>,
+    /// Seeds per sea state, at least 5 (default `plan.seeds`, 20).
+    #[arg(long, value_name = "N")]
+    pub seeds: Option<u32>,
+    /// Reference period of a stationary phase [s] (default
+    /// `load_cases.reference_period_s`, 10800 s), at least 10 zero-crossing periods.
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub duration: Option<f64>,
+    /// α table CSV `planned_duration_h,hs_m,alpha` for OPWF = α·OPLIM (default
+    /// `plan.alpha_file`; none shipped).
+    #[arg(long, value_name = "CSV")]
+    pub alpha: Option<PathBuf>,
+    /// Planned duration of the operation the α table is read at [h] (default
+    /// `plan.planned_duration_h`).
+    #[arg(long, value_name = "H", allow_negative_numbers = true)]
+    pub planned_hours: Option<f64>,
+    /// Wave scatter diagram CSV `hs_m,tp_s,probability`: the share of it in which the lift
+    /// may start.
+    #[arg(long, value_name = "CSV")]
+    pub scatter: Option<PathBuf>,
 }
 
 /// The flags of `ahc operability`.
@@ -322,6 +395,16 @@ pub enum SlurmSweep {
         common: Common,
         #[command(flatten)]
         sweep: OperabilitySweep,
+        #[command(flatten)]
+        slurm: SlurmFlags,
+    },
+    /// `ahc plan` as a job array of its phase × Tp cells (its flags are passed to every
+    /// shard).
+    Plan {
+        #[command(flatten)]
+        common: Common,
+        #[command(flatten)]
+        sweep: PlanSweep,
         #[command(flatten)]
         slurm: SlurmFlags,
     },

@@ -56,6 +56,7 @@ pub enum Input {
     Sets,
     Catalog(PathBuf),
     Scatter(PathBuf),
+    Alpha(PathBuf),
 }
 
 impl fmt::Display for Input {
@@ -65,6 +66,7 @@ impl fmt::Display for Input {
             Input::Sets => write!(f, "in --set"),
             Input::Catalog(path) => write!(f, "in catalogue {}", path.display()),
             Input::Scatter(path) => write!(f, "in scatter diagram {}", path.display()),
+            Input::Alpha(path) => write!(f, "in α table {}", path.display()),
         }
     }
 }

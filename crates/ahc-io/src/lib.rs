@@ -39,6 +39,7 @@ pub mod load;
 pub mod manifest;
 pub mod merge;
 pub mod operability;
+pub mod plan;
 pub mod plots;
 pub mod python_stub;
 pub mod report;

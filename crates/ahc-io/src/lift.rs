@@ -409,20 +409,27 @@ pub fn drive_text(sz: &ahc::design::sizing::HydraulicSizing) -> String {
     )
 }
 
-/// `lift.html`: the settings, the phase table and the three figures, readable at any width.
-fn html(run: &LiftRun) -> String {
-    let mut h = String::from(
+/// The head of a one-page result (`lift.html`, `plan.html`): readable from 600 px up, wide
+/// tables scrolling in their own box, failing rows shaded.
+pub fn page_start(title: &str) -> String {
+    let title = esc(title);
+    format!(
         "<!doctype html><html lang=\"en\"><head><meta charset=\"utf-8\">\
          <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\
-         <title>ahc lift</title><style>\
-         body{font-family:sans-serif;margin:1rem auto;max-width:1400px;padding:0 1rem;line-height:1.4}\
-         .scroll{overflow-x:auto}table{border-collapse:collapse;font-size:0.9rem}\
-         td,th{border:1px solid #ccc;padding:0.2rem 0.4rem;text-align:right;white-space:nowrap}\
-         td:first-child,th:first-child{text-align:left}tr.fail td{background:#fde8e8}\
-         td:last-child{white-space:normal;text-align:left;min-width:10rem}\
-         figure{margin:1rem 0}figure img{width:100%;max-width:960px;height:auto}\
-         </style></head><body>",
-    );
+         <title>{title}</title><style>\
+         body{{font-family:sans-serif;margin:1rem auto;max-width:1400px;padding:0 1rem;line-height:1.4}}\
+         .scroll{{overflow-x:auto}}table{{border-collapse:collapse;font-size:0.9rem}}\
+         td,th{{border:1px solid #ccc;padding:0.2rem 0.4rem;text-align:right;white-space:nowrap}}\
+         td:first-child,th:first-child{{text-align:left}}tr.fail td{{background:#fde8e8}}\
+         td:last-child{{white-space:normal;text-align:left;min-width:10rem}}\
+         figure{{margin:1rem 0}}figure img{{width:100%;max-width:960px;height:auto}}\
+         </style></head><body>"
+    )
+}
+
+/// `lift.html`: the settings, the phase table and the three figures, readable at any width.
+fn html(run: &LiftRun) -> String {
+    let mut h = page_start("ahc lift");
     let _ = write!(
         h,
         "<h1>Subsea lift: {} sheaves, stations at {} m</h1>",

@@ -69,6 +69,13 @@ pub fn scatter(path: &Path, key: &str) -> Result<Scatter> {
         .map_err(|source| Error::within(Input::Scatter(path.to_path_buf()), source))
 }
 
+/// The α table of a lift plan (docs/plan.md §3) at `path`; `key` names the flag or config key.
+pub fn alpha_table(path: &Path, key: &str) -> Result<ahc::design::plan::AlphaTable> {
+    let text = read_text(path, "α table", key)?;
+    ahc::design::plan::AlphaTable::from_csv(&text, key)
+        .map_err(|source| Error::within(Input::Alpha(path.to_path_buf()), source))
+}
+
 /// The text of the file `key` names, or bad input naming the key, the path and, for invalid
 /// UTF-8, the kind of file (`what`, as a syntax error names it) and where it breaks.
 pub fn read_text(path: &Path, what: &'static str, key: &str) -> Result<String> {

@@ -6,7 +6,7 @@
 
 use crate::streams::{self, Stream};
 use crate::{Error, Result};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Fewest maxima a Gumbel fit takes: with fewer, two parameters are a guess (docs/seas.md §10).
 pub const MIN_MAXIMA: usize = 5;
@@ -17,7 +17,7 @@ pub const MIN_PERIODS: f64 = 10.0;
 
 /// A Gumbel (type I extreme value) distribution `F(x) = exp(−exp(−(x − μ)/β))`
 /// (docs/seas.md §10).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Gumbel {
     /// Location `μ`, also the mode: the most probable maximum.
     pub location: f64,
@@ -118,7 +118,7 @@ fn check_share(key: &str, value: f64) -> Result<()> {
 }
 
 /// An estimate with its confidence interval.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Estimate {
     pub value: f64,
     /// The interval's ends: the bootstrap's `(1 − level)/2` and `(1 + level)/2` percentiles.
@@ -134,7 +134,7 @@ impl Estimate {
 }
 
 /// How the extremes of N maxima are estimated.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Settings {
     /// The quantile stated beside the mode (default 0.9).
     pub quantile: f64,
@@ -158,7 +158,7 @@ impl Default for Settings {
 }
 
 /// The extremes of one response over N records (docs/seas.md §10).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Extremes {
     /// How many maxima were fitted.
     pub maxima: usize,

@@ -27,6 +27,9 @@ use crate::sim::{check_kept, check_streamed, output_rows};
 use crate::{Error, Result};
 use serde::Serialize;
 
+mod plan;
+pub use plan::{PlanRun, merge_plans, plan, plan_phase_params};
+
 /// Longest simulated time of one run [s] (5.6 h; a run whose samples are all kept records at
 /// most [`crate::sim::MAX_SAMPLES`], so past 1e4 s it needs a longer
 /// `solver.output_interval_s`; a streamed run at most [`crate::sim::MAX_STREAMED_SAMPLES`],
@@ -809,6 +812,38 @@ fn sized_for_lift_sea(mut q: Params, params: &Params) -> Params {
     q
 }
 
+/// The drive of a lift whose phases run on `phase_params`: the one the heaviest phase needs
+/// in the lift's sea (docs/model.md §13.3), with its sizing when it comes from the catalogue.
+fn lift_drive(
+    params: &Params,
+    catalog: &Catalog,
+    sheaves: u32,
+    phase_params: &[Params],
+) -> Result<(Params, Option<HydraulicSizing>)> {
+    let heaviest = phase_params
+        .iter()
+        .map(|q| Ok((Rig::new(q, sheaves)?.suspended_load(), q)))
+        .collect::<Result<Vec<_>>>()?
+        .into_iter()
+        .max_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, q)| q.clone())
+        .expect("a lift has phases");
+    drive(&sized_for_lift_sea(heaviest, params), catalog, sheaves)
+}
+
+/// `q` on `drive`'s gearbox, motors, valves and HPU, taken as configured.
+fn on_drive(q: &Params, drive: &Params) -> Params {
+    let mut q = q.clone();
+    (q.gearbox, q.motor, q.valve, q.hpu) = (
+        drive.gearbox.clone(),
+        drive.motor.clone(),
+        drive.valve.clone(),
+        drive.hpu.clone(),
+    );
+    q.rig.drive = DriveSource::Config;
+    q
+}
+
 /// A subsea lift (docs/model.md §13.3): in air, through the splash zone, at every station of
 /// `depths` (bottom depth below the mean water level) — with both feedbacks there, the hook's
 /// and the payload's, to compare them — and landing on the seabed, each phase on the lift
@@ -856,27 +891,12 @@ pub fn lift(
             Ok(q)
         })
         .collect::<Result<_>>()?;
-    let heaviest = phase_params
-        .iter()
-        .map(|q| Ok((Rig::new(q, sheaves)?.suspended_load(), q)))
-        .collect::<Result<Vec<_>>>()?
-        .into_iter()
-        .max_by(|a, b| a.0.total_cmp(&b.0))
-        .map(|(_, q)| q.clone())
-        .expect("a lift has phases");
-    let (drive, sizing) = drive(&sized_for_lift_sea(heaviest, params), catalog, sheaves)?;
+    let (drive, sizing) = lift_drive(params, catalog, sheaves, &phase_params)?;
     let phases = runs
         .par_iter()
         .zip(phase_params.par_iter())
         .map(|((phase, feedback), q)| {
-            let mut q = q.clone();
-            (q.gearbox, q.motor, q.valve, q.hpu) = (
-                drive.gearbox.clone(),
-                drive.motor.clone(),
-                drive.valve.clone(),
-                drive.hpu.clone(),
-            );
-            q.rig.drive = DriveSource::Config;
+            let q = on_drive(q, &drive);
             let case = match phase {
                 Phase::InAir | Phase::Station { .. } => LoadCase::Sea,
                 Phase::Splash => LoadCase::Splash,

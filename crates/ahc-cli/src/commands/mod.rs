@@ -6,6 +6,7 @@ mod lift;
 mod merge;
 mod operability;
 mod optimize;
+pub mod plan;
 mod serve;
 pub mod simulate;
 mod size;
@@ -62,6 +63,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Merge { dirs, out, json } => merge::run(&dirs, &out, json),
         Command::Operability(args) => operability::run(&args),
         Command::Lift(args) => lift::run(&args),
+        Command::Plan(args) => plan::run(&args),
         Command::Slurm { sweep } => slurm::run(&sweep),
         Command::Tune {
             common,

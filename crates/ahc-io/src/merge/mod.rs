@@ -4,6 +4,7 @@
 
 mod operability;
 mod optimize;
+mod plan;
 mod shards;
 
 use crate::{Error, Result, RunDir, write_json};
@@ -44,6 +45,8 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Merged> {
             (doc, passed)
         }
         "operability" => (operability::merge(&shards, dir.path())?, true),
+        // A phase that allows no sea state is a result, as a failing operability cell is.
+        "plan" => (plan::merge(&shards, dir.path())?, true),
         other => return Err(Error::bad_message(format!("cannot merge `{other}`"))),
     };
     let file = shards::document_file(&command).unwrap_or_default();

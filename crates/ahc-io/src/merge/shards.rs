@@ -21,6 +21,7 @@ pub fn document_file(command: &str) -> Option<&'static str> {
     match command {
         "optimize" => Some("optimize.json"),
         "operability" => Some("operability.json"),
+        "plan" => Some("plan.json"),
         _ => None,
     }
 }
@@ -58,7 +59,9 @@ pub fn read(dir: &Path) -> Result<ShardDir> {
     let file = document_file(command).ok_or_else(|| {
         bad(
             dir,
-            format!("a shard of a sweep that merges (optimize, operability), not of `{command}`"),
+            format!(
+                "a shard of a sweep that merges (optimize, operability, plan), not of `{command}`"
+            ),
         )
     })?;
     let (bytes, document) = read_json(&dir.join(file), dir)?;

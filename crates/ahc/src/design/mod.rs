@@ -6,6 +6,7 @@ pub mod cost;
 pub mod drive;
 pub mod operability;
 pub mod optimize;
+pub mod plan;
 pub mod shard;
 pub mod sizing;
 pub mod statics;

@@ -50,7 +50,7 @@ impl Grid {
 }
 
 /// A wave scatter diagram: the probability of each (Hs, Tp) cell.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
 pub struct Scatter {
     pub cells: Vec<(f64, f64, f64)>,
 }

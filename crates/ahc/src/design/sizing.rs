@@ -6,11 +6,11 @@ use super::statics::static_design;
 use crate::mechanics::Rig;
 use crate::params::Params;
 use crate::{Error, Result};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 /// Speeds and accelerations the drive must deliver (paper §4.1.1, docs/model.md §6).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct DutyCycle {
     /// Largest heave speed `2π f A` (eq 34) and the LC2 lowering speed on top of it.
     pub heave_speed_m_s: f64,
@@ -23,7 +23,7 @@ pub struct DutyCycle {
     pub drum_speed_rpm: f64,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct GearboxChoice {
     pub name: String,
     pub ratio: f64,
@@ -34,7 +34,7 @@ pub struct GearboxChoice {
     pub cost: f64,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 /// JSON names say per motor or total, so a per-motor displacement never reads as the drive's.
 pub struct MotorChoice {
     pub name: String,
@@ -57,7 +57,7 @@ pub struct MotorChoice {
     pub cost: f64,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ValveChoice {
     pub name: String,
     pub count: u32,
@@ -75,7 +75,7 @@ pub struct ValveChoice {
     pub cost: f64,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct HpuChoice {
     pub name: String,
     pub count: u32,
@@ -91,7 +91,7 @@ pub struct HpuChoice {
 }
 
 /// The sized drive of one configuration.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct HydraulicSizing {
     pub sheaves: u32,
     pub falls: usize,
@@ -426,7 +426,7 @@ impl<'a> SizingOutcome<'a> {
 }
 
 /// The catalogue entries a sized drive uses, by list (for manifests).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CatalogueEntries {
     pub gearbox: String,
     pub motor: NamedCount,
@@ -435,7 +435,7 @@ pub struct CatalogueEntries {
 }
 
 /// An entry's name and how many of it.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct NamedCount {
     pub name: String,
     pub count: u32,

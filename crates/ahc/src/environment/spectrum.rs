@@ -132,6 +132,17 @@ impl Spectrum {
         (omega, energy)
     }
 
+    /// Moment `m_k = ∫ ω^k S dω` on [`Spectrum::cumulative`]'s grid (trapezoidal).
+    pub fn moment(&self, k: i32) -> f64 {
+        let (omega, energy) = self.cumulative();
+        (1..omega.len())
+            .map(|i| {
+                let w = 0.5 * (omega[i] + omega[i - 1]);
+                w.powi(k) * (energy[i] - energy[i - 1])
+            })
+            .sum()
+    }
+
     /// Zeroth moment `m0 = ∫ S dω` [m²] (numerical, [`Spectrum::cumulative`]).
     pub fn m0(&self) -> f64 {
         *self.cumulative().1.last().unwrap_or(&0.0)

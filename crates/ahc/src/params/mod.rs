@@ -60,6 +60,8 @@ parameter_set! {
     controller: Controller,
     sensors: Sensors,
     load_cases: LoadCases,
+    criteria: Criteria,
+    plan: Plan,
     solver: Solver,
     hil: Hil,
 }
@@ -256,6 +258,7 @@ section! {
         max_element_length_m: f64 = 50.0, closed(0.1, 1e4), "largest element length when line.elements = 0 [m]", "docs/model.md §13.1: results at 2,000 m change < 1 % from 40 to 80 elements";
         elements: u32 = 0, Rule::Int { min: 0, max: 1000 }, "element count K; 0 = the fewest of at most line.max_element_length_m", "docs/model.md §13.1";
         min_breaking_load_n: f64 = 340e3, closed(1e3, 1e9), "minimum breaking load of the lift line MBL [N]", "the rig's 22 mm rope (docs/model.md §11)";
+        design_safety_factor: f64 = 3.0, closed(1.0, 100.0), "required safety factor of the lift line against its MBL [-]", "assumed: a lift line is rated nearer 3 than the rig wire's 5; set your line's (docs/plan.md §1)";
     }
 }
 
@@ -442,6 +445,30 @@ section! {
         sea_duration_s: f64 = 1200.0, closed(10.0, 2e4), "load case 3 (irregular sea): evaluated record after settling [s]", "docs/seas.md §7: 20 min";
         sea_settling_s: f64 = 60.0, closed(0.0, 2e3), "load case 3: run-in before the evaluated record [s]", "docs/seas.md §7";
         min_rms_efficiency: f64 = 0.95, closed(0.0, 1.0), "LC3 requirement η_rms ≥ [-]", "docs/seas.md §7: 95 %";
+        reference_period_s: f64 = 10800.0, closed(60.0, 2e4), "reference period T over which a lift plan takes each seed's maxima in a stationary phase (station, load case 3), after the run-in [s]", "docs/plan.md §2: 3 h, the usual duration of a design sea state";
+    }
+}
+
+section! {
+    /// The lift-planning criteria judged on a run's extremes (docs/plan.md §1).
+    pub struct Criteria in "criteria" {
+        weight_tolerance: f64 = 0.05, closed(0.0, 0.5), "uncertainty of the static weight: F_static,min = (1 − tol) F_static for slack, F_static,max = (1 + tol) F_static for capacity [-]", "docs/plan.md §1: ±5 % (assumed weight and buoyancy estimate)";
+        max_hydrodynamic_share: f64 = 0.9, closed(0.1, 1.0), "slack criterion: the largest fall of tension below static at most this share of the minimum static weight [-]", "DNV-RP-N103 §5.1: 90 % (docs/plan.md §1)";
+        design_daf: f64 = 1.3, closed(1.0, 10.0), "dynamic amplification factor the rigging is designed for: max tension / static at most this [-]", "illustrative: set the rigging's design DAF (docs/plan.md §1)";
+    }
+}
+
+section! {
+    /// Extremes over seeds and allowable sea states (`ahc plan`, docs/plan.md).
+    pub struct Plan in "plan" {
+        seeds: u32 = 20, Rule::Int { min: 5, max: 10000 }, "seeds per sea state: each a record with random amplitudes, its maxima fitted by a Gumbel distribution (at least 5)", "docs/plan.md §2";
+        quantile: f64 = 0.9, Rule::Real { min: 0.5, max: 0.999, open_min: false }, "quantile of the maximum stated beside the most probable one [-]", "docs/plan.md §2";
+        confidence: f64 = 0.9, Rule::Real { min: 0.5, max: 0.999, open_min: false }, "confidence level of the bootstrap intervals [-]", "docs/plan.md §2";
+        resamples: u32 = 1000, Rule::Int { min: 100, max: 100000 }, "bootstrap resamples of the maxima", "docs/plan.md §2";
+        hs_max_m: f64 = 6.0, closed(0.2, 20.0), "largest Hs the bisection for the allowable sea state tries [m]", "docs/plan.md §3";
+        resolution_m: f64 = 0.1, closed(0.01, 1.0), "Hs step of the allowable sea state's bisection [m]", "docs/plan.md §3: 0.1 m";
+        alpha_file: String = String::new(), Rule::Text, "α table for the forecast limit OPWF = α·OPLIM: CSV planned_duration_h,hs_m,alpha, relative to the config file; empty = no OPWF", "docs/plan.md §3 (DNV-ST-N001 tabulates α; none shipped)";
+        planned_duration_h: f64 = 3.0, closed(0.1, 1000.0), "planned operation period T_POP the α table is read at [h]", "docs/plan.md §3";
     }
 }
 

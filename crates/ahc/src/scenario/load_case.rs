@@ -3,6 +3,7 @@
 
 use super::Recording;
 use super::closed_loop;
+use super::criteria::{Criteria, Responses};
 use super::lift::LineMetrics;
 use super::load_case_record::LoadCaseRecord;
 use super::metrics::{Range, SeabedContact, WindowMetrics};
@@ -221,6 +222,10 @@ pub struct Summary {
     /// RMS of motor speed reference minus motor speed [rad/s].
     pub speed_tracking_rms_rad_s: f64,
     pub requirements: Requirements,
+    /// The responses the lift-planning criteria judge, and the criteria judged on this
+    /// record's extremes (docs/plan.md §1).
+    pub responses: Responses,
+    pub criteria: Criteria,
     pub solver: RunStats,
 }
 
@@ -387,7 +392,7 @@ impl Setup {
         let y0 = plant.steady_state(self.motion.at(0.0), 0.0);
         let period_s = self.motion.period_s(1.0 / p.heave.frequency_hz);
         let mut record =
-            LoadCaseRecord::new(p, plant, self.case, &self.reference, duration_s, period_s);
+            LoadCaseRecord::new(p, plant, self.case, &self.reference, duration_s, period_s)?;
         let stats = closed_loop::run_into(
             p,
             plant,

@@ -2,6 +2,7 @@
 //! (docs/outputs.md §4.1): every metric of [`Summary`] from the samples alone, as a reader of
 //! `timeseries.csv` would compute them, without keeping the record.
 
+use super::criteria::{Criteria, Judged, RECORD_STATISTIC, ResponseRecord};
 use super::lift::LineRecord;
 use super::load_case::{
     Landing, LoadCase, POSITION_BAND_M, Requirements, StartTransient, Summary, Uncompensated,
@@ -129,6 +130,7 @@ pub struct LoadCaseRecord<'a> {
     landing: Option<LandingRecord>,
     start: Option<StartRecord>,
     line: LineRecord,
+    responses: ResponseRecord,
     max_stroke: Largest,
     max_dp: Largest,
     max_pressure: Largest,
@@ -148,7 +150,7 @@ impl<'a> LoadCaseRecord<'a> {
         reference: &Reference,
         duration_s: f64,
         period_s: f64,
-    ) -> Self {
+    ) -> Result<Self> {
         let window = match case {
             LoadCase::Heave | LoadCase::Sea | LoadCase::Splash => Window::LastPeriods,
             LoadCase::Landing => Window::AfterContact,
@@ -165,7 +167,7 @@ impl<'a> LoadCaseRecord<'a> {
                     .unwrap_or(f64::INFINITY),
             )
         });
-        LoadCaseRecord {
+        Ok(LoadCaseRecord {
             p,
             plant,
             case,
@@ -187,6 +189,7 @@ impl<'a> LoadCaseRecord<'a> {
                 Some(_) => LineRecord::with_capacity(expected),
                 None => LineRecord::default(),
             },
+            responses: ResponseRecord::new(plant)?,
             max_stroke: Largest(0.0),
             max_dp: Largest(0.0),
             max_pressure: Largest(0.0),
@@ -194,14 +197,15 @@ impl<'a> LoadCaseRecord<'a> {
             cavitating: 0,
             tracking: Sum::default(),
             samples: 0,
-        }
+        })
     }
 
     /// The summary of everything pushed, with the run's solver statistics and LC1's
     /// uncompensated reference.
     pub fn finish(&self, stats: RunStats, uncompensated: Option<Uncompensated>) -> Result<Summary> {
         let (p, plant, case) = (self.p, self.plant, self.case);
-        let m = self.run.finish(&plant.rig.static_tensions()?);
+        let static_tensions = plant.rig.static_tensions()?;
+        let m = self.run.finish(&static_tensions);
         let sea = self.sea.as_ref().map(SeaRecord::finish);
         let landing = (self.landing.as_ref())
             .zip(self.lowering_start_s)
@@ -252,6 +256,18 @@ impl<'a> LoadCaseRecord<'a> {
             )
             .explained("over-speed: the motors ran above their catalogue maximum speed"),
         };
+        let responses = self.responses.finish();
+        let criteria = Criteria::judge(
+            p,
+            &Judged::record(
+                &responses,
+                plant.rig.lift.is_some(),
+                landing.as_ref().map(|l| l.landing_speed_m_s.clone()),
+            ),
+            plant.rig.lift.as_ref().map(|l| l.static_tension[0]),
+            static_tensions.iter().copied().fold(f64::MIN, f64::max),
+            RECORD_STATISTIC,
+        );
         Ok(Summary {
             scenario: case,
             sheaves: plant.rig.reeving.sheaves as u32,
@@ -285,6 +301,8 @@ impl<'a> LoadCaseRecord<'a> {
             max_motor_speed_rad_s: top_speed,
             speed_tracking_rms_rad_s: (self.tracking.sum / self.samples.max(1) as f64).sqrt(),
             requirements,
+            responses,
+            criteria,
             solver: stats,
         })
     }
@@ -307,6 +325,7 @@ impl Sink for LoadCaseRecord<'_> {
             st.push(s);
         }
         self.line.push(s);
+        self.responses.push(s);
         if let Some(h) = &s.hydraulic {
             self.max_stroke.push(h.valve_stroke.abs());
             self.max_dp.push((h.pressure_a - h.pressure_b).abs());

@@ -1,6 +1,7 @@
 //! Reference experiments (docs/model.md §9): what to run, for how long, and the metrics to judge it.
 
 pub mod closed_loop;
+pub mod criteria;
 pub mod drive_step;
 pub mod lift;
 pub mod load_case;

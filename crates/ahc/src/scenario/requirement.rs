@@ -2,7 +2,7 @@
 //! metric could not be computed (docs/model.md §9.2: then `value` is `null` and the requirement fails) or
 //! when a bare comparison would mislead (a saturated valve "equals" its limit of 100 %).
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// A metric's value, or the reason it cannot be computed (docs/model.md §9.2: no contact, window too
 /// short). Summaries write the value or `null`, and the reason next to it.
@@ -28,7 +28,7 @@ impl IntoMeasured for &Measured {
     }
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Requirement {
     pub limit: f64,
     pub value: Option<f64>,

@@ -1,7 +1,7 @@
 //! The sweep's flags as the arguments every shard gets again: parsed flags turned back into a
 //! command line, with file paths made absolute (a batch job may start elsewhere).
 
-use crate::cli::{Common, OperabilitySweep, OptimizeSweep};
+use crate::cli::{Common, OperabilitySweep, OptimizeSweep, PlanSweep};
 use anyhow::{Context, Result};
 use std::path::Path;
 
@@ -62,6 +62,39 @@ pub fn operability(s: &OperabilitySweep) -> Result<Vec<String>> {
     }
     if s.sampled {
         args.push("--sampled".into());
+    }
+    Ok(args)
+}
+
+/// `--sheaves`, `--phases`, `--tp`, `--hs`, `--seeds`, `--duration`, `--alpha`,
+/// `--planned-hours`, `--scatter`.
+pub fn plan(s: &PlanSweep) -> Result<Vec<String>> {
+    let mut args = vec![
+        "--phases".to_string(),
+        s.phases.clone(),
+        "--tp".to_string(),
+        s.tp.clone(),
+    ];
+    for (flag, value) in [("--sheaves", &s.sheaves.sheaves), ("--hs", &s.hs)] {
+        if let Some(v) = value {
+            args.extend([flag.to_string(), v.clone()]);
+        }
+    }
+    if let Some(n) = s.seeds {
+        args.extend(["--seeds".to_string(), n.to_string()]);
+    }
+    for (flag, value) in [
+        ("--duration", s.duration),
+        ("--planned-hours", s.planned_hours),
+    ] {
+        if let Some(v) = value {
+            args.extend([flag.to_string(), format!("{v:?}")]);
+        }
+    }
+    for (flag, path) in [("--alpha", &s.alpha), ("--scatter", &s.scatter)] {
+        if let Some(p) = path {
+            args.extend([flag.to_string(), absolute(p)?]);
+        }
     }
     Ok(args)
 }
@@ -129,6 +162,41 @@ mod tests {
         let mut again = vec!["ahc".to_string(), "operability".to_string()];
         again.extend(super::common(&common).unwrap());
         again.extend(operability(&sweep).unwrap());
+        assert_eq!(parse(&again), (common, sweep));
+    }
+
+    #[test]
+    fn plan_flags_round_trip() {
+        let given = [
+            "ahc",
+            "plan",
+            "--sheaves",
+            "3",
+            "--phases",
+            "splash,station:2000",
+            "--tp",
+            "6..10:2",
+            "--hs",
+            "1,2",
+            "--seeds",
+            "7",
+            "--duration",
+            "600.5",
+            "--alpha",
+            "/a.csv",
+            "--planned-hours",
+            "12",
+            "--scatter",
+            "/s.csv",
+        ];
+        let parse = |args: &[String]| match Cli::try_parse_from(args).unwrap().command {
+            Command::Plan(a) => (a.common, a.sweep),
+            _ => unreachable!(),
+        };
+        let (common, sweep) = parse(&given.map(String::from));
+        let mut again = vec!["ahc".to_string(), "plan".to_string()];
+        again.extend(super::common(&common).unwrap());
+        again.extend(plan(&sweep).unwrap());
         assert_eq!(parse(&again), (common, sweep));
     }
 }

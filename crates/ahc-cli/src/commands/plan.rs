@@ -1,0 +1,251 @@
+//! `ahc plan`: the library's lift plan (`pipeline::plan`) on one design, written by ahc-io as
+//! `plan.json`, `plan.csv`, `seeds.csv`, the OPLIM figure, `plan.html` and a manifest, and
+//! shown as the OPLIM table. A phase that allows no sea state is a result: exit 0.
+
+use crate::cli::{Common, PlanArgs, PlanSweep};
+use crate::terminal::Table;
+use crate::terminal::progress::{Progress, Show};
+use ahc::design::plan::{AlphaTable, PlanPhase, hs_ceiling};
+use ahc::design::shard::Shard;
+use ahc::params::Params;
+use ahc::pipeline::{self, PlanRun};
+use ahc_io::display::{fixed, tick};
+use ahc_io::lists::{self, parse_list};
+use ahc_io::manifest::{entries_used_by, manifest, shard_manifest};
+use ahc_io::plan::write_plan;
+use ahc_io::{RunDir, load};
+use anyhow::Result;
+use std::time::Instant;
+
+/// `value` of `flag` checked by the rule of config key `key`.
+fn checked<T: Into<toml::Value> + Copy>(key: &str, flag: &str, value: T) -> Result<T> {
+    Params::check_as(key, flag, &value.into())?;
+    Ok(value)
+}
+
+/// What the flags ask for, each checked (bad input names its flag or key) before any work:
+/// `ahc slurm plan` checks them the same way before it writes a script.
+pub struct Inputs {
+    pub sources: ahc_io::Sources,
+    pub params: Params,
+    pub catalog: ahc::design::catalog::Catalog,
+    pub sheaves: u32,
+    pub phases: Vec<PlanPhase>,
+    pub tp: Vec<f64>,
+    pub hs: Option<Vec<f64>>,
+    pub alpha: Option<AlphaTable>,
+    pub scatter: Option<ahc::design::operability::Scatter>,
+}
+
+impl Inputs {
+    pub fn of(common: &Common, a: &PlanSweep) -> Result<Inputs> {
+        let sources = common.sources();
+        let mut params = load::config(&sources)?;
+        // The flags override their config keys, checked by the keys' rules.
+        if let Some(n) = a.seeds {
+            params.plan.seeds = checked("plan.seeds", "--seeds", i64::from(n))? as u32;
+        }
+        if let Some(d) = a.duration {
+            params.load_cases.reference_period_s =
+                checked("load_cases.reference_period_s", "--duration", d)?;
+        }
+        if let Some(h) = a.planned_hours {
+            params.plan.planned_duration_h =
+                checked("plan.planned_duration_h", "--planned-hours", h)?;
+        }
+        let sheaves = lists::single_sheave(a.sheaves.sheaves.as_deref(), &params)?;
+        let catalog = load::catalog(&sources)?;
+        let phases = a
+            .phases
+            .split(',')
+            .map(|t| PlanPhase::parse(t, &params, "--phases").map_err(Into::into))
+            .collect::<Result<Vec<_>>>()?;
+        let tp = parse_list("--tp", &a.tp, "sea.peak_period_s")?;
+        let hs =
+            a.hs.as_deref()
+                .map(|s| parse_list("--hs", s, "sea.significant_wave_height_m"))
+                .transpose()?;
+        let alpha_path = match (&a.alpha, params.plan.alpha_file.as_str()) {
+            (Some(p), _) => Some((p.clone(), "--alpha")),
+            (None, "") => None,
+            (None, f) => Some((config_dir(&sources).join(f), "plan.alpha_file")),
+        };
+        let alpha = alpha_path
+            .map(|(path, key)| load::alpha_table(&path, key))
+            .transpose()?;
+        let scatter = a
+            .scatter
+            .as_deref()
+            .map(|p| load::scatter(p, "--scatter"))
+            .transpose()?;
+        // The checks the plan makes before its first run: phases that fit the water, the
+        // reference period against the sea's zero-crossing period, the α table.
+        pipeline::plan_phase_params(&params, &catalog, sheaves, &phases)?;
+        if phases.iter().any(|p| p.stationary()) {
+            for &t in &tp {
+                ahc::design::plan::check_reference_period(&params, t)?;
+            }
+        }
+        if let Some(t) = &alpha {
+            t.alpha(params.plan.planned_duration_h, 0.0)?;
+        }
+        Ok(Inputs {
+            sources,
+            params,
+            catalog,
+            sheaves,
+            phases,
+            tp,
+            hs,
+            alpha,
+            scatter,
+        })
+    }
+
+    /// Phase × Tp cells: the points a shard splits.
+    pub fn cells(&self) -> usize {
+        self.phases.len() * self.tp.len()
+    }
+}
+
+pub fn run(a: &PlanArgs) -> Result<()> {
+    let common = &a.common;
+    let shard = a
+        .shard
+        .as_deref()
+        .map(|s| Shard::parse(s, "--shard"))
+        .transpose()?;
+    let inputs = Inputs::of(common, &a.sweep)?;
+    let Inputs {
+        sources,
+        params,
+        catalog,
+        sheaves,
+        phases,
+        tp,
+        hs,
+        alpha,
+        scatter,
+    } = &inputs;
+    let sheaves = *sheaves;
+    let dir = RunDir::prepare(&a.out)?;
+    let cells = inputs.cells();
+    let picked = Shard::indices(shard, cells).len();
+    // Seed runs: exact for listed sea states, the bisection's most otherwise.
+    let per_cell = match &hs {
+        Some(list) => list.len(),
+        None => {
+            let top = tp
+                .iter()
+                .map(|t| hs_ceiling(&params, *t) / params.plan.resolution_m)
+                .fold(1.0, f64::max);
+            2 + top.log2().ceil() as usize
+        }
+    };
+    let total = (picked * per_cell * params.plan.seeds as usize) as u64;
+    let show = Show::Now.unless(common.quiet);
+    let progress = Progress::start(show, "plan", total, "seed runs");
+    let start = Instant::now();
+    let result = pipeline::plan(
+        params,
+        catalog,
+        sheaves,
+        phases,
+        tp,
+        hs.as_deref(),
+        alpha.as_ref(),
+        scatter.as_ref(),
+        shard,
+        &|| progress.inc(),
+    );
+    progress.finish();
+    let run = result?;
+    let wall = start.elapsed().as_secs_f64();
+    write_plan(dir.path(), &run, Some(wall))?;
+    let used = match (&run.lift_sizing, &run.sea_sizing) {
+        (lift, None) => entries_used_by(lift.as_ref(), true),
+        (None, sea) => entries_used_by(sea.as_ref(), true),
+        (lift, sea) => serde_json::json!({
+            "lift": entries_used_by(lift.as_ref(), true),
+            "load case 3": entries_used_by(sea.as_ref(), true),
+        }),
+    };
+    let mut m = manifest("plan", sources, params, used);
+    if let Some(shard) = shard {
+        m["shard"] = shard_manifest(shard, cells, catalog)?;
+    }
+    dir.commit(m)?;
+    if common.json {
+        crate::failure::print_json(&ahc_io::plan::document(&run, Some(wall))?)?;
+    } else {
+        print!("{}", render(&run));
+    }
+    let runs: usize = run
+        .plan
+        .cells
+        .iter()
+        .map(|c| c.evaluations.len() * run.plan.settings.seeds as usize)
+        .sum();
+    eprintln!(
+        "{runs} seed runs in {wall:.1} s wall; wrote {}/ (plan.json, plan.csv, seeds.csv, plan.html, plots/plan_oplim.svg|png, manifest.json)",
+        a.out.display()
+    );
+    Ok(())
+}
+
+/// The directory a config's data files are relative to.
+fn config_dir(sources: &ahc_io::Sources) -> std::path::PathBuf {
+    sources
+        .config
+        .as_ref()
+        .map(ahc_io::sources::Config::base)
+        .unwrap_or_default()
+}
+
+/// The terminal text: the OPLIM table and the governing criteria.
+fn render(run: &PlanRun) -> String {
+    let p = &run.plan;
+    let mut out = format!(
+        "Lift plan — {} sheaves; {} seeds per sea state, maxima over {} s (stationary phases)\n",
+        p.sheaves,
+        p.settings.seeds,
+        tick(p.settings.reference_period_s)
+    );
+    let mut t = Table::default();
+    t.row(
+        "phase",
+        [
+            "Tp [s]",
+            "OPLIM Hs [m]",
+            "OPWF Hs [m]",
+            "runs",
+            "governing criterion",
+        ]
+        .map(String::from)
+        .to_vec(),
+    );
+    for c in &p.cells {
+        t.row(
+            c.label.clone(),
+            vec![
+                tick(c.tp_s),
+                format!(
+                    "{}{}",
+                    if c.at_ceiling { "≥ " } else { "" },
+                    fixed(c.oplim_hs_m, 1)
+                ),
+                c.opwf_hs_m.map_or("–".into(), |v| fixed(v, 2)),
+                c.evaluations.len().to_string(),
+                c.governing.first().cloned().unwrap_or_else(|| "–".into()),
+            ],
+        );
+    }
+    out.push_str(&t.render());
+    if let Some(w) = p.workable_percent {
+        out.push_str(&format!(
+            "the lift may start in {} % of the scatter diagram\n",
+            fixed(w, 1)
+        ));
+    }
+    out
+}

@@ -1,0 +1,352 @@
+//! The files of a lift plan (docs/outputs.md §12): `plan.json` (the library's plan with the
+//! wall time), `plan.csv` (one row per phase and peak period), `seeds.csv` (every seed's
+//! maxima of every sea state run), `plots/plan_oplim.svg|png` (allowable Hs against Tp, one
+//! curve per phase) and `plan.html`, which lists the inputs, the criteria and their
+//! statistics and the seeds, so that a reviewer can reproduce every number.
+
+use crate::display::{fixed, tick};
+use crate::plots::{Chart, PALETTE, Series, Stroke, write_chart};
+use crate::report::esc;
+use crate::{Result, write_atomic, write_json};
+use ahc::design::plan::{Cell, Evaluation, ResponseExtremes};
+use ahc::pipeline::PlanRun;
+use serde_json::json;
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// Name of the figure under `plots/`.
+pub const OPLIM_FIGURE: &str = "plan_oplim";
+
+/// Every file of `run` into `dir`.
+pub fn write_plan(dir: &Path, run: &PlanRun, wall_time_s: Option<f64>) -> Result<()> {
+    write_json(&dir.join("plan.json"), &document(run, wall_time_s)?)?;
+    write_atomic(&dir.join("plan.csv"), &csv(run)?)?;
+    write_atomic(&dir.join("seeds.csv"), &seeds_csv(run)?)?;
+    write_chart(&dir.join("plots"), OPLIM_FIGURE, &oplim_chart(run))?;
+    write_atomic(&dir.join("plan.html"), html(run).as_bytes())
+}
+
+/// The library's plan plus `wall_time_s` when given.
+pub fn document(run: &PlanRun, wall_time_s: Option<f64>) -> Result<serde_json::Value> {
+    let mut v = serde_json::to_value(run)?;
+    if let Some(w) = wall_time_s {
+        v["wall_time_s"] = json!(w);
+    }
+    Ok(v)
+}
+
+/// A number for CSV: shortest round-trip form, empty when absent.
+fn num(v: Option<f64>) -> String {
+    v.map_or(String::new(), |v| format!("{:?}", v + 0.0))
+}
+
+/// `plan.csv`: phase, peak period, OPLIM, whether it is the grid's ceiling, α, OPWF, the
+/// sea states run and the criteria that fail above OPLIM.
+pub fn csv(run: &PlanRun) -> Result<Vec<u8>> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    w.write_record([
+        "phase",
+        "tp_s",
+        "oplim_hs_m",
+        "at_ceiling",
+        "alpha",
+        "opwf_hs_m",
+        "sea_states_run",
+        "governing",
+    ])?;
+    for c in &run.plan.cells {
+        w.write_record([
+            c.label.clone(),
+            num(Some(c.tp_s)),
+            num(Some(c.oplim_hs_m)),
+            c.at_ceiling.to_string(),
+            num(c.alpha),
+            num(c.opwf_hs_m),
+            c.evaluations.len().to_string(),
+            c.governing.join("; "),
+        ])?;
+    }
+    Ok(w.into_inner()?)
+}
+
+/// `seeds.csv`: one row per seed of every sea state run, with its maxima (SI) and the
+/// load case's own failed requirements.
+pub fn seeds_csv(run: &PlanRun) -> Result<Vec<u8>> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    w.write_record([
+        "phase",
+        "tp_s",
+        "hs_m",
+        "seed",
+        "slack_share",
+        "dynamic_amplification",
+        "hook_tension_n",
+        "wire_tension_n",
+        "payload_excursion_m",
+        "valve_stroke",
+        "snap_events",
+        "contact_speed_m_s",
+        "steps",
+        "requirement_failures",
+    ])?;
+    for c in &run.plan.cells {
+        for e in &c.evaluations {
+            for s in &e.seeds {
+                let r = &s.responses;
+                w.write_record([
+                    c.label.clone(),
+                    num(Some(e.tp_s)),
+                    num(Some(e.hs_m)),
+                    s.seed.to_string(),
+                    num(Some(r.slack_share.max)),
+                    num(Some(r.dynamic_amplification.max)),
+                    num(r.hook_tension_n.as_ref().map(|h| h.max)),
+                    num(Some(r.wire_tension_n.max)),
+                    num(Some(r.payload_excursion_m.max)),
+                    num(Some(r.valve_stroke.max)),
+                    r.snap_events.to_string(),
+                    num(s.contact_speed_m_s),
+                    s.steps.to_string(),
+                    s.requirement_failures.join("; "),
+                ])?;
+            }
+        }
+    }
+    Ok(w.into_inner()?)
+}
+
+/// Allowable Hs against Tp: OPLIM of every phase as a solid curve, OPWF dashed beside it.
+fn oplim_chart(run: &PlanRun) -> Chart {
+    let mut series = Vec::new();
+    for (i, phase) in run.plan.phases.iter().enumerate() {
+        let cells: Vec<&Cell> = run
+            .plan
+            .cells
+            .iter()
+            .filter(|c| c.phase == *phase)
+            .collect();
+        let color = PALETTE[i % PALETTE.len()];
+        let label = phase.label();
+        series.push(Series {
+            name: format!("{label}: OPLIM"),
+            points: cells.iter().map(|c| (c.tp_s, c.oplim_hs_m)).collect(),
+            color,
+            stroke: Stroke::Wide,
+        });
+        if cells.iter().any(|c| c.opwf_hs_m.is_some()) {
+            series.push(Series {
+                name: format!("{label}: OPWF = α·OPLIM"),
+                points: cells
+                    .iter()
+                    .filter_map(|c| Some((c.tp_s, c.opwf_hs_m?)))
+                    .collect(),
+                color,
+                stroke: Stroke::Dashed,
+            });
+        }
+    }
+    let top = run
+        .plan
+        .cells
+        .iter()
+        .map(|c| c.oplim_hs_m)
+        .fold(run.plan.resolution_m, f64::max);
+    Chart {
+        title: format!(
+            "Allowable sea state per phase: most probable maxima of {} seeds",
+            run.plan.settings.seeds
+        ),
+        x_label: "peak period T_p [s]".into(),
+        y_label: "allowable H_s [m]".into(),
+        series,
+        y_range: Some((0.0, 1.15 * top)),
+        ..Chart::default()
+    }
+}
+
+/// A response's most probable maximum with its interval, or why there is none.
+fn mpm_text(r: &ResponseExtremes, scale: f64, decimals: usize) -> String {
+    match &r.extremes {
+        Some(e) => format!(
+            "{} [{} … {}]",
+            fixed(scale * e.mpm.value, decimals),
+            fixed(scale * e.mpm.low, decimals),
+            fixed(scale * e.mpm.high, decimals)
+        ),
+        None => match r.mpm() {
+            Ok(v) => fixed(scale * v, decimals),
+            Err(why) => format!("– ({why})"),
+        },
+    }
+}
+
+/// The rows of one sea state run: the criteria with limit, value and verdict.
+fn criteria_rows(e: &Evaluation) -> Vec<(&'static str, Vec<String>)> {
+    e.criteria
+        .entries()
+        .into_iter()
+        .map(|(name, r)| {
+            (
+                if r.pass { "" } else { "fail" },
+                vec![
+                    name.replace('_', " "),
+                    r.value.map_or("–".into(), |v| format!("{v:.4}")),
+                    format!("{:.4}", r.limit),
+                    if r.pass {
+                        "pass".into()
+                    } else {
+                        r.reason.clone().unwrap_or_else(|| "fail".into())
+                    },
+                ],
+            )
+        })
+        .collect()
+}
+
+/// `plan.html`: inputs, the OPLIM table and figure, then every sea state run with its criteria,
+/// extremes and seeds.
+fn html(run: &PlanRun) -> String {
+    let p = &run.plan;
+    let mut h = crate::lift::page_start("ahc plan");
+    let _ = write!(
+        h,
+        "<h1>Lift plan: {} sheaves, phases {}</h1>",
+        p.sheaves,
+        esc(&p
+            .phases
+            .iter()
+            .map(|ph| ph.label())
+            .collect::<Vec<_>>()
+            .join(", "))
+    );
+    let s = &p.settings;
+    let _ = write!(
+        h,
+        "<p>Each sea state runs {} seeds (sea.seed {} to {}) with random amplitudes; a \
+         stationary phase's maxima are over {} s after the run-in, the splash zone's and the \
+         landing's over their run. The maxima are fitted by a Gumbel distribution (maximum \
+         likelihood); every criterion is judged on its mode, the most probable maximum, shown \
+         with its {} % bootstrap interval ({} resamples) (docs/plan.md §2). The allowable Hs \
+         (OPLIM) is the largest on a {} m grid up to {} m at which every criterion holds \
+         (docs/plan.md §3).</p>",
+        s.seeds,
+        s.first_seed,
+        s.first_seed + s.seeds as u64 - 1,
+        tick(s.reference_period_s),
+        tick(100.0 * s.confidence),
+        s.resamples,
+        tick(p.resolution_m),
+        tick(p.hs_max_m)
+    );
+    for (name, sz) in [("lift", &run.lift_sizing), ("load case 3", &run.sea_sizing)] {
+        if let Some(sz) = sz {
+            let _ = write!(
+                h,
+                "<p>Drive of the {name} phases: {}.</p>",
+                esc(&crate::lift::drive_text(sz))
+            );
+        }
+    }
+    if let Some(w) = p.workable_percent {
+        let _ = write!(
+            h,
+            "<p><b>The lift may start in {} % of the scatter diagram's sea states</b> \
+             (weighted by probability; by OPWF where an α table is given, else OPLIM).</p>",
+            fixed(w, 1)
+        );
+    }
+    let header: Vec<String> = [
+        "phase",
+        "T_p [s]",
+        "OPLIM H_s [m]",
+        "α",
+        "OPWF H_s [m]",
+        "sea states run",
+        "governing criterion",
+    ]
+    .map(String::from)
+    .to_vec();
+    let rows: Vec<(&str, Vec<String>)> = p
+        .cells
+        .iter()
+        .map(|c| {
+            (
+                if c.oplim_hs_m > 0.0 { "" } else { "fail" },
+                vec![
+                    c.label.clone(),
+                    tick(c.tp_s),
+                    format!(
+                        "{}{}",
+                        if c.at_ceiling { "≥ " } else { "" },
+                        fixed(c.oplim_hs_m, 1)
+                    ),
+                    c.alpha.map_or("–".into(), |a| fixed(a, 2)),
+                    c.opwf_hs_m.map_or("–".into(), |v| fixed(v, 2)),
+                    c.evaluations.len().to_string(),
+                    if c.governing.is_empty() {
+                        "none up to the grid's ceiling".into()
+                    } else {
+                        c.governing.join("; ")
+                    },
+                ],
+            )
+        })
+        .collect();
+    crate::report::table(&mut h, &header, &rows);
+    let _ = write!(
+        h,
+        "<figure><img src=\"plots/{OPLIM_FIGURE}.svg\" alt=\"allowable Hs against Tp\">\
+         <figcaption>Allowable Hs against the peak period, one curve per phase.</figcaption></figure>"
+    );
+    h.push_str("<h2>Every sea state run</h2>");
+    for c in &p.cells {
+        for e in &c.evaluations {
+            let _ = write!(
+                h,
+                "<h3>{}, T<sub>p</sub> {} s, H<sub>s</sub> {} m: {}</h3><p>{}</p>",
+                esc(&c.label),
+                tick(e.tp_s),
+                tick(e.hs_m),
+                if e.pass { "pass" } else { "fail" },
+                esc(&e.criteria.statistic)
+            );
+            let header = ["criterion", "value", "limit", "verdict"].map(String::from);
+            crate::report::table(&mut h, &header, &criteria_rows(e));
+            let x = &e.extremes;
+            let mut rows = vec![
+                ("slack share [%]", mpm_text(&x.slack_share, 100.0, 2)),
+                ("DAF [-]", mpm_text(&x.dynamic_amplification, 1.0, 4)),
+                (
+                    "rig wire tension [kN]",
+                    mpm_text(&x.wire_tension_n, 1e-3, 2),
+                ),
+                (
+                    "payload excursion [mm]",
+                    mpm_text(&x.payload_excursion_m, 1e3, 1),
+                ),
+                ("valve stroke [%]", mpm_text(&x.valve_stroke, 100.0, 1)),
+            ];
+            if let Some(t) = &x.hook_tension_n {
+                rows.insert(2, ("hook tension [kN]", mpm_text(t, 1e-3, 2)));
+            }
+            if let Some(v) = &x.contact_speed_m_s {
+                rows.push(("contact speed [m/s]", mpm_text(v, 1.0, 3)));
+            }
+            let header = ["response", "most probable maximum [interval]"].map(String::from);
+            let rows: Vec<(&str, Vec<String>)> = rows
+                .into_iter()
+                .map(|(k, v)| ("", vec![k.to_string(), v]))
+                .collect();
+            crate::report::table(&mut h, &header, &rows);
+            let seeds: Vec<String> = e.seeds.iter().map(|s| s.seed.to_string()).collect();
+            let _ = write!(
+                h,
+                "<p>Seeds {}; snap events over all seeds: {}. Each seed's maxima are in seeds.csv.</p>",
+                seeds.join(", "),
+                x.snap_events
+            );
+        }
+    }
+    h.push_str("</body></html>\n");
+    h
+}

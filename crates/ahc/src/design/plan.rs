@@ -1,0 +1,662 @@
+//! A lift plan (docs/plan.md): each phase's responses over many seeds of a sea state, their
+//! most probable maxima from a Gumbel fit, the criteria judged on them, and by bisection on Hs
+//! the largest sea state every criterion allows (OPLIM), with the forecast limit
+//! OPWF = α·OPLIM and the share of a scatter diagram's year the lift may start.
+
+use super::operability::{MAX_STEEPNESS, Scatter, cell_params};
+use super::shard::Shard;
+use crate::environment::motion::spectrum;
+use crate::extremes::{Extremes, Settings};
+use crate::mechanics::Rig;
+use crate::params::{Amplitudes, Params};
+use crate::scenario::criteria::{Criteria, Judged, ResponseStats, Responses};
+use crate::scenario::lift::Phase;
+use crate::scenario::load_case::{self, LoadCase};
+use crate::scenario::requirement::Measured;
+use crate::{Error, Result};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+/// One phase of a lift plan.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "phase", rename_all = "kebab-case")]
+pub enum PlanPhase {
+    /// Load case 3 on the configured rig (the paper's, without a lift line).
+    Sea,
+    /// A phase of the subsea lift on its lift line (docs/model.md §13.3).
+    InAir,
+    Splash,
+    Station {
+        depth_m: f64,
+    },
+    Landing,
+}
+
+impl PlanPhase {
+    /// `sea`, `in-air`, `splash`, `station` (at `lift.station_depth_m`), `station:D` (D m
+    /// deep) or `landing`; `key` names the input in errors.
+    pub fn parse(text: &str, p: &Params, key: &str) -> Result<PlanPhase> {
+        let t = text.trim();
+        let phase = match t {
+            "sea" => PlanPhase::Sea,
+            "in-air" => PlanPhase::InAir,
+            "splash" => PlanPhase::Splash,
+            "station" => PlanPhase::Station {
+                depth_m: p.lift.station_depth_m,
+            },
+            "landing" => PlanPhase::Landing,
+            _ => match t.strip_prefix("station:").map(str::parse::<f64>) {
+                Some(Ok(depth_m)) if depth_m.is_finite() => PlanPhase::Station { depth_m },
+                _ => {
+                    return Err(Error::invalid(
+                        key,
+                        format!("\"{t}\""),
+                        "sea, in-air, splash, station, station:DEPTH_M or landing",
+                    ));
+                }
+            },
+        };
+        Ok(phase)
+    }
+
+    /// The lift phase it runs, `None` for load case 3 on the rig.
+    pub fn lift_phase(self) -> Option<Phase> {
+        match self {
+            PlanPhase::Sea => None,
+            PlanPhase::InAir => Some(Phase::InAir),
+            PlanPhase::Splash => Some(Phase::Splash),
+            PlanPhase::Station { depth_m } => Some(Phase::Station { depth_m }),
+            PlanPhase::Landing => Some(Phase::Landing),
+        }
+    }
+
+    /// The load case it runs.
+    pub fn load_case(self) -> LoadCase {
+        match self {
+            PlanPhase::Sea | PlanPhase::InAir | PlanPhase::Station { .. } => LoadCase::Sea,
+            PlanPhase::Splash => LoadCase::Splash,
+            PlanPhase::Landing => LoadCase::Landing,
+        }
+    }
+
+    /// Whether the phase holds still in the sea: its maxima are over the reference period;
+    /// the splash and the landing are over their own run (docs/plan.md §2).
+    pub fn stationary(self) -> bool {
+        self.load_case() == LoadCase::Sea
+    }
+
+    /// A short name: `sea`, `splash`, `station 1000 m`, `landing`.
+    pub fn label(self) -> String {
+        match self.lift_phase() {
+            None => "sea".into(),
+            Some(phase) => phase.label(),
+        }
+    }
+}
+
+/// How many seeds, over how long, and how their maxima are fitted.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SweepSettings {
+    pub seeds: u32,
+    /// First seed; seed `k` of the sweep is `first_seed + k`.
+    pub first_seed: u64,
+    /// Each stationary record's length after the run-in [s].
+    pub reference_period_s: f64,
+    pub quantile: f64,
+    pub confidence: f64,
+    pub resamples: u32,
+}
+
+impl SweepSettings {
+    /// The settings `p` gives (`[plan]`, `load_cases.reference_period_s`, `sea.seed`).
+    pub fn of(p: &Params) -> SweepSettings {
+        SweepSettings {
+            seeds: p.plan.seeds,
+            first_seed: p.sea.seed,
+            reference_period_s: p.load_cases.reference_period_s,
+            quantile: p.plan.quantile,
+            confidence: p.plan.confidence,
+            resamples: p.plan.resamples,
+        }
+    }
+
+    fn extremes(&self) -> Settings {
+        Settings {
+            quantile: self.quantile,
+            level: self.confidence,
+            resamples: self.resamples as usize,
+            seed: self.first_seed,
+        }
+    }
+}
+
+/// One seed's run: its responses' statistics, the landing's contact speed and the load case's
+/// own failed requirements (reported, not judged by the plan).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SeedRun {
+    pub seed: u64,
+    pub responses: Responses,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub contact_speed_m_s: Option<f64>,
+    pub requirement_failures: Vec<String>,
+    pub steps: u64,
+}
+
+/// One response over the seeds: every seed's maximum, their Gumbel fit and the mean of the
+/// one-record Rayleigh estimates beside it (docs/plan.md §2).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ResponseExtremes {
+    pub maxima: Vec<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub extremes: Option<Extremes>,
+    /// Why there is no fit (maxima all equal, too few, not finite).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reason: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rayleigh_mpm: Option<f64>,
+}
+
+impl ResponseExtremes {
+    fn of(maxima: Vec<f64>, rayleigh: Vec<Option<f64>>, settings: Settings) -> Self {
+        let rayleigh: Option<Vec<f64>> = rayleigh.into_iter().collect();
+        let (extremes, reason) = match Extremes::of(&maxima, settings) {
+            Ok(e) => (Some(e), None),
+            Err(e) => (None, Some(e.to_string())),
+        };
+        ResponseExtremes {
+            extremes,
+            reason,
+            rayleigh_mpm: rayleigh
+                .filter(|r| !r.is_empty())
+                .map(|r| r.iter().sum::<f64>() / r.len() as f64),
+            maxima,
+        }
+    }
+
+    /// The most probable maximum; when every seed gave the same maximum (a response pinned at
+    /// a bound) that value, else why there is none.
+    pub fn mpm(&self) -> Measured {
+        match (&self.extremes, &self.reason) {
+            (Some(e), _) => Ok(e.mpm.value),
+            (None, _)
+                if !self.maxima.is_empty() && self.maxima.iter().all(|m| *m == self.maxima[0]) =>
+            {
+                Ok(self.maxima[0])
+            }
+            (None, reason) => Err(reason.clone().unwrap_or_else(|| "no maxima".into())),
+        }
+    }
+}
+
+/// Every judged response over the seeds.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SweepExtremes {
+    pub slack_share: ResponseExtremes,
+    pub dynamic_amplification: ResponseExtremes,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub hook_tension_n: Option<ResponseExtremes>,
+    pub wire_tension_n: ResponseExtremes,
+    pub payload_excursion_m: ResponseExtremes,
+    pub valve_stroke: ResponseExtremes,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub contact_speed_m_s: Option<ResponseExtremes>,
+    /// Snap events summed over the seeds.
+    pub snap_events: usize,
+}
+
+/// One sea state of one phase over the seeds, judged on the most probable maxima.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Evaluation {
+    pub hs_m: f64,
+    pub tp_s: f64,
+    pub pass: bool,
+    pub criteria: Criteria,
+    pub extremes: SweepExtremes,
+    pub seeds: Vec<SeedRun>,
+}
+
+/// The sea state `hs_m`, `tp_s` laid over a phase's parameters `phase_params` (with its lift
+/// line and drive), run for `settings.seeds` seeds in parallel with random amplitudes, each
+/// seed's maxima fitted and the criteria judged on their most probable maxima
+/// (docs/plan.md §2). `progress` is called once per finished seed.
+pub fn evaluate(
+    phase_params: &Params,
+    sheaves: u32,
+    phase: PlanPhase,
+    hs_m: f64,
+    tp_s: f64,
+    settings: &SweepSettings,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Evaluation> {
+    let mut q = cell_params(phase_params, hs_m, tp_s, settings.reference_period_s);
+    q.sea.amplitudes = Amplitudes::Random;
+    let case = phase.load_case();
+    let runs: Vec<SeedRun> = (0..settings.seeds as u64)
+        .into_par_iter()
+        .map(|k| {
+            let mut p = q.clone();
+            p.sea.seed = settings.first_seed + k;
+            let s = load_case::summary(&p, sheaves, case, None)?;
+            progress();
+            Ok(SeedRun {
+                seed: p.sea.seed,
+                contact_speed_m_s: s.landing_speed(),
+                requirement_failures: s.requirements.failures(),
+                steps: s.solver.solver.steps,
+                responses: s.responses,
+            })
+        })
+        .collect::<Result<_>>()?;
+    let fit = |pick: &dyn Fn(&Responses) -> &ResponseStats| {
+        ResponseExtremes::of(
+            runs.iter().map(|r| pick(&r.responses).max).collect(),
+            runs.iter()
+                .map(|r| pick(&r.responses).rayleigh_mpm)
+                .collect(),
+            settings.extremes(),
+        )
+    };
+    let line = q.line.length_m > 0.0;
+    let contact = (case == LoadCase::Landing).then(|| {
+        let speeds: Option<Vec<f64>> = runs.iter().map(|r| r.contact_speed_m_s).collect();
+        match speeds {
+            Some(v) => ResponseExtremes::of(v, vec![], settings.extremes()),
+            None => ResponseExtremes {
+                maxima: vec![],
+                extremes: None,
+                reason: Some("a seed's payload never touched the seabed".into()),
+                rayleigh_mpm: None,
+            },
+        }
+    });
+    let extremes = SweepExtremes {
+        slack_share: fit(&|r| &r.slack_share),
+        dynamic_amplification: fit(&|r| &r.dynamic_amplification),
+        hook_tension_n: line.then(|| fit(&|r| r.hook_tension_n.as_ref().expect("a line"))),
+        wire_tension_n: fit(&|r| &r.wire_tension_n),
+        payload_excursion_m: fit(&|r| &r.payload_excursion_m),
+        valve_stroke: fit(&|r| &r.valve_stroke),
+        contact_speed_m_s: contact,
+        snap_events: runs.iter().map(|r| r.responses.snap_events).sum(),
+    };
+    let judged = Judged {
+        slack_share: extremes.slack_share.mpm(),
+        dynamic_amplification: extremes.dynamic_amplification.mpm(),
+        hook_tension_n: extremes.hook_tension_n.as_ref().map(ResponseExtremes::mpm),
+        wire_tension_n: extremes.wire_tension_n.mpm(),
+        snap_events: line.then_some(extremes.snap_events as f64),
+        contact_speed_m_s: extremes
+            .contact_speed_m_s
+            .as_ref()
+            .map(ResponseExtremes::mpm),
+    };
+    let rig = Rig::new(&q, sheaves)?;
+    let static_wire = rig.static_tensions()?.into_iter().fold(f64::MIN, f64::max);
+    let over = if phase.stationary() {
+        format!("{} s", settings.reference_period_s)
+    } else {
+        "the phase's run".into()
+    };
+    let criteria = Criteria::judge(
+        &q,
+        &judged,
+        rig.lift.as_ref().map(|l| l.static_tension[0]),
+        static_wire,
+        format!(
+            "most probable maximum (Gumbel mode) of {} seeds' maxima over {over}",
+            settings.seeds
+        ),
+    );
+    Ok(Evaluation {
+        hs_m,
+        tp_s,
+        pass: criteria.failures().is_empty(),
+        criteria,
+        extremes,
+        seeds: runs,
+    })
+}
+
+/// The reference period against the sea's zero-crossing period (docs/plan.md §2): at least
+/// [`crate::extremes::MIN_PERIODS`] of them, or the extremes are a guess.
+pub fn check_reference_period(p: &Params, tp_s: f64) -> Result<()> {
+    let mut q = crate::environment::irregular(p);
+    q.sea.peak_period_s = tp_s;
+    let s = spectrum(&q).expect("an irregular sea has a spectrum");
+    let tz = crate::extremes::zero_crossing_period(s.moment(0), s.moment(2))?;
+    let least = crate::extremes::MIN_PERIODS * tz;
+    if p.load_cases.reference_period_s < least {
+        return Err(Error::invalid(
+            "load_cases.reference_period_s",
+            p.load_cases.reference_period_s,
+            format!(
+                ">= {} zero-crossing periods of the sea at Tp {tp_s} s ({least:.0} s for Tz \
+                 {tz:.2} s): fewer peaks make the maxima a guess",
+                crate::extremes::MIN_PERIODS
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// The largest Hs the bisection tries at `tp_s`: `plan.hs_max_m`, and no steeper than waves
+/// that break (docs/plan.md §3), on the plan's Hs grid.
+pub fn hs_ceiling(p: &Params, tp_s: f64) -> f64 {
+    let breaking =
+        MAX_STEEPNESS * p.environment.gravity_m_s2 * tp_s * tp_s / (2.0 * std::f64::consts::PI);
+    let r = p.plan.resolution_m;
+    (p.plan.hs_max_m.min(breaking) / r + 1e-9).floor() * r
+}
+
+/// One phase at one peak period: the allowable Hs and how the bisection found it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Cell {
+    pub index: usize,
+    #[serde(flatten)]
+    pub phase: PlanPhase,
+    pub label: String,
+    pub tp_s: f64,
+    /// OPLIM: the largest Hs of the grid at which every criterion holds (0: none does) [m].
+    pub oplim_hs_m: f64,
+    /// Whether OPLIM is the grid's ceiling (the phase may allow more).
+    pub at_ceiling: bool,
+    /// The criteria that fail one step above OPLIM (at the lowest Hs when OPLIM is 0).
+    pub governing: Vec<String>,
+    /// OPWF = α·OPLIM, when an α table is given [m].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub opwf_hs_m: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub alpha: Option<f64>,
+    /// The screen's estimate the bisection started from, when there was one [m].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub screen_hs_m: Option<f64>,
+    /// Every sea state run, in the order the bisection ran them.
+    pub evaluations: Vec<Evaluation>,
+}
+
+/// The bisection on the Hs grid `k · resolution` (k = 1 … ceiling) for the largest passing
+/// Hs, assuming a phase that passes at some Hs passes below it (docs/plan.md §3). Without a
+/// `guess` it tries the ceiling, then the lowest, then halves; with one, the guess and its
+/// neighbour first, so a right guess costs two evaluations.
+pub fn bisect(
+    ceiling_m: f64,
+    resolution_m: f64,
+    guess_m: Option<f64>,
+    mut run: impl FnMut(f64) -> Result<Evaluation>,
+) -> Result<(f64, Vec<Evaluation>)> {
+    let top = (ceiling_m / resolution_m).round() as i64;
+    let hs = |k: i64| (k as f64 * resolution_m * 1e6).round() / 1e6;
+    let guess = guess_m.map(|g| ((g / resolution_m).floor() as i64).clamp(1, top.max(1)));
+    let mut queue: std::collections::VecDeque<i64> = match guess {
+        Some(k) => [k].into(),
+        None => [top, 1].into(),
+    };
+    let mut neighbour_next = guess.is_some();
+    let (mut lo, mut hi) = (0_i64, top + 1);
+    let mut evaluations = Vec::new();
+    while hi - lo > 1 {
+        let k = match queue.pop_front() {
+            Some(k) => k,
+            // After the guess: its neighbour toward the side not yet known.
+            None if std::mem::take(&mut neighbour_next) => {
+                if lo > 0 {
+                    lo + 1
+                } else {
+                    hi - 1
+                }
+            }
+            None => (lo + hi) / 2,
+        };
+        if k <= lo || k >= hi {
+            continue;
+        }
+        let e = run(hs(k))?;
+        if e.pass {
+            lo = k;
+        } else {
+            hi = k;
+        }
+        evaluations.push(e);
+    }
+    Ok((hs(lo), evaluations))
+}
+
+/// Every sea state of `hs_m` run, lowest first; the allowable Hs is the largest below the
+/// first that fails (0 when the lowest fails).
+pub fn scan(
+    hs_m: &[f64],
+    mut run: impl FnMut(f64) -> Result<Evaluation>,
+) -> Result<(f64, Vec<Evaluation>)> {
+    let mut sorted = hs_m.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    let evaluations = sorted
+        .iter()
+        .map(|&hs| run(hs))
+        .collect::<Result<Vec<_>>>()?;
+    let oplim = evaluations
+        .iter()
+        .take_while(|e| e.pass)
+        .last()
+        .map_or(0.0, |e| e.hs_m);
+    Ok((oplim, evaluations))
+}
+
+/// A lift plan: every phase's OPLIM (and OPWF) at every peak period.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LiftPlan {
+    pub sheaves: u32,
+    pub phases: Vec<PlanPhase>,
+    pub tp_s: Vec<f64>,
+    /// The sea states run instead of a bisection, when given [m].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub hs_m: Option<Vec<f64>>,
+    pub settings: SweepSettings,
+    pub resolution_m: f64,
+    pub hs_max_m: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub planned_duration_h: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shard: Option<Shard>,
+    pub cells: Vec<Cell>,
+    /// The scatter diagram the workable share is taken over, when given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub scatter: Option<Scatter>,
+    /// The share of the scatter diagram's probability in which every phase is allowed
+    /// (by OPWF with an α table, else OPLIM) [%]; whole plans only.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub workable_percent: Option<f64>,
+}
+
+/// An α table (docs/plan.md §3): α by the planned operation's duration class and Hs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AlphaTable {
+    /// `(planned_duration_h, hs_m, alpha)` rows, sorted by duration, then Hs.
+    pub rows: Vec<(f64, f64, f64)>,
+}
+
+impl AlphaTable {
+    /// Parse CSV `planned_duration_h,hs_m,alpha` (`#` lines are comments): each duration is a
+    /// class's upper bound, α in (0, 1]. `key` names the input in errors.
+    pub fn from_csv(text: &str, key: &str) -> Result<AlphaTable> {
+        use crate::environment::numeric_csv;
+        let (header, rows) = numeric_csv::read(text, key)?;
+        numeric_csv::expect_header(&header, &["planned_duration_h", "hs_m", "alpha"], key)?;
+        let mut out = Vec::with_capacity(rows.len());
+        for (n, v) in rows.iter().enumerate() {
+            let row = format!("{key} row {}", n + 1);
+            let (d, hs, a) = (v[0], v[1], v[2]);
+            if !(d.is_finite() && d > 0.0) {
+                return Err(Error::invalid(
+                    format!("{row} planned_duration_h"),
+                    d,
+                    "> 0 h",
+                ));
+            }
+            if !(hs.is_finite() && hs >= 0.0) {
+                return Err(Error::invalid(format!("{row} hs_m"), hs, ">= 0 m"));
+            }
+            if !(a.is_finite() && a > 0.0 && a <= 1.0) {
+                return Err(Error::invalid(format!("{row} alpha"), a, "0 < alpha <= 1"));
+            }
+            out.push((d, hs, a));
+        }
+        if out.is_empty() {
+            return Err(Error::invalid(key, "no rows", "at least one row"));
+        }
+        out.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+        Ok(AlphaTable { rows: out })
+    }
+
+    /// α for an operation planned to last `planned_h` at `hs_m`: the shortest duration class
+    /// that covers `planned_h`, linear in Hs between its rows and held beyond its ends.
+    /// Refuses a duration longer than every class.
+    pub fn alpha(&self, planned_h: f64, hs_m: f64) -> Result<f64> {
+        let class = self
+            .rows
+            .iter()
+            .map(|r| r.0)
+            .find(|d| *d >= planned_h)
+            .ok_or_else(|| {
+                Error::invalid(
+                    "plan.planned_duration_h",
+                    planned_h,
+                    format!(
+                        "a planned duration the α table covers (its longest class is {} h)",
+                        self.rows.last().map_or(0.0, |r| r.0)
+                    ),
+                )
+            })?;
+        let rows: Vec<(f64, f64)> = (self.rows.iter())
+            .filter(|r| r.0 == class)
+            .map(|r| (r.1, r.2))
+            .collect();
+        let i = rows.partition_point(|r| r.0 < hs_m);
+        Ok(match i {
+            0 => rows[0].1,
+            i if i == rows.len() => rows[i - 1].1,
+            i => {
+                let ((h0, a0), (h1, a1)) = (rows[i - 1], rows[i]);
+                a0 + (a1 - a0) * (hs_m - h0) / (h1 - h0)
+            }
+        })
+    }
+}
+
+/// The allowable Hs of every cell, each cell's phase run on `phase_params[phase index]`,
+/// the cells split by `shard`: by bisection, from the screen's estimate `guess` of a cell when
+/// it has one, or over the sea states `hs_m` alone when given. `progress` is called once per
+/// finished seed run.
+#[allow(clippy::too_many_arguments)]
+pub fn plan(
+    p: &Params,
+    sheaves: u32,
+    phases: &[(PlanPhase, Params)],
+    tp_s: &[f64],
+    hs_m: Option<&[f64]>,
+    alpha: Option<&AlphaTable>,
+    shard: Option<Shard>,
+    guess: &(dyn Fn(usize, f64) -> Option<f64> + Sync),
+    progress: &(dyn Fn() + Sync),
+) -> Result<LiftPlan> {
+    let settings = SweepSettings::of(p);
+    for &tp in tp_s {
+        Params::check_as("sea.peak_period_s", "tp", &tp.into())?;
+        if phases.iter().any(|(ph, _)| ph.stationary()) {
+            check_reference_period(p, tp)?;
+        }
+    }
+    if let Some(a) = alpha {
+        a.alpha(p.plan.planned_duration_h, 0.0)?;
+    }
+    let points: Vec<(usize, f64)> = (0..phases.len())
+        .flat_map(|i| tp_s.iter().map(move |t| (i, *t)))
+        .collect();
+    let cells = Shard::indices(shard, points.len())
+        .par_iter()
+        .map(|&index| {
+            let (i, tp) = points[index];
+            let (phase, q) = &phases[i];
+            let run = |hs| evaluate(q, sheaves, *phase, hs, tp, &settings, progress);
+            let (screen_hs_m, (oplim, evaluations)) = match hs_m {
+                Some(list) => (None, scan(list, run)?),
+                None => {
+                    let screen = guess(i, tp);
+                    let ceiling = hs_ceiling(p, tp);
+                    (screen, bisect(ceiling, p.plan.resolution_m, screen, run)?)
+                }
+            };
+            let governing = evaluations
+                .iter()
+                .filter(|e| !e.pass && e.hs_m > oplim)
+                .min_by(|a, b| a.hs_m.total_cmp(&b.hs_m))
+                .map(|e| e.criteria.failures())
+                .unwrap_or_default();
+            let a = alpha
+                .map(|t| t.alpha(p.plan.planned_duration_h, oplim))
+                .transpose()?;
+            Ok(Cell {
+                index,
+                phase: *phase,
+                label: phase.label(),
+                tp_s: tp,
+                oplim_hs_m: oplim,
+                at_ceiling: governing.is_empty(),
+                governing,
+                opwf_hs_m: a.map(|a| a * oplim),
+                alpha: a,
+                screen_hs_m,
+                evaluations,
+            })
+        })
+        .collect::<Result<Vec<_>>>()?;
+    Ok(LiftPlan {
+        sheaves,
+        phases: phases.iter().map(|(ph, _)| *ph).collect(),
+        tp_s: tp_s.to_vec(),
+        hs_m: hs_m.map(<[f64]>::to_vec),
+        settings,
+        resolution_m: p.plan.resolution_m,
+        hs_max_m: p.plan.hs_max_m,
+        planned_duration_h: alpha.map(|_| p.plan.planned_duration_h),
+        shard,
+        cells,
+        scatter: None,
+        workable_percent: None,
+    })
+}
+
+/// The share of `scatter`'s probability in which every phase is allowed [%]: a sea state
+/// (Hs, Tp) is workable when Hs is at most every phase's limit at Tp (OPWF where given, else
+/// OPLIM), linear in Tp between the plan's peak periods; outside them it is not
+/// (docs/plan.md §3).
+pub fn workable_percent(cells: &[Cell], phases: &[PlanPhase], scatter: &Scatter) -> f64 {
+    let limit = |phase: &PlanPhase, tp: f64| -> Option<f64> {
+        let mut curve: Vec<(f64, f64)> = cells
+            .iter()
+            .filter(|c| c.phase == *phase)
+            .map(|c| (c.tp_s, c.opwf_hs_m.unwrap_or(c.oplim_hs_m)))
+            .collect();
+        curve.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let i = curve.partition_point(|c| c.0 < tp);
+        match i {
+            _ if curve.is_empty() => None,
+            i if i < curve.len() && (curve[i].0 - tp).abs() < 1e-9 => Some(curve[i].1),
+            0 => None,
+            i if i == curve.len() => None,
+            i => {
+                let ((t0, h0), (t1, h1)) = (curve[i - 1], curve[i]);
+                Some(h0 + (h1 - h0) * (tp - t0) / (t1 - t0))
+            }
+        }
+    };
+    let mut workable = 0.0;
+    for &(hs, tp, probability) in &scatter.cells {
+        if phases
+            .iter()
+            .all(|ph| limit(ph, tp).is_some_and(|l| hs <= l + 1e-9))
+        {
+            workable += probability;
+        }
+    }
+    100.0 * workable
+}

@@ -1,0 +1,177 @@
+//! The lift plan's pipeline (docs/plan.md): every phase on the lift line that puts the payload
+//! where it starts and on the drive the lift needs, the allowable sea states of every phase
+//! and peak period, whole or one shard, and shards joined into the whole.
+
+use super::{drive, lift_drive, on_drive};
+use crate::design::catalog::Catalog;
+use crate::design::operability::Scatter;
+use crate::design::plan::{self as plan_design, AlphaTable, LiftPlan, PlanPhase, workable_percent};
+use crate::design::shard::{Shard, check_complete};
+use crate::design::sizing::HydraulicSizing;
+use crate::params::{ControlMode, Feedback, Params};
+use crate::{Error, Result};
+use serde::{Deserialize, Serialize};
+
+/// A lift plan and the drives its phases ran on.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlanRun {
+    #[serde(flatten)]
+    pub plan: LiftPlan,
+    /// The catalogue drive of the lift's phases (sized for the heaviest) and of load case 3
+    /// on the rig, when `rig.drive = "sized"`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lift_sizing: Option<HydraulicSizing>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sea_sizing: Option<HydraulicSizing>,
+}
+
+/// Every phase's parameters: the lift's phases on their lift lines (docs/model.md §13.3) and
+/// on the drive the heaviest needs, load case 3 on the configured rig and its own drive.
+#[allow(clippy::type_complexity)]
+pub fn plan_phase_params(
+    params: &Params,
+    catalog: &Catalog,
+    sheaves: u32,
+    phases: &[PlanPhase],
+) -> Result<(
+    Vec<(PlanPhase, Params)>,
+    Option<HydraulicSizing>,
+    Option<HydraulicSizing>,
+)> {
+    Params::check_sheaves("sheaves", sheaves)?;
+    if phases.is_empty() {
+        return Err(Error::invalid("phases", "none", "at least one phase"));
+    }
+    let sea = crate::environment::irregular(params);
+    let lifted: Vec<(PlanPhase, Params)> = phases
+        .iter()
+        .filter_map(|ph| ph.lift_phase().map(|lp| (*ph, lp)))
+        .map(|(ph, lp)| {
+            let mut q = lp.params(&sea)?;
+            if q.controller.feedback == Feedback::Payload {
+                q.controller.mode = ControlMode::Sampled;
+            }
+            q.validate()?;
+            Ok((ph, q))
+        })
+        .collect::<Result<_>>()?;
+    let lift = match lifted.is_empty() {
+        true => None,
+        false => {
+            let qs: Vec<Params> = lifted.iter().map(|(_, q)| q.clone()).collect();
+            Some(lift_drive(params, catalog, sheaves, &qs)?)
+        }
+    };
+    let rig_sea = match phases.contains(&PlanPhase::Sea) {
+        true => Some(drive(&sea, catalog, sheaves)?),
+        false => None,
+    };
+    let out = phases
+        .iter()
+        .map(|ph| match ph.lift_phase() {
+            Some(_) => {
+                let (_, q) = lifted.iter().find(|(p, _)| p == ph).expect("built above");
+                let (d, _) = lift.as_ref().expect("a lift phase has the lift's drive");
+                (*ph, on_drive(q, d))
+            }
+            None => {
+                let (d, _) = rig_sea.as_ref().expect("the sea phase has its drive");
+                (*ph, on_drive(&sea, d))
+            }
+        })
+        .collect();
+    Ok((out, lift.and_then(|l| l.1), rig_sea.and_then(|s| s.1)))
+}
+
+/// The allowable sea state of every phase at every peak period in `tp_s` (docs/plan.md §3), by
+/// bisection or over the sea states `hs_m` alone, the cells split by `shard`; with a `scatter` a whole plan also gives the share of the year
+/// the lift may start. `progress` is called once per finished seed run.
+#[allow(clippy::too_many_arguments)]
+pub fn plan(
+    params: &Params,
+    catalog: &Catalog,
+    sheaves: u32,
+    phases: &[PlanPhase],
+    tp_s: &[f64],
+    hs_m: Option<&[f64]>,
+    alpha: Option<&AlphaTable>,
+    scatter: Option<&Scatter>,
+    shard: Option<Shard>,
+    progress: &(dyn Fn() + Sync),
+) -> Result<PlanRun> {
+    if tp_s.is_empty() {
+        return Err(Error::invalid("tp", "none", "at least one peak period"));
+    }
+    let (phase_params, lift_sizing, sea_sizing) =
+        plan_phase_params(params, catalog, sheaves, phases)?;
+    let mut plan = plan_design::plan(
+        params,
+        sheaves,
+        &phase_params,
+        tp_s,
+        hs_m,
+        alpha,
+        shard,
+        &|_, _| None,
+        progress,
+    )?;
+    plan.scatter = scatter.cloned();
+    if shard.is_none() {
+        plan.workable_percent = scatter.map(|s| workable_percent(&plan.cells, &plan.phases, s));
+    }
+    Ok(PlanRun {
+        plan,
+        lift_sizing,
+        sea_sizing,
+    })
+}
+
+/// The shards of one plan joined into the whole: cells in index order and the scatter share
+/// computed from them as a single machine does (docs/plan.md §3).
+pub fn merge_plans(parts: Vec<PlanRun>) -> Result<PlanRun> {
+    let shards = parts
+        .iter()
+        .map(|p| {
+            p.plan
+                .shard
+                .ok_or_else(|| Error::invalid("shards", "a whole plan", "shards of one plan"))
+        })
+        .collect::<Result<Vec<Shard>>>()?;
+    check_complete(&shards)?;
+    let mut parts = parts.into_iter();
+    let mut whole = parts.next().expect("check_complete refuses no shards");
+    for p in parts {
+        let key = |r: &PlanRun| {
+            (
+                r.plan.sheaves,
+                r.plan.phases.clone(),
+                r.plan.tp_s.clone(),
+                r.plan.hs_m.clone(),
+                r.plan.settings,
+                r.plan.resolution_m,
+                r.plan.hs_max_m,
+                r.plan.planned_duration_h,
+                r.plan.scatter.clone(),
+            )
+        };
+        if key(&p) != key(&whole)
+            || (&p.lift_sizing, &p.sea_sizing) != (&whole.lift_sizing, &whole.sea_sizing)
+        {
+            return Err(Error::invalid(
+                "shards",
+                format!(
+                    "shard {}/{}",
+                    p.plan.shard.map_or(0, |s| s.index),
+                    shards.len()
+                ),
+                "shards of one plan: the same design, phases, peak periods, seeds and grid",
+            ));
+        }
+        whole.plan.cells.extend(p.plan.cells);
+    }
+    whole.plan.cells.sort_by_key(|c| c.index);
+    whole.plan.shard = None;
+    whole.plan.workable_percent = (whole.plan.scatter.as_ref())
+        .map(|s| workable_percent(&whole.plan.cells, &whole.plan.phases, s));
+    Ok(whole)
+}
