@@ -378,15 +378,16 @@ pub struct Cell {
 /// Hs, assuming a phase that passes at some Hs passes below it (docs/plan.md §3). Without a
 /// `guess` it tries the ceiling, then the lowest, then halves; with one, the guess and its
 /// neighbour first, so a right guess costs two evaluations.
-pub fn bisect(
+pub fn bisect<E>(
     ceiling_m: f64,
     resolution_m: f64,
     guess_m: Option<f64>,
-    mut run: impl FnMut(f64) -> Result<Evaluation>,
-) -> Result<(f64, Vec<Evaluation>)> {
+    mut run: impl FnMut(f64) -> Result<E>,
+    pass: impl Fn(&E) -> bool,
+) -> Result<(f64, Vec<E>)> {
     let top = (ceiling_m / resolution_m).round() as i64;
     let hs = |k: i64| (k as f64 * resolution_m * 1e6).round() / 1e6;
-    let guess = guess_m.map(|g| ((g / resolution_m).floor() as i64).clamp(1, top.max(1)));
+    let guess = guess_m.map(|g| ((g / resolution_m + 1e-9).floor() as i64).clamp(1, top.max(1)));
     let mut queue: std::collections::VecDeque<i64> = match guess {
         Some(k) => [k].into(),
         None => [top, 1].into(),
@@ -411,7 +412,7 @@ pub fn bisect(
             continue;
         }
         let e = run(hs(k))?;
-        if e.pass {
+        if pass(&e) {
             lo = k;
         } else {
             hi = k;
@@ -423,21 +424,19 @@ pub fn bisect(
 
 /// Every sea state of `hs_m` run, lowest first; the allowable Hs is the largest below the
 /// first that fails (0 when the lowest fails).
-pub fn scan(
+pub fn scan<E>(
     hs_m: &[f64],
-    mut run: impl FnMut(f64) -> Result<Evaluation>,
-) -> Result<(f64, Vec<Evaluation>)> {
+    mut run: impl FnMut(f64) -> Result<E>,
+    pass: impl Fn(&E) -> bool,
+) -> Result<(f64, Vec<E>)> {
     let mut sorted = hs_m.to_vec();
     sorted.sort_by(f64::total_cmp);
     let evaluations = sorted
         .iter()
         .map(|&hs| run(hs))
         .collect::<Result<Vec<_>>>()?;
-    let oplim = evaluations
-        .iter()
-        .take_while(|e| e.pass)
-        .last()
-        .map_or(0.0, |e| e.hs_m);
+    let passing = evaluations.iter().take_while(|e| pass(e)).count();
+    let oplim = passing.checked_sub(1).map_or(0.0, |i| sorted[i]);
     Ok((oplim, evaluations))
 }
 
@@ -578,11 +577,12 @@ pub fn plan(
             let (phase, q) = &phases[i];
             let run = |hs| evaluate(q, sheaves, *phase, hs, tp, &settings, progress);
             let (screen_hs_m, (oplim, evaluations)) = match hs_m {
-                Some(list) => (None, scan(list, run)?),
+                Some(list) => (None, scan(list, run, |e| e.pass)?),
                 None => {
                     let screen = guess(i, tp);
                     let ceiling = hs_ceiling(p, tp);
-                    (screen, bisect(ceiling, p.plan.resolution_m, screen, run)?)
+                    let found = bisect(ceiling, p.plan.resolution_m, screen, run, |e| e.pass)?;
+                    (screen, found)
                 }
             };
             let governing = evaluations
@@ -659,4 +659,119 @@ pub fn workable_percent(cells: &[Cell], phases: &[PlanPhase], scatter: &Scatter)
         }
     }
     100.0 * workable
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A phase that passes up to `limit`: every evaluation a pair (Hs, pass).
+    fn until(limit: f64) -> impl FnMut(f64) -> Result<(f64, bool)> {
+        move |hs| Ok((hs, hs <= limit + 1e-9))
+    }
+
+    /// The bisection finds the largest passing Hs of the 0.1 m grid, in at most
+    /// 2 + ⌈log2(60)⌉ = 8 runs without a guess and 2 with a right one; OPLIM 0 and the ceiling
+    /// are results.
+    #[test]
+    fn bisection_finds_the_largest_passing_hs_of_the_grid() {
+        let pass = |e: &(f64, bool)| e.1;
+        for limit in [0.1, 0.7, 2.35, 3.0, 5.9] {
+            let (oplim, runs) = bisect(6.0, 0.1, None, until(limit), pass).unwrap();
+            let expected = (limit * 10.0 + 1e-9).floor() / 10.0;
+            assert!((oplim - expected).abs() < 1e-9, "{limit}: {oplim}");
+            assert!(runs.len() <= 8, "{limit}: {} runs", runs.len());
+            for guess in [expected, expected + 0.1, 0.1, 5.0] {
+                let (g, guessed) = bisect(6.0, 0.1, Some(guess), until(limit), pass).unwrap();
+                assert!((g - expected).abs() < 1e-9, "{limit} from {guess}: {g}");
+                if guess == expected || (guess - expected - 0.1).abs() < 1e-9 {
+                    assert_eq!(guessed.len(), 2, "{limit} from {guess}: {guessed:?}");
+                }
+            }
+        }
+        let (none, runs) = bisect(6.0, 0.1, None, until(0.0), pass).unwrap();
+        assert_eq!((none, runs.len()), (0.0, 2));
+        let (all, runs) = bisect(6.0, 0.1, None, until(99.0), pass).unwrap();
+        assert_eq!((all, runs.len()), (6.0, 1));
+    }
+
+    /// Listed sea states: the largest below the first failure, lowest first.
+    #[test]
+    fn a_scan_stops_its_limit_at_the_first_failure() {
+        let pass = |e: &(f64, bool)| e.1;
+        let (oplim, runs) = scan(&[3.0, 1.0, 2.0], until(2.5), pass).unwrap();
+        assert_eq!(oplim, 2.0);
+        assert_eq!(
+            runs.iter().map(|r| r.0).collect::<Vec<_>>(),
+            [1.0, 2.0, 3.0]
+        );
+        assert_eq!(scan(&[1.0], until(0.5), pass).unwrap().0, 0.0);
+    }
+
+    /// α by the shortest duration class covering the plan, linear in Hs, held at the ends; a
+    /// planned duration past every class is refused naming the key.
+    #[test]
+    fn the_alpha_table_reads_by_class_and_hs() {
+        let t = AlphaTable::from_csv(
+            "planned_duration_h,hs_m,alpha\n12,1,0.8\n12,4,0.9\n24,1,0.7\n24,4,0.8\n",
+            "--alpha",
+        )
+        .unwrap();
+        assert!((t.alpha(10.0, 2.5).unwrap() - 0.85).abs() < 1e-12);
+        assert!((t.alpha(12.0, 0.5).unwrap() - 0.8).abs() < 1e-12);
+        assert!((t.alpha(20.0, 9.0).unwrap() - 0.8).abs() < 1e-12);
+        let e = t.alpha(30.0, 2.0).unwrap_err().to_string();
+        assert!(
+            e.contains("plan.planned_duration_h") && e.contains("24 h"),
+            "{e}"
+        );
+        for bad in [
+            "planned_duration_h,hs_m,alpha\n12,1,1.2\n",
+            "planned_duration_h,hs_m,alpha\n0,1,0.8\n",
+            "hs_m,alpha\n1,0.8\n",
+            "planned_duration_h,hs_m,alpha\n",
+        ] {
+            assert!(AlphaTable::from_csv(bad, "--alpha").is_err(), "{bad}");
+        }
+    }
+
+    fn cell(phase: PlanPhase, tp_s: f64, oplim_hs_m: f64) -> Cell {
+        Cell {
+            index: 0,
+            phase,
+            label: phase.label(),
+            tp_s,
+            oplim_hs_m,
+            at_ceiling: false,
+            governing: vec![],
+            opwf_hs_m: None,
+            alpha: None,
+            screen_hs_m: None,
+            evaluations: vec![],
+        }
+    }
+
+    /// A sea state is workable under every phase's limit, linear in Tp between the plan's
+    /// periods and not outside them.
+    #[test]
+    fn the_workable_share_takes_every_phase_and_interpolates_in_tp() {
+        let (a, b) = (PlanPhase::Splash, PlanPhase::Landing);
+        let cells = [
+            cell(a, 6.0, 2.0),
+            cell(a, 10.0, 3.0),
+            cell(b, 6.0, 4.0),
+            cell(b, 10.0, 1.0),
+        ];
+        let scatter = Scatter {
+            cells: vec![
+                (2.0, 6.0, 0.1),   // a 2.0, b 4.0: workable
+                (2.0, 8.0, 0.2),   // a 2.5, b 2.5: workable
+                (2.6, 8.0, 0.3),   // above both
+                (1.0, 10.0, 0.15), // a 3.0, b 1.0: workable
+                (1.0, 12.0, 0.25), // outside the plan's periods
+            ],
+        };
+        let w = workable_percent(&cells, &[a, b], &scatter);
+        assert!((w - 45.0).abs() < 1e-9, "{w}");
+    }
 }

@@ -370,3 +370,71 @@ impl Criteria {
         super::requirement::failures(self.entries())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A sinusoid `L + A sin(2πt/T)` over 100 periods: its largest value `L + A`, standard
+    /// deviation `A/√2`, zero-crossing period `T`, and the Rayleigh estimate the formula gives
+    /// from them (docs/plan.md §2).
+    #[test]
+    fn a_sinusoid_gives_its_amplitude_deviation_and_period() {
+        let (level, a, period, dt) = (5.0, 2.0, 8.0, 0.01);
+        let record = |periods: f64| {
+            let mut c = Channel::new();
+            let n = (periods * period / dt) as usize;
+            for i in 0..=n {
+                let v = level + a * (2.0 * std::f64::consts::PI * i as f64 * dt / period).sin();
+                c.push(v, v - level);
+            }
+            c.finish(level, n as f64 * dt, false)
+        };
+        let s = record(100.0);
+        assert!((s.max - (level + a)).abs() < 1e-6, "{}", s.max);
+        assert!((s.std / (a / 2f64.sqrt()) - 1.0).abs() < 1e-3, "{}", s.std);
+        let tz = s.zero_crossing_period_s.unwrap();
+        assert!((tz / period - 1.0).abs() < 0.01, "{tz}");
+        let expected = level + s.std * (2.0 * (100.0 * period / tz).ln()).sqrt();
+        assert!((s.rayleigh_mpm.unwrap() - expected).abs() < 1e-9);
+        // A record shorter than 10 zero-crossing periods has no Rayleigh estimate, and says so.
+        let short = record(5.0);
+        assert!(short.rayleigh_mpm.is_none());
+        assert!(short.rayleigh_mpm_reason.unwrap().contains("zero-crossing"));
+    }
+
+    /// The criteria's arithmetic (docs/plan.md §1): the slack share over the minimum static
+    /// weight, the capacity at the maximum static weight, and a failing criterion's reason.
+    #[test]
+    fn criteria_scale_by_the_weight_tolerance() {
+        let p = Params::default();
+        let judged = Judged {
+            slack_share: Ok(0.45),
+            dynamic_amplification: Ok(1.2),
+            hook_tension_n: Some(Ok(100e3)),
+            wire_tension_n: Ok(50e3),
+            snap_events: Some(0.0),
+            contact_speed_m_s: Some(Ok(0.2)),
+        };
+        let c = Criteria::judge(&p, &judged, Some(90e3), 40e3, "test");
+        let tol = p.criteria.weight_tolerance;
+        assert_eq!(c.slack.value, Some(0.45 / (1.0 - tol)));
+        assert!(c.slack.pass && c.dynamic_amplification.pass);
+        let line = c.line_capacity_n.as_ref().unwrap();
+        assert_eq!(line.value, Some(100e3 + tol * 90e3));
+        assert_eq!(
+            line.limit,
+            p.line.min_breaking_load_n / p.line.design_safety_factor
+        );
+        assert_eq!(c.wire_capacity_n.value, Some(50e3 + tol * 40e3));
+        let contact = c.contact_speed_m_s.as_ref().unwrap();
+        assert!(!contact.pass && contact.reason.as_deref() == Some("lands too fast"));
+        assert_eq!(c.failures().len(), 1, "{:?}", c.failures());
+        let slack = Judged {
+            slack_share: Ok(0.9),
+            ..judged
+        };
+        let c = Criteria::judge(&p, &slack, Some(90e3), 40e3, "test");
+        assert!(!c.slack.pass, "0.9 / 0.95 > 0.9");
+    }
+}
