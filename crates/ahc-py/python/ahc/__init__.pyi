@@ -153,6 +153,8 @@ class LineConfig(TypedDict, total=False):
     elements: int
     # minimum breaking load of the lift line MBL [N]; 1000 <= value <= 1000000000
     min_breaking_load_n: float
+    # required safety factor of the lift line against its MBL [-]; 1 <= value <= 100
+    design_safety_factor: float
 
 class LiftConfig(TypedDict, total=False):
     """Keys of `[lift]`."""
@@ -413,6 +415,38 @@ class LoadCasesConfig(TypedDict, total=False):
     sea_settling_s: float
     # LC3 requirement η_rms ≥ [-]; 0 <= value <= 1
     min_rms_efficiency: float
+    # reference period T over which a lift plan takes each seed's maxima in a stationary phase (station, load case 3), after the run-in [s]; 60 <= value <= 20000
+    reference_period_s: float
+
+class CriteriaConfig(TypedDict, total=False):
+    """Keys of `[criteria]`."""
+
+    # uncertainty of the static weight: F_static,min = (1 − tol) F_static for slack, F_static,max = (1 + tol) F_static for capacity [-]; 0 <= value <= 0.5
+    weight_tolerance: float
+    # slack criterion: the largest fall of tension below static at most this share of the minimum static weight [-]; 0.1 <= value <= 1
+    max_hydrodynamic_share: float
+    # dynamic amplification factor the rigging is designed for: max tension / static at most this [-]; 1 <= value <= 10
+    design_daf: float
+
+class PlanConfig(TypedDict, total=False):
+    """Keys of `[plan]`."""
+
+    # seeds per sea state: each a record with random amplitudes, its maxima fitted by a Gumbel distribution (at least 5); integer 5..=10000
+    seeds: int
+    # quantile of the maximum stated beside the most probable one [-]; 0.5 <= value <= 0.999
+    quantile: float
+    # confidence level of the bootstrap intervals [-]; 0.5 <= value <= 0.999
+    confidence: float
+    # bootstrap resamples of the maxima; integer 100..=100000
+    resamples: int
+    # largest Hs the bisection for the allowable sea state tries [m]; 0.2 <= value <= 20
+    hs_max_m: float
+    # Hs step of the allowable sea state's bisection [m]; 0.01 <= value <= 1
+    resolution_m: float
+    # α table for the forecast limit OPWF = α·OPLIM: CSV planned_duration_h,hs_m,alpha, relative to the config file; empty = no OPWF; a string
+    alpha_file: str
+    # planned operation period T_POP the α table is read at [h]; 0.1 <= value <= 1000
+    planned_duration_h: float
 
 class SolverConfig(TypedDict, total=False):
     """Keys of `[solver]`."""
@@ -466,6 +500,8 @@ class ConfigDict(TypedDict, total=False):
     controller: ControllerConfig
     sensors: SensorsConfig
     load_cases: LoadCasesConfig
+    criteria: CriteriaConfig
+    plan: PlanConfig
     solver: SolverConfig
     hil: HilConfig
 
@@ -568,6 +604,8 @@ ConfigKey = Literal[
     "line.elements",
     # minimum breaking load of the lift line MBL [N]; 1000 <= value <= 1000000000
     "line.min_breaking_load_n",
+    # required safety factor of the lift line against its MBL [-]; 1 <= value <= 100
+    "line.design_safety_factor",
     # in air, the payload's bottom this far above the mean water level; after the splash zone, its top this far below it [m]; 0.1 <= value <= 100
     "lift.clearance_m",
     # lowering speed through the splash zone [m/s]; 0.01 <= value <= 5
@@ -772,6 +810,30 @@ ConfigKey = Literal[
     "load_cases.sea_settling_s",
     # LC3 requirement η_rms ≥ [-]; 0 <= value <= 1
     "load_cases.min_rms_efficiency",
+    # reference period T over which a lift plan takes each seed's maxima in a stationary phase (station, load case 3), after the run-in [s]; 60 <= value <= 20000
+    "load_cases.reference_period_s",
+    # uncertainty of the static weight: F_static,min = (1 − tol) F_static for slack, F_static,max = (1 + tol) F_static for capacity [-]; 0 <= value <= 0.5
+    "criteria.weight_tolerance",
+    # slack criterion: the largest fall of tension below static at most this share of the minimum static weight [-]; 0.1 <= value <= 1
+    "criteria.max_hydrodynamic_share",
+    # dynamic amplification factor the rigging is designed for: max tension / static at most this [-]; 1 <= value <= 10
+    "criteria.design_daf",
+    # seeds per sea state: each a record with random amplitudes, its maxima fitted by a Gumbel distribution (at least 5); integer 5..=10000
+    "plan.seeds",
+    # quantile of the maximum stated beside the most probable one [-]; 0.5 <= value <= 0.999
+    "plan.quantile",
+    # confidence level of the bootstrap intervals [-]; 0.5 <= value <= 0.999
+    "plan.confidence",
+    # bootstrap resamples of the maxima; integer 100..=100000
+    "plan.resamples",
+    # largest Hs the bisection for the allowable sea state tries [m]; 0.2 <= value <= 20
+    "plan.hs_max_m",
+    # Hs step of the allowable sea state's bisection [m]; 0.01 <= value <= 1
+    "plan.resolution_m",
+    # α table for the forecast limit OPWF = α·OPLIM: CSV planned_duration_h,hs_m,alpha, relative to the config file; empty = no OPWF; a string
+    "plan.alpha_file",
+    # planned operation period T_POP the α table is read at [h]; 0.1 <= value <= 1000
+    "plan.planned_duration_h",
     # integrator: auto (bdf at a tenth of rel_tol and abs_tol under the continuous controller: controller.mode = continuous, and the sweeps of optimize, operability, tune and study; sdirk3 otherwise), sdirk3 (adaptive implicit), esdirk4 (adaptive implicit, fourth order), bdf (adaptive implicit, variable order 1-5, one stage a step: continuous controller; its tolerances as given), dopri5 (adaptive explicit, non-stiff only), rosenbrock-fixed (fixed step, linearly implicit: real time), sdirk3-fixed (fixed step, implicit); one of auto, sdirk3, esdirk4, bdf, dopri5, sdirk3-fixed, rosenbrock-fixed
     "solver.method",
     # relative tolerance of the adaptive methods [-]; `auto` runs the bdf at a tenth of it; 0.000000000001 <= value <= 0.01
