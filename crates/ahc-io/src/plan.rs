@@ -115,7 +115,8 @@ pub fn seeds_csv(run: &PlanRun) -> Result<Vec<u8>> {
     Ok(w.into_inner()?)
 }
 
-/// Allowable Hs against Tp: OPLIM of every phase as a solid curve, OPWF dashed beside it.
+/// Allowable Hs against Tp: OPLIM of every phase as a solid curve, OPWF dashed beside it, and
+/// the grid's top the bisection could reach.
 fn oplim_chart(run: &PlanRun) -> Chart {
     let mut series = Vec::new();
     for (i, phase) in run.plan.phases.iter().enumerate() {
@@ -131,7 +132,7 @@ fn oplim_chart(run: &PlanRun) -> Chart {
             name: format!("{label}: OPLIM"),
             points: cells.iter().map(|c| (c.tp_s, c.oplim_hs_m)).collect(),
             color,
-            stroke: Stroke::Wide,
+            stroke: Stroke::Solid,
         });
         if cells.iter().any(|c| c.opwf_hs_m.is_some()) {
             series.push(Series {
@@ -145,11 +146,24 @@ fn oplim_chart(run: &PlanRun) -> Chart {
             });
         }
     }
+    if run.plan.hs_m.is_none()
+        && let Some(first) = run.plan.phases.first()
+    {
+        series.push(Series {
+            name: "grid's top: plan.hs_max_m or breaking waves (steepness 1/10)".into(),
+            points: (run.plan.cells.iter())
+                .filter(|c| c.phase == *first)
+                .map(|c| (c.tp_s, c.ceiling_hs_m))
+                .collect(),
+            color: PALETTE[7],
+            stroke: Stroke::Dashed,
+        });
+    }
     let top = run
         .plan
         .cells
         .iter()
-        .map(|c| c.oplim_hs_m)
+        .map(|c| c.oplim_hs_m.max(c.ceiling_hs_m))
         .fold(run.plan.resolution_m, f64::max);
     Chart {
         title: format!(

@@ -139,7 +139,7 @@ pub fn run(a: &PlanArgs) -> Result<()> {
                 .iter()
                 .map(|t| hs_ceiling(&params, *t) / params.plan.resolution_m)
                 .fold(1.0, f64::max);
-            2 + top.log2().ceil() as usize
+            2 * top.log2().ceil() as usize + 1
         }
     };
     let total = (picked * per_cell * params.plan.seeds as usize) as u64;
@@ -202,6 +202,15 @@ fn config_dir(sources: &ahc_io::Sources) -> std::path::PathBuf {
         .unwrap_or_default()
 }
 
+/// A failed criterion's name and its value against its limit, without the sentence.
+fn short(failure: &str) -> String {
+    let name = failure.split([' ', ':']).next().unwrap_or(failure);
+    match failure.rfind(" (") {
+        Some(at) => format!("{name}{}", &failure[at..]),
+        None => name.to_string(),
+    }
+}
+
 /// The terminal text: the OPLIM table and the governing criteria.
 fn render(run: &PlanRun) -> String {
     let p = &run.plan;
@@ -236,7 +245,7 @@ fn render(run: &PlanRun) -> String {
                 ),
                 c.opwf_hs_m.map_or("–".into(), |v| fixed(v, 2)),
                 c.evaluations.len().to_string(),
-                c.governing.first().cloned().unwrap_or_else(|| "–".into()),
+                c.governing.first().map_or_else(|| "–".into(), |f| short(f)),
             ],
         );
     }

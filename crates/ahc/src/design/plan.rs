@@ -358,8 +358,10 @@ pub struct Cell {
     pub tp_s: f64,
     /// OPLIM: the largest Hs of the grid at which every criterion holds (0: none does) [m].
     pub oplim_hs_m: f64,
-    /// Whether OPLIM is the grid's ceiling (the phase may allow more).
+    /// Whether OPLIM is the top of what was run (the phase may allow more).
     pub at_ceiling: bool,
+    /// The grid's top at this Tp: `plan.hs_max_m`, or the breaking-wave limit [m].
+    pub ceiling_hs_m: f64,
     /// The criteria that fail one step above OPLIM (at the lowest Hs when OPLIM is 0).
     pub governing: Vec<String>,
     /// OPWF = α·OPLIM, when an α table is given [m].
@@ -374,10 +376,13 @@ pub struct Cell {
     pub evaluations: Vec<Evaluation>,
 }
 
-/// The bisection on the Hs grid `k · resolution` (k = 1 … ceiling) for the largest passing
-/// Hs, assuming a phase that passes at some Hs passes below it (docs/plan.md §3). Without a
-/// `guess` it tries the ceiling, then the lowest, then halves; with one, the guess and its
-/// neighbour first, so a right guess costs two evaluations.
+/// The search on the Hs grid `k · resolution` (k = 1 … ceiling) for OPLIM, the largest Hs up
+/// to which every grid point passes (docs/plan.md §3). It climbs from the bottom — k = 1, 2, 4,
+/// 8, … without a `guess`; the guess, its neighbour above, then steps that double with one —
+/// until a sea state fails, then halves the interval between the last pass and the first
+/// failure. Climbing from below, a phase that passes again above a failing band (a drive so
+/// saturated that it stops moving) is not taken for allowable there. A right guess costs two
+/// runs.
 pub fn bisect<E>(
     ceiling_m: f64,
     resolution_m: f64,
@@ -385,39 +390,44 @@ pub fn bisect<E>(
     mut run: impl FnMut(f64) -> Result<E>,
     pass: impl Fn(&E) -> bool,
 ) -> Result<(f64, Vec<E>)> {
-    let top = (ceiling_m / resolution_m).round() as i64;
+    let top = ((ceiling_m / resolution_m + 1e-9).floor() as i64).max(1);
     let hs = |k: i64| (k as f64 * resolution_m * 1e6).round() / 1e6;
-    let guess = guess_m.map(|g| ((g / resolution_m + 1e-9).floor() as i64).clamp(1, top.max(1)));
-    let mut queue: std::collections::VecDeque<i64> = match guess {
-        Some(k) => [k].into(),
-        None => [top, 1].into(),
-    };
-    let mut neighbour_next = guess.is_some();
+    let guess = guess_m.map(|g| ((g / resolution_m + 1e-9).floor() as i64).clamp(1, top));
     let (mut lo, mut hi) = (0_i64, top + 1);
     let mut evaluations = Vec::new();
-    while hi - lo > 1 {
-        let k = match queue.pop_front() {
-            Some(k) => k,
-            // After the guess: its neighbour toward the side not yet known.
-            None if std::mem::take(&mut neighbour_next) => {
-                if lo > 0 {
-                    lo + 1
-                } else {
-                    hi - 1
-                }
-            }
-            None => (lo + hi) / 2,
-        };
-        if k <= lo || k >= hi {
-            continue;
-        }
+    let mut probe = |k: i64, lo: &mut i64, hi: &mut i64| -> Result<bool> {
         let e = run(hs(k))?;
-        if pass(&e) {
-            lo = k;
+        let passed = pass(&e);
+        if passed {
+            *lo = k;
         } else {
-            hi = k;
+            *hi = k;
         }
         evaluations.push(e);
+        Ok(passed)
+    };
+    let (mut k, mut step) = (guess.unwrap_or(1), 1_i64);
+    while k < hi && probe(k, &mut lo, &mut hi)? && k < top {
+        k = match guess {
+            Some(_) => {
+                let next = k + step;
+                step *= 2;
+                next
+            }
+            None => 2 * k,
+        }
+        .min(top);
+    }
+    // A guess that failed at once: its neighbour below first.
+    if let Some(g) = guess
+        && lo == 0
+        && hi == g
+        && g > 1
+    {
+        probe(g - 1, &mut lo, &mut hi)?;
+    }
+    while hi - lo > 1 {
+        probe((lo + hi) / 2, &mut lo, &mut hi)?;
     }
     Ok((hs(lo), evaluations))
 }
@@ -576,11 +586,11 @@ pub fn plan(
             let (i, tp) = points[index];
             let (phase, q) = &phases[i];
             let run = |hs| evaluate(q, sheaves, *phase, hs, tp, &settings, progress);
+            let ceiling = hs_ceiling(p, tp);
             let (screen_hs_m, (oplim, evaluations)) = match hs_m {
                 Some(list) => (None, scan(list, run, |e| e.pass)?),
                 None => {
                     let screen = guess(i, tp);
-                    let ceiling = hs_ceiling(p, tp);
                     let found = bisect(ceiling, p.plan.resolution_m, screen, run, |e| e.pass)?;
                     (screen, found)
                 }
@@ -601,6 +611,7 @@ pub fn plan(
                 tp_s: tp,
                 oplim_hs_m: oplim,
                 at_ceiling: governing.is_empty(),
+                ceiling_hs_m: ceiling,
                 governing,
                 opwf_hs_m: a.map(|a| a * oplim),
                 alpha: a,
@@ -670,17 +681,17 @@ mod tests {
         move |hs| Ok((hs, hs <= limit + 1e-9))
     }
 
-    /// The bisection finds the largest passing Hs of the 0.1 m grid, in at most
-    /// 2 + ⌈log2(60)⌉ = 8 runs without a guess and 2 with a right one; OPLIM 0 and the ceiling
-    /// are results.
+    /// The search finds the largest passing Hs of the 0.1 m grid, in at most
+    /// 2 ⌈log2(60)⌉ + 1 = 13 runs without a guess and 2 with a right one; OPLIM 0 and the
+    /// ceiling are results; a band that passes again above a failure is not allowable.
     #[test]
-    fn bisection_finds_the_largest_passing_hs_of_the_grid() {
+    fn the_search_finds_the_largest_passing_hs_of_the_grid() {
         let pass = |e: &(f64, bool)| e.1;
         for limit in [0.1, 0.7, 2.35, 3.0, 5.9] {
             let (oplim, runs) = bisect(6.0, 0.1, None, until(limit), pass).unwrap();
             let expected = (limit * 10.0 + 1e-9).floor() / 10.0;
             assert!((oplim - expected).abs() < 1e-9, "{limit}: {oplim}");
-            assert!(runs.len() <= 8, "{limit}: {} runs", runs.len());
+            assert!(runs.len() <= 13, "{limit}: {} runs", runs.len());
             for guess in [expected, expected + 0.1, 0.1, 5.0] {
                 let (g, guessed) = bisect(6.0, 0.1, Some(guess), until(limit), pass).unwrap();
                 assert!((g - expected).abs() < 1e-9, "{limit} from {guess}: {g}");
@@ -690,9 +701,12 @@ mod tests {
             }
         }
         let (none, runs) = bisect(6.0, 0.1, None, until(0.0), pass).unwrap();
-        assert_eq!((none, runs.len()), (0.0, 2));
+        assert_eq!((none, runs.len()), (0.0, 1));
         let (all, runs) = bisect(6.0, 0.1, None, until(99.0), pass).unwrap();
-        assert_eq!((all, runs.len()), (6.0, 1));
+        assert_eq!((all, runs.len()), (6.0, 7), "0.1 … 3.2, then 6.0");
+        // Passing below 2 m and again from 5 m: the limit is 2 m.
+        let band = |hs: f64| Ok((hs, hs <= 2.0 + 1e-9 || hs >= 5.0 - 1e-9));
+        assert_eq!(bisect(6.0, 0.1, None, band, pass).unwrap().0, 2.0);
     }
 
     /// Listed sea states: the largest below the first failure, lowest first.
@@ -743,6 +757,7 @@ mod tests {
             tp_s,
             oplim_hs_m,
             at_ceiling: false,
+            ceiling_hs_m: 6.0,
             governing: vec![],
             opwf_hs_m: None,
             alpha: None,
