@@ -137,7 +137,7 @@ pub fn run(a: &PlanArgs) -> Result<()> {
         None => {
             let top = tp
                 .iter()
-                .map(|t| hs_ceiling(&params, *t) / params.plan.resolution_m)
+                .map(|t| hs_ceiling(params, *t) / params.plan.resolution_m)
                 .fold(1.0, f64::max);
             2 * top.log2().ceil() as usize + 1
         }

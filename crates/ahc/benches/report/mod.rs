@@ -3,6 +3,9 @@
 //! page between the bench's markers, with the machine, the date and the commit, so that the
 //! figures in the docs are always a bench's output (docs/perf.md).
 
+// Each bench is a crate of its own and uses only some of these.
+#![allow(dead_code)]
+
 use ahc::sim::RunStats;
 use std::fmt::Write;
 
@@ -53,6 +56,12 @@ pub fn real_time_factor(name: &str, runs: usize, run: impl Fn() -> RunStats) -> 
 /// With `AHC_PERF_MD` set, replace the text between `<!-- bench:NAME -->` and
 /// `<!-- /bench:NAME -->` in that file by the cases' table; without it, nothing.
 pub fn write_perf_md(bench: &str, cases: &[Case]) {
+    write_perf_table(bench, &table(cases));
+}
+
+/// With `AHC_PERF_MD` set, replace the text between the bench's markers by `table` (a bench
+/// with columns of its own), under the machine line.
+pub fn write_perf_table(bench: &str, table: &str) {
     let Ok(path) = std::env::var("AHC_PERF_MD") else {
         return;
     };
@@ -70,7 +79,6 @@ pub fn write_perf_md(bench: &str, cases: &[Case]) {
     let (Some(start), Some(end)) = (page.find(&open), page.find(&close)) else {
         panic!("{path} has no {open} … {close} markers");
     };
-    let table = table(cases);
     let page = format!("{}{open}\n{table}{}", &page[..start], &page[end..]);
     std::fs::write(&path, page).unwrap_or_else(|e| panic!("{path}: {e}"));
     eprintln!("wrote the {bench} table into {path}");
@@ -107,7 +115,7 @@ fn table(cases: &[Case]) -> String {
 }
 
 /// The machine, the date (UTC) and the commit the figures come from.
-fn machine() -> String {
+pub fn machine() -> String {
     let cpu = std::fs::read_to_string("/proc/cpuinfo")
         .ok()
         .and_then(|t| {
