@@ -446,6 +446,140 @@ fn lift(
     py_of(py, &run)
 }
 
+/// A lift plan, as ``ahc plan``: per phase and peak period the largest Hs at which every
+/// criterion (slack, dynamic amplification, line and wire capacity, snap loads, contact speed)
+/// holds on its most probable maximum over many seeds (OPLIM, docs/plan.md).
+///
+/// Parameters
+/// ----------
+/// sheaves : int, optional
+///     One odd sheave count (default ``rig.sheaves``, 7; the embedded catalogue sizes the
+///     default sea's lift drive for 3).
+/// config, set, catalog
+///     As for :func:`simulate`.
+/// phases : list of str
+///     ``"sea"`` (load case 3 on the rig), ``"in-air"``, ``"splash"``, ``"station"`` (at
+///     ``lift.station_depth_m``), ``"station:DEPTH_M"``, ``"landing"`` (default splash, station,
+///     landing).
+/// tp : list of float
+///     Peak periods [s], each 2 … 30 (default 6, 8, 10).
+/// hs : list of float, optional
+///     Run only these Hs [m] instead of the bisection.
+/// seeds : int, optional
+///     Seeds per sea state, at least 5 (default ``plan.seeds``, 20).
+/// duration : float, optional
+///     Reference period of a stationary phase [s] (default
+///     ``load_cases.reference_period_s``, 10800), at least 10 zero-crossing periods.
+/// alpha : str or path, optional
+///     α table CSV ``planned_duration_h,hs_m,alpha``: OPWF = α·OPLIM.
+/// planned_hours : float, optional
+///     Planned duration the α table is read at [h] (default ``plan.planned_duration_h``).
+/// scatter : str or path, optional
+///     Wave scatter diagram CSV ``hs_m,tp_s,probability``: the share of it in which the lift
+///     may start (``workable_percent``).
+/// progress : bool or callable, optional
+///     As for :func:`simulate`, in seed runs.
+///
+/// Returns
+/// -------
+/// dict
+///     The document of ``plan.json``: ``settings``, ``lift_sizing``/``sea_sizing``, and
+///     ``cells`` (one per phase and Tp: ``oplim_hs_m``, ``governing``, ``opwf_hs_m`` with an α
+///     table, and every sea state run with its ``criteria``, ``extremes`` and ``seeds``).
+///
+/// Raises
+/// ------
+/// ahc.BadInput
+///     A bad phase, peak period, seed count, reference period shorter than 10 zero-crossing
+///     periods, an α table that does not cover the planned duration, or a bad config value.
+/// ahc.SolverFailed
+///     A seed's simulation failed (with the time and the reason).
+/// KeyboardInterrupt
+///     Ctrl-C stops every seed.
+///
+/// Examples
+/// --------
+/// >>> doc = ahc.plan(sheaves=7, phases=["sea"], tp=[8.0], hs=[1.0], seeds=5, duration=120.0)
+/// >>> doc["cells"][0]["evaluations"][0]["criteria"]["statistic"]
+/// "most probable maximum (Gumbel mode) of 5 seeds' maxima over 120 s"
+#[pyfunction]
+#[pyo3(signature = (sheaves=None, config=None, set=None, catalog=None, phases=None, tp=None, hs=None, seeds=None, duration=None, alpha=None, planned_hours=None, scatter=None, progress=None))]
+#[allow(clippy::too_many_arguments)]
+fn plan(
+    py: Python<'_>,
+    sheaves: Option<u32>,
+    config: Option<&Bound<'_, PyAny>>,
+    set: Option<&Bound<'_, PyAny>>,
+    catalog: Option<PathBuf>,
+    phases: Option<Vec<String>>,
+    tp: Option<Vec<f64>>,
+    hs: Option<Vec<f64>>,
+    seeds: Option<u32>,
+    duration: Option<f64>,
+    alpha: Option<PathBuf>,
+    planned_hours: Option<f64>,
+    scatter: Option<PathBuf>,
+    progress: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Py<PyAny>> {
+    use ahc::design::plan::PlanPhase;
+    let mut i = inputs(py, config, set, catalog)?;
+    let bad = |e: ahc::Error| py_err(py, e);
+    let p = &mut i.params;
+    if let Some(n) = seeds {
+        Params::check_as("plan.seeds", "seeds", &i64::from(n).into()).map_err(bad)?;
+        p.plan.seeds = n;
+    }
+    if let Some(d) = duration {
+        Params::check_as("load_cases.reference_period_s", "duration", &d.into()).map_err(bad)?;
+        p.load_cases.reference_period_s = d;
+    }
+    if let Some(h) = planned_hours {
+        Params::check_as("plan.planned_duration_h", "planned_hours", &h.into()).map_err(bad)?;
+        p.plan.planned_duration_h = h;
+    }
+    let n = sheaves.unwrap_or(p.rig.sheaves);
+    let names = phases.unwrap_or_else(|| vec!["splash".into(), "station".into(), "landing".into()]);
+    let phases = names
+        .iter()
+        .map(|t| PlanPhase::parse(t, p, "phases"))
+        .collect::<ahc::Result<Vec<_>>>()
+        .map_err(bad)?;
+    let tp = tp.unwrap_or_else(|| vec![6.0, 8.0, 10.0]);
+    let alpha = alpha
+        .map(|path| load::alpha_table(&path, "alpha").map_err(|e| io_err(py, e)))
+        .transpose()?;
+    let scatter = scatter
+        .map(|path| load::scatter(&path, "scatter").map_err(|e| io_err(py, e)))
+        .transpose()?;
+    let params = i.params.clone();
+    let total = ahc::design::plan::seed_runs_at_most(
+        &params,
+        phases.len() * tp.len(),
+        &tp,
+        hs.as_deref(),
+    );
+    let shown = Shown::new(py, progress, "plan", "seed runs")?;
+    let run = watch::run(py, &shown, |w| {
+        ahc::watch::watched(w.clone(), || {
+            let done = counting(&w, total);
+            pipeline::plan(
+                &params,
+                &i.catalog,
+                n,
+                &phases,
+                &tp,
+                hs.as_deref(),
+                alpha.as_ref(),
+                scatter.as_ref(),
+                None,
+                &done,
+            )
+        })
+    })?
+    .map_err(|e| py_err(py, e))?;
+    py_of(py, &run)
+}
+
 /// Tune the cascade gains of one design for LC1, as ``ahc tune``: Nelder–Mead on the three
 /// gains, keeping every LC1 requirement and a 6 dB gain margin (the doubled gains must pass).
 ///
@@ -727,6 +861,7 @@ fn _ahc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(optimize, m)?)?;
     m.add_function(wrap_pyfunction!(operability, m)?)?;
     m.add_function(wrap_pyfunction!(lift, m)?)?;
+    m.add_function(wrap_pyfunction!(plan, m)?)?;
     m.add_function(wrap_pyfunction!(tune, m)?)?;
     m.add_function(wrap_pyfunction!(export_fmu, m)?)?;
     m.add_function(wrap_pyfunction!(study, m)?)?;

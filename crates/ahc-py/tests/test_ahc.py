@@ -224,6 +224,23 @@ def test_lift_gives_the_clis_document(tmp_path):
     assert e.value.key == "depths"
 
 
+def test_plan_gives_the_clis_document(tmp_path):
+    args = dict(sheaves=7, phases=["sea"], tp=[8.0], hs=[1.0], seeds=5, duration=120.0)
+    doc = ahc.plan(**args, progress=False)
+    done = subprocess.run(
+        [cli(), "plan", "--sheaves", "7", "--phases", "sea", "--tp", "8", "--hs", "1", "--seeds", "5",
+         "--duration", "120", "--json", "--out", str(tmp_path / "plan")],
+        capture_output=True,
+        check=False,
+    )
+    assert done.returncode == 0, done.stderr.decode()
+    assert without_wall_times(doc) == without_wall_times(json.loads(done.stdout))
+    assert len(doc["cells"][0]["evaluations"][0]["seeds"]) == 5
+    with pytest.raises(ahc.BadInput) as e:
+        ahc.plan(**{**args, "seeds": 3})
+    assert e.value.key == "seeds"
+
+
 def test_tune_and_export_fmu_take_the_clis_arguments(tmp_path):
     doc = ahc.tune(sheaves=3, iterations=3, progress=False)
     done = subprocess.run(

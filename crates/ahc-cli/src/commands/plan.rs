@@ -5,7 +5,7 @@
 use crate::cli::{Common, PlanArgs, PlanSweep};
 use crate::terminal::Table;
 use crate::terminal::progress::{Progress, Show};
-use ahc::design::plan::{AlphaTable, PlanPhase, hs_ceiling};
+use ahc::design::plan::{AlphaTable, PlanPhase, seed_runs_at_most};
 use ahc::design::shard::Shard;
 use ahc::params::Params;
 use ahc::pipeline::{self, PlanRun};
@@ -131,18 +131,7 @@ pub fn run(a: &PlanArgs) -> Result<()> {
     let dir = RunDir::prepare(&a.out)?;
     let cells = inputs.cells();
     let picked = Shard::indices(shard, cells).len();
-    // Seed runs: exact for listed sea states, the bisection's most otherwise.
-    let per_cell = match &hs {
-        Some(list) => list.len(),
-        None => {
-            let top = tp
-                .iter()
-                .map(|t| hs_ceiling(params, *t) / params.plan.resolution_m)
-                .fold(1.0, f64::max);
-            2 * top.log2().ceil() as usize + 1
-        }
-    };
-    let total = (picked * per_cell * params.plan.seeds as usize) as u64;
+    let total = seed_runs_at_most(params, picked, tp, hs.as_deref()) as u64;
     let show = Show::Now.unless(common.quiet);
     let progress = Progress::start(show, "plan", total, "seed runs");
     let start = Instant::now();

@@ -1108,6 +1108,38 @@ class LiftDoc(TypedDict, total=False):
     wave_band_s: list[float]
     peak_period_s: float
 
+class PlanCell(TypedDict, total=False):
+    index: int
+    phase: str
+    depth_m: float
+    label: str
+    tp_s: float
+    oplim_hs_m: float
+    at_ceiling: bool
+    ceiling_hs_m: float
+    governing: list[str]
+    opwf_hs_m: float
+    alpha: float
+    screen_hs_m: float
+    evaluations: list[dict[str, Any]]
+
+class PlanDoc(TypedDict, total=False):
+    """``plan.json``."""
+
+    sheaves: int
+    phases: list[dict[str, Any]]
+    tp_s: list[float]
+    hs_m: list[float]
+    settings: dict[str, Any]
+    resolution_m: float
+    hs_max_m: float
+    planned_duration_h: float
+    cells: list[PlanCell]
+    scatter: dict[str, Any]
+    workable_percent: float
+    lift_sizing: dict[str, Any]
+    sea_sizing: dict[str, Any]
+
 class Tuned(TypedDict):
     """What :func:`tune` found."""
 
@@ -1246,6 +1278,23 @@ def lift(
     progress: Progress = None,
 ) -> LiftDoc:
     """A subsea lift (docs/model.md §13.3): in air, splash zone, stations with both feedbacks, landing; the document of ``lift.json``."""
+
+def plan(
+    sheaves: Optional[int] = None,
+    config: Config = None,
+    set: Set = None,
+    catalog: Optional[Path] = None,
+    phases: Optional[Sequence[str]] = None,
+    tp: Optional[Sequence[float]] = None,
+    hs: Optional[Sequence[float]] = None,
+    seeds: Optional[int] = None,
+    duration: Optional[float] = None,
+    alpha: Optional[Path] = None,
+    planned_hours: Optional[float] = None,
+    scatter: Optional[Path] = None,
+    progress: Progress = None,
+) -> PlanDoc:
+    """A lift plan (docs/plan.md): per phase and Tp the largest Hs every criterion allows on its most probable maximum over seeds; the document of ``plan.json``."""
 
 def tune(
     sheaves: Optional[int] = None,

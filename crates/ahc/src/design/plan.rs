@@ -348,6 +348,21 @@ pub fn hs_ceiling(p: &Params, tp_s: f64) -> f64 {
     (p.plan.hs_max_m.min(breaking) / r + 1e-9).floor() * r
 }
 
+/// The most seed runs a plan of `cells` phase × Tp cells makes (for a progress display): the
+/// listed sea states, or the search's most, `2⌈log₂ K⌉ + 1` for the largest grid `K`.
+pub fn seed_runs_at_most(p: &Params, cells: usize, tp_s: &[f64], hs_m: Option<&[f64]>) -> usize {
+    let per_cell = match hs_m {
+        Some(list) => list.len(),
+        None => {
+            let top = (tp_s.iter())
+                .map(|t| hs_ceiling(p, *t) / p.plan.resolution_m)
+                .fold(1.0, f64::max);
+            2 * top.log2().ceil() as usize + 1
+        }
+    };
+    cells * per_cell * p.plan.seeds as usize
+}
+
 /// One phase at one peak period: the allowable Hs and how the bisection found it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Cell {
