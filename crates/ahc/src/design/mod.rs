@@ -1,11 +1,13 @@
 //! Design calculations: static dimensioning and slip/bending checks (paper §3.1, §3.4), sizing,
-//! cost, the controller's tuning, optimization and operability.
+//! cost, the controller's tuning, optimization, operability and the frequency-domain screen of
+//! a lift plan.
 
 pub mod catalog;
 pub mod cost;
 pub mod drive;
 pub mod operability;
 pub mod optimize;
+pub mod screen;
 pub mod shard;
 pub mod sizing;
 pub mod statics;

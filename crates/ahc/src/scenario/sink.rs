@@ -77,10 +77,10 @@ impl Sink for Tee<'_> {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    fn at(t: f64) -> Sample {
+    pub(crate) fn at(t: f64) -> Sample {
         Sample {
             t,
             heave: 0.0,
