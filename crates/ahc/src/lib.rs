@@ -15,7 +15,8 @@
 //! 4. `plant`: the assembled equations with explicit inputs
 //! 5. `control`: the cascade, its sensors and references
 //! 6. `scenario`: reference experiments and their metrics
-//! 7. `design`: statics, sizing, cost, tuning, optimization, operability
+//! 7. `design`: statics, sizing, cost, tuning, optimization, operability, the frequency-domain
+//!    screen
 //! 8. `pipeline`, `cosim`: whole pipelines, and the plant stepped by a caller
 
 // Index loops mirror the equations (section j between sheaves j and j+1) and touch several

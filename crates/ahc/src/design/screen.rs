@@ -546,7 +546,7 @@ impl Sink for SineFit {
 /// standard deviation `sigma_v` (docs/seas.md §11): a relay (Coulomb) force `F` has the
 /// describing function `4F/(πV)` under a sine of amplitude `V` and `√(2/π) F/σ` under Gaussian
 /// motion of standard deviation `σ` (Gelb & Vander Velde, *Multiple-Input Describing
-/// Functions*, 1968, ch. 2 and 3); they agree at `V = √(8/π) σ ≈ 1.60 σ`.
+/// Functions and Nonlinear System Design*, 1968); they agree at `V = √(8/π) σ ≈ 1.60 σ`.
 pub fn equivalent_speed(sigma_v: f64) -> f64 {
     (8.0 / PI).sqrt() * sigma_v
 }
