@@ -289,6 +289,7 @@ impl Sines {
 /// case whose reference does not move. The sea keys are not used: each sine replaces the sea
 /// (docs/seas.md §11).
 pub fn measure(params: &Params, sheaves: u32, case: LoadCase) -> Result<Screen> {
+    Params::check_sheaves("sheaves", sheaves)?;
     let plant = Plant::hydraulic(params, sheaves)?;
     let line_period = plant.rig.lift.as_ref().map(|l| l.lumped_period());
     measure_with(params, sheaves, case, &Sines::new(line_period))
@@ -636,11 +637,13 @@ impl Screen {
     /// mean plus its MPM reaches full stroke.
     pub fn predict(&self, sea_params: &Params, reference_period_s: f64) -> Result<Prediction> {
         let sea = environment::irregular(sea_params);
-        for key in ["sea.significant_wave_height_m", "sea.peak_period_s"] {
-            let value = match key {
-                "sea.significant_wave_height_m" => sea.sea.significant_wave_height_m,
-                _ => sea.sea.peak_period_s,
-            };
+        for (key, value) in [
+            (
+                "sea.significant_wave_height_m",
+                sea.sea.significant_wave_height_m,
+            ),
+            ("sea.peak_period_s", sea.sea.peak_period_s),
+        ] {
             Params::check_as(key, key, &toml::Value::Float(value))?;
         }
         self.prediction(&sea, reference_period_s)
