@@ -4,86 +4,36 @@
 //! and where it saturates the prediction says so and is far off.
 
 use ahc::design::catalog::Catalog;
-use ahc::design::screen::{self, Prediction, Screen};
+use ahc::design::screen::{self, Prediction, Recorded, Screen};
 use ahc::params::{ControlMode, Params};
 use ahc::pipeline::{self, Scenario};
-use ahc::plant::Sample;
-use ahc::scenario::load_case::{LoadCase, Setup};
-use ahc::scenario::sea::residual;
-use ahc::scenario::sink::{Discard, Sink};
+use ahc::scenario::load_case::LoadCase;
 
 /// Record after the run-in [s]: ten minutes, a few hundred zero crossings of every channel.
 const RECORD_S: f64 = 600.0;
 
-/// Mean and mean square of one signal.
-#[derive(Debug, Default, Clone, Copy)]
-struct Moments(f64, f64, f64);
-
-impl Moments {
-    fn push(&mut self, x: f64) {
-        (self.0, self.1, self.2) = (self.0 + 1.0, self.1 + x, self.2 + x * x);
-    }
-    fn std(&self) -> f64 {
-        let mean = self.1 / self.0;
-        (self.2 / self.0 - mean * mean).max(0.0).sqrt()
-    }
-}
-
-/// The time domain's standard deviations of the record after the run-in, and the valve's
-/// largest stroke.
-#[derive(Debug, Default)]
-struct Record {
-    from_s: f64,
-    residual: Moments,
-    valve: Moments,
-    payload_tension: Moments,
-    max_valve: f64,
-}
-
-impl Sink for Record {
-    fn push(&mut self, s: &Sample) -> ahc::Result<()> {
-        if s.t < self.from_s {
-            return Ok(());
-        }
-        let stroke = s
-            .hydraulic
-            .as_ref()
-            .expect("a hydraulic drive")
-            .valve_stroke;
-        self.residual.push(residual(s));
-        self.valve.push(stroke);
-        self.max_valve = self.max_valve.max(stroke.abs());
-        if let Some(l) = s.line {
-            self.payload_tension.push(l.payload_tension);
-        }
-        Ok(())
-    }
-}
-
 /// LC3 of `p` at `hs` (its Tp) with a record of [`RECORD_S`], and the screen's prediction for it.
-fn compare(screen: &Screen, p: &Params, sheaves: u32, hs: f64) -> (Record, Prediction) {
+fn compare(screen: &Screen, p: &Params, sheaves: u32, hs: f64) -> (Recorded, Prediction) {
     let mut q = p.clone();
     q.sea.significant_wave_height_m = hs;
-    let mut record = Record {
-        from_s: q.load_cases.sea_settling_s,
-        ..Record::default()
-    };
-    let setup = Setup::new(&q, sheaves, LoadCase::Sea, Some(RECORD_S)).unwrap();
-    setup.run(&mut record, &mut Discard).unwrap();
+    let record = screen::record(&q, sheaves, Some(RECORD_S)).unwrap();
     (record, screen.predict(&q, RECORD_S).unwrap())
 }
 
-fn sigma(p: &Prediction, name: &str) -> f64 {
-    p.channel(name).unwrap().sigma
-}
-
-fn within(name: &str, predicted: f64, measured: f64, tolerance: f64) {
+/// Predicted and recorded σ of channel `name` within `tolerance` of the recorded.
+fn within(name: &str, prediction: &Prediction, record: &Recorded, tolerance: f64) {
+    let predicted = prediction.channel(name).unwrap().sigma;
+    let measured = record.channel(name).unwrap().sigma;
     let error = predicted / measured - 1.0;
     assert!(
         error.abs() < tolerance,
-        "{name}: predicted {predicted:.4e}, time domain {measured:.4e} ({:+.1} %)",
+        "{name}: predicted σ {predicted:.4e}, time domain {measured:.4e} ({:+.1} %)",
         100.0 * error
     );
+}
+
+fn max_stroke(record: &Recorded) -> f64 {
+    record.channel("valve_stroke").unwrap().max_abs
 }
 
 /// Source: the independent check of issue 32 (residual RMS within 2–5 % below full stroke,
@@ -100,24 +50,16 @@ fn lc3_matches_the_time_domain_below_full_stroke_and_flags_saturation() {
     p.controller.mode = ControlMode::Continuous;
     let screen = screen::measure(&p, 7, LoadCase::Sea).unwrap();
     let (linear, prediction) = compare(&screen, &p, 7, 1.5);
-    assert!(linear.max_valve < 0.7, "{}", linear.max_valve);
+    assert!(max_stroke(&linear) < 0.7, "{}", max_stroke(&linear));
+    assert_eq!(linear.saturation_time_s, 0.0);
     assert!(!prediction.saturating);
-    within(
-        "residual",
-        sigma(&prediction, "residual_m"),
-        linear.residual.std(),
-        0.1,
-    );
-    within(
-        "valve stroke",
-        sigma(&prediction, "valve_stroke"),
-        linear.valve.std(),
-        0.1,
-    );
+    within("residual_m", &prediction, &linear, 0.1);
+    within("valve_stroke", &prediction, &linear, 0.1);
     let (saturated, prediction) = compare(&screen, &p, 7, 3.0);
-    assert!(saturated.max_valve > 0.999, "{}", saturated.max_valve);
+    assert!(saturated.saturation_time_s > 0.0);
     assert!(prediction.saturating);
-    let ratio = saturated.residual.std() / sigma(&prediction, "residual_m");
+    let name = "residual_m";
+    let ratio = saturated.channel(name).unwrap().sigma / prediction.channel(name).unwrap().sigma;
     assert!(ratio > 5.0, "saturated residual over prediction {ratio}");
     // The Hs where the flag turns lies between the two.
     let hs = screen.saturation_hs(&p, RECORD_S).unwrap();
@@ -125,11 +67,11 @@ fn lc3_matches_the_time_domain_below_full_stroke_and_flags_saturation() {
 }
 
 /// Source: as above, for the lift line (docs/seas.md §11: its drag makes the response depend
-/// on the level of motion, which the speed levels follow to ≈ 6 %). A station at 1,000 m on
-/// the 3-sheave rig of `ahc lift`'s default sea (JONSWAP Hs 2.5 m, Tp 8 s, the drive sized for
-/// it, the sampled controller): the residual, valve stroke and payload-end tension σ are within
-/// 10 % of a 10-minute record's, the valve far from its stops; the waves' own motion at the
-/// payload's depth is negligible.
+/// on the level of motion, which the speed levels follow to within 6–9 %). A station at 1,000 m
+/// on the 3-sheave rig of `ahc lift`'s default sea (JONSWAP Hs 2.5 m, Tp 8 s, the drive sized
+/// for it, the sampled controller): the residual, valve stroke and payload-end tension σ are
+/// within 10 % of a 10-minute record's, the valve far from its stops; the waves' own motion at
+/// the payload's depth is negligible.
 #[test]
 fn a_station_at_1000_m_matches_the_time_domain() {
     let mut p = Params::default();
@@ -148,14 +90,10 @@ fn a_station_at_1000_m_matches_the_time_domain() {
     let screen = screen::measure(&q, 3, LoadCase::Sea).unwrap();
     assert!(screen.line_period_s.is_some());
     let (record, prediction) = compare(&screen, &q, 3, 2.5);
-    assert!(record.max_valve < 0.7, "{}", record.max_valve);
+    assert!(max_stroke(&record) < 0.7, "{}", max_stroke(&record));
     assert!(!prediction.saturating);
     assert!(prediction.water_motion_share < 1e-6);
-    for (name, measured) in [
-        ("residual_m", record.residual.std()),
-        ("valve_stroke", record.valve.std()),
-        ("payload_tension_n", record.payload_tension.std()),
-    ] {
-        within(name, sigma(&prediction, name), measured, 0.1);
+    for name in ["residual_m", "valve_stroke", "payload_tension_n"] {
+        within(name, &prediction, &record, 0.1);
     }
 }

@@ -25,9 +25,10 @@ use crate::extremes::{rayleigh_mpm, zero_crossing_period};
 use crate::params::{Params, SeaKind};
 use crate::plant::{Plant, Sample};
 use crate::scenario::closed_loop;
-use crate::scenario::load_case::LoadCase;
+use crate::scenario::load_case::{LoadCase, Setup};
+use crate::scenario::online::{Deviation, Extent};
 use crate::scenario::sea::{SATURATED_STROKE, residual};
-use crate::scenario::sink::Sink;
+use crate::scenario::sink::{Discard, Sink};
 use crate::{Error, Result};
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -808,6 +809,95 @@ impl Screen {
         let period = quantile_period(reference_period_s);
         self.hs_at(sea_params, name, SATURATED_STROKE - mean.abs(), period)
     }
+}
+
+/// One LC3 record of a sea state, per screen channel: what [`Screen::predict`] predicts, as the
+/// time domain gives it (docs/seas.md §11).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Recorded {
+    pub channels: Vec<RecordedChannel>,
+    /// Time with the valve at its stops over the record [s].
+    pub saturation_time_s: f64,
+}
+
+/// One channel over a record.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RecordedChannel {
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub mean: f64,
+    /// Standard deviation [unit].
+    pub sigma: f64,
+    /// Largest deviation from the mean, either way [unit].
+    pub max_deviation: f64,
+    /// Largest magnitude (the valve: its largest stroke) [unit].
+    pub max_abs: f64,
+}
+
+impl Recorded {
+    /// The channel called `name`.
+    pub fn channel(&self, name: &str) -> Option<&RecordedChannel> {
+        self.channels.iter().find(|c| c.name == name)
+    }
+}
+
+/// Every screen channel's values after the run-in.
+struct ChannelRecord {
+    from_s: f64,
+    channels: Vec<Channel>,
+    deviation: Vec<Deviation>,
+    extent: Vec<Extent>,
+}
+
+impl Sink for ChannelRecord {
+    fn push(&mut self, s: &Sample) -> Result<()> {
+        if s.t < self.from_s - 1e-9 {
+            return Ok(());
+        }
+        for (c, channel) in self.channels.iter().enumerate() {
+            let y = channel.read(s).unwrap_or(0.0);
+            self.deviation[c].push(y);
+            self.extent[c].push(y);
+        }
+        Ok(())
+    }
+}
+
+/// The time domain's answer for the sea state of `params` (its drive, its sea): one LC3 record
+/// ([`LoadCase::Sea`]) of `record_s` after the run-in (default `load_cases.sea_duration_s`),
+/// per channel of the screen its mean, σ and largest deviation, the values streamed and none
+/// kept but the channels' (docs/seas.md §11). A check of the screen at a cell that matters.
+pub fn record(params: &Params, sheaves: u32, record_s: Option<f64>) -> Result<Recorded> {
+    let setup = Setup::new(params, sheaves, LoadCase::Sea, record_s)?;
+    let p = setup.params();
+    let from_s = p.load_cases.sea_settling_s;
+    let expected = setup.samples();
+    let channels = Channel::of(p.line.length_m > 0.0);
+    let mut sink = ChannelRecord {
+        from_s,
+        deviation: vec![Deviation::with_capacity(expected); channels.len()],
+        extent: vec![Extent::default(); channels.len()],
+        channels,
+    };
+    let (summary, _) = setup.run(&mut sink, &mut Discard)?;
+    let channels = (sink.channels.iter().enumerate())
+        .map(|(c, channel)| {
+            let (mean, sigma) = sink.deviation[c].mean_std();
+            let range = sink.extent[c].range();
+            RecordedChannel {
+                name: channel.name(),
+                unit: channel.unit(),
+                mean,
+                sigma,
+                max_deviation: (range.max - mean).max(mean - range.min),
+                max_abs: range.max.abs().max(range.min.abs()),
+            }
+        })
+        .collect();
+    Ok(Recorded {
+        channels,
+        saturation_time_s: summary.sea.map_or(0.0, |s| s.saturation_time_s),
+    })
 }
 
 #[cfg(test)]
