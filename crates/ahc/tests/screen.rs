@@ -7,7 +7,7 @@ use ahc::design::catalog::Catalog;
 use ahc::design::screen::{self, Prediction, Recorded, Screen};
 use ahc::params::{ControlMode, Params};
 use ahc::pipeline::{self, Scenario};
-use ahc::scenario::load_case::LoadCase;
+use ahc::scenario::load_case::{self, LoadCase};
 
 /// Record after the run-in [s]: ten minutes, a few hundred zero crossings of every channel.
 const RECORD_S: f64 = 600.0;
@@ -42,6 +42,7 @@ fn max_stroke(record: &Recorded) -> f64 {
 /// the predicted σ of the residual and of the valve stroke are within 10 % of a 10-minute
 /// record's, and the prediction is not flagged; at Hs 3 m the valve saturates in the record,
 /// the prediction is flagged, and the record's residual is more than 5 times the prediction.
+/// The record's residual σ is LC3's `significant_residual_m / 4`.
 #[test]
 fn lc3_matches_the_time_domain_below_full_stroke_and_flags_saturation() {
     let mut p = pipeline::drive(&Params::default(), &Catalog::embedded(), 7)
@@ -55,6 +56,12 @@ fn lc3_matches_the_time_domain_below_full_stroke_and_flags_saturation() {
     assert!(!prediction.saturating);
     within("residual_m", &prediction, &linear, 0.1);
     within("valve_stroke", &prediction, &linear, 0.1);
+    // The record's residual is LC3's own: `significant_residual_m` is its 4σ.
+    let mut q = p.clone();
+    q.sea.significant_wave_height_m = 1.5;
+    let lc3 = load_case::summary(&q, 7, LoadCase::Sea, Some(RECORD_S)).unwrap();
+    let four_sigma = 4.0 * linear.channel("residual_m").unwrap().sigma;
+    assert_eq!(four_sigma, lc3.sea.unwrap().significant_residual_m);
     let (saturated, prediction) = compare(&screen, &p, 7, 3.0);
     assert!(saturated.saturation_time_s > 0.0);
     assert!(prediction.saturating);
