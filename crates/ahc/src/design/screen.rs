@@ -69,6 +69,8 @@ const SETTLE_S: f64 = 40.0;
 const SETTLE_PERIODS: f64 = 3.0;
 /// Periods the amplitude and phase are fitted over.
 const FIT_PERIODS: f64 = 4.0;
+/// Fewest output samples a period of the fastest sine asks.
+const SAMPLES_PER_PERIOD: f64 = 8.0;
 
 /// Points of the spectral integrals of [`Screen::predict`], spread evenly over the band
 /// `0.2 ω_p … 12 ω_p` of [`crate::environment::spectrum::Spectrum::cumulative`].
@@ -404,11 +406,12 @@ fn sine(
     let y0 = plant.steady_state(motion.at(0.0), 0.0);
     let hold = Reference::hold();
     closed_loop::run_into(&q, &plant, &mut motion, &hold, &y0, duration_s, &mut fit)?;
-    if fit.samples < 8 {
+    // Eight samples a period keep the fit far from aliasing (and its Gram matrix regular).
+    if (fit.samples as f64) < SAMPLES_PER_PERIOD * FIT_PERIODS {
         return Err(Error::invalid(
             "solver.output_interval_s",
             q.solver.output_interval_s,
-            format!("at least 8 samples over the fit's {FIT_PERIODS} periods at {omega:.3} rad/s"),
+            format!("at most 1/{SAMPLES_PER_PERIOD} of the period of {omega:.3} rad/s"),
         ));
     }
     fit.solve();
@@ -455,7 +458,7 @@ impl SineFit {
     }
 
     /// The coefficients of every signal (the normal equations by Cholesky: the Gram matrix
-    /// of four independent functions over ≥ 8 samples is positive definite).
+    /// of four independent functions over ≥ 32 samples is positive definite).
     fn solve(&mut self) {
         let g = &self.gram;
         let mut l = [[0.0; 4]; 4];
@@ -1059,6 +1062,16 @@ mod tests {
         sines.max_amplitude_m = 0.0;
         let e = measure_with(&Params::default(), 7, LoadCase::Sea, &sines).unwrap_err();
         assert_eq!(key(e), "max_amplitude_m");
+        // Samples too sparse for the fastest sine.
+        let mut coarse = Params::default();
+        coarse.solver.output_interval_s = 0.5;
+        let sines = Sines {
+            omega_rad_s: vec![0.5, 6.0],
+            speeds_m_s: vec![0.1],
+            max_amplitude_m: 1.0,
+        };
+        let e = measure_with(&coarse, 7, LoadCase::Sea, &sines).unwrap_err();
+        assert_eq!(key(e), "solver.output_interval_s");
     }
 
     /// The fit recovers a known response: heave `A sin ωt`, residual `B sin(ωt + φ) + c + d t`
