@@ -1,5 +1,6 @@
 //! Design calculations: static dimensioning and slip/bending checks (paper §3.1, §3.4), sizing,
-//! cost, the controller's tuning, optimization and operability.
+//! cost, the controller's tuning, optimization, operability and the frequency-domain screen of
+//! a lift plan.
 
 pub mod catalog;
 pub mod cost;
@@ -7,6 +8,7 @@ pub mod drive;
 pub mod operability;
 pub mod optimize;
 pub mod plan;
+pub mod screen;
 pub mod shard;
 pub mod sizing;
 pub mod statics;
