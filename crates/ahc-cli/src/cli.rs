@@ -318,6 +318,14 @@ pub struct PlanSweep {
     /// may start.
     #[arg(long, value_name = "CSV")]
     pub scatter: Option<PathBuf>,
+    /// Run the sampled 1 kHz controller (default: its continuous equivalent, as sweeps run;
+    /// a phase with the payload's feedback always runs sampled).
+    #[arg(long)]
+    pub sampled: bool,
+    /// Search every phase from the bottom, without the frequency-domain screen's estimate
+    /// (sets `plan.screen = false`).
+    #[arg(long)]
+    pub no_screen: bool,
 }
 
 /// The flags of `ahc operability`.

@@ -477,6 +477,11 @@ fn lift(
 /// scatter : str or path, optional
 ///     Wave scatter diagram CSV ``hs_m,tp_s,probability``: the share of it in which the lift
 ///     may start (``workable_percent``).
+/// sampled : bool
+///     The sampled 1 kHz controller (default ``False``: its continuous equivalent).
+/// screen : bool
+///     Start each stationary phase's search from the frequency-domain screen (default
+///     ``plan.screen``, true).
 /// progress : bool or callable, optional
 ///     As for :func:`simulate`, in seed runs.
 ///
@@ -503,7 +508,7 @@ fn lift(
 /// >>> doc["cells"][0]["evaluations"][0]["criteria"]["statistic"]
 /// "most probable maximum (Gumbel mode) of 5 seeds' maxima over 120 s"
 #[pyfunction]
-#[pyo3(signature = (sheaves=None, config=None, set=None, catalog=None, phases=None, tp=None, hs=None, seeds=None, duration=None, alpha=None, planned_hours=None, scatter=None, progress=None))]
+#[pyo3(signature = (sheaves=None, config=None, set=None, catalog=None, phases=None, tp=None, hs=None, seeds=None, duration=None, alpha=None, planned_hours=None, scatter=None, sampled=false, screen=None, progress=None))]
 #[allow(clippy::too_many_arguments)]
 fn plan(
     py: Python<'_>,
@@ -519,12 +524,18 @@ fn plan(
     alpha: Option<PathBuf>,
     planned_hours: Option<f64>,
     scatter: Option<PathBuf>,
+    sampled: bool,
+    screen: Option<bool>,
     progress: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Py<PyAny>> {
     use ahc::design::plan::PlanPhase;
     let mut i = inputs(py, config, set, catalog)?;
     let bad = |e: ahc::Error| py_err(py, e);
     let p = &mut i.params;
+    p.controller.mode = ControlMode::sampled_if(sampled);
+    if let Some(on) = screen {
+        p.plan.screen = on;
+    }
     if let Some(n) = seeds {
         Params::check_as("plan.seeds", "seeds", &i64::from(n).into()).map_err(bad)?;
         p.plan.seeds = n;
@@ -552,12 +563,8 @@ fn plan(
         .map(|path| load::scatter(&path, "scatter").map_err(|e| io_err(py, e)))
         .transpose()?;
     let params = i.params.clone();
-    let total = ahc::design::plan::seed_runs_at_most(
-        &params,
-        phases.len() * tp.len(),
-        &tp,
-        hs.as_deref(),
-    );
+    let total =
+        ahc::design::plan::seed_runs_at_most(&params, phases.len() * tp.len(), &tp, hs.as_deref());
     let shown = Shown::new(py, progress, "plan", "seed runs")?;
     let run = watch::run(py, &shown, |w| {
         ahc::watch::watched(w.clone(), || {

@@ -7,7 +7,7 @@ use crate::terminal::Table;
 use crate::terminal::progress::{Progress, Show};
 use ahc::design::plan::{AlphaTable, PlanPhase, seed_runs_at_most};
 use ahc::design::shard::Shard;
-use ahc::params::Params;
+use ahc::params::{ControlMode, Params};
 use ahc::pipeline::{self, PlanRun};
 use ahc_io::display::{fixed, tick};
 use ahc_io::lists::{self, parse_list};
@@ -48,6 +48,10 @@ impl Inputs {
         if let Some(d) = a.duration {
             params.load_cases.reference_period_s =
                 checked("load_cases.reference_period_s", "--duration", d)?;
+        }
+        params.controller.mode = ControlMode::sampled_if(a.sampled);
+        if a.no_screen {
+            params.plan.screen = false;
         }
         if let Some(h) = a.planned_hours {
             params.plan.planned_duration_h =

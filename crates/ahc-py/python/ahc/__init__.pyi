@@ -1292,6 +1292,8 @@ def plan(
     alpha: Optional[Path] = None,
     planned_hours: Optional[float] = None,
     scatter: Optional[Path] = None,
+    sampled: bool = False,
+    screen: Optional[bool] = None,
     progress: Progress = None,
 ) -> PlanDoc:
     """A lift plan (docs/plan.md): per phase and Tp the largest Hs every criterion allows on its most probable maximum over seeds; the document of ``plan.json``."""

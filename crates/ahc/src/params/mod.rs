@@ -467,6 +467,7 @@ section! {
         resamples: u32 = 1000, Rule::Int { min: 100, max: 100000 }, "bootstrap resamples of the maxima", "docs/plan.md §2";
         hs_max_m: f64 = 6.0, closed(0.2, 20.0), "largest Hs the bisection for the allowable sea state tries [m]", "docs/plan.md §3";
         resolution_m: f64 = 0.1, closed(0.01, 1.0), "Hs step of the allowable sea state's bisection [m]", "docs/plan.md §3: 0.1 m";
+        screen: bool = true, Rule::Bool, "start each stationary phase's search from the frequency-domain screen's estimate (measured once per phase); the time domain decides every verdict", "docs/plan.md §3, docs/seas.md §11";
         alpha_file: String = String::new(), Rule::Text, "α table for the forecast limit OPWF = α·OPLIM: CSV planned_duration_h,hs_m,alpha, relative to the config file; empty = no OPWF", "docs/plan.md §3 (DNV-ST-N001 tabulates α; none shipped)";
         planned_duration_h: f64 = 3.0, closed(0.1, 1000.0), "planned operation period T_POP the α table is read at [h]", "docs/plan.md §3";
     }

@@ -4,12 +4,16 @@
 
 use super::{drive, lift_drive, on_drive};
 use crate::design::catalog::Catalog;
-use crate::design::operability::Scatter;
+use crate::design::operability::{Scatter, cell_params};
 use crate::design::plan::{self as plan_design, AlphaTable, LiftPlan, PlanPhase, workable_percent};
+use crate::design::screen::{self, Screen};
 use crate::design::shard::{Shard, check_complete};
 use crate::design::sizing::HydraulicSizing;
+use crate::mechanics::Rig;
 use crate::params::{ControlMode, Feedback, Params};
+use crate::scenario::load_case::LoadCase;
 use crate::{Error, Result};
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 /// A lift plan and the drives its phases ran on.
@@ -104,6 +108,21 @@ pub fn plan(
     }
     let (phase_params, lift_sizing, sea_sizing) =
         plan_phase_params(params, catalog, sheaves, phases)?;
+    // One screen per stationary phase, when a search will use it.
+    let screens: Vec<Option<Screen>> = phase_params
+        .par_iter()
+        .map(|(phase, q)| {
+            let wanted = params.plan.screen && hs_m.is_none() && phase.stationary();
+            wanted
+                .then(|| screen::measure(q, sheaves, LoadCase::Sea))
+                .transpose()
+        })
+        .collect::<Result<_>>()?;
+    let period = params.load_cases.reference_period_s;
+    let guess = |i: usize, tp: f64| {
+        let s = screens[i].as_ref()?;
+        screen_guess(s, &phase_params[i].1, sheaves, tp, period)
+    };
     let mut plan = plan_design::plan(
         params,
         sheaves,
@@ -112,7 +131,7 @@ pub fn plan(
         hs_m,
         alpha,
         shard,
-        &|_, _| None,
+        &guess,
         progress,
     )?;
     plan.scatter = scatter.cloned();
@@ -124,6 +143,63 @@ pub fn plan(
         lift_sizing,
         sea_sizing,
     })
+}
+
+/// The screen's estimate of a stationary phase's OPLIM at `tp_s` (docs/plan.md §3): the
+/// smallest Hs at which a criterion's predicted most probable maximum reaches its limit — the
+/// tension's fall at the payload's end (the lead line's without a lift line) against the slack
+/// limit, its rise at the hook against the design DAF and the line's capacity, the lead line's
+/// against the wire's capacity — or the valve saturates. Only a start: the time domain judges
+/// every sea state the search runs.
+fn screen_guess(
+    screen: &Screen,
+    q: &Params,
+    sheaves: u32,
+    tp_s: f64,
+    reference_period_s: f64,
+) -> Option<f64> {
+    let sea = cell_params(q, 1.0, tp_s, reference_period_s);
+    let rig = Rig::new(q, sheaves).ok()?;
+    let c = &q.criteria;
+    let tol = c.weight_tolerance;
+    let statics = rig.static_tensions().ok()?;
+    let (lead, wire_max) = (statics[0], statics.iter().copied().fold(f64::MIN, f64::max));
+    let slack = |f: f64| c.max_hydrodynamic_share * (1.0 - tol) * f;
+    let daf = |f: f64| (c.design_daf - 1.0) * f;
+    let mut limits = vec![(
+        "lead_tension_n",
+        q.wire.min_breaking_load_n / q.wire.design_safety_factor - (1.0 + tol) * wire_max,
+    )];
+    match &rig.lift {
+        Some(l) => {
+            let (top, payload) = (l.static_tension[0], l.static_tension[l.nodes() - 1]);
+            limits.extend([
+                ("payload_tension_n", slack(payload)),
+                ("top_tension_n", daf(top)),
+                (
+                    "top_tension_n",
+                    q.line.min_breaking_load_n / q.line.design_safety_factor - (1.0 + tol) * top,
+                ),
+            ]);
+        }
+        None => limits.extend([
+            ("lead_tension_n", slack(lead)),
+            ("lead_tension_n", daf(lead)),
+        ]),
+    }
+    let mut hs = screen.saturation_hs(&sea, reference_period_s).ok();
+    for (channel, limit) in limits {
+        // A static load already past a limit: the lowest sea state fails.
+        let at = match limit > 0.0 {
+            true => screen.hs_at(&sea, channel, limit, reference_period_s).ok(),
+            false => Some(0.0),
+        };
+        hs = match (hs, at) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        };
+    }
+    hs
 }
 
 /// The shards of one plan joined into the whole: cells in index order and the scatter share

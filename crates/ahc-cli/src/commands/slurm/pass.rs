@@ -67,7 +67,7 @@ pub fn operability(s: &OperabilitySweep) -> Result<Vec<String>> {
 }
 
 /// `--sheaves`, `--phases`, `--tp`, `--hs`, `--seeds`, `--duration`, `--alpha`,
-/// `--planned-hours`, `--scatter`.
+/// `--planned-hours`, `--scatter`, `--sampled`, `--no-screen`.
 pub fn plan(s: &PlanSweep) -> Result<Vec<String>> {
     let mut args = vec![
         "--phases".to_string(),
@@ -94,6 +94,11 @@ pub fn plan(s: &PlanSweep) -> Result<Vec<String>> {
     for (flag, path) in [("--alpha", &s.alpha), ("--scatter", &s.scatter)] {
         if let Some(p) = path {
             args.extend([flag.to_string(), absolute(p)?]);
+        }
+    }
+    for (on, flag) in [(s.sampled, "--sampled"), (s.no_screen, "--no-screen")] {
+        if on {
+            args.push(flag.to_string());
         }
     }
     Ok(args)
@@ -188,6 +193,8 @@ mod tests {
             "12",
             "--scatter",
             "/s.csv",
+            "--sampled",
+            "--no-screen",
         ];
         let parse = |args: &[String]| match Cli::try_parse_from(args).unwrap().command {
             Command::Plan(a) => (a.common, a.sweep),
