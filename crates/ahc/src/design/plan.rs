@@ -384,62 +384,81 @@ pub struct Cell {
     pub opwf_hs_m: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub alpha: Option<f64>,
-    /// The screen's estimate the bisection started from, when there was one [m].
+    /// The screen's estimates the search started from, when there was a screen.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub screen_hs_m: Option<f64>,
+    pub screen: Option<ScreenEstimate>,
     /// Every sea state run, in the order the bisection ran them.
     pub evaluations: Vec<Evaluation>,
 }
 
+/// What the frequency-domain screen says of a cell (docs/plan.md §3): the Hs at which the
+/// first criterion's predicted most probable maximum reaches its limit, and the Hs at which the
+/// valve saturates, above which the linear prediction is not trusted.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ScreenEstimate {
+    pub criteria_hs_m: f64,
+    pub saturation_hs_m: f64,
+}
+
+impl ScreenEstimate {
+    /// The sea states the search runs first: below saturation the estimate and the grid step
+    /// above it (two runs when it is right); past saturation, where the screen is not trusted,
+    /// the saturation Hs and the estimate, a bracket for the bisection.
+    fn probes(&self, resolution_m: f64) -> [f64; 2] {
+        match self.criteria_hs_m <= self.saturation_hs_m {
+            true => [self.criteria_hs_m, self.criteria_hs_m + resolution_m],
+            false => [self.saturation_hs_m, self.criteria_hs_m],
+        }
+    }
+}
+
 /// The search on the Hs grid `k · resolution` (k = 1 … ceiling) for OPLIM, the largest Hs up
-/// to which every grid point passes (docs/plan.md §3). It climbs from the bottom — k = 1, 2, 4,
-/// 8, … without a `guess`; the guess, its neighbour above, then steps that double with one —
-/// until a sea state fails, then halves the interval between the last pass and the first
-/// failure. Climbing from below, a phase that passes again above a failing band (a drive so
-/// saturated that it stops moving) is not taken for allowable there. A right guess costs two
-/// runs.
+/// to which every grid point passes (docs/plan.md §3). It runs the screen's probes first, if
+/// any; while no sea state has failed it climbs from the last pass in steps that double
+/// (1, 2, 4 … grid points; from the bottom without a screen); then it halves the interval
+/// between the last pass and the first failure. Climbing from below, a phase that passes again
+/// above a failing band (a drive so saturated that it stops moving) is not taken for allowable
+/// there.
 pub fn bisect<E>(
     ceiling_m: f64,
     resolution_m: f64,
-    guess_m: Option<f64>,
+    screen: Option<ScreenEstimate>,
     mut run: impl FnMut(f64) -> Result<E>,
     pass: impl Fn(&E) -> bool,
 ) -> Result<(f64, Vec<E>)> {
     let top = ((ceiling_m / resolution_m + 1e-9).floor() as i64).max(1);
     let hs = |k: i64| (k as f64 * resolution_m * 1e6).round() / 1e6;
-    let guess = guess_m.map(|g| ((g / resolution_m + 1e-9).floor() as i64).clamp(1, top));
+    let index = |h: f64| ((h / resolution_m + 1e-9).floor() as i64).clamp(1, top);
     let (mut lo, mut hi) = (0_i64, top + 1);
     let mut evaluations = Vec::new();
-    let mut probe = |k: i64, lo: &mut i64, hi: &mut i64| -> Result<bool> {
+    let mut probe = |k: i64, lo: &mut i64, hi: &mut i64| -> Result<()> {
         let e = run(hs(k))?;
-        let passed = pass(&e);
-        if passed {
+        if pass(&e) {
             *lo = k;
         } else {
             *hi = k;
         }
         evaluations.push(e);
-        Ok(passed)
+        Ok(())
     };
-    let (mut k, mut step) = (guess.unwrap_or(1), 1_i64);
-    while k < hi && probe(k, &mut lo, &mut hi)? && k < top {
-        k = match guess {
-            Some(_) => {
-                let next = k + step;
-                step *= 2;
-                next
-            }
-            None => 2 * k,
+    let first = screen.map(|s| s.probes(resolution_m).map(index));
+    for k in first.into_iter().flatten() {
+        if k > lo && k < hi {
+            probe(k, &mut lo, &mut hi)?;
         }
-        .min(top);
     }
-    // A guess that failed at once: its neighbour below first.
-    if let Some(g) = guess
+    // A first probe that failed at once: its neighbour below.
+    if let Some([k, _]) = first
         && lo == 0
-        && hi == g
-        && g > 1
+        && hi == k
+        && k > 1
     {
-        probe(g - 1, &mut lo, &mut hi)?;
+        probe(k - 1, &mut lo, &mut hi)?;
+    }
+    let mut step = 1;
+    while hi == top + 1 && lo < top {
+        probe((lo + step).min(top), &mut lo, &mut hi)?;
+        step *= 2;
     }
     while hi - lo > 1 {
         probe((lo + hi) / 2, &mut lo, &mut hi)?;
@@ -579,7 +598,7 @@ pub fn plan(
     hs_m: Option<&[f64]>,
     alpha: Option<&AlphaTable>,
     shard: Option<Shard>,
-    guess: &(dyn Fn(usize, f64) -> Option<f64> + Sync),
+    guess: &(dyn Fn(usize, f64) -> Option<ScreenEstimate> + Sync),
     progress: &(dyn Fn() + Sync),
 ) -> Result<LiftPlan> {
     let settings = SweepSettings::of(p);
@@ -602,7 +621,7 @@ pub fn plan(
             let (phase, q) = &phases[i];
             let run = |hs| evaluate(q, sheaves, *phase, hs, tp, &settings, progress);
             let ceiling = hs_ceiling(p, tp);
-            let (screen_hs_m, (oplim, evaluations)) = match hs_m {
+            let (screen, (oplim, evaluations)) = match hs_m {
                 Some(list) => (None, scan(list, run, |e| e.pass)?),
                 None => {
                     let screen = guess(i, tp);
@@ -630,7 +649,7 @@ pub fn plan(
                 governing,
                 opwf_hs_m: a.map(|a| a * oplim),
                 alpha: a,
-                screen_hs_m,
+                screen,
                 evaluations,
             })
         })
@@ -696,29 +715,47 @@ mod tests {
         move |hs| Ok((hs, hs <= limit + 1e-9))
     }
 
-    /// The search finds the largest passing Hs of the 0.1 m grid, in at most
-    /// 2 ⌈log2(60)⌉ + 1 = 13 runs without a guess and 2 with a right one; OPLIM 0 and the
-    /// ceiling are results; a band that passes again above a failure is not allowable.
+    /// The search finds the largest passing Hs of the 0.1 m grid, in at most 12 runs from the
+    /// bottom and 2 from a right screen estimate; a bracket past saturation narrows it; OPLIM 0
+    /// and the ceiling are results; a band that passes again above a failure is not allowable.
     #[test]
     fn the_search_finds_the_largest_passing_hs_of_the_grid() {
         let pass = |e: &(f64, bool)| e.1;
+        let trusted = |h: f64| ScreenEstimate {
+            criteria_hs_m: h,
+            saturation_hs_m: 99.0,
+        };
         for limit in [0.1, 0.7, 2.35, 3.0, 5.9] {
             let (oplim, runs) = bisect(6.0, 0.1, None, until(limit), pass).unwrap();
             let expected = (limit * 10.0 + 1e-9).floor() / 10.0;
             assert!((oplim - expected).abs() < 1e-9, "{limit}: {oplim}");
-            assert!(runs.len() <= 13, "{limit}: {} runs", runs.len());
+            assert!(runs.len() <= 12, "{limit}: {} runs", runs.len());
             for guess in [expected, expected + 0.1, 0.1, 5.0] {
-                let (g, guessed) = bisect(6.0, 0.1, Some(guess), until(limit), pass).unwrap();
+                let (g, guessed) =
+                    bisect(6.0, 0.1, Some(trusted(guess)), until(limit), pass).unwrap();
                 assert!((g - expected).abs() < 1e-9, "{limit} from {guess}: {g}");
                 if guess == expected || (guess - expected - 0.1).abs() < 1e-9 {
                     assert_eq!(guessed.len(), 2, "{limit} from {guess}: {guessed:?}");
                 }
             }
+            // Saturating 0.3 m below the limit, the estimate 0.6 m above it: a bracket of 9
+            // grid steps, halved in 4 runs after its 2 ends.
+            let past = ScreenEstimate {
+                criteria_hs_m: expected + 0.6,
+                saturation_hs_m: (expected - 0.3).max(0.1),
+            };
+            let (b, bracketed) = bisect(6.0, 0.1, Some(past), until(limit), pass).unwrap();
+            assert!((b - expected).abs() < 1e-9, "{limit} bracketed: {b}");
+            assert!(bracketed.len() <= 6, "{limit}: {bracketed:?}");
         }
         let (none, runs) = bisect(6.0, 0.1, None, until(0.0), pass).unwrap();
         assert_eq!((none, runs.len()), (0.0, 1));
         let (all, runs) = bisect(6.0, 0.1, None, until(99.0), pass).unwrap();
-        assert_eq!((all, runs.len()), (6.0, 7), "0.1 … 3.2, then 6.0");
+        assert_eq!(
+            (all, runs.len()),
+            (6.0, 6),
+            "0.1, 0.3, 0.7, 1.5, 3.1, then 6.0"
+        );
         // Passing below 2 m and again from 5 m: the limit is 2 m.
         let band = |hs: f64| Ok((hs, hs <= 2.0 + 1e-9 || hs >= 5.0 - 1e-9));
         assert_eq!(bisect(6.0, 0.1, None, band, pass).unwrap().0, 2.0);
@@ -776,7 +813,7 @@ mod tests {
             governing: vec![],
             opwf_hs_m: None,
             alpha: None,
-            screen_hs_m: None,
+            screen: None,
             evaluations: vec![],
         }
     }

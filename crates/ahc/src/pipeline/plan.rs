@@ -5,7 +5,9 @@
 use super::{drive, lift_drive, on_drive};
 use crate::design::catalog::Catalog;
 use crate::design::operability::{Scatter, cell_params};
-use crate::design::plan::{self as plan_design, AlphaTable, LiftPlan, PlanPhase, workable_percent};
+use crate::design::plan::{
+    self as plan_design, AlphaTable, LiftPlan, PlanPhase, ScreenEstimate, workable_percent,
+};
 use crate::design::screen::{self, Screen};
 use crate::design::shard::{Shard, check_complete};
 use crate::design::sizing::HydraulicSizing;
@@ -149,15 +151,15 @@ pub fn plan(
 /// smallest Hs at which a criterion's predicted most probable maximum reaches its limit — the
 /// tension's fall at the payload's end (the lead line's without a lift line) against the slack
 /// limit, its rise at the hook against the design DAF and the line's capacity, the lead line's
-/// against the wire's capacity — or the valve saturates. Only a start: the time domain judges
-/// every sea state the search runs.
+/// against the wire's capacity — and the Hs at which the valve saturates, above which the
+/// screen is not trusted. Only a start: the time domain judges every sea state the search runs.
 fn screen_guess(
     screen: &Screen,
     q: &Params,
     sheaves: u32,
     tp_s: f64,
     reference_period_s: f64,
-) -> Option<f64> {
+) -> Option<ScreenEstimate> {
     let sea = cell_params(q, 1.0, tp_s, reference_period_s);
     let rig = Rig::new(q, sheaves).ok()?;
     let c = &q.criteria;
@@ -187,19 +189,22 @@ fn screen_guess(
             ("lead_tension_n", daf(lead)),
         ]),
     }
-    let mut hs = screen.saturation_hs(&sea, reference_period_s).ok();
+    let mut criteria: Option<f64> = None;
     for (channel, limit) in limits {
         // A static load already past a limit: the lowest sea state fails.
         let at = match limit > 0.0 {
             true => screen.hs_at(&sea, channel, limit, reference_period_s).ok(),
             false => Some(0.0),
         };
-        hs = match (hs, at) {
+        criteria = match (criteria, at) {
             (Some(a), Some(b)) => Some(a.min(b)),
             (a, b) => a.or(b),
         };
     }
-    hs
+    Some(ScreenEstimate {
+        criteria_hs_m: criteria?,
+        saturation_hs_m: screen.saturation_hs(&sea, reference_period_s).ok()?,
+    })
 }
 
 /// The shards of one plan joined into the whole: cells in index order and the scatter share
