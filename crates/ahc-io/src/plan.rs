@@ -194,18 +194,53 @@ fn mpm_text(r: &ResponseExtremes, scale: f64, decimals: usize) -> String {
     }
 }
 
+/// A criterion's name for a reader, and the scale of its values to that unit.
+fn criterion_label(name: &str) -> (&'static str, f64) {
+    match name {
+        "slack" => (
+            "slack: fall below static over the minimum static weight",
+            1.0,
+        ),
+        "dynamic_amplification" => ("dynamic amplification factor", 1.0),
+        "line_capacity_n" => ("line tension at the maximum weight [kN]", 1e-3),
+        "wire_capacity_n" => ("rig wire tension at the maximum weight [kN]", 1e-3),
+        "snap_events" => ("snap events", 1.0),
+        "contact_speed_m_s" => ("contact speed [m/s]", 1.0),
+        _ => ("criterion", 1.0),
+    }
+}
+
+/// A failed criterion's name and its value against its limit, without the sentence:
+/// `dynamic_amplification (value 1.349, limit 1.300)`.
+pub fn short_failure(failure: &str) -> String {
+    let name = failure.split([' ', ':']).next().unwrap_or(failure);
+    match failure.rfind(" (") {
+        Some(at) => format!("{name}{}", &failure[at..]),
+        None => name.to_string(),
+    }
+}
+
 /// The rows of one sea state run: the criteria with limit, value and verdict.
 fn criteria_rows(e: &Evaluation) -> Vec<(&'static str, Vec<String>)> {
     e.criteria
         .entries()
         .into_iter()
         .map(|(name, r)| {
+            let (label, scale) = criterion_label(name);
+            let shown = |v: f64| {
+                let (v, l) = ahc::scenario::requirement::distinct(scale * v, scale * r.limit);
+                (v, l)
+            };
+            let (value, limit) = match r.value {
+                Some(v) => shown(v),
+                None => ("–".into(), shown(r.limit).1),
+            };
             (
                 if r.pass { "" } else { "fail" },
                 vec![
-                    name.replace('_', " "),
-                    r.value.map_or("–".into(), |v| format!("{v:.4}")),
-                    format!("{:.4}", r.limit),
+                    label.to_string(),
+                    value,
+                    limit,
                     if r.pass {
                         "pass".into()
                     } else {
@@ -298,9 +333,12 @@ fn html(run: &PlanRun) -> String {
                     c.opwf_hs_m.map_or("–".into(), |v| fixed(v, 2)),
                     c.evaluations.len().to_string(),
                     if c.governing.is_empty() {
-                        "none up to the grid's ceiling".into()
+                        "none up to the grid's top".into()
                     } else {
-                        c.governing.join("; ")
+                        (c.governing.iter())
+                            .map(|f| short_failure(f))
+                            .collect::<Vec<_>>()
+                            .join("; ")
                     },
                 ],
             )

@@ -12,7 +12,7 @@ use ahc::pipeline::{self, PlanRun};
 use ahc_io::display::{fixed, tick};
 use ahc_io::lists::{self, parse_list};
 use ahc_io::manifest::{entries_used_by, manifest, shard_manifest};
-use ahc_io::plan::write_plan;
+use ahc_io::plan::{short_failure, write_plan};
 use ahc_io::{RunDir, load};
 use anyhow::Result;
 use std::time::Instant;
@@ -195,15 +195,6 @@ fn config_dir(sources: &ahc_io::Sources) -> std::path::PathBuf {
         .unwrap_or_default()
 }
 
-/// A failed criterion's name and its value against its limit, without the sentence.
-fn short(failure: &str) -> String {
-    let name = failure.split([' ', ':']).next().unwrap_or(failure);
-    match failure.rfind(" (") {
-        Some(at) => format!("{name}{}", &failure[at..]),
-        None => name.to_string(),
-    }
-}
-
 /// The terminal text: the OPLIM table and the governing criteria.
 fn render(run: &PlanRun) -> String {
     let p = &run.plan;
@@ -238,7 +229,9 @@ fn render(run: &PlanRun) -> String {
                 ),
                 c.opwf_hs_m.map_or("–".into(), |v| fixed(v, 2)),
                 c.evaluations.len().to_string(),
-                c.governing.first().map_or_else(|| "–".into(), |f| short(f)),
+                c.governing
+                    .first()
+                    .map_or_else(|| "–".into(), |f| short_failure(f)),
             ],
         );
     }
