@@ -414,7 +414,8 @@ impl ScreenEstimate {
 
 /// The search on the Hs grid `k · resolution` (k = 1 … ceiling) for OPLIM, the largest Hs up
 /// to which every grid point passes (docs/plan.md §3). It runs the screen's probes first, if
-/// any; while no sea state has failed it climbs from the last pass in steps that double
+/// any, and when they all fail steps down from the first in steps that double until one
+/// passes; while no sea state has failed it climbs from the last pass in steps that double
 /// (1, 2, 4 … grid points; from the bottom without a screen); then it halves the interval
 /// between the last pass and the first failure. Climbing from below, a phase that passes again
 /// above a failing band (a drive so saturated that it stops moving) is not taken for allowable
@@ -447,13 +448,14 @@ pub fn bisect<E>(
             probe(k, &mut lo, &mut hi)?;
         }
     }
-    // A first probe that failed at once: its neighbour below.
-    if let Some([k, _]) = first
-        && lo == 0
-        && hi == k
-        && k > 1
-    {
-        probe(k - 1, &mut lo, &mut hi)?;
+    // A first probe that failed at once: down from it in steps that double, its neighbour
+    // first, until one passes.
+    if first.is_some() {
+        let mut step = 1;
+        while lo == 0 && hi > 1 {
+            probe((hi - step).max(1), &mut lo, &mut hi)?;
+            step *= 2;
+        }
     }
     let mut step = 1;
     while hi == top + 1 && lo < top {
