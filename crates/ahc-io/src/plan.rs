@@ -277,7 +277,7 @@ fn html(run: &PlanRun) -> String {
          likelihood); every criterion is judged on its mode, the most probable maximum, shown \
          with its {} % bootstrap interval ({} resamples) (docs/plan.md §2). The allowable Hs \
          (OPLIM) is the largest on a {} m grid up to {} m at which every criterion holds \
-         (docs/plan.md §3).</p>",
+         (docs/plan.md §3). Every config key the plan ran with is in manifest.json.</p>",
         s.seeds,
         s.first_seed,
         s.first_seed + s.seeds as u64 - 1,
