@@ -655,6 +655,7 @@ mod tests {
             hydraulic: None,
             control: None,
             line: None,
+            compensator: None,
         }
     }
 

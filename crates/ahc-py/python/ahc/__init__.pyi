@@ -94,6 +94,36 @@ class WireConfig(TypedDict, total=False):
     # falls are in water (buoyant wire); lead and dead line are in air; true or false
     falls_submerged: bool
 
+class CompensatorConfig(TypedDict, total=False):
+    """Keys of `[compensator]`."""
+
+    # compensation family: active (the paper's drum drive alone), passive (gas-spring cylinders under the crown, the drum only lowers and holds) or semi-active (both: the drum corrects what the cylinders leave); one of active, passive, semi-active
+    kind: Literal["active", "passive", "semi-active"]
+    # compensator cylinders n_c carrying the crown, each with its own gas volume; integer 1..=16
+    cylinders: int
+    # piston bore of one cylinder; 0 = the smallest whose gas pressure at full stroke stays within compensator.pressure_rating_bar (a sized design takes the catalogue's next bore) [m]; 0 <= value <= 2
+    bore_m: float
+    # cylinder stroke S, at least the design heave 2 × heave.amplitude_m; the static load sits at mid-stroke [m]; 0.1 <= value <= 30
+    stroke_m: float
+    # rated pressure of cylinders and gas bottles [bar]; 10 <= value <= 700
+    pressure_rating_bar: float
+    # undamped natural period of the load on the gas spring, T = 2π sqrt(M_eff / k), which sets the gas volume V_0 [s]; 1 <= value <= 1000
+    spring_period_s: float
+    # polytropic exponent n of the gas, 1.0 isothermal to 1.4 adiabatic nitrogen [-]; 1 <= value <= 1.4
+    gas_exponent: float
+    # pressure drop of the orifice between cylinder and gas volume at a stroke speed of 1 m/s, Δp = K_or |q| q [bar]; 0 <= value <= 200
+    orifice_drop_bar: float
+    # Coulomb seal friction F_c of one cylinder as a share of its static load [-]; 0 <= value <= 0.5
+    seal_friction_share: float
+    # viscous seal friction c_f of one cylinder [N s/m]; 0 <= value <= 100000000
+    viscous_friction_n_s_m: float
+    # tanh smoothing width v_ε of the seal friction [m/s]; 0.00001 <= value <= 0.1
+    friction_velocity_m_s: float
+    # stiffness of the end stops past either end of the stroke [N/m]; 1000 <= value <= 10000000000
+    end_stop_stiffness_n_m: float
+    # mass of the moving crown frame on the cylinders, its sheaves excluded [kg]; 0 <= value <= 1000000
+    crown_mass_kg: float
+
 class DrumConfig(TypedDict, total=False):
     """Keys of `[drum]`."""
 
@@ -448,6 +478,7 @@ class ConfigDict(TypedDict, total=False):
     travelling_block: TravellingBlockConfig
     sheave: SheaveConfig
     wire: WireConfig
+    compensator: CompensatorConfig
     drum: DrumConfig
     seabed: SeabedConfig
     environment: EnvironmentConfig
@@ -524,6 +555,32 @@ ConfigKey = Literal[
     "wire.design_safety_factor",
     # falls are in water (buoyant wire); lead and dead line are in air; true or false
     "wire.falls_submerged",
+    # compensation family: active (the paper's drum drive alone), passive (gas-spring cylinders under the crown, the drum only lowers and holds) or semi-active (both: the drum corrects what the cylinders leave); one of active, passive, semi-active
+    "compensator.kind",
+    # compensator cylinders n_c carrying the crown, each with its own gas volume; integer 1..=16
+    "compensator.cylinders",
+    # piston bore of one cylinder; 0 = the smallest whose gas pressure at full stroke stays within compensator.pressure_rating_bar (a sized design takes the catalogue's next bore) [m]; 0 <= value <= 2
+    "compensator.bore_m",
+    # cylinder stroke S, at least the design heave 2 × heave.amplitude_m; the static load sits at mid-stroke [m]; 0.1 <= value <= 30
+    "compensator.stroke_m",
+    # rated pressure of cylinders and gas bottles [bar]; 10 <= value <= 700
+    "compensator.pressure_rating_bar",
+    # undamped natural period of the load on the gas spring, T = 2π sqrt(M_eff / k), which sets the gas volume V_0 [s]; 1 <= value <= 1000
+    "compensator.spring_period_s",
+    # polytropic exponent n of the gas, 1.0 isothermal to 1.4 adiabatic nitrogen [-]; 1 <= value <= 1.4
+    "compensator.gas_exponent",
+    # pressure drop of the orifice between cylinder and gas volume at a stroke speed of 1 m/s, Δp = K_or |q| q [bar]; 0 <= value <= 200
+    "compensator.orifice_drop_bar",
+    # Coulomb seal friction F_c of one cylinder as a share of its static load [-]; 0 <= value <= 0.5
+    "compensator.seal_friction_share",
+    # viscous seal friction c_f of one cylinder [N s/m]; 0 <= value <= 100000000
+    "compensator.viscous_friction_n_s_m",
+    # tanh smoothing width v_ε of the seal friction [m/s]; 0.00001 <= value <= 0.1
+    "compensator.friction_velocity_m_s",
+    # stiffness of the end stops past either end of the stroke [N/m]; 1000 <= value <= 10000000000
+    "compensator.end_stop_stiffness_n_m",
+    # mass of the moving crown frame on the cylinders, its sheaves excluded [kg]; 0 <= value <= 1000000
+    "compensator.crown_mass_kg",
     # drum barrel diameter d_D [m]; 0.1 <= value <= 10
     "drum.diameter_m",
     # drum barrel width B_d [m]; 0.05 <= value <= 10

@@ -90,6 +90,29 @@ pub struct BlockEntry {
     pub cost: f64,
 }
 
+/// A compensator cylinder (docs/model.md §15.2): its bore, rating, longest stroke and the cost
+/// of one at stroke `S`, `cost + cost_per_m_stroke · S`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CylinderEntry {
+    pub name: String,
+    pub bore_mm: f64,
+    pub rated_pressure_bar: f64,
+    pub max_stroke_m: f64,
+    pub cost: f64,
+    pub cost_per_m_stroke: f64,
+}
+
+/// A gas bottle of a compensator's gas volume (docs/model.md §15.2).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GasBottleEntry {
+    pub name: String,
+    pub volume_l: f64,
+    pub rated_pressure_bar: f64,
+    pub cost: f64,
+}
+
 /// Every list the sizing and the cost model choose from.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -102,6 +125,8 @@ pub struct Catalog {
     pub sheave: Vec<SheaveEntry>,
     pub drum: Vec<DrumEntry>,
     pub block: Vec<BlockEntry>,
+    pub cylinder: Vec<CylinderEntry>,
+    pub gas_bottle: Vec<GasBottleEntry>,
 }
 
 /// A user file: any subset of the lists; the ones it has replace the embedded ones.
@@ -116,9 +141,11 @@ struct Partial {
     sheave: Option<Vec<SheaveEntry>>,
     drum: Option<Vec<DrumEntry>>,
     block: Option<Vec<BlockEntry>>,
+    cylinder: Option<Vec<CylinderEntry>>,
+    gas_bottle: Option<Vec<GasBottleEntry>>,
 }
 
-const EMBEDDED: [&str; 8] = [
+const EMBEDDED: [&str; 9] = [
     include_str!("../../../../data/catalog/blocks.toml"),
     include_str!("../../../../data/catalog/gearboxes.toml"),
     include_str!("../../../../data/catalog/motors.toml"),
@@ -127,6 +154,7 @@ const EMBEDDED: [&str; 8] = [
     include_str!("../../../../data/catalog/ropes.toml"),
     include_str!("../../../../data/catalog/sheaves.toml"),
     include_str!("../../../../data/catalog/drums.toml"),
+    include_str!("../../../../data/catalog/compensators.toml"),
 ];
 
 /// Parse a catalogue file: TOML syntax first, then the lists' schema, so each error says which.
@@ -153,6 +181,8 @@ impl Catalog {
             sheave: vec![],
             drum: vec![],
             block: vec![],
+            cylinder: vec![],
+            gas_bottle: vec![],
         };
         for text in EMBEDDED {
             let part = parse(text).expect("embedded catalogue parses (tested)");
@@ -183,6 +213,8 @@ impl Catalog {
         put(&mut self.sheave, p.sheave);
         put(&mut self.drum, p.drum);
         put(&mut self.block, p.block);
+        put(&mut self.cylinder, p.cylinder);
+        put(&mut self.gas_bottle, p.gas_bottle);
     }
 
     /// Names identify entries in reports, manifests and `--space` design points: two entries of
@@ -208,7 +240,9 @@ impl Catalog {
         unique("rope", self.rope.iter().map(|e| &e.name))?;
         unique("sheave", self.sheave.iter().map(|e| &e.name))?;
         unique("drum", self.drum.iter().map(|e| &e.name))?;
-        unique("block", self.block.iter().map(|e| &e.name))
+        unique("block", self.block.iter().map(|e| &e.name))?;
+        unique("cylinder", self.cylinder.iter().map(|e| &e.name))?;
+        unique("gas_bottle", self.gas_bottle.iter().map(|e| &e.name))
     }
 
     /// Every rating positive and finite, efficiencies in (0, 1], every list non-empty; errors
@@ -241,6 +275,8 @@ impl Catalog {
             ("sheave", self.sheave.len()),
             ("drum", self.drum.len()),
             ("block", self.block.len()),
+            ("cylinder", self.cylinder.len()),
+            ("gas_bottle", self.gas_bottle.len()),
         ];
         for (name, len) in lists {
             if len == 0 {
@@ -339,6 +375,32 @@ impl Catalog {
         for (i, b) in self.block.iter().enumerate() {
             positive("block", i, "cost", b.cost)?;
             positive("block", i, "mass_kg", b.mass_kg)?;
+        }
+        for (i, c) in self.cylinder.iter().enumerate() {
+            for (f, x) in [
+                ("bore_mm", c.bore_mm),
+                ("rated_pressure_bar", c.rated_pressure_bar),
+                ("max_stroke_m", c.max_stroke_m),
+                ("cost", c.cost),
+            ] {
+                positive("cylinder", i, f, x)?;
+            }
+            if !(c.cost_per_m_stroke.is_finite() && c.cost_per_m_stroke >= 0.0) {
+                return Err(Error::invalid(
+                    format!("cylinder[{i}].cost_per_m_stroke"),
+                    c.cost_per_m_stroke,
+                    ">= 0",
+                ));
+            }
+        }
+        for (i, b) in self.gas_bottle.iter().enumerate() {
+            for (f, x) in [
+                ("volume_l", b.volume_l),
+                ("rated_pressure_bar", b.rated_pressure_bar),
+                ("cost", b.cost),
+            ] {
+                positive("gas_bottle", i, f, x)?;
+            }
         }
         Ok(())
     }

@@ -2,6 +2,7 @@
 //! cost, the controller's tuning, optimization and operability.
 
 pub mod catalog;
+pub mod compensator;
 pub mod cost;
 pub mod drive;
 pub mod operability;

@@ -400,6 +400,12 @@ pub fn drive_params(p: &Params, catalog: &Catalog, sheaves: u32) -> Result<Param
         crate::params::DriveSource::Sized => size(p, catalog, sheaves)?.apply(p, catalog),
         crate::params::DriveSource::Config => p.clone(),
     };
+    // A passive or semi-active family without a bore gets the catalogue's (docs/model.md §15.2).
+    if q.compensator.bore_m == 0.0
+        && let Some(c) = super::compensator::size_compensator(&q, catalog, sheaves)?
+    {
+        q = c.apply(&q);
+    }
     q.rig.sheaves = sheaves;
     Ok(q)
 }

@@ -1,6 +1,7 @@
 //! Derived constants of one design (n sheaves), its static equilibrium, and the force
 //! evaluation shared by the equations of motion and the recorder.
 
+use super::compensator::{Compensator, Duty};
 use super::{Lift, Reeving, drum, payload, sheave, wire};
 use crate::params::Params;
 use crate::{Error, Result};
@@ -40,6 +41,9 @@ pub struct Rig {
     /// The lift line and the payload below the block (docs/model.md §13); `None`: the payload
     /// hangs from the block as in the paper, part of the combined mass.
     pub lift: Option<Lift>,
+    /// The passive compensator carrying the crown (docs/model.md §15.1); `None`: the crown is
+    /// fixed to the rig, as in the paper.
+    pub compensator: Option<Compensator>,
 }
 
 /// The forces of one instant that are not per section or per sheave ([`Rig::forces`]).
@@ -139,6 +143,7 @@ impl Rig {
             gravity: g,
             slip_ratio: (p.slip.wire_sheave_friction * p.slip.wrap_angle_rad).exp(),
             lift,
+            compensator: None,
         };
         if rig.suspended_load() <= 0.0 {
             return Err(Error::invalid(
@@ -157,6 +162,8 @@ impl Rig {
             .zip(&rig.stiffness)
             .map(|(w, k)| w / k)
             .collect();
+        let crown_mass = p.compensator.crown_mass_kg + s.mass_kg * reeving.crown_sheaves() as f64;
+        rig.compensator = Compensator::new(p, crown_mass, rig.crown_duty(crown_mass))?;
         Ok(rig)
     }
 
@@ -179,6 +186,35 @@ impl Rig {
                     + (end + line / 3.0) * line_flexibility
             }
         }
+    }
+
+    /// What a compensator of `crown_mass` at the crown carries at rest and moves
+    /// (docs/model.md §15.2): the falls' upper-end tensions (the lead and dead line reach the
+    /// crown over sheaves that keep their lengths, so they pull it neither up nor down) and its
+    /// own weight; the crown, the combined mass and, with a lift line, the payload with its
+    /// added mass and a third of the line (Rayleigh) move on it.
+    pub fn crown_duty(&self, crown_mass: f64) -> Duty {
+        let falls = self.reeving.falls() as f64;
+        let fall_tension = self.suspended_load() / falls;
+        let load = (1..self.reeving.sheaves)
+            .map(|j| top_of_section(fall_tension, self.half_weight[j]))
+            .sum::<f64>()
+            + crown_mass * self.gravity;
+        let below = self.lift.as_ref().map_or(0.0, |l| {
+            l.payload.mass + l.payload.added_mass + l.line.element_mass * l.nodes() as f64 / 3.0
+        });
+        Duty {
+            load,
+            moving_mass: crown_mass + self.payload_mass + below,
+        }
+    }
+
+    /// Sum of the falls' upper-end tensions for their spring forces `spring[1..n]`: the wire's
+    /// pull on a compensated crown [N].
+    pub fn crown_pull(&self, spring: &[f64]) -> f64 {
+        (1..self.reeving.sheaves)
+            .map(|j| top_of_section(spring[j], self.half_weight[j]))
+            .sum()
     }
 
     /// The combined mass's net downward load `m_c g − B` [N]: the paper's payload with the

@@ -40,7 +40,7 @@ impl BearingFriction {
 /// rational approximation `z + z³ P(z²)/Q(z²)` (S. L. Moshier, Cephes Math Library, `tanh.c`,
 /// for `|z| < 0.625`; 1.75ε from libm's at most, measured over 8 million points), odd, and 0 at
 /// 0 (`+0` for `−0`: the sign of a zero force does not matter).
-fn smooth_sign(z: f64) -> f64 {
+pub(crate) fn smooth_sign(z: f64) -> f64 {
     let a = z.abs();
     if a >= 22.0 {
         z.signum()

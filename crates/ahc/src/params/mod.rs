@@ -42,6 +42,7 @@ parameter_set! {
     travelling_block: TravellingBlock,
     sheave: Sheave,
     wire: Wire,
+    compensator: Compensator,
     drum: Drum,
     seabed: Seabed,
     environment: Environment,
@@ -156,6 +157,18 @@ choice! {
     }
 }
 
+choice! {
+    /// Which family of heave compensation the rig has (docs/model.md §15).
+    pub enum CompensatorKind {
+        /// The paper's active drum drive alone: no compensator at the crown.
+        Active = "active",
+        /// A passive compensator at the crown (gas spring), the drum only lowers and holds.
+        Passive = "passive",
+        /// The passive compensator at the crown and the active drum correcting what it leaves.
+        SemiActive = "semi-active",
+    }
+}
+
 section! {
     /// Reeving choice.
     pub struct Rig in "rig" {
@@ -210,6 +223,26 @@ section! {
         min_breaking_load_n: f64 = 340e3, closed(1e3, 1e8), "minimum breaking load MBL [N]", "docs/model.md §11 (catalogue, 22 mm rope)";
         design_safety_factor: f64 = 5.0, closed(1.0, 100.0), "required safety factor against MBL [-]", "docs/model.md §9 (assumed)";
         falls_submerged: bool = true, Rule::Bool, "falls are in water (buoyant wire); lead and dead line are in air", "docs/model.md §2–5 (assumed: the block hangs 260 m down)";
+    }
+}
+
+section! {
+    /// The crown-mounted passive compensator of the passive and semi-active families
+    /// (docs/model.md §15.1); ignored when `kind = "active"`.
+    pub struct Compensator in "compensator" {
+        kind: CompensatorKind = CompensatorKind::Active, CompensatorKind::RULE, "compensation family: active (the paper's drum drive alone), passive (gas-spring cylinders under the crown, the drum only lowers and holds) or semi-active (both: the drum corrects what the cylinders leave)", "paper §1 weighs the three families; docs/model.md §15";
+        cylinders: u32 = 2, Rule::Int { min: 1, max: 16 }, "compensator cylinders n_c carrying the crown, each with its own gas volume", "assumed: crown-mounted compensators carry the crown on a pair of cylinders";
+        bore_m: f64 = 0.0, closed(0.0, 2.0), "piston bore of one cylinder; 0 = the smallest whose gas pressure at full stroke stays within compensator.pressure_rating_bar (a sized design takes the catalogue's next bore) [m]", "docs/model.md §15.2";
+        stroke_m: f64 = 7.62, closed(0.1, 30.0), "cylinder stroke S, at least the design heave 2 × heave.amplitude_m; the static load sits at mid-stroke [m]", "assumed: 25 ft, a usual crown-mounted compensator stroke";
+        pressure_rating_bar: f64 = 207.0, closed(10.0, 700.0), "rated pressure of cylinders and gas bottles [bar]", "assumed: 3,000 psi, a usual rating of such cylinders and bottles";
+        spring_period_s: f64 = 30.0, closed(1.0, 1000.0), "undamped natural period of the load on the gas spring, T = 2π sqrt(M_eff / k), which sets the gas volume V_0 [s]", "assumed: three times the paper's 10 s heave period, well above resonance";
+        gas_exponent: f64 = 1.3, closed(1.0, 1.4), "polytropic exponent n of the gas, 1.0 isothermal to 1.4 adiabatic nitrogen [-]", "assumed: large bottles cycled at wave periods are nearer adiabatic than isothermal";
+        orifice_drop_bar: f64 = 5.0, closed(0.0, 200.0), "pressure drop of the orifice between cylinder and gas volume at a stroke speed of 1 m/s, Δp = K_or |q| q [bar]", "assumed: a few bar at full stroke speed";
+        seal_friction_share: f64 = 0.02, closed(0.0, 0.5), "Coulomb seal friction F_c of one cylinder as a share of its static load [-]", "assumed: cylinder seal friction is typically 1–3 % of the rated force";
+        viscous_friction_n_s_m: f64 = 0.0, closed(0.0, 1e8), "viscous seal friction c_f of one cylinder [N s/m]", "assumed: in the orifice";
+        friction_velocity_m_s: f64 = 1e-3, closed(1e-5, 0.1), "tanh smoothing width v_ε of the seal friction [m/s]", "as sheave.friction_velocity_m_s";
+        end_stop_stiffness_n_m: f64 = 1e7, closed(1e3, 1e10), "stiffness of the end stops past either end of the stroke [N/m]", "assumed: stiff against the gas spring and the wire";
+        crown_mass_kg: f64 = 2000.0, closed(0.0, 1e6), "mass of the moving crown frame on the cylinders, its sheaves excluded [kg]", "assumed";
     }
 }
 
@@ -524,6 +557,17 @@ impl Params {
                 format!(
                     ">= 6 heave periods = {} s (3 to settle, 3 evaluated)",
                     6.0 / self.heave.frequency_hz
+                ),
+            ));
+        }
+        let c = &self.compensator;
+        if c.kind != CompensatorKind::Active && c.stroke_m < 2.0 * self.heave.amplitude_m {
+            return Err(Error::invalid(
+                "compensator.stroke_m",
+                c.stroke_m,
+                format!(
+                    ">= the design heave, 2 × heave.amplitude_m = {} m (docs/model.md §15.2)",
+                    2.0 * self.heave.amplitude_m
                 ),
             ));
         }

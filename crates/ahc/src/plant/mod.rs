@@ -1,15 +1,17 @@
 //! The assembled system: the one place that knows the state layout.
 //!
-//! State `y = [s_0 … s_n, x, ṡ_0 … ṡ_n, ẋ, (p_A, p_B, y_v, ẏ_v, p_s)]`: wire-transport coordinates
-//! of drum (`s_0 = r φ`) and sheaves (docs/model.md §1), payload position, their rates, and — with the
-//! hydraulic drive — the motor chamber pressures, the valve spool and the supply pressure.
+//! State `y = [s_0 … s_n, x, (u_1 … u_K), (y_c), ṡ_0 … ṡ_n, ẋ, (u̇_1 … u̇_K), (ẏ_c),
+//! (p_A, p_B, y_v, ẏ_v, p_s)]`: wire-transport coordinates of drum (`s_0 = r φ`) and sheaves
+//! (docs/model.md §1), payload (or hook) position, the lift line's nodes (docs/model.md §13),
+//! the passive compensator's stroke (docs/model.md §15.1), their rates, and — with the hydraulic
+//! drive — the motor chamber pressures, the valve spool and the supply pressure.
 
 use crate::Result;
 use crate::environment::{MotionSample, RigMotion};
 use crate::hydraulics::Drive;
 use crate::mechanics::hydro::{Expansion, Sea};
 use crate::mechanics::{LiftForces, Rig};
-use crate::params::Params;
+use crate::params::{CompensatorKind, Params};
 use crate::sim::OdeSystem;
 
 /// How the drum moves.
@@ -94,6 +96,8 @@ pub struct Plant {
     /// divisions on the drum's chain.
     drum_mass: f64,
     encoder_gain: f64,
+    /// The compensation family (docs/model.md §15): what heave the drum's controller sees.
+    family: CompensatorKind,
 }
 
 /// What one evaluation of the equations ([`Plant::equations`]) is for.
@@ -147,6 +151,23 @@ pub struct Sample {
     pub control: Option<ControlSample>,
     /// The lift line and the payload in the water, when there is a line.
     pub line: Option<LineSample>,
+    /// The passive compensator at the crown, when there is one.
+    pub compensator: Option<CompensatorSample>,
+}
+
+/// The passive compensator of one instant (SI; docs/model.md §15.1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CompensatorSample {
+    /// Stroke `y_c` from full extension (down) and its rate [m, m/s].
+    pub stroke: f64,
+    pub stroke_speed: f64,
+    /// Gas pressure of one cylinder [Pa].
+    pub gas_pressure: f64,
+    /// Heat flow in the orifices and the seals, `F ẏ_c` [W].
+    pub orifice_power: f64,
+    pub friction_power: f64,
+    /// Gas and end-stop energy against full extension [J].
+    pub stored_energy: f64,
 }
 
 /// The lift line and the payload of one instant (SI; docs/model.md §13).
@@ -181,6 +202,15 @@ struct Evaluation {
     drum_torque: f64,
     hydraulic: Option<DriveState>,
     lift: Option<LiftForces>,
+    /// The compensated crown: `ÿ_c` and its losses (docs/model.md §15.1).
+    crown: Option<Crown>,
+}
+
+/// The compensated crown of one instant.
+#[derive(Debug, Clone, Copy)]
+struct Crown {
+    accel: f64,
+    losses: crate::mechanics::compensator::Losses,
 }
 
 /// What the equations of the hydraulic drive compute at one instant; the recorder derives its
@@ -215,6 +245,7 @@ impl Plant {
             drive,
             drum_mass: f64::NAN,
             encoder_gain: f64::NAN,
+            family: p.compensator.kind,
         };
         let r = plant.rig.drum_radius;
         plant.drum_mass = plant.drum_inertia() / (r * r);
@@ -267,6 +298,11 @@ impl Plant {
                 format!("displacement of {}", node(i)),
             ));
         }
+        let stroke = self.compensator_index().is_some();
+        if stroke {
+            let what = "compensator stroke y_c, down from full extension";
+            v.push(info("y_c".into(), "m", what.into()));
+        }
         for j in 0..=n {
             let what = format!("wire speed ds_{j}/dt over the {}", coordinate(j));
             v.push(info(format!("v_{j}"), "m/s", what));
@@ -278,6 +314,10 @@ impl Plant {
                 "m/s",
                 format!("velocity of {}", node(i)),
             ));
+        }
+        if stroke {
+            let what = "compensator stroke speed dy_c/dt";
+            v.push(info("yd_c".into(), "m/s", what.into()));
         }
         if self.hydraulic_index().is_some() {
             v.extend([
@@ -293,9 +333,29 @@ impl Plant {
     }
 
     /// Number of position coordinates: drum, n sheaves, the block (hook), the lift line's
-    /// nodes.
+    /// nodes, the compensator's stroke.
     fn dof(&self) -> usize {
-        self.rig.reeving.sheaves + 2 + self.line_nodes()
+        self.rig.reeving.sheaves
+            + 2
+            + self.line_nodes()
+            + usize::from(self.rig.compensator.is_some())
+    }
+
+    /// Index of the compensator's stroke `y_c` in the state, with a compensator.
+    pub fn compensator_index(&self) -> Option<usize> {
+        self.rig
+            .compensator
+            .as_ref()
+            .map(|_| self.payload_index() + 1)
+    }
+
+    /// The crown's displacement from rest relative to the rig, up, `−(y_c − S/2)`, and its
+    /// rate: 0 without a compensator (docs/model.md §15.1).
+    pub fn crown_offset(&self, y: &[f64]) -> (f64, f64) {
+        match (&self.rig.compensator, self.compensator_index()) {
+            (Some(c), Some(i)) => (c.rest_stroke() - y[i], -y[self.dof() + i]),
+            _ => (0.0, 0.0),
+        }
     }
 
     /// Nodes of the lift line below the hook, the payload's included (0 without a line).
@@ -331,6 +391,9 @@ impl Plant {
     /// hydraulic drive the chambers hold the drum torque around mid-pressure, spool centred.
     pub fn equilibrium(&self) -> Vec<f64> {
         let mut y = vec![0.0; 2 * self.dof()];
+        if let (Some(c), Some(i)) = (&self.rig.compensator, self.compensator_index()) {
+            y[i] = c.rest_stroke();
+        }
         if let DrumDrive::Hydraulic(d) = &self.drive {
             let dp = d.holding_pressure_difference(self.holding_torque());
             let mid = 0.5 * (d.hpu.set_pressure + d.hpu.tank_pressure);
@@ -372,6 +435,22 @@ impl Plant {
         y
     }
 
+    /// The heave the drum's controller compensates, and its rate (docs/model.md §15.3): the
+    /// rig's for the active family; none for the passive one, whose drum only follows the
+    /// payload's reference; the crown's (the rig's heave less the compensator's stroke, from
+    /// the MRU and a stroke sensor) for the semi-active one, which corrects what the gas
+    /// springs leave.
+    pub fn compensated_heave(&self, y: &[f64], rig: MotionSample) -> (f64, f64) {
+        match self.family {
+            CompensatorKind::Active => (rig.z, rig.zd),
+            CompensatorKind::Passive => (0.0, 0.0),
+            CompensatorKind::SemiActive => {
+                let (crown, crown_rate) = self.crown_offset(y);
+                (rig.z + crown, rig.zd + crown_rate)
+            }
+        }
+    }
+
     /// Motor angle and speed from the drum coordinate, `θ_m = i_g s_0 / r` (zero at the start).
     pub fn motor_angle_speed(&self, y: &[f64]) -> (f64, f64) {
         let k = self.encoder_gain;
@@ -402,8 +481,8 @@ impl Plant {
 
     /// The lift line's node displacements and rates (empty without a line).
     fn line_state<'a>(&self, y: &'a [f64]) -> (&'a [f64], &'a [f64]) {
-        let (m, h) = (self.dof(), self.hook_index());
-        (&y[h + 1..m], &y[m + h + 1..2 * m])
+        let (m, h, k) = (self.dof(), self.hook_index(), self.line_nodes());
+        (&y[h + 1..h + 1 + k], &y[m + h + 1..m + h + 1 + k])
     }
 
     /// The equations of one instant; `for_jacobian` takes the supply law without the pump's
@@ -429,14 +508,34 @@ impl Plant {
             .as_ref()
             .map(|l| l.evaluate(t, (x, xd), self.line_state(y), inputs.sea, line_accel));
         let hanging = lift.map_or(0.0, |l| l.hanging);
+        let (crown, crown_rate) = self.crown_offset(y);
         let mut e = Evaluation {
-            forces: self
-                .rig
-                .forces((s, v), (x, xd), (heave.z, heave.zd), hanging, spring, net),
+            forces: self.rig.forces(
+                (s, v),
+                (x, xd),
+                (heave.z + crown, heave.zd + crown_rate),
+                hanging,
+                spring,
+                net,
+            ),
             drum_torque: 0.0,
             hydraulic: None,
             lift,
+            crown: None,
         };
+        if let (Some(c), Some(i)) = (&self.rig.compensator, self.compensator_index()) {
+            // docs/model.md §15.1: M_cr ḧ = F_gas + F_stop + F_loss − M_cr g − Σ_falls T_top,
+            // with the crown's height h = z − y_c, so ÿ_c = z̈ − ḧ.
+            let (stroke, rate) = (y[i], y[self.dof() + i]);
+            let losses = c.losses(rate);
+            let up = c.spring_force(stroke) + c.stop_force(stroke) + losses.total()
+                - c.mass * self.rig.gravity
+                - self.rig.crown_pull(spring);
+            e.crown = Some(Crown {
+                accel: heave.zdd - up / c.mass,
+                losses,
+            });
+        }
         (e.drum_torque, e.hydraulic) = match &self.drive {
             DrumDrive::Held => (0.0, None),
             DrumDrive::Torque(tau) => (*tau, None),
@@ -547,7 +646,25 @@ impl Plant {
             hydraulic: e.hydraulic.as_ref().and_then(|h| self.hydraulic_sample(h)),
             control: None,
             line,
+            compensator: self.compensator_sample(y, e.crown),
         }
+    }
+
+    fn compensator_sample(&self, y: &[f64], crown: Option<Crown>) -> Option<CompensatorSample> {
+        let (c, i, crown) = (
+            self.rig.compensator.as_ref()?,
+            self.compensator_index()?,
+            crown?,
+        );
+        let (stroke, rate) = (y[i], y[self.dof() + i]);
+        Some(CompensatorSample {
+            stroke,
+            stroke_speed: rate,
+            gas_pressure: c.gas_pressure(stroke),
+            orifice_power: crown.losses.orifice * rate,
+            friction_power: crown.losses.friction * rate,
+            stored_energy: c.stored_energy(stroke),
+        })
     }
 
     fn hydraulic_sample(&self, h: &DriveState) -> Option<HydraulicSample> {
@@ -581,11 +698,12 @@ impl Plant {
         let kinetic = 0.5 * rig.payload_mass * xd * xd
             + 0.5 * rig.sheave_mass_equiv * v[1..=n].iter().map(|u| u * u).sum::<f64>()
             + 0.5 * self.drum_mass * v[0] * v[0];
+        let (crown, crown_rate) = self.crown_offset(y);
         let strain: f64 = (0..=n)
             .map(|j| {
                 let s_next = if j < n { s[j + 1] } else { 0.0 };
                 let g = if rig.reeving.is_fall(j) { 1.0 } else { 0.0 };
-                let d = rig.prestretch[j] + s[j] - s_next - g * x;
+                let d = rig.prestretch[j] + s[j] - s_next + g * (crown - x);
                 if d > 0.0 {
                     0.5 * rig.stiffness[j] * d * d
                 } else {
@@ -603,7 +721,21 @@ impl Plant {
             .lift
             .as_ref()
             .map_or(0.0, |l| l.energy(x, self.line_state(y)));
-        kinetic + strain + wire_weight + (rig.submerged_weight() + hook_weight) * x + line
+        // The crown on its gas springs: its motion, its weight and the falls' upper halves
+        // it lifts, the gas and the stops (docs/model.md §15.1).
+        let compensator = rig.compensator.as_ref().map_or(0.0, |c| {
+            let fall_tops: f64 = (1..n).map(|j| rig.half_weight[j]).sum();
+            let stroke = c.rest_stroke() - crown;
+            0.5 * c.mass * crown_rate * crown_rate
+                + (c.mass * rig.gravity + fall_tops) * crown
+                + c.stored_energy(stroke)
+        });
+        kinetic
+            + strain
+            + wire_weight
+            + (rig.submerged_weight() + hook_weight) * x
+            + line
+            + compensator
     }
 }
 
@@ -702,13 +834,18 @@ impl Plant {
         // sheaves' net forces land in their acceleration rows and are divided there.
         let (position_rates, accelerations) = dy.split_at_mut(m);
         let (rig_accelerations, line_accelerations) = accelerations.split_at_mut(n + 2);
+        let (line_accelerations, crown_acceleration) =
+            line_accelerations.split_at_mut(self.line_nodes());
         let e = self.evaluate(
             (t, y, inputs),
             purpose == Purpose::Jacobian,
             &mut position_rates[..=n],
             &mut rig_accelerations[..=n],
-            &mut line_accelerations[..m - n - 2],
+            line_accelerations,
         );
+        if let Some(crown) = e.crown {
+            crown_acceleration[0] = crown.accel;
+        }
         let accelerations = rig_accelerations;
         let f = &e.forces;
         let r = rig.drum_radius;

@@ -16,14 +16,15 @@ use crate::{Error, Result};
 /// True sensor values of state `y` under rig heave `heave`.
 pub fn truth(plant: &Plant, y: &[f64], heave: MotionSample) -> Measurement {
     let (angle, speed) = plant.motor_angle_speed(y);
+    let (heave, heave_velocity) = plant.compensated_heave(y, heave);
     let (pa, pb) = plant
         .hydraulic_index()
         .map_or((0.0, 0.0), |h| (y[h], y[h + 1]));
     Measurement {
         motor_angle: angle,
         motor_speed: speed,
-        heave: heave.z,
-        heave_velocity: heave.zd,
+        heave,
+        heave_velocity,
         pressure_a: pa,
         pressure_b: pb,
     }

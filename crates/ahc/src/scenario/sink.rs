@@ -95,6 +95,7 @@ mod tests {
             hydraulic: None,
             control: None,
             line: None,
+            compensator: None,
         }
     }
 
