@@ -127,6 +127,29 @@ pub struct HydraulicSample {
     pub motor_torque: f64,
     /// A chamber is inside the cavitation zone (its bulk modulus is fading).
     pub cavitating: bool,
+    /// Where the drive's power goes (docs/model.md §15.4).
+    pub power: DrivePowers,
+}
+
+/// The hydraulic drive's power flows of one instant [W] (docs/model.md §15.4): what the valves,
+/// the relief, the leakage, the motor and the gearbox turn into heat, what the motor's shaft
+/// delivers, and the flow back to the tank [m³/s] that the balance of the circuit needs.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct DrivePowers {
+    /// Σ over the metering edges of flow × drop.
+    pub valve_heat: f64,
+    /// Relief flow × the drop across it.
+    pub relief_heat: f64,
+    /// `C_i Δp² + C_e (p_A² + p_B²)`.
+    pub leakage_heat: f64,
+    /// Motor `D Δp ω − τ_m ω` (hydromechanical and viscous, never negative).
+    pub motor_loss: f64,
+    /// Gearbox `τ_m ω − τ_drum ω_drum`.
+    pub gearbox_loss: f64,
+    /// Motor shaft `τ_m ω`.
+    pub shaft_power: f64,
+    /// Valve flow to the tank [m³/s].
+    pub tank_flow: f64,
 }
 
 /// Recorded quantities of one instant (SI).
@@ -672,6 +695,20 @@ impl Plant {
             return None;
         };
         let zone = d.motor.vapour_pressure + d.motor.cavitation_zone;
+        let (p_a, p_b, p_s, omega) = (h.pressure_a, h.pressure_b, h.supply_pressure, h.motor_speed);
+        let (q, m, dp) = (h.flows, &d.motor, h.pressure_a - h.pressure_b);
+        let shaft = h.motor_torque * omega;
+        let direction = m.power_direction(p_a, p_b, omega);
+        let drum = d.gearbox.output_torque(h.motor_torque, direction) * omega / d.gearbox.ratio;
+        let power = DrivePowers {
+            valve_heat: p_s * q.supply - d.hpu.tank_pressure * q.tank - p_a * q.a - p_b * q.b,
+            relief_heat: h.relief_flow * dp,
+            leakage_heat: m.c_internal * dp * dp + m.c_external * (p_a * p_a + p_b * p_b),
+            motor_loss: m.d_rad * dp * omega - shaft,
+            gearbox_loss: shaft - drum,
+            shaft_power: shaft,
+            tank_flow: q.tank,
+        };
         Some(HydraulicSample {
             pressure_a: h.pressure_a,
             pressure_b: h.pressure_b,
@@ -686,7 +723,22 @@ impl Plant {
             motor_speed: h.motor_speed,
             motor_torque: h.motor_torque,
             cavitating: h.pressure_a < zone || h.pressure_b < zone,
+            power,
         })
+    }
+
+    /// Energy of the compressed oil in the motor chambers and the supply line at the pressures
+    /// of `h`, `Σ V p² / (2β)` [J] (docs/model.md §15.4): exact while every pressure stays above the
+    /// cavitation zone, where the bulk modulus is constant; 0 without the hydraulic drive.
+    pub fn oil_energy(&self, h: &HydraulicSample) -> f64 {
+        match &self.drive {
+            DrumDrive::Hydraulic(d) => {
+                let (p_a, p_b, p_s) = (h.pressure_a, h.pressure_b, h.supply_pressure);
+                (d.motor.volume * (p_a * p_a + p_b * p_b) + d.hpu.line_volume * p_s * p_s)
+                    / (2.0 * d.motor.bulk_modulus)
+            }
+            _ => 0.0,
+        }
     }
 
     /// Kinetic + strain + gravity/buoyancy potential energy [J], for a held drum and no heave

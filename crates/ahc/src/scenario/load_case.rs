@@ -206,6 +206,9 @@ pub struct Summary {
     /// The lift line's tensions, slack and snap events and motions, with a lift line.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub line: Option<LineMetrics>,
+    /// HPU power and where it goes as heat (docs/model.md §15.4).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub energy: Option<super::energy::Energy>,
     /// Upper-end tension of every section, section 0 = lead line at the drum (docs/model.md §9.2).
     pub wire_tension_n: Vec<Range>,
     pub max_wire_force_n: f64,

@@ -2,6 +2,7 @@
 //! (docs/outputs.md §4.1): every metric of [`Summary`] from the samples alone, as a reader of
 //! `timeseries.csv` would compute them, without keeping the record.
 
+use super::energy::EnergyRecord;
 use super::lift::LineRecord;
 use super::load_case::{
     Landing, LoadCase, POSITION_BAND_M, Requirements, StartTransient, Summary, Uncompensated,
@@ -129,6 +130,7 @@ pub struct LoadCaseRecord<'a> {
     landing: Option<LandingRecord>,
     start: Option<StartRecord>,
     line: LineRecord,
+    energy: EnergyRecord,
     max_stroke: Largest,
     max_dp: Largest,
     max_pressure: Largest,
@@ -158,13 +160,17 @@ impl<'a> LoadCaseRecord<'a> {
         let dt = p.solver.output_interval_s;
         // The whole run's samples: at least as many as the record holds.
         let expected = output_rows(duration_s, dt) as usize;
-        let start = (case == LoadCase::Heave).then(|| {
-            StartRecord::new(
-                window
-                    .start_after(None, duration_s, period_s)
-                    .unwrap_or(f64::INFINITY),
-            )
-        });
+        let window_start = window
+            .start_after(None, duration_s, period_s)
+            .unwrap_or(f64::INFINITY);
+        let start = (case == LoadCase::Heave).then(|| StartRecord::new(window_start));
+        // docs/model.md §15.4: LC1's energy in its evaluation window (the steady cycle), LC3's
+        // after the run-in, the others' over the whole run.
+        let energy_from = match case {
+            LoadCase::Heave if window_start.is_finite() => window_start,
+            LoadCase::Sea => settling,
+            _ => 0.0,
+        };
         LoadCaseRecord {
             p,
             plant,
@@ -187,6 +193,7 @@ impl<'a> LoadCaseRecord<'a> {
                 Some(_) => LineRecord::with_capacity(expected),
                 None => LineRecord::default(),
             },
+            energy: EnergyRecord::new(energy_from),
             max_stroke: Largest(0.0),
             max_dp: Largest(0.0),
             max_pressure: Largest(0.0),
@@ -272,6 +279,7 @@ impl<'a> LoadCaseRecord<'a> {
                 _ => self.run.contact().contact(submerged_weight),
             },
             line: self.line.finish(plant.rig.lift.as_ref()),
+            energy: self.energy.finish(),
             max_wire_force_n: m.max_wire_force_n,
             min_wire_force_n: m.min_wire_force_n,
             min_tension_ratio: m.min_tension_ratio,
@@ -307,6 +315,7 @@ impl Sink for LoadCaseRecord<'_> {
             st.push(s);
         }
         self.line.push(s);
+        self.energy.push(s);
         if let Some(h) = &s.hydraulic {
             self.max_stroke.push(h.valve_stroke.abs());
             self.max_dp.push((h.pressure_a - h.pressure_b).abs());

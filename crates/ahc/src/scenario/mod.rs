@@ -2,6 +2,7 @@
 
 pub mod closed_loop;
 pub mod drive_step;
+pub mod energy;
 pub mod lift;
 pub mod load_case;
 mod load_case_record;
