@@ -10,7 +10,7 @@ use crate::design::optimize::{
     DesignPoint, Optimization, ShardSweep, evaluate_shard, grid_points, optimize, sheave_points,
 };
 use crate::design::shard::Shard;
-use crate::design::sizing::{HydraulicSizing, drive_params, size};
+use crate::design::sizing::{HydraulicSizing, drive_params, duty_params, size};
 use crate::design::statics::{StaticDesign, static_design};
 use crate::design::tune::{Tuned, tune as tune_gains};
 use crate::mechanics::Rig;
@@ -203,7 +203,7 @@ pub fn drive(
     sheaves: u32,
 ) -> Result<(Params, Option<HydraulicSizing>)> {
     let sizing = match params.rig.drive {
-        DriveSource::Sized => Some(size(params, catalog, sheaves)?),
+        DriveSource::Sized => Some(size(&duty_params(params), catalog, sheaves)?),
         DriveSource::Config => None,
     };
     Ok((drive_params(params, catalog, sheaves)?, sizing))

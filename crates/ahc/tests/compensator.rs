@@ -290,3 +290,41 @@ fn bad_compensator_input_names_key_value_and_range() {
         "{e}"
     );
 }
+
+/// Source: docs/model.md §15.5, explained, not fitted. On the paper's 7-sheave rig under
+/// its 10 s heave, the passive family without seal friction and orifice moves the payload by
+/// the undamped gas spring's transmissibility, `1/((T/T_w)² − 1)` = 1/8 for the 30 s spring
+/// (η = 87.5 % within 0.5 points, at 1 and 5 m). With the default seals and orifice η rises
+/// with the amplitude, from nothing at 0.5 m, where the payload's inertia force
+/// `M_eff A ω²` barely reaches the seals' breakaway force, to over 50 % at 2 m: the seals'
+/// Coulomb force holds back a fixed force, a large share of small motions and a small one of
+/// large motions.
+#[test]
+fn passive_efficiency_rises_with_the_heave_amplitude() {
+    let cat = ahc::design::catalog::Catalog::embedded();
+    let run = |p: &Params, amplitudes: &[f64]| -> Vec<f64> {
+        ahc::design::families::efficiency_by_amplitude(
+            p,
+            &cat,
+            7,
+            &[CompensatorKind::Passive],
+            amplitudes,
+        )
+        .iter()
+        .map(|q| q.compensation_efficiency.clone().unwrap())
+        .collect()
+    };
+    let mut ideal = Params::default();
+    ideal.compensator.seal_friction_share = 0.0;
+    ideal.compensator.orifice_drop_bar = 0.0;
+    let bound = 1.0 - 1.0 / ((30.0_f64 / 10.0).powi(2) - 1.0);
+    let eta = run(&ideal, &[1.0, 5.0]);
+    eprintln!("lossless passive η at 1, 5 m: {eta:?} (bound {bound})");
+    assert!(eta.iter().all(|e| (e - bound).abs() < 0.005), "{eta:?}");
+    let amplitudes = [0.5, 1.0, 2.0];
+    let eta = run(&Params::default(), &amplitudes);
+    eprintln!("passive η at {amplitudes:?} m: {eta:?}");
+    assert!(eta[0].abs() < 0.05, "{eta:?}");
+    assert!(eta.windows(2).all(|w| w[1] > w[0] + 0.1), "{eta:?}");
+    assert!(eta[2] > 0.5 && eta[2] < bound, "{eta:?}");
+}

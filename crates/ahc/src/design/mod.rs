@@ -5,6 +5,7 @@ pub mod catalog;
 pub mod compensator;
 pub mod cost;
 pub mod drive;
+pub mod families;
 pub mod operability;
 pub mod optimize;
 pub mod shard;

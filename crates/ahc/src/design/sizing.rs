@@ -393,11 +393,27 @@ fn price(
     })
 }
 
+/// The parameters a drive is sized for: `p`, or for the passive family `p` without heave, whose
+/// drum only holds and lowers while the compensator takes the heave (docs/model.md §15.3).
+pub fn duty_params(p: &Params) -> std::borrow::Cow<'_, Params> {
+    match p.compensator.kind {
+        crate::params::CompensatorKind::Passive => {
+            let mut q = p.clone();
+            q.heave.amplitude_m = 0.0;
+            q.sizing.design_hs_m = 0.0;
+            std::borrow::Cow::Owned(q)
+        }
+        _ => std::borrow::Cow::Borrowed(p),
+    }
+}
+
 /// `p` with the drive a simulation of `sheaves` sheaves uses (`rig.drive`): the catalogue sizing
 /// put in, or `p` as it is.
 pub fn drive_params(p: &Params, catalog: &Catalog, sheaves: u32) -> Result<Params> {
     let mut q = match p.rig.drive {
-        crate::params::DriveSource::Sized => size(p, catalog, sheaves)?.apply(p, catalog),
+        crate::params::DriveSource::Sized => {
+            size(&duty_params(p), catalog, sheaves)?.apply(p, catalog)
+        }
         crate::params::DriveSource::Config => p.clone(),
     };
     // A passive or semi-active family without a bore gets the catalogue's (docs/model.md §15.2).

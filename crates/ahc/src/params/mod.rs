@@ -237,7 +237,7 @@ section! {
         pressure_rating_bar: f64 = 207.0, closed(10.0, 700.0), "rated pressure of cylinders and gas bottles [bar]", "assumed: 3,000 psi, a usual rating of such cylinders and bottles";
         spring_period_s: f64 = 30.0, closed(1.0, 1000.0), "undamped natural period of the load on the gas spring, T = 2π sqrt(M_eff / k), which sets the gas volume V_0 [s]", "assumed: three times the paper's 10 s heave period, well above resonance";
         gas_exponent: f64 = 1.3, closed(1.0, 1.4), "polytropic exponent n of the gas, 1.0 isothermal to 1.4 adiabatic nitrogen [-]", "assumed: large bottles cycled at wave periods are nearer adiabatic than isothermal";
-        orifice_drop_bar: f64 = 5.0, closed(0.0, 200.0), "pressure drop of the orifice between cylinder and gas volume at a stroke speed of 1 m/s, Δp = K_or |q| q [bar]", "assumed: a few bar at full stroke speed";
+        orifice_drop_bar: f64 = 1.0, closed(0.0, 200.0), "pressure drop of the orifice between cylinder and gas volume at a stroke speed of 1 m/s, Δp = K_or |q| q [bar]", "assumed: about 10 m of line and fittings sized for 2–3 m/s oil speed at 1 m/s stroke speed";
         seal_friction_share: f64 = 0.02, closed(0.0, 0.5), "Coulomb seal friction F_c of one cylinder as a share of its static load [-]", "assumed: cylinder seal friction is typically 1–3 % of the rated force";
         viscous_friction_n_s_m: f64 = 0.0, closed(0.0, 1e8), "viscous seal friction c_f of one cylinder [N s/m]", "assumed: in the orifice";
         friction_velocity_m_s: f64 = 1e-3, closed(1e-5, 0.1), "tanh smoothing width v_ε of the seal friction [m/s]", "as sheave.friction_velocity_m_s";

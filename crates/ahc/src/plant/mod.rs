@@ -98,6 +98,9 @@ pub struct Plant {
     encoder_gain: f64,
     /// The compensation family (docs/model.md §15): what heave the drum's controller sees.
     family: CompensatorKind,
+    /// The `[heave]` sinusoid's angular frequency: a compensated load starts in its forced
+    /// response to it ([`Plant::initial_state`]).
+    heave_omega: f64,
 }
 
 /// What one evaluation of the equations ([`Plant::equations`]) is for.
@@ -269,6 +272,7 @@ impl Plant {
             drum_mass: f64::NAN,
             encoder_gain: f64::NAN,
             family: p.compensator.kind,
+            heave_omega: 2.0 * std::f64::consts::PI * p.heave.frequency_hz,
         };
         let r = plant.rig.drum_radius;
         plant.drum_mass = plant.drum_inertia() / (r * r);
@@ -428,19 +432,47 @@ impl Plant {
     /// Where runs start: the static equilibrium, with the hanging payload already moving at the
     /// rig's initial heave velocity `start.zd` so that no wire is jerked at `t = 0` (every
     /// `δ̇_j = 0`; a sinusoid `z = A sin ωt` starts at full speed).
+    ///
+    /// With a compensator at the crown the load starts in its undamped steady response to the
+    /// `[heave]` sinusoid instead, `ẋ = ż / (1 − (ω/ω_n)²)` with `ω_n² = k / M_eff`
+    /// (docs/model.md §15.2), the crown moving with it (`ẏ_c = ż − ẋ`): a soft gas spring's
+    /// free swing, started by a load moving with the rig, would outlast any evaluation window.
     pub fn initial_state(&self, start: MotionSample) -> Vec<f64> {
         let mut y = self.equilibrium();
+        let (payload, stroke) = self.compensated_start(start.zd).unwrap_or((start.zd, 0.0));
         for i in self.hook_index()..=self.payload_index() {
-            y[self.dof() + i] = start.zd;
+            y[self.dof() + i] = payload;
+        }
+        if let Some(i) = self.compensator_index() {
+            y[self.dof() + i] = stroke;
         }
         y
+    }
+
+    /// The load's and the stroke's speeds of [`Plant::initial_state`] with a compensator
+    /// (the rig's speed itself next to resonance, where the response has no steady state).
+    fn compensated_start(&self, zd: f64) -> Option<(f64, f64)> {
+        let c = self.rig.compensator.as_ref()?;
+        let omega_n2 = c.stiffness(c.rest_stroke()) / self.rig.crown_duty(c.mass).moving_mass;
+        let detuning = 1.0 - self.heave_omega * self.heave_omega / omega_n2;
+        let payload = if detuning.abs() > 0.05 {
+            zd / detuning
+        } else {
+            zd
+        };
+        Some((payload, zd - payload))
     }
 
     /// The static equilibrium with the payload moving at `payload_velocity` while every wire
     /// section keeps its length rate zero (`δ̇_j = 0`): the drum and sheaves move with it. For the
     /// compensated load cases the payload starts still and the drum already pays out at the
     /// rig's initial heave speed `start.zd`, `ṡ_0 = −n_f (ż(0) − ẋ)`.
+    /// The passive family's drum does not compensate (docs/model.md §15.3): its load starts
+    /// as under a held drum ([`Plant::initial_state`]).
     pub fn steady_state(&self, start: MotionSample, payload_velocity: f64) -> Vec<f64> {
+        if self.family == CompensatorKind::Passive && self.rig.compensator.is_some() {
+            return self.initial_state(start);
+        }
         let mut y = self.equilibrium();
         let zd = start.zd;
         let m = self.dof();
