@@ -124,6 +124,18 @@ class CompensatorConfig(TypedDict, total=False):
     # mass of the moving crown frame on the cylinders, its sheaves excluded [kg]; 0 <= value <= 1000000
     crown_mass_kg: float
 
+class CostConfig(TypedDict, total=False):
+    """Keys of `[cost]`."""
+
+    # hours a year the compensator works [h]; 0 <= value <= 8760
+    operating_hours_per_year: float
+    # price of one kWh drawn by the HPU, in the cost model's units (the paper's Table 4 units) [1/kWh]; 0 <= value <= 1
+    energy_price_per_kwh: float
+    # service life over which the energy is counted [years]; 0 <= value <= 100
+    years: float
+    # yearly rate that discounts later years' energy to today [-]; 0 <= value <= 1
+    discount_rate: float
+
 class DrumConfig(TypedDict, total=False):
     """Keys of `[drum]`."""
 
@@ -479,6 +491,7 @@ class ConfigDict(TypedDict, total=False):
     sheave: SheaveConfig
     wire: WireConfig
     compensator: CompensatorConfig
+    cost: CostConfig
     drum: DrumConfig
     seabed: SeabedConfig
     environment: EnvironmentConfig
@@ -581,6 +594,14 @@ ConfigKey = Literal[
     "compensator.end_stop_stiffness_n_m",
     # mass of the moving crown frame on the cylinders, its sheaves excluded [kg]; 0 <= value <= 1000000
     "compensator.crown_mass_kg",
+    # hours a year the compensator works [h]; 0 <= value <= 8760
+    "cost.operating_hours_per_year",
+    # price of one kWh drawn by the HPU, in the cost model's units (the paper's Table 4 units) [1/kWh]; 0 <= value <= 1
+    "cost.energy_price_per_kwh",
+    # service life over which the energy is counted [years]; 0 <= value <= 100
+    "cost.years",
+    # yearly rate that discounts later years' energy to today [-]; 0 <= value <= 1
+    "cost.discount_rate",
     # drum barrel diameter d_D [m]; 0.1 <= value <= 10
     "drum.diameter_m",
     # drum barrel width B_d [m]; 0.05 <= value <= 10

@@ -89,12 +89,70 @@ pub fn cost(p: &Params, catalog: &Catalog, sheaves: u32, drive: &HydraulicSizing
         let count = f64::from(count);
         add(&mut items, component, name, count, bank_cost / count);
     }
+    // The passive compensator's parts (docs/model.md §15.2); none for the active family.
+    if let Ok(Some(c)) = super::compensator::size_compensator(p, catalog, sheaves) {
+        let bottles = f64::from(c.bottles);
+        let cylinders = f64::from(c.cylinders);
+        let bottle_cost = catalog
+            .gas_bottle
+            .iter()
+            .find(|b| b.name == c.bottle)
+            .map_or(0.0, |b| b.cost);
+        let cylinder_cost = (c.cost - bottles * bottle_cost) / cylinders;
+        add(
+            &mut items,
+            "compensator cylinder",
+            &c.cylinder,
+            cylinders,
+            cylinder_cost,
+        );
+        add(&mut items, "gas bottle", &c.bottle, bottles, bottle_cost);
+    }
     let total: f64 = items.iter().map(|i| i.cost).sum();
     Cost {
         mechanical,
         hydraulic: total - mechanical,
         total,
         items,
+    }
+}
+
+/// Components and the HPU's energy over the service life (docs/model.md §15.6), in the cost
+/// model's units.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LifeCycle {
+    pub components: f64,
+    /// The energy of one year at the mean HPU power.
+    pub energy_per_year: f64,
+    /// Its present value over the service life.
+    pub energy: f64,
+    pub total: f64,
+}
+
+/// The present value of one unit a year for `years` years at `rate`,
+/// `(1 − (1 + r)^−Y) / r` (`Y` at `r = 0`); a part year counts pro rata.
+pub fn annuity_factor(years: f64, rate: f64) -> f64 {
+    if rate == 0.0 {
+        years
+    } else {
+        (1.0 - (1.0 + rate).powf(-years)) / rate
+    }
+}
+
+/// Life-cycle cost of a design whose components cost `components` and whose HPU draws
+/// `mean_power_w` on average while it works (docs/model.md §15.6).
+pub fn life_cycle(
+    c: &crate::params::LifeCycleCost,
+    components: f64,
+    mean_power_w: f64,
+) -> LifeCycle {
+    let energy_per_year = mean_power_w / 1e3 * c.operating_hours_per_year * c.energy_price_per_kwh;
+    let energy = energy_per_year * annuity_factor(c.years, c.discount_rate);
+    LifeCycle {
+        components,
+        energy_per_year,
+        energy,
+        total: components + energy,
     }
 }
 
@@ -116,5 +174,44 @@ mod tests {
         let sheaves = bill.items.iter().find(|i| i.component == "sheave").unwrap();
         assert_eq!((sheaves.count, sheaves.unit_cost), (5.0, 0.47));
         assert!((bill.total - bill.mechanical - bill.hydraulic).abs() < 1e-12);
+    }
+
+    /// Source: docs/model.md §15.2. The passive family's bill adds its catalogue cylinders and
+    /// bottles, at the sizing's cost; the active family's has none.
+    #[test]
+    fn the_passive_bill_has_the_compensators_parts() {
+        let c = Catalog::embedded();
+        let mut p = Params::default();
+        let s = size(&p, &c, 7).unwrap();
+        let active = cost(&p, &c, 7, &s);
+        p.compensator.kind = crate::params::CompensatorKind::Passive;
+        let passive = cost(&p, &c, 7, &s);
+        let sizing = crate::design::compensator::size_compensator(&p, &c, 7)
+            .unwrap()
+            .unwrap();
+        assert!((passive.total - active.total - sizing.cost).abs() < 1e-12);
+        assert!(!active.items.iter().any(|i| i.component == "gas bottle"));
+        let bottles = passive
+            .items
+            .iter()
+            .find(|i| i.component == "gas bottle")
+            .unwrap();
+        assert_eq!(bottles.count, f64::from(sizing.bottles));
+    }
+
+    /// Source: the annuity of a level payment (any finance text). Against the sum of the
+    /// discounted years, 1e-12; at r = 0 the plain sum; the life-cycle energy is kW × h × price
+    /// × factor.
+    #[test]
+    fn life_cycle_energy_is_the_discounted_sum_of_the_years() {
+        let summed: f64 = (1..=20).map(|t| 1.08_f64.powi(-t)).sum();
+        assert!((annuity_factor(20.0, 0.08) - summed).abs() < 1e-12);
+        assert_eq!(annuity_factor(20.0, 0.0), 20.0);
+        let c = crate::params::LifeCycleCost::default();
+        let l = life_cycle(&c, 30.0, 100e3);
+        let per_year = 100.0 * c.operating_hours_per_year * c.energy_price_per_kwh;
+        assert!((l.energy_per_year - per_year).abs() < 1e-12);
+        assert!((l.energy - per_year * summed).abs() < 1e-9);
+        assert_eq!(l.total, 30.0 + l.energy);
     }
 }

@@ -43,6 +43,7 @@ parameter_set! {
     sheave: Sheave,
     wire: Wire,
     compensator: Compensator,
+    cost: LifeCycleCost,
     drum: Drum,
     seabed: Seabed,
     environment: Environment,
@@ -243,6 +244,17 @@ section! {
         friction_velocity_m_s: f64 = 1e-3, closed(1e-5, 0.1), "tanh smoothing width v_ε of the seal friction [m/s]", "as sheave.friction_velocity_m_s";
         end_stop_stiffness_n_m: f64 = 1e7, closed(1e3, 1e10), "stiffness of the end stops past either end of the stroke [N/m]", "assumed: stiff against the gas spring and the wire";
         crown_mass_kg: f64 = 2000.0, closed(0.0, 1e6), "mass of the moving crown frame on the cylinders, its sheaves excluded [kg]", "assumed";
+    }
+}
+
+section! {
+    /// Life-cycle cost: the components' cost (docs/model.md §8.3) plus the HPU's energy over the
+    /// service life, discounted (docs/model.md §15.6). Defaults are illustrative.
+    pub struct LifeCycleCost in "cost" {
+        operating_hours_per_year: f64 = 2000.0, closed(0.0, 8760.0), "hours a year the compensator works [h]", "illustrative: a vessel compensating about a quarter of the year";
+        energy_price_per_kwh: f64 = 1.5e-5, closed(0.0, 1.0), "price of one kWh drawn by the HPU, in the cost model's units (the paper's Table 4 units) [1/kWh]", "illustrative: 0.15 per kWh at an assumed 10,000 per cost unit";
+        years: f64 = 20.0, closed(0.0, 100.0), "service life over which the energy is counted [years]", "illustrative: a usual design life of offshore equipment";
+        discount_rate: f64 = 0.08, closed(0.0, 1.0), "yearly rate that discounts later years' energy to today [-]", "illustrative";
     }
 }
 
