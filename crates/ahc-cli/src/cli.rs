@@ -139,6 +139,11 @@ pub enum Command {
         /// shards' directories into the single-machine result.
         #[arg(long, value_name = "K/N")]
         shard: Option<String>,
+        /// Size, simulate and cost each compensation family of the comma list (active, passive,
+        /// semi-active) for every sheave count; the cheapest over its life that passes wins
+        /// (docs/model.md §15.6); writes DIR/families.json.
+        #[arg(long, value_name = "LIST", conflicts_with_all = ["shard", "space"])]
+        families: Option<String>,
     },
     /// Join the directories of every shard of one sweep (`--shard K/N`) into the result one
     /// machine would have written; refuses shards of different inputs or an incomplete split.

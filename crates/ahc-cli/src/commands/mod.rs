@@ -58,7 +58,15 @@ pub fn run(cli: Cli) -> Result<()> {
             sweep,
             out,
             shard,
+            families: None,
         } => optimize::run(&common, &sweep, &out, shard.as_deref()),
+        Command::Optimize {
+            common,
+            sweep,
+            out,
+            families: Some(list),
+            ..
+        } => optimize::run_families(&common, &sweep, &out, &list),
         Command::Merge { dirs, out, json } => merge::run(&dirs, &out, json),
         Command::Operability(args) => operability::run(&args),
         Command::Lift(args) => lift::run(&args),

@@ -301,3 +301,135 @@ pub fn render(o: &Optimization, space: bool) -> String {
     }
     out
 }
+
+/// The kinds of `--families`, e.g. `active,passive,semi-active`.
+fn family_list(spec: &str) -> Result<Vec<ahc::params::CompensatorKind>> {
+    use ahc::params::CompensatorKind;
+    let kinds = spec
+        .split(',')
+        .map(|item| {
+            let item = item.trim();
+            CompensatorKind::ALL
+                .iter()
+                .copied()
+                .find(|k| k.name() == item)
+                .ok_or_else(|| {
+                    ahc::Error::invalid(
+                        "--families",
+                        format!("\"{item}\""),
+                        format!("a comma list of {}", CompensatorKind::NAMES.join(", ")),
+                    )
+                })
+        })
+        .collect::<std::result::Result<Vec<_>, _>>()?;
+    Ok(kinds)
+}
+
+/// `ahc optimize --families`: every family for every sheave count, side by side, costed over
+/// its life (docs/model.md §15.6).
+pub fn run_families(common: &Common, sweep: &OptimizeSweep, out: &Path, list: &str) -> Result<()> {
+    let kinds = family_list(list)?;
+    let i = Inputs::of(common, sweep)?;
+    let dir = RunDir::prepare(out)?;
+    let total = (kinds.len() * i.sheaves.len()) as u64;
+    let progress = Progress::start(Show::Now.unless(i.quiet), "optimize", total, "candidates");
+    let start = Instant::now();
+    let o = ahc::design::families::optimize_families(
+        &i.params,
+        &i.catalog,
+        &i.sheaves,
+        &kinds,
+        i.mode,
+        &|| progress.inc(),
+    );
+    progress.finish();
+    let wall = start.elapsed().as_secs_f64();
+    let mut doc = serde_json::to_value(&o)?;
+    doc["wall_time_s"] = serde_json::json!(wall);
+    write_json(&dir.path().join("families.json"), &doc)?;
+    let candidates = o.candidates.iter().map(|c| &c.candidate);
+    dir.commit(manifest(
+        "optimize",
+        &i.sources,
+        &i.params,
+        candidates_entries(candidates),
+    ))?;
+    if common.json {
+        crate::failure::print_json(&doc)?;
+    } else {
+        print!("{}", render_families(&o));
+        println!(
+            "{} candidates in {wall:.2} s wall; wrote {}",
+            o.candidates.len(),
+            out.join("families.json").display()
+        );
+    }
+    match o.best {
+        Some(_) => Ok(()),
+        None => Err(RequirementFailed("no candidate passes every requirement".into()).into()),
+    }
+}
+
+/// The families side by side: cost split, η in LC1 and LC2, energy per hour and peak power.
+fn render_families(o: &ahc::design::families::FamiliesOptimization) -> String {
+    let mut t = Table::default();
+    let num = |v: Option<f64>, d: usize| v.map_or("–".to_string(), |v| format!("{v:.d$}"));
+    let cells = |f: &dyn Fn(&ahc::design::families::FamilyCandidate) -> String| {
+        o.candidates.iter().map(f).collect::<Vec<_>>()
+    };
+    t.row(
+        "family",
+        (0..o.candidates.len())
+            .map(|i| {
+                let star = if o.best == Some(i) { " *" } else { "" };
+                format!("{}{star}", o.candidates[i].family.name())
+            })
+            .collect::<Vec<_>>(),
+    );
+    t.row("sheaves", cells(&|c| c.candidate.point.sheaves.to_string()));
+    t.row(
+        "components",
+        cells(&|c| num(c.candidate.cost.as_ref().map(|k| k.total), 2)),
+    );
+    t.row(
+        "energy / year",
+        cells(&|c| num(c.life_cycle.map(|l| l.energy_per_year), 2)),
+    );
+    t.row(
+        "life-cycle cost",
+        cells(&|c| num(c.life_cycle.map(|l| l.total), 2)),
+    );
+    let eta = |r: &Option<ahc::design::optimize::CaseResult>| {
+        num(
+            r.as_ref()
+                .and_then(|r| r.window.compensation_efficiency.clone().ok())
+                .map(|e| 100.0 * e),
+            1,
+        )
+    };
+    t.row("LC1 η [%]", cells(&|c| eta(&c.candidate.lc1)));
+    t.row("LC2 η [%]", cells(&|c| eta(&c.candidate.lc2)));
+    let kw = |c: &ahc::design::families::FamilyCandidate,
+              f: fn(&ahc::design::optimize::CaseResult) -> Option<f64>| {
+        num(c.candidate.lc1.as_ref().and_then(f).map(|w| w / 1e3), 1)
+    };
+    t.row(
+        "LC1 kWh per hour",
+        cells(&|c| kw(c, |r| r.hpu_mean_power_w)),
+    );
+    t.row("LC1 peak [kW]", cells(&|c| kw(c, |r| r.hpu_peak_power_w)));
+    t.row(
+        "passes",
+        cells(&|c| if c.candidate.feasible { "yes" } else { "no" }.to_string()),
+    );
+    let mut s = t.render();
+    for c in &o.candidates {
+        s.push_str(&format!(
+            "{} {}: {}\n",
+            c.family.name(),
+            c.candidate.point.sheaves,
+            c.candidate.verdict
+        ));
+    }
+    s
+}

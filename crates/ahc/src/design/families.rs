@@ -1,11 +1,15 @@
-//! The three families side by side (docs/model.md §15.5): load case 1's compensation
-//! efficiency of the active, passive and semi-active rig against the heave amplitude, each
-//! sized for the amplitude it runs (drive, and compensator with a stroke for the heave).
+//! The three families side by side: load case 1's compensation efficiency of the active,
+//! passive and semi-active rig against the heave amplitude, each sized for the amplitude it
+//! runs (docs/model.md §15.5), and the families sized, simulated and costed over their life
+//! for every sheave count, the cheapest that passes chosen (docs/model.md §15.6).
 
 use super::catalog::Catalog;
+use super::cost::{LifeCycle, life_cycle};
+use super::optimize::{Candidate, DesignPoint, NO_BEST_REASON, evaluate};
 use super::sizing::drive_params;
-use crate::params::{CompensatorKind, Params};
+use crate::params::{CompensatorKind, ControlMode, Params};
 use crate::scenario::load_case::{self, LoadCase};
+use rayon::prelude::*;
 use serde::Serialize;
 
 /// Load case 1 of one family at one heave amplitude.
@@ -62,4 +66,100 @@ pub fn efficiency_by_amplitude(
         }
     }
     out
+}
+
+/// One family's candidate of a three-family optimization (docs/model.md §15.6): the chain of
+/// [`evaluate`] and its life-cycle cost.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FamilyCandidate {
+    pub family: CompensatorKind,
+    #[serde(flatten)]
+    pub candidate: Candidate,
+    /// Components and energy over the service life, when both load cases ran.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub life_cycle: Option<LifeCycle>,
+}
+
+/// The families side by side: every family's candidate per sheave count and the cheapest over
+/// its life that passes every requirement.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FamiliesOptimization {
+    pub candidates: Vec<FamilyCandidate>,
+    /// Index of the winner in `candidates`.
+    pub best: Option<usize>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub best_reason: Option<&'static str>,
+}
+
+/// Size and simulate every family of `kinds` for every sheave count of `sheaves` (LC1 and LC2,
+/// under `mode`), cost each over its life, and pick the cheapest that passes
+/// (docs/model.md §15.6). `progress` is called once per finished candidate.
+pub fn optimize_families(
+    p: &Params,
+    catalog: &Catalog,
+    sheaves: &[u32],
+    kinds: &[CompensatorKind],
+    mode: ControlMode,
+    progress: &(dyn Fn() + Sync),
+) -> FamiliesOptimization {
+    let jobs: Vec<(CompensatorKind, u32)> = kinds
+        .iter()
+        .flat_map(|&k| sheaves.iter().map(move |&n| (k, n)))
+        .collect();
+    let mut candidates: Vec<FamilyCandidate> = jobs
+        .par_iter()
+        .map(|&(family, n)| {
+            let mut q = p.clone();
+            q.compensator.kind = family;
+            let point = DesignPoint {
+                sheaves: n,
+                drum: None,
+                gear_ratio: None,
+            };
+            let candidate = evaluate(&q, catalog, &point, mode);
+            let life_cycle = match (&candidate.cost, &candidate.lc1) {
+                (Some(c), Some(lc1)) => lc1
+                    .hpu_mean_power_w
+                    .map(|w| life_cycle(&p.cost, c.total, w)),
+                _ => None,
+            };
+            progress();
+            FamilyCandidate {
+                family,
+                candidate,
+                life_cycle,
+            }
+        })
+        .collect();
+    let total = |c: &FamilyCandidate| c.life_cycle.map_or(f64::INFINITY, |l| l.total);
+    let best = (0..candidates.len())
+        .filter(|&i| candidates[i].candidate.feasible && candidates[i].life_cycle.is_some())
+        .min_by(|&a, &b| total(&candidates[a]).total_cmp(&total(&candidates[b])));
+    let best_total = best.map(|i| total(&candidates[i]));
+    for (i, c) in candidates.iter_mut().enumerate() {
+        c.candidate.verdict = if Some(i) == best {
+            "cheapest over its life of the candidates that pass every requirement".into()
+        } else if let Some(why) = &c.candidate.failure {
+            why.clone()
+        } else if !c.candidate.feasible {
+            let failed: Vec<&str> = c
+                .candidate
+                .requirements
+                .iter()
+                .filter(|(_, r)| !r.pass)
+                .map(|(k, _)| k.as_str())
+                .collect();
+            format!("fails {}", failed.join(", "))
+        } else {
+            format!(
+                "passes, but costs {:.2} more over its life",
+                total(c) - best_total.unwrap_or(f64::NAN)
+            )
+        };
+    }
+    FamiliesOptimization {
+        best_reason: best.is_none().then_some(NO_BEST_REASON),
+        candidates,
+        best,
+    }
 }

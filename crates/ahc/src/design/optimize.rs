@@ -4,9 +4,10 @@
 //! parallel (rayon); results keep the candidates' order, so they do not depend on thread count.
 
 use super::catalog::Catalog;
+use super::compensator::size_compensator;
 use super::cost::{Cost, cost};
 use super::shard::Shard;
-use super::sizing::{HydraulicSizing, size};
+use super::sizing::{HydraulicSizing, duty_params, size};
 use super::statics::static_design;
 use crate::params::{ControlMode, Params};
 use crate::scenario::load_case::{self, Landing, LoadCase};
@@ -47,6 +48,11 @@ pub struct CaseResult {
     pub mean_drum_torque_nm: f64,
     pub max_valve_stroke: f64,
     pub max_pressure_difference_pa: f64,
+    /// The HPU's mean power (docs/model.md §15.4) [W].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub hpu_mean_power_w: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub hpu_peak_power_w: Option<f64>,
     pub steps: u64,
 }
 
@@ -196,6 +202,8 @@ fn case_result(
         mean_drum_torque_nm: window.iter().map(|x| x.drum_torque).sum::<f64>() / n,
         max_valve_stroke: s.max_valve_stroke,
         max_pressure_difference_pa: s.max_pressure_difference_pa,
+        hpu_mean_power_w: s.energy.map(|e| e.hpu_mean_power_w),
+        hpu_peak_power_w: s.energy.map(|e| e.hpu_peak_power_w),
         steps: s.solver.solver.steps,
     }
 }
@@ -237,7 +245,7 @@ pub fn evaluate(
     if let Some(ratio) = point.gear_ratio {
         cat.gearbox.retain(|g| g.ratio == ratio);
     }
-    let sized = match size(&q, &cat, point.sheaves) {
+    let sized = match size(&duty_params(&q), &cat, point.sheaves) {
         Ok(s) => s,
         Err(e) => {
             c.failure = Some(format!("not sizable: {e}"));
@@ -246,6 +254,15 @@ pub fn evaluate(
     };
     c.cost = Some(cost(&q, catalog, point.sheaves, &sized));
     let mut sim = sized.apply(&q, &cat);
+    // The passive and semi-active families' catalogue compensator (docs/model.md §15.2).
+    match size_compensator(&sim, catalog, point.sheaves) {
+        Ok(Some(compensator)) => sim = compensator.apply(&sim),
+        Ok(None) => {}
+        Err(e) => {
+            c.failure = Some(format!("no compensator: {e}"));
+            return c;
+        }
+    }
     sim.controller.mode = mode;
     c.sizing = Some(sized);
     let falls = point.sheaves as usize - 1;
