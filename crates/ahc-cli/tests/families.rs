@@ -1,0 +1,116 @@
+//! `ahc optimize --families` and the compensator's bad input (docs/model.md §15): exit codes
+//! and the side-by-side document.
+
+mod shared;
+
+use serde_json::Value;
+use shared::{ahc, temp_dir};
+
+/// Bad input exits 2 naming key, value and range: an unknown family, a stroke shorter than the
+/// design heave, a gas exponent outside [1, 1.4], a payload the largest catalogue cylinder
+/// cannot carry.
+#[test]
+fn bad_compensator_input_exits_2_naming_key_value_and_range() {
+    let out = temp_dir("bad");
+    let out = out.to_str().unwrap();
+    let cases: [(&[&str], &[&str]); 4] = [
+        (
+            &["optimize", "--families", "active,foo", "--out", out],
+            &["--families", "\"foo\"", "active, passive, semi-active"],
+        ),
+        (
+            &[
+                "simulate",
+                "--scenario",
+                "heave",
+                "--set",
+                "compensator.kind=\"passive\"",
+                "--set",
+                "compensator.stroke_m=1.5",
+                "--out",
+                out,
+            ],
+            &["compensator.stroke_m", "1.5", ">= the design heave"],
+        ),
+        (
+            &[
+                "simulate",
+                "--scenario",
+                "heave",
+                "--set",
+                "compensator.gas_exponent=1.6",
+                "--out",
+                out,
+            ],
+            &["compensator.gas_exponent", "1.6", "1 <= value <= 1.4"],
+        ),
+        (
+            &[
+                "simulate",
+                "--scenario",
+                "heave",
+                "--sheaves",
+                "13",
+                "--set",
+                "compensator.kind=\"passive\"",
+                "--set",
+                "payload.mass_kg=900000",
+                "--set",
+                "wire.min_breaking_load_n=1e8",
+                "--set",
+                "rig.drive=\"config\"",
+                "--out",
+                out,
+            ],
+            &["payload.mass_kg", "900000", "largest cylinder"],
+        ),
+    ];
+    for (args, needles) in cases {
+        let o = ahc(args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        for n in needles {
+            assert!(err.contains(n), "{args:?}: `{n}` missing from {err}");
+        }
+    }
+}
+
+/// Two families on 7 sheaves: the active one passes and wins, the passive one is cheaper over
+/// its life and fails LC1; families.json holds both with their life-cycle costs.
+#[test]
+fn families_json_puts_the_families_side_by_side() {
+    let out = temp_dir("two");
+    let o = ahc(&[
+        "optimize",
+        "--families",
+        "active,passive",
+        "--sheaves",
+        "7",
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let doc: Value =
+        serde_json::from_slice(&std::fs::read(out.join("families.json")).unwrap()).unwrap();
+    let c = doc["candidates"].as_array().unwrap();
+    assert_eq!(c.len(), 2);
+    assert_eq!(
+        (c[0]["family"].as_str(), c[1]["family"].as_str()),
+        (Some("active"), Some("passive"))
+    );
+    assert_eq!(doc["best"], 0);
+    let total = |i: usize| c[i]["life_cycle"]["total"].as_f64().unwrap();
+    assert!(total(1) < total(0));
+    assert_eq!(c[1]["feasible"], false);
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        stdout.contains("life-cycle cost") && stdout.contains("LC1 peak [kW]"),
+        "{stdout}"
+    );
+}
