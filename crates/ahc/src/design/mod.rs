@@ -3,8 +3,10 @@
 //! a lift plan.
 
 pub mod catalog;
+pub mod compensator;
 pub mod cost;
 pub mod drive;
+pub mod families;
 pub mod operability;
 pub mod optimize;
 pub mod plan;

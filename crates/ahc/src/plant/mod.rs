@@ -1,15 +1,17 @@
 //! The assembled system: the one place that knows the state layout.
 //!
-//! State `y = [s_0 … s_n, x, ṡ_0 … ṡ_n, ẋ, (p_A, p_B, y_v, ẏ_v, p_s)]`: wire-transport coordinates
-//! of drum (`s_0 = r φ`) and sheaves (docs/model.md §1), payload position, their rates, and — with the
-//! hydraulic drive — the motor chamber pressures, the valve spool and the supply pressure.
+//! State `y = [s_0 … s_n, x, (u_1 … u_K), (y_c), ṡ_0 … ṡ_n, ẋ, (u̇_1 … u̇_K), (ẏ_c),
+//! (p_A, p_B, y_v, ẏ_v, p_s)]`: wire-transport coordinates of drum (`s_0 = r φ`) and sheaves
+//! (docs/model.md §1), payload (or hook) position, the lift line's nodes (docs/model.md §13),
+//! the passive compensator's stroke (docs/model.md §15.1), their rates, and — with the hydraulic
+//! drive — the motor chamber pressures, the valve spool and the supply pressure.
 
 use crate::Result;
 use crate::environment::{MotionSample, RigMotion};
 use crate::hydraulics::Drive;
 use crate::mechanics::hydro::{Expansion, Sea};
 use crate::mechanics::{LiftForces, Rig};
-use crate::params::Params;
+use crate::params::{CompensatorKind, Params};
 use crate::sim::OdeSystem;
 
 /// How the drum moves.
@@ -94,6 +96,11 @@ pub struct Plant {
     /// divisions on the drum's chain.
     drum_mass: f64,
     encoder_gain: f64,
+    /// The compensation family (docs/model.md §15): what heave the drum's controller sees.
+    family: CompensatorKind,
+    /// The `[heave]` sinusoid's angular frequency: a compensated load starts in its forced
+    /// response to it ([`Plant::initial_state`]).
+    heave_omega: f64,
 }
 
 /// What one evaluation of the equations ([`Plant::equations`]) is for.
@@ -123,6 +130,29 @@ pub struct HydraulicSample {
     pub motor_torque: f64,
     /// A chamber is inside the cavitation zone (its bulk modulus is fading).
     pub cavitating: bool,
+    /// Where the drive's power goes (docs/model.md §15.4).
+    pub power: DrivePowers,
+}
+
+/// The hydraulic drive's power flows of one instant [W] (docs/model.md §15.4): what the valves,
+/// the relief, the leakage, the motor and the gearbox turn into heat, what the motor's shaft
+/// delivers, and the flow back to the tank [m³/s] that the balance of the circuit needs.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct DrivePowers {
+    /// Σ over the metering edges of flow × drop.
+    pub valve_heat: f64,
+    /// Relief flow × the drop across it.
+    pub relief_heat: f64,
+    /// `C_i Δp² + C_e (p_A² + p_B²)`.
+    pub leakage_heat: f64,
+    /// Motor `D Δp ω − τ_m ω` (hydromechanical and viscous, never negative).
+    pub motor_loss: f64,
+    /// Gearbox `τ_m ω − τ_drum ω_drum`.
+    pub gearbox_loss: f64,
+    /// Motor shaft `τ_m ω`.
+    pub shaft_power: f64,
+    /// Valve flow to the tank [m³/s].
+    pub tank_flow: f64,
 }
 
 /// Recorded quantities of one instant (SI).
@@ -147,6 +177,23 @@ pub struct Sample {
     pub control: Option<ControlSample>,
     /// The lift line and the payload in the water, when there is a line.
     pub line: Option<LineSample>,
+    /// The passive compensator at the crown, when there is one.
+    pub compensator: Option<CompensatorSample>,
+}
+
+/// The passive compensator of one instant (SI; docs/model.md §15.1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CompensatorSample {
+    /// Stroke `y_c` from full extension (down) and its rate [m, m/s].
+    pub stroke: f64,
+    pub stroke_speed: f64,
+    /// Gas pressure of one cylinder [Pa].
+    pub gas_pressure: f64,
+    /// Heat flow in the orifices and the seals, `F ẏ_c` [W].
+    pub orifice_power: f64,
+    pub friction_power: f64,
+    /// Gas and end-stop energy against full extension [J].
+    pub stored_energy: f64,
 }
 
 /// The lift line and the payload of one instant (SI; docs/model.md §13).
@@ -181,6 +228,15 @@ struct Evaluation {
     drum_torque: f64,
     hydraulic: Option<DriveState>,
     lift: Option<LiftForces>,
+    /// The compensated crown: `ÿ_c` and its losses (docs/model.md §15.1).
+    crown: Option<Crown>,
+}
+
+/// The compensated crown of one instant.
+#[derive(Debug, Clone, Copy)]
+struct Crown {
+    accel: f64,
+    losses: crate::mechanics::compensator::Losses,
 }
 
 /// What the equations of the hydraulic drive compute at one instant; the recorder derives its
@@ -215,6 +271,8 @@ impl Plant {
             drive,
             drum_mass: f64::NAN,
             encoder_gain: f64::NAN,
+            family: p.compensator.kind,
+            heave_omega: 2.0 * std::f64::consts::PI * p.heave.frequency_hz,
         };
         let r = plant.rig.drum_radius;
         plant.drum_mass = plant.drum_inertia() / (r * r);
@@ -267,6 +325,11 @@ impl Plant {
                 format!("displacement of {}", node(i)),
             ));
         }
+        let stroke = self.compensator_index().is_some();
+        if stroke {
+            let what = "compensator stroke y_c, down from full extension";
+            v.push(info("y_c".into(), "m", what.into()));
+        }
         for j in 0..=n {
             let what = format!("wire speed ds_{j}/dt over the {}", coordinate(j));
             v.push(info(format!("v_{j}"), "m/s", what));
@@ -278,6 +341,10 @@ impl Plant {
                 "m/s",
                 format!("velocity of {}", node(i)),
             ));
+        }
+        if stroke {
+            let what = "compensator stroke speed dy_c/dt";
+            v.push(info("yd_c".into(), "m/s", what.into()));
         }
         if self.hydraulic_index().is_some() {
             v.extend([
@@ -293,9 +360,29 @@ impl Plant {
     }
 
     /// Number of position coordinates: drum, n sheaves, the block (hook), the lift line's
-    /// nodes.
+    /// nodes, the compensator's stroke.
     fn dof(&self) -> usize {
-        self.rig.reeving.sheaves + 2 + self.line_nodes()
+        self.rig.reeving.sheaves
+            + 2
+            + self.line_nodes()
+            + usize::from(self.rig.compensator.is_some())
+    }
+
+    /// Index of the compensator's stroke `y_c` in the state, with a compensator.
+    pub fn compensator_index(&self) -> Option<usize> {
+        self.rig
+            .compensator
+            .as_ref()
+            .map(|_| self.payload_index() + 1)
+    }
+
+    /// The crown's displacement from rest relative to the rig, up, `−(y_c − S/2)`, and its
+    /// rate: 0 without a compensator (docs/model.md §15.1).
+    pub fn crown_offset(&self, y: &[f64]) -> (f64, f64) {
+        match (&self.rig.compensator, self.compensator_index()) {
+            (Some(c), Some(i)) => (c.rest_stroke() - y[i], -y[self.dof() + i]),
+            _ => (0.0, 0.0),
+        }
     }
 
     /// Nodes of the lift line below the hook, the payload's included (0 without a line).
@@ -331,6 +418,9 @@ impl Plant {
     /// hydraulic drive the chambers hold the drum torque around mid-pressure, spool centred.
     pub fn equilibrium(&self) -> Vec<f64> {
         let mut y = vec![0.0; 2 * self.dof()];
+        if let (Some(c), Some(i)) = (&self.rig.compensator, self.compensator_index()) {
+            y[i] = c.rest_stroke();
+        }
         if let DrumDrive::Hydraulic(d) = &self.drive {
             let dp = d.holding_pressure_difference(self.holding_torque());
             let mid = 0.5 * (d.hpu.set_pressure + d.hpu.tank_pressure);
@@ -342,19 +432,47 @@ impl Plant {
     /// Where runs start: the static equilibrium, with the hanging payload already moving at the
     /// rig's initial heave velocity `start.zd` so that no wire is jerked at `t = 0` (every
     /// `δ̇_j = 0`; a sinusoid `z = A sin ωt` starts at full speed).
+    ///
+    /// With a compensator at the crown the load starts in its undamped steady response to the
+    /// `[heave]` sinusoid instead, `ẋ = ż / (1 − (ω/ω_n)²)` with `ω_n² = k / M_eff`
+    /// (docs/model.md §15.2), the crown moving with it (`ẏ_c = ż − ẋ`): a soft gas spring's
+    /// free swing, started by a load moving with the rig, would outlast any evaluation window.
     pub fn initial_state(&self, start: MotionSample) -> Vec<f64> {
         let mut y = self.equilibrium();
+        let (payload, stroke) = self.compensated_start(start.zd).unwrap_or((start.zd, 0.0));
         for i in self.hook_index()..=self.payload_index() {
-            y[self.dof() + i] = start.zd;
+            y[self.dof() + i] = payload;
+        }
+        if let Some(i) = self.compensator_index() {
+            y[self.dof() + i] = stroke;
         }
         y
+    }
+
+    /// The load's and the stroke's speeds of [`Plant::initial_state`] with a compensator
+    /// (the rig's speed itself next to resonance, where the response has no steady state).
+    fn compensated_start(&self, zd: f64) -> Option<(f64, f64)> {
+        let c = self.rig.compensator.as_ref()?;
+        let omega_n2 = c.stiffness(c.rest_stroke()) / self.rig.crown_duty(c.mass).moving_mass;
+        let detuning = 1.0 - self.heave_omega * self.heave_omega / omega_n2;
+        let payload = if detuning.abs() > 0.05 {
+            zd / detuning
+        } else {
+            zd
+        };
+        Some((payload, zd - payload))
     }
 
     /// The static equilibrium with the payload moving at `payload_velocity` while every wire
     /// section keeps its length rate zero (`δ̇_j = 0`): the drum and sheaves move with it. For the
     /// compensated load cases the payload starts still and the drum already pays out at the
     /// rig's initial heave speed `start.zd`, `ṡ_0 = −n_f (ż(0) − ẋ)`.
+    /// The passive family's drum does not compensate (docs/model.md §15.3): its load starts
+    /// as under a held drum ([`Plant::initial_state`]).
     pub fn steady_state(&self, start: MotionSample, payload_velocity: f64) -> Vec<f64> {
+        if self.family == CompensatorKind::Passive && self.rig.compensator.is_some() {
+            return self.initial_state(start);
+        }
         let mut y = self.equilibrium();
         let zd = start.zd;
         let m = self.dof();
@@ -370,6 +488,22 @@ impl Plant {
             y[m + i] = payload_velocity;
         }
         y
+    }
+
+    /// The heave the drum's controller compensates, and its rate (docs/model.md §15.3): the
+    /// rig's for the active family; none for the passive one, whose drum only follows the
+    /// payload's reference; the crown's (the rig's heave less the compensator's stroke, from
+    /// the MRU and a stroke sensor) for the semi-active one, which corrects what the gas
+    /// springs leave.
+    pub fn compensated_heave(&self, y: &[f64], rig: MotionSample) -> (f64, f64) {
+        match self.family {
+            CompensatorKind::Active => (rig.z, rig.zd),
+            CompensatorKind::Passive => (0.0, 0.0),
+            CompensatorKind::SemiActive => {
+                let (crown, crown_rate) = self.crown_offset(y);
+                (rig.z + crown, rig.zd + crown_rate)
+            }
+        }
     }
 
     /// Motor angle and speed from the drum coordinate, `θ_m = i_g s_0 / r` (zero at the start).
@@ -402,8 +536,8 @@ impl Plant {
 
     /// The lift line's node displacements and rates (empty without a line).
     fn line_state<'a>(&self, y: &'a [f64]) -> (&'a [f64], &'a [f64]) {
-        let (m, h) = (self.dof(), self.hook_index());
-        (&y[h + 1..m], &y[m + h + 1..2 * m])
+        let (m, h, k) = (self.dof(), self.hook_index(), self.line_nodes());
+        (&y[h + 1..h + 1 + k], &y[m + h + 1..m + h + 1 + k])
     }
 
     /// The equations of one instant; `for_jacobian` takes the supply law without the pump's
@@ -429,14 +563,34 @@ impl Plant {
             .as_ref()
             .map(|l| l.evaluate(t, (x, xd), self.line_state(y), inputs.sea, line_accel));
         let hanging = lift.map_or(0.0, |l| l.hanging);
+        let (crown, crown_rate) = self.crown_offset(y);
         let mut e = Evaluation {
-            forces: self
-                .rig
-                .forces((s, v), (x, xd), (heave.z, heave.zd), hanging, spring, net),
+            forces: self.rig.forces(
+                (s, v),
+                (x, xd),
+                (heave.z + crown, heave.zd + crown_rate),
+                hanging,
+                spring,
+                net,
+            ),
             drum_torque: 0.0,
             hydraulic: None,
             lift,
+            crown: None,
         };
+        if let (Some(c), Some(i)) = (&self.rig.compensator, self.compensator_index()) {
+            // docs/model.md §15.1: M_cr ḧ = F_gas + F_stop + F_loss − M_cr g − Σ_falls T_top,
+            // with the crown's height h = z − y_c, so ÿ_c = z̈ − ḧ.
+            let (stroke, rate) = (y[i], y[self.dof() + i]);
+            let losses = c.losses(rate);
+            let up = c.spring_force(stroke) + c.stop_force(stroke) + losses.total()
+                - c.mass * self.rig.gravity
+                - self.rig.crown_pull(spring);
+            e.crown = Some(Crown {
+                accel: heave.zdd - up / c.mass,
+                losses,
+            });
+        }
         (e.drum_torque, e.hydraulic) = match &self.drive {
             DrumDrive::Held => (0.0, None),
             DrumDrive::Torque(tau) => (*tau, None),
@@ -547,7 +701,25 @@ impl Plant {
             hydraulic: e.hydraulic.as_ref().and_then(|h| self.hydraulic_sample(h)),
             control: None,
             line,
+            compensator: self.compensator_sample(y, e.crown),
         }
+    }
+
+    fn compensator_sample(&self, y: &[f64], crown: Option<Crown>) -> Option<CompensatorSample> {
+        let (c, i, crown) = (
+            self.rig.compensator.as_ref()?,
+            self.compensator_index()?,
+            crown?,
+        );
+        let (stroke, rate) = (y[i], y[self.dof() + i]);
+        Some(CompensatorSample {
+            stroke,
+            stroke_speed: rate,
+            gas_pressure: c.gas_pressure(stroke),
+            orifice_power: crown.losses.orifice * rate,
+            friction_power: crown.losses.friction * rate,
+            stored_energy: c.stored_energy(stroke),
+        })
     }
 
     fn hydraulic_sample(&self, h: &DriveState) -> Option<HydraulicSample> {
@@ -555,6 +727,20 @@ impl Plant {
             return None;
         };
         let zone = d.motor.vapour_pressure + d.motor.cavitation_zone;
+        let (p_a, p_b, p_s, omega) = (h.pressure_a, h.pressure_b, h.supply_pressure, h.motor_speed);
+        let (q, m, dp) = (h.flows, &d.motor, h.pressure_a - h.pressure_b);
+        let shaft = h.motor_torque * omega;
+        let direction = m.power_direction(p_a, p_b, omega);
+        let drum = d.gearbox.output_torque(h.motor_torque, direction) * omega / d.gearbox.ratio;
+        let power = DrivePowers {
+            valve_heat: p_s * q.supply - d.hpu.tank_pressure * q.tank - p_a * q.a - p_b * q.b,
+            relief_heat: h.relief_flow * dp,
+            leakage_heat: m.c_internal * dp * dp + m.c_external * (p_a * p_a + p_b * p_b),
+            motor_loss: m.d_rad * dp * omega - shaft,
+            gearbox_loss: shaft - drum,
+            shaft_power: shaft,
+            tank_flow: q.tank,
+        };
         Some(HydraulicSample {
             pressure_a: h.pressure_a,
             pressure_b: h.pressure_b,
@@ -569,7 +755,22 @@ impl Plant {
             motor_speed: h.motor_speed,
             motor_torque: h.motor_torque,
             cavitating: h.pressure_a < zone || h.pressure_b < zone,
+            power,
         })
+    }
+
+    /// Energy of the compressed oil in the motor chambers and the supply line at the pressures
+    /// of `h`, `Σ V p² / (2β)` [J] (docs/model.md §15.4): exact while every pressure stays above the
+    /// cavitation zone, where the bulk modulus is constant; 0 without the hydraulic drive.
+    pub fn oil_energy(&self, h: &HydraulicSample) -> f64 {
+        match &self.drive {
+            DrumDrive::Hydraulic(d) => {
+                let (p_a, p_b, p_s) = (h.pressure_a, h.pressure_b, h.supply_pressure);
+                (d.motor.volume * (p_a * p_a + p_b * p_b) + d.hpu.line_volume * p_s * p_s)
+                    / (2.0 * d.motor.bulk_modulus)
+            }
+            _ => 0.0,
+        }
     }
 
     /// Kinetic + strain + gravity/buoyancy potential energy [J], for a held drum and no heave
@@ -581,11 +782,12 @@ impl Plant {
         let kinetic = 0.5 * rig.payload_mass * xd * xd
             + 0.5 * rig.sheave_mass_equiv * v[1..=n].iter().map(|u| u * u).sum::<f64>()
             + 0.5 * self.drum_mass * v[0] * v[0];
+        let (crown, crown_rate) = self.crown_offset(y);
         let strain: f64 = (0..=n)
             .map(|j| {
                 let s_next = if j < n { s[j + 1] } else { 0.0 };
                 let g = if rig.reeving.is_fall(j) { 1.0 } else { 0.0 };
-                let d = rig.prestretch[j] + s[j] - s_next - g * x;
+                let d = rig.prestretch[j] + s[j] - s_next + g * (crown - x);
                 if d > 0.0 {
                     0.5 * rig.stiffness[j] * d * d
                 } else {
@@ -603,7 +805,21 @@ impl Plant {
             .lift
             .as_ref()
             .map_or(0.0, |l| l.energy(x, self.line_state(y)));
-        kinetic + strain + wire_weight + (rig.submerged_weight() + hook_weight) * x + line
+        // The crown on its gas springs: its motion, its weight and the falls' upper halves
+        // it lifts, the gas and the stops (docs/model.md §15.1).
+        let compensator = rig.compensator.as_ref().map_or(0.0, |c| {
+            let fall_tops: f64 = (1..n).map(|j| rig.half_weight[j]).sum();
+            let stroke = c.rest_stroke() - crown;
+            0.5 * c.mass * crown_rate * crown_rate
+                + (c.mass * rig.gravity + fall_tops) * crown
+                + c.stored_energy(stroke)
+        });
+        kinetic
+            + strain
+            + wire_weight
+            + (rig.submerged_weight() + hook_weight) * x
+            + line
+            + compensator
     }
 }
 
@@ -702,13 +918,18 @@ impl Plant {
         // sheaves' net forces land in their acceleration rows and are divided there.
         let (position_rates, accelerations) = dy.split_at_mut(m);
         let (rig_accelerations, line_accelerations) = accelerations.split_at_mut(n + 2);
+        let (line_accelerations, crown_acceleration) =
+            line_accelerations.split_at_mut(self.line_nodes());
         let e = self.evaluate(
             (t, y, inputs),
             purpose == Purpose::Jacobian,
             &mut position_rates[..=n],
             &mut rig_accelerations[..=n],
-            &mut line_accelerations[..m - n - 2],
+            line_accelerations,
         );
+        if let Some(crown) = e.crown {
+            crown_acceleration[0] = crown.accel;
+        }
         let accelerations = rig_accelerations;
         let f = &e.forces;
         let r = rig.drum_radius;

@@ -95,6 +95,7 @@ pub(crate) mod tests {
             hydraulic: None,
             control: None,
             line: None,
+            compensator: None,
         }
     }
 
