@@ -30,6 +30,7 @@ pub mod atomic;
 pub mod columnar;
 pub mod display;
 mod error;
+pub mod families;
 pub mod figures;
 pub mod fmu;
 pub mod heatmap;

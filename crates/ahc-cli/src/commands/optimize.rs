@@ -325,6 +325,10 @@ fn family_list(spec: &str) -> Result<Vec<ahc::params::CompensatorKind>> {
     Ok(kinds)
 }
 
+/// The heave amplitudes of the families' efficiency figure [m]: from a calm sea's to past the
+/// paper's "> ~4 m" (paper §1).
+const FAMILY_AMPLITUDES_M: [f64; 6] = [0.5, 1.0, 2.0, 3.0, 4.0, 5.0];
+
 /// `ahc optimize --families`: every family for every sheave count, side by side, costed over
 /// its life (docs/model.md §15.6).
 pub fn run_families(common: &Common, sweep: &OptimizeSweep, out: &Path, list: &str) -> Result<()> {
@@ -342,11 +346,45 @@ pub fn run_families(common: &Common, sweep: &OptimizeSweep, out: &Path, list: &s
         i.mode,
         &|| progress.inc(),
     );
+    // η against heave amplitude on the winner's sheave count (the rig's when none passes),
+    // each family sized for each amplitude (docs/model.md §15.5).
+    let sheaves = o.best.map_or(i.params.rig.sheaves, |b| {
+        o.candidates[b].candidate.point.sheaves
+    });
+    let by_amplitude = ahc::design::families::efficiency_by_amplitude(
+        &i.params,
+        &i.catalog,
+        sheaves,
+        &kinds,
+        &FAMILY_AMPLITUDES_M,
+    );
     progress.finish();
     let wall = start.elapsed().as_secs_f64();
     let mut doc = serde_json::to_value(&o)?;
+    let points: Vec<serde_json::Value> = by_amplitude
+        .iter()
+        .map(|p| {
+            let mut v = serde_json::json!({
+                "family": p.kind.name(),
+                "amplitude_m": p.amplitude_m,
+            });
+            if let Some(w) = p.hpu_mean_power_w {
+                v["hpu_mean_power_w"] = serde_json::json!(w);
+            }
+            match &p.compensation_efficiency {
+                Ok(eta) => v["compensation_efficiency"] = serde_json::json!(eta),
+                Err(why) => {
+                    v["compensation_efficiency"] = serde_json::Value::Null;
+                    v["compensation_efficiency_reason"] = serde_json::json!(why);
+                }
+            }
+            v
+        })
+        .collect();
+    doc["efficiency_by_amplitude"] = serde_json::json!({ "sheaves": sheaves, "points": points });
     doc["wall_time_s"] = serde_json::json!(wall);
     write_json(&dir.path().join("families.json"), &doc)?;
+    ahc_io::families::write_efficiency(dir.path(), &by_amplitude, sheaves)?;
     let candidates = o.candidates.iter().map(|c| &c.candidate);
     dir.commit(manifest(
         "optimize",
@@ -359,9 +397,10 @@ pub fn run_families(common: &Common, sweep: &OptimizeSweep, out: &Path, list: &s
     } else {
         print!("{}", render_families(&o));
         println!(
-            "{} candidates in {wall:.2} s wall; wrote {}",
+            "{} candidates in {wall:.2} s wall; wrote {} and plots/{}.svg|png",
             o.candidates.len(),
-            out.join("families.json").display()
+            out.join("families.json").display(),
+            ahc_io::families::EFFICIENCY_FIGURE
         );
     }
     match o.best {
