@@ -765,7 +765,7 @@ fn load_case_sections(h: &mut String, s: &Study, c: &Chosen) {
         h,
         "<section id=\"lc1\"><h2>Load case 1: position stabilization under heave</h2><p>{}, gains K_θ = {:.3} 1/s, K_ω = {:.3}, T_i = {:.3} s. \
          Efficiency η = 1 − pp(x)/pp(z) over the last three heave periods.</p>",
-        esc(c.lc1.controller),
+        esc(&c.lc1.controller),
         c.lc1.gains.position_gain_1_s,
         c.lc1.gains.speed_loop_gain,
         c.lc1.gains.speed_integral_time_s

@@ -725,7 +725,7 @@ fn chosen_runs(params: &Params, catalog: &Catalog, o: &Optimization, i: usize) -
 }
 
 /// One phase of a subsea lift and its run (docs/model.md §13.3).
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
 pub struct PhaseRun {
     #[serde(flatten)]
     pub phase: Phase,
@@ -742,7 +742,7 @@ pub struct PhaseRun {
 }
 
 /// A subsea lift on one design: every phase on the drive sized for the heaviest.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
 pub struct LiftRun {
     pub sheaves: u32,
     pub depths_m: Vec<f64>,
@@ -759,7 +759,7 @@ pub struct LiftRun {
 }
 
 /// A point of [`LiftRun::period_curve`].
-#[derive(Debug, Clone, Copy, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
 pub struct PeriodPoint {
     pub line_length_m: f64,
     pub natural_period_s: f64,

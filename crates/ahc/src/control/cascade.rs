@@ -23,7 +23,7 @@ use crate::plant::Plant;
 use serde::Serialize;
 
 /// Controller gains.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, serde::Deserialize)]
 pub struct Gains {
     /// Outer P on motor angle [1/s].
     pub position_gain_1_s: f64,

@@ -9,14 +9,14 @@ use crate::mechanics::Lift;
 use crate::params::Params;
 use crate::plant::Sample;
 use crate::{Error, Result};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Secant steps that find a line length: the stretch is a small share of it, so the rest
 /// elevation is nearly linear in the length and a few steps settle it to a micrometre.
 const LENGTH_STEPS: usize = 12;
 
 /// One phase of a lift.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "phase", rename_all = "kebab-case")]
 pub enum Phase {
     /// Hanging in air under the hook, its bottom `lift.clearance_m` above the water.
@@ -109,7 +109,7 @@ pub fn line_length_for(p: &Params, bottom_z: f64) -> Result<f64> {
 }
 
 /// The lift line's metrics over a record (docs/model.md §13.3).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LineMetrics {
     /// Tension at the hook and at the payload, over the record [N], and at rest.
     pub top_tension_n: Range,

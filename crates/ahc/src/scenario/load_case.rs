@@ -7,7 +7,7 @@ use super::criteria::{Criteria, Responses};
 use super::lift::LineMetrics;
 use super::load_case_record::LoadCaseRecord;
 use super::metrics::{Range, SeabedContact, WindowMetrics};
-use super::requirement::{self, Measured, Requirement, serialize_measured};
+use super::requirement::{self, Measured, Requirement, deserialize_measured, serialize_measured};
 use super::sea::SeaMetrics;
 use super::sink::{Discard, Keep, Sink, Tee};
 use super::static_hold::{self, WireRequirements};
@@ -18,10 +18,10 @@ use crate::environment::RigMotion;
 use crate::params::{Params, SeaKind};
 use crate::plant::Plant;
 use crate::sim::{RunStats, output_rows};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Which load case.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum LoadCase {
     Heave,
@@ -40,7 +40,7 @@ pub const SPLASH_AFTER_S: f64 = 30.0;
 pub const POSITION_BAND_M: f64 = crate::paper::LC1_PAYLOAD_AMPLITUDE_M;
 
 /// Every docs/model.md §9 requirement of a run (LC-specific ones absent for the other case).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Requirements {
     /// LC1: η ≥ the configured minimum.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -127,6 +127,17 @@ impl Serialize for Uncompensated {
     }
 }
 
+impl<'de> Deserialize<'de> for Uncompensated {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        let [payload_peak_to_peak_m, compensation_efficiency] =
+            deserialize_measured(d, ["payload_peak_to_peak_m", "compensation_efficiency"])?;
+        Ok(Uncompensated {
+            payload_peak_to_peak_m,
+            compensation_efficiency,
+        })
+    }
+}
+
 /// LC1's start: how far the payload strays before the evaluation window and when it settles
 /// into the ±1 cm band for good: the evaluation window alone would hide the start.
 #[derive(Debug, Clone, PartialEq)]
@@ -146,6 +157,17 @@ impl Serialize for StartTransient {
                 ("settling_time_s", &self.settling_time_s),
             ],
         )
+    }
+}
+
+impl<'de> Deserialize<'de> for StartTransient {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        let [start_deviation_m, settling_time_s] =
+            deserialize_measured(d, ["start_deviation_m", "settling_time_s"])?;
+        Ok(StartTransient {
+            start_deviation_m,
+            settling_time_s,
+        })
     }
 }
 
@@ -176,13 +198,38 @@ impl Serialize for Landing {
     }
 }
 
+impl<'de> Deserialize<'de> for Landing {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        let [
+            lowering_time_s,
+            landing_speed_m_s,
+            touchdown_time_s,
+            lift_offs,
+        ] = deserialize_measured(
+            d,
+            [
+                "lowering_time_s",
+                "landing_speed_m_s",
+                "touchdown_time_s",
+                "lift_offs",
+            ],
+        )?;
+        Ok(Landing {
+            lowering_time_s,
+            landing_speed_m_s,
+            touchdown_time_s,
+            lift_offs,
+        })
+    }
+}
+
 /// docs/model.md §9 metrics of one load-case run (SI, units in the key names).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Summary {
     pub scenario: LoadCase,
     pub sheaves: u32,
     pub duration_s: f64,
-    pub controller: &'static str,
+    pub controller: String,
     pub gains: Gains,
     /// LC1: the last 3 heave periods; LC2: from first contact + 2 periods (docs/model.md §9.2).
     #[serde(flatten)]

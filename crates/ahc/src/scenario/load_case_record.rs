@@ -272,7 +272,7 @@ impl<'a> LoadCaseRecord<'a> {
             scenario: case,
             sheaves: plant.rig.reeving.sheaves as u32,
             duration_s: self.duration_s,
-            controller: controller_name(p),
+            controller: controller_name(p).into(),
             gains: Cascade::new(plant, &p.controller)
                 .map(|c| c.gains)
                 .unwrap_or_default(),

@@ -2,9 +2,9 @@
 //! the CSV), fed one sample at a time as the run produces them (docs/outputs.md §4.1).
 
 use super::online::{Extent, Largest, Smallest};
-use super::requirement::{Measured, serialize_measured};
+use super::requirement::{Measured, deserialize_measured, serialize_measured};
 use crate::plant::Sample;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Peak-to-peak of `values`.
 pub fn peak_to_peak(values: impl IntoIterator<Item = f64>) -> f64 {
@@ -69,7 +69,7 @@ impl Window {
 
 /// The payload's touch of the seabed (docs/model.md §9.2), reported by every scenario whose
 /// payload reaches it: how fast it arrived and how hard the seabed pushed back.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SeabedContact {
     /// Time of first contact [s].
     pub contact_time_s: f64,
@@ -165,7 +165,7 @@ pub fn compensation_efficiency(payload_pp: f64, heave_pp: f64) -> Measured {
 }
 
 /// Min, max and mean of one signal.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Range {
     pub min: f64,
     pub max: f64,
@@ -216,6 +216,31 @@ impl Serialize for WindowMetrics {
                 ("compensation_efficiency", &self.compensation_efficiency),
             ],
         )
+    }
+}
+
+impl<'de> Deserialize<'de> for WindowMetrics {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let [
+            window_start_s,
+            heave_peak_to_peak_m,
+            payload_peak_to_peak_m,
+            compensation_efficiency,
+        ] = deserialize_measured(
+            d,
+            [
+                "window_start_s",
+                "heave_peak_to_peak_m",
+                "payload_peak_to_peak_m",
+                "compensation_efficiency",
+            ],
+        )?;
+        Ok(WindowMetrics {
+            window_start_s,
+            heave_peak_to_peak_m,
+            payload_peak_to_peak_m,
+            compensation_efficiency,
+        })
     }
 }
 

@@ -166,6 +166,60 @@ pub fn measured_from(value: Option<f64>, reason: Option<String>) -> Measured {
     value.ok_or_else(|| reason.unwrap_or_else(|| "not computed (no reason given)".into()))
 }
 
+/// Read back the `(key, metric)` pairs [`serialize_measured`] wrote, in `keys`' order: `key`'s
+/// number, or its `null` and the `key_reason` next to it. The map may hold any other keys (a
+/// `#[serde(flatten)]` struct is handed every key its parent does not take): they are skipped.
+/// A missing key is an error, so an optional flattened struct whose keys are absent reads
+/// back as `None`.
+pub fn deserialize_measured<'de, D: serde::Deserializer<'de>, const N: usize>(
+    deserializer: D,
+    keys: [&'static str; N],
+) -> Result<[Measured; N], D::Error> {
+    use serde::de::{Error, IgnoredAny, MapAccess, Visitor};
+    struct Entries<const N: usize>([&'static str; N]);
+    impl<'de, const N: usize> Visitor<'de> for Entries<N> {
+        type Value = [Measured; N];
+        fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+            write!(f, "a map with the metrics {:?}", self.0)
+        }
+        fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Self::Value, A::Error> {
+            let mut values: [Option<Option<f64>>; N] = [None; N];
+            let mut reasons: [Option<String>; N] = std::array::from_fn(|_| None);
+            while let Some(key) = map.next_key::<String>()? {
+                if let Some(i) = self.0.iter().position(|k| *k == key) {
+                    values[i] = Some(map.next_value()?);
+                } else if let Some(i) = key
+                    .strip_suffix("_reason")
+                    .and_then(|k| self.0.iter().position(|w| *w == k))
+                {
+                    reasons[i] = map.next_value()?;
+                } else {
+                    map.next_value::<IgnoredAny>()?;
+                }
+            }
+            let mut out: [Measured; N] = std::array::from_fn(|_| Ok(0.0));
+            for (i, key) in self.0.iter().enumerate() {
+                let value = values[i].ok_or_else(|| A::Error::missing_field(key))?;
+                out[i] = measured_from(value, reasons[i].take());
+            }
+            Ok(out)
+        }
+    }
+    deserializer.deserialize_map(Entries(keys))
+}
+
+/// A metric that is always computed, read back from [`deserialize_measured`]: its number, or
+/// the non-finite value whose `not finite (…)` reason [`serialize_measured`] wrote.
+pub fn always_measured<E: serde::de::Error>(key: &str, m: Measured) -> Result<f64, E> {
+    m.or_else(|reason| {
+        reason
+            .strip_prefix("not finite (")
+            .and_then(|r| r.strip_suffix(')'))
+            .and_then(|v| v.parse().ok())
+            .ok_or_else(|| E::custom(format!("{key}: a number, not null ({reason})")))
+    })
+}
+
 /// Names of the failed requirements of `entries`, each as [`Requirement::failure_text`].
 pub fn failures<'a>(entries: impl IntoIterator<Item = (&'a str, &'a Requirement)>) -> Vec<String> {
     entries

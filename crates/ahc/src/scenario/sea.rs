@@ -3,7 +3,7 @@
 //! saturation and cavitation time, HPU power and energy.
 
 use super::online::{Deviation, Largest, Smallest, Sum};
-use super::requirement::{Measured, serialize_measured};
+use super::requirement::{Measured, always_measured, deserialize_measured, serialize_measured};
 use crate::plant::Sample;
 use serde::Serialize;
 
@@ -54,6 +54,51 @@ impl Serialize for SeaMetrics {
                 ("energy_per_hour_j", &self.energy_per_hour_j),
             ],
         )
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for SeaMetrics {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        const KEYS: [&str; 11] = [
+            "record_start_s",
+            "rms_efficiency",
+            "heave_significant_m",
+            "max_residual_m",
+            "significant_residual_m",
+            "lead_tension_range_n",
+            "saturation_time_s",
+            "record_cavitation_time_s",
+            "hpu_mean_power_w",
+            "hpu_peak_power_w",
+            "energy_per_hour_j",
+        ];
+        let [
+            start,
+            rms,
+            heave,
+            max_res,
+            sig_res,
+            range,
+            saturation,
+            cavitation,
+            mean,
+            peak,
+            energy,
+        ] = deserialize_measured(d, KEYS)?;
+        let plain = |i: usize, m: Measured| always_measured::<D::Error>(KEYS[i], m);
+        Ok(SeaMetrics {
+            record_start_s: plain(0, start)?,
+            rms_efficiency: rms,
+            heave_significant_m: plain(2, heave)?,
+            max_residual_m: plain(3, max_res)?,
+            significant_residual_m: plain(4, sig_res)?,
+            lead_tension_range_n: plain(5, range)?,
+            saturation_time_s: plain(6, saturation)?,
+            cavitation_time_s: plain(7, cavitation)?,
+            hpu_mean_power_w: mean,
+            hpu_peak_power_w: peak,
+            energy_per_hour_j: energy,
+        })
     }
 }
 

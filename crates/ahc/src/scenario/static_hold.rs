@@ -16,7 +16,7 @@ use serde::Serialize;
 pub const MIN_TENSION_RATIO: f64 = 0.1;
 
 /// The wire requirements every run has (docs/model.md §9).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
 pub struct WireRequirements {
     /// Never slack: every upper-end tension stays ≥ 10 % of its static value.
     pub min_tension_ratio: Requirement,

@@ -9,7 +9,7 @@ use std::time::Instant;
 /// [`Solver::resolved`](super::Solver::resolved)) and the tolerances the adaptive
 /// methods held (the fixed-step ones take the configured values but step at
 /// `solver.fixed_step_s`).
-#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Integrator {
     pub method: Method,
     pub rel_tol: f64,
@@ -17,7 +17,7 @@ pub struct Integrator {
 }
 
 /// Work and speed of one run.
-#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct RunStats {
     #[serde(flatten)]
     pub integrator: Integrator,
