@@ -27,7 +27,9 @@ use crate::sim::{check_kept, check_streamed, output_rows};
 use crate::{Error, Result};
 use serde::Serialize;
 
+mod lift_merge;
 mod plan;
+pub use lift_merge::merge_lifts;
 pub use plan::{PlanRun, merge_plans, plan, plan_phase_params};
 
 /// Longest simulated time of one run [s] (5.6 h; a run whose samples are all kept records at
@@ -756,6 +758,10 @@ pub struct LiftRun {
     /// (docs/model.md §13.3).
     pub wave_band_s: (f64, f64),
     pub peak_period_s: f64,
+    /// The shard of the phases this run holds (`phases` in index order), `None` for the
+    /// whole lift.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shard: Option<Shard>,
 }
 
 /// A point of [`LiftRun::period_curve`].
@@ -859,6 +865,27 @@ pub fn lift(
     duration_s: Option<f64>,
     progress: &(dyn Fn() + Sync),
 ) -> Result<LiftRun> {
+    lift_shard(params, catalog, sheaves, depths, duration_s, None, progress)
+}
+
+/// The phases a lift on `depths` runs, in index order (in air, splash, each station with
+/// the hook's and the payload's feedback, landing): the points `--shard` splits.
+pub fn lift_phase_count(depths: &[f64]) -> usize {
+    3 + 2 * depths.len()
+}
+
+/// [`lift`], running only `shard`'s phases (all with `None`). Drive, period curve and wave
+/// band come from every phase's parameters (no simulation), so every shard and the whole
+/// lift agree on them and [`merge_lifts`] joins the shards into the whole.
+pub fn lift_shard(
+    params: &Params,
+    catalog: &Catalog,
+    sheaves: u32,
+    depths: &[f64],
+    duration_s: Option<f64>,
+    shard: Option<Shard>,
+    progress: &(dyn Fn() + Sync),
+) -> Result<LiftRun> {
     use rayon::prelude::*;
     Params::check_sheaves("sheaves", sheaves)?;
     let duration_s = checked_duration(duration_s)?;
@@ -892,9 +919,9 @@ pub fn lift(
         })
         .collect::<Result<_>>()?;
     let (drive, sizing) = lift_drive(params, catalog, sheaves, &phase_params)?;
-    let phases = runs
-        .par_iter()
-        .zip(phase_params.par_iter())
+    let phases = Shard::indices(shard, runs.len())
+        .into_par_iter()
+        .map(|i| (&runs[i], &phase_params[i]))
         .map(|((phase, feedback), q)| {
             let q = on_drive(q, &drive);
             let case = match phase {
@@ -929,10 +956,11 @@ pub fn lift(
             })
         })
         .collect::<Result<Vec<_>>>()?;
-    let deepest = phases
+    // Every phase's line, also those of other shards.
+    let deepest = phase_params
         .iter()
-        .max_by(|a, b| a.line_length_m.total_cmp(&b.line_length_m))
-        .expect("a lift has phases");
+        .map(|q| q.line.length_m)
+        .fold(f64::NEG_INFINITY, f64::max);
     // The bar formula in closed form over the lengths: the payload's effective mass is the
     // submerged one of the deepest phase (docs/model.md §13.1).
     let l = &params.line;
@@ -944,14 +972,14 @@ pub fn lift(
         let lift = Rig::new(q, sheaves)?.lift.expect("every phase has a line");
         lift.payload.mass + lift.payload.added_mass
     };
-    let shortest = phases
+    let shortest = phase_params
         .iter()
-        .map(|p| p.line_length_m)
+        .map(|q| q.line.length_m)
         .fold(f64::INFINITY, f64::min);
     let period_curve = (0..PERIOD_CURVE_POINTS)
         .map(|i| {
             let share = i as f64 / (PERIOD_CURVE_POINTS - 1) as f64;
-            let length = shortest + share * (deepest.line_length_m - shortest);
+            let length = shortest + share * (deepest - shortest);
             PeriodPoint {
                 line_length_m: length,
                 natural_period_s: fundamental_period(
@@ -971,5 +999,6 @@ pub fn lift(
         period_curve,
         wave_band_s: wave_band(&spectrum),
         peak_period_s: spectrum.peak_period_s(),
+        shard,
     })
 }
