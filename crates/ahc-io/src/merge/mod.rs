@@ -2,6 +2,7 @@
 //! written — the same document, byte for byte apart from its wall time — with a manifest that
 //! names the shards it came from.
 
+mod lift;
 mod operability;
 mod optimize;
 mod plan;
@@ -47,6 +48,8 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<Merged> {
         "operability" => (operability::merge(&shards, dir.path())?, true),
         // A phase that allows no sea state is a result, as a failing operability cell is.
         "plan" => (plan::merge(&shards, dir.path())?, true),
+        // Failing phases are the result of a lift, as they are of a single run.
+        "lift" => (lift::merge(&shards, dir.path())?, true),
         other => return Err(Error::bad_message(format!("cannot merge `{other}`"))),
     };
     let file = shards::document_file(&command).unwrap_or_default();

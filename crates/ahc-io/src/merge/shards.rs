@@ -22,6 +22,7 @@ pub fn document_file(command: &str) -> Option<&'static str> {
         "optimize" => Some("optimize.json"),
         "operability" => Some("operability.json"),
         "plan" => Some("plan.json"),
+        "lift" => Some("lift.json"),
         _ => None,
     }
 }
@@ -60,7 +61,7 @@ pub fn read(dir: &Path) -> Result<ShardDir> {
         bad(
             dir,
             format!(
-                "a shard of a sweep that merges (optimize, operability, plan), not of `{command}`"
+                "a shard of a sweep that merges (optimize, operability, plan, lift), not of `{command}`"
             ),
         )
     })?;
