@@ -186,7 +186,10 @@ pub enum Command {
     /// Writes DIR/lift.json (every phase's summary, line metrics and periods), lift.csv (one row
     /// per phase and feedback), plots/lift_period|lift_amplification|lift_tension.svg|png,
     /// lift.html and manifest.json, and prints the phase table. Exit 0 also when phases fail
-    /// requirements (they are the result), 2 for bad input, 3 when a run failed. See
+    /// requirements (they are the result), 2 for bad input, 3 when a run failed. With
+    /// `--shard K/N` it runs only that shard's phases (drive, period curve and sea band
+    /// still from every phase) and `ahc merge` joins the shards' directories into the
+    /// single-machine result; `ahc slurm lift` runs the shards as a job array. See
     /// docs/outputs.md §11 and docs/model.md §13.
     Lift(LiftArgs),
     /// A lift plan: per phase and peak period the largest Hs every criterion allows (OPLIM).
@@ -243,6 +246,21 @@ pub struct LiftArgs {
     #[command(flatten)]
     pub common: Common,
     #[command(flatten)]
+    pub sweep: LiftSweep,
+    /// Run only shard K of N (1-based) of the phases (in index order: in air, splash, each
+    /// station with hook then payload feedback, landing; phase i with i mod N = K − 1);
+    /// `ahc merge` joins the shards' directories into the single-machine result.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<String>,
+    /// Output directory; written whole, or left as it was.
+    #[arg(long, value_name = "DIR", default_value = "out/lift")]
+    pub out: PathBuf,
+}
+
+/// What a subsea lift runs (`ahc lift`, `ahc slurm lift`).
+#[derive(Debug, Args, Clone, PartialEq)]
+pub struct LiftSweep {
+    #[command(flatten)]
     pub sheaves: OneSheave,
     /// Station depths [m below the mean water level]: a list (`100,1000`) or a range
     /// `a..b:step`; each above the seabed at `environment.water_depth_m` (3000 m by default,
@@ -258,9 +276,6 @@ pub struct LiftArgs {
     /// `load_cases.sea_duration_s`, 1200 s).
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub duration: Option<f64>,
-    /// Output directory; written whole, or left as it was.
-    #[arg(long, value_name = "DIR", default_value = "out/lift")]
-    pub out: PathBuf,
 }
 
 /// The flags of `ahc plan`.
@@ -405,6 +420,15 @@ pub enum SlurmSweep {
         common: Common,
         #[command(flatten)]
         sweep: PlanSweep,
+        #[command(flatten)]
+        slurm: SlurmFlags,
+    },
+    /// `ahc lift` as a job array of its phases (its flags are passed to every shard).
+    Lift {
+        #[command(flatten)]
+        common: Common,
+        #[command(flatten)]
+        sweep: LiftSweep,
         #[command(flatten)]
         slurm: SlurmFlags,
     },

@@ -1,48 +1,96 @@
 //! `ahc lift`: the library's subsea lift (`pipeline::lift`) on one design, written as
 //! `lift.json`, `lift.csv`, three figures, `lift.html` and a manifest, and shown as the phase
-//! table. Failing phases are the result, not an error: exit 0.
+//! table. Failing phases are the result, not an error: exit 0. With `--shard K/N` only that
+//! shard's phases run; `ahc merge` joins the shards.
 
 use super::simulate::flag_names;
-use crate::cli::LiftArgs;
+use crate::cli::{Common, LiftArgs, LiftSweep};
 use crate::terminal::Table;
 use crate::terminal::progress::{Progress, Show};
+use ahc::design::shard::Shard;
+use ahc::params::Params;
 use ahc::pipeline::{self, LiftRun};
 use ahc_io::lift::{self, drive_text, write_lift};
 use ahc_io::lists::{self, parse_list};
-use ahc_io::manifest::{entries_used_by, manifest};
+use ahc_io::manifest::{entries_used_by, manifest, shard_manifest};
 use ahc_io::{RunDir, load};
 use anyhow::Result;
 use std::time::Instant;
 
+/// What the flags ask for, each checked (bad input names its flag or key) before any work:
+/// `ahc slurm lift` checks them the same way before it writes a script.
+pub struct Inputs {
+    pub sources: ahc_io::Sources,
+    pub params: Params,
+    pub catalog: ahc::design::catalog::Catalog,
+    pub sheaves: u32,
+    pub depths: Vec<f64>,
+}
+
+impl Inputs {
+    pub fn of(common: &Common, a: &LiftSweep) -> Result<Inputs> {
+        let sources = common.sources();
+        let params = load::config(&sources)?;
+        let sheaves = lists::single_sheave(a.sheaves.sheaves.as_deref(), &params)?;
+        let catalog = load::catalog(&sources)?;
+        let depths = parse_list("--depths", &a.depths, "lift.station_depth_m")?;
+        pipeline::checked_duration(a.duration).map_err(|e| flag_names(e, a.duration, None))?;
+        // Bad depths stop before any progress shows.
+        for &depth_m in &depths {
+            ahc::scenario::lift::Phase::Station { depth_m }
+                .params(&params)
+                .map_err(depth_flag)?;
+        }
+        Ok(Inputs {
+            sources,
+            params,
+            catalog,
+            sheaves,
+            depths,
+        })
+    }
+
+    /// In air, the splash zone, each station with both feedbacks, the landing: the points a
+    /// shard splits.
+    pub fn phases(&self) -> usize {
+        pipeline::lift_phase_count(&self.depths)
+    }
+}
+
 pub fn run(a: &LiftArgs) -> Result<()> {
     let common = &a.common;
-    let sources = common.sources();
-    let params = load::config(&sources)?;
-    let sheaves = lists::single_sheave(a.sheaves.sheaves.as_deref(), &params)?;
-    let catalog = load::catalog(&sources)?;
-    let depths = parse_list("--depths", &a.depths, "lift.station_depth_m")?;
-    pipeline::checked_duration(a.duration).map_err(|e| flag_names(e, a.duration, None))?;
-    // Bad depths stop before any progress shows.
-    for &depth_m in &depths {
-        ahc::scenario::lift::Phase::Station { depth_m }
-            .params(&params)
-            .map_err(depth_flag)?;
-    }
+    let shard = a
+        .shard
+        .as_deref()
+        .map(|s| Shard::parse(s, "--shard"))
+        .transpose()?;
+    let inputs = Inputs::of(common, &a.sweep)?;
+    let Inputs {
+        sources,
+        params,
+        catalog,
+        sheaves,
+        depths,
+    } = &inputs;
+    let duration = a.sweep.duration;
     let dir = RunDir::prepare(&a.out)?;
-    // In air, the splash zone, each station with both feedbacks, the landing.
-    let phases = 3 + 2 * depths.len();
+    let phases = Shard::indices(shard, inputs.phases()).len();
     let show = Show::Now.unless(common.quiet);
     let progress = Progress::start(show, "lift", phases as u64, "phases");
     let start = Instant::now();
-    let result = pipeline::lift(&params, &catalog, sheaves, &depths, a.duration, &|| {
+    let result = pipeline::lift_shard(params, catalog, *sheaves, depths, duration, shard, &|| {
         progress.inc()
     });
     progress.finish();
-    let run = result.map_err(|e| flag_names(e, a.duration, None))?;
+    let run = result.map_err(|e| flag_names(e, duration, None))?;
     let wall = start.elapsed().as_secs_f64();
     write_lift(dir.path(), &run, Some(wall))?;
     let used = entries_used_by(run.sizing.as_ref(), true);
-    dir.commit(manifest("lift", &sources, &params, used))?;
+    let mut m = manifest("lift", sources, params, used);
+    if let Some(shard) = shard {
+        m["shard"] = shard_manifest(shard, inputs.phases(), catalog)?;
+    }
+    dir.commit(m)?;
     if common.json {
         crate::failure::print_json(&lift::document(&run, Some(wall))?)?;
     } else {

@@ -1,4 +1,4 @@
-//! `ahc slurm optimize|operability|plan …`: a sweep as a Slurm job array of shards and a merge job that waits
+//! `ahc slurm optimize|operability|plan|lift …`: a sweep as a Slurm job array of shards and a merge job that waits
 //! for it (docs/interfaces.md, "Cluster"). Writes the scripts into `--out` (a run directory
 //! with its manifest); `--submit` submits them with sbatch.
 
@@ -60,6 +60,16 @@ pub fn run(sweep: &SlurmSweep) -> Result<()> {
             let mut args = pass::common(common)?;
             args.extend(pass::plan(sweep)?);
             write(common, &inputs.params, "plan", args, inputs.cells(), slurm)
+        }
+        SlurmSweep::Lift {
+            common,
+            sweep,
+            slurm,
+        } => {
+            let inputs = super::lift::Inputs::of(common, sweep)?;
+            let mut args = pass::common(common)?;
+            args.extend(pass::lift(sweep));
+            write(common, &inputs.params, "lift", args, inputs.phases(), slurm)
         }
     }
 }

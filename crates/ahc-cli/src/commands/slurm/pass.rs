@@ -1,7 +1,7 @@
 //! The sweep's flags as the arguments every shard gets again: parsed flags turned back into a
 //! command line, with file paths made absolute (a batch job may start elsewhere).
 
-use crate::cli::{Common, OperabilitySweep, OptimizeSweep, PlanSweep};
+use crate::cli::{Common, LiftSweep, OperabilitySweep, OptimizeSweep, PlanSweep};
 use anyhow::{Context, Result};
 use std::path::Path;
 
@@ -97,6 +97,18 @@ pub fn plan(s: &PlanSweep) -> Result<Vec<String>> {
         }
     }
     Ok(args)
+}
+
+/// `--sheaves`, `--depths`, `--duration`.
+pub fn lift(s: &LiftSweep) -> Vec<String> {
+    let mut args = vec!["--depths".to_string(), s.depths.clone()];
+    if let Some(n) = &s.sheaves.sheaves {
+        args.extend(["--sheaves".to_string(), n.clone()]);
+    }
+    if let Some(d) = s.duration {
+        args.extend(["--duration".to_string(), format!("{d:?}")]);
+    }
+    args
 }
 
 #[cfg(test)]
@@ -197,6 +209,33 @@ mod tests {
         let mut again = vec!["ahc".to_string(), "plan".to_string()];
         again.extend(super::common(&common).unwrap());
         again.extend(plan(&sweep).unwrap());
+        assert_eq!(parse(&again), (common, sweep));
+    }
+
+    #[test]
+    fn lift_flags_round_trip() {
+        let given = [
+            "ahc",
+            "lift",
+            "--config",
+            "/c.toml",
+            "--set",
+            "sea.seed=3",
+            "--sheaves",
+            "3",
+            "--depths",
+            "100..300:100",
+            "--duration",
+            "60.5",
+        ];
+        let parse = |args: &[String]| match Cli::try_parse_from(args).unwrap().command {
+            Command::Lift(a) => (a.common, a.sweep),
+            _ => unreachable!(),
+        };
+        let (common, sweep) = parse(&given.map(String::from));
+        let mut again = vec!["ahc".to_string(), "lift".to_string()];
+        again.extend(super::common(&common).unwrap());
+        again.extend(lift(&sweep));
         assert_eq!(parse(&again), (common, sweep));
     }
 }
