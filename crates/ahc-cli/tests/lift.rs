@@ -4,7 +4,9 @@
 
 mod shared;
 
-use shared::{ahc, expect, path, read_json, temp_dir};
+use shared::{
+    ahc, assert_same_files, assert_single_machine_result, expect, path, read_json, temp_dir,
+};
 
 /// A short lift writes every file it promises; `lift.csv` has one row per phase and feedback
 /// with the columns of docs/outputs.md §11, and `--json` prints the document it wrote.
@@ -105,4 +107,102 @@ fn station_and_splash_simulate_on_the_lift_line() {
         let text = String::from_utf8_lossy(&o.stdout);
         assert!(text.contains("lift line"), "{text}");
     }
+}
+
+/// A cheap lift: two stations, a short record, seven phases.
+fn lift_run(out: &std::path::Path, depths: &str, extra: &[&str]) -> std::process::Output {
+    let mut a = vec![
+        "lift",
+        "--sheaves",
+        "3",
+        "--depths",
+        depths,
+        "--duration",
+        "10",
+        "--out",
+        path(out),
+    ];
+    a.extend(extra);
+    ahc(&a)
+}
+
+/// `lift --shard K/N` runs its share of the phases with the whole lift's drive, period curve
+/// and sea band; `ahc merge` of the shards (in any order) writes the single machine's
+/// lift.json (apart from wall times), lift.csv, lift.html and figures byte for byte.
+#[test]
+fn lift_shards_merge_into_the_single_machine_lift() {
+    let d = temp_dir("lift-shards");
+    let whole = d.join("whole");
+    expect(&lift_run(&whole, "100,300", &[]), 0, &[]);
+    let shards: Vec<_> = (1..=3).map(|k| d.join(format!("s{k}"))).collect();
+    for (k, s) in shards.iter().enumerate() {
+        expect(
+            &lift_run(s, "100,300", &["--shard", &format!("{}/3", k + 1)]),
+            0,
+            &[],
+        );
+    }
+    let first = read_json(&shards[0].join("lift.json"));
+    assert_eq!(first["phases"].as_array().unwrap().len(), 3);
+    assert_eq!(first["shard"]["index"], 1);
+    let all = read_json(&whole.join("lift.json"));
+    assert_eq!(first["period_curve"], all["period_curve"]);
+    assert!(all["shard"].is_null());
+    let merged = d.join("merged");
+    expect(
+        &ahc(&[
+            "merge",
+            path(&shards[2]),
+            path(&shards[0]),
+            path(&shards[1]),
+            "--out",
+            path(&merged),
+        ]),
+        0,
+        &[],
+    );
+    assert_single_machine_result(&whole, &merged, "lift.json");
+    assert_same_files(
+        &whole,
+        &merged,
+        &[
+            "lift.csv",
+            "lift.html",
+            "plots/lift_period.svg",
+            "plots/lift_amplification.svg",
+            "plots/lift_tension.svg",
+        ],
+    );
+    // Shards of another lift do not merge with these, nor does a split with one missing.
+    let other = d.join("other");
+    expect(&lift_run(&other, "100,200", &["--shard", "2/3"]), 0, &[]);
+    let o = ahc(&[
+        "merge",
+        path(&shards[0]),
+        path(&other),
+        path(&shards[2]),
+        "--out",
+        path(&d.join("mixed")),
+    ]);
+    expect(&o, 2, &["DIR", "command_line"]);
+    let o = ahc(&[
+        "merge",
+        path(&shards[0]),
+        path(&shards[2]),
+        "--out",
+        path(&d.join("part")),
+    ]);
+    expect(&o, 2, &["shards", "missing 2/3"]);
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+/// `--shard` out of range exits 2 naming the flag, before any work.
+#[test]
+fn a_bad_lift_shard_is_named() {
+    let d = temp_dir("lift-bad-shard");
+    let out = d.join("never");
+    for bad in ["3/2", "0/2", "x"] {
+        expect(&lift_run(&out, "100", &["--shard", bad]), 2, &["--shard"]);
+    }
+    assert!(!out.exists(), "bad input wrote {}", out.display());
 }

@@ -41,17 +41,20 @@ pub fn read_json(p: &Path) -> Value {
     serde_json::from_slice(&std::fs::read(p).unwrap()).unwrap()
 }
 
-/// The text of `file` with every `wall_time_s` value replaced by 0.
+/// The text of `file` with every `wall_time_s` value and the `real_time_factor` from it
+/// replaced by 0.
 fn without_wall_times(file: &Path) -> String {
     let text = std::fs::read_to_string(file).unwrap();
     text.lines()
-        .map(|l| match l.find("\"wall_time_s\": ") {
-            Some(at) => {
-                let rest = &l[at + 15..];
-                let comma = if rest.ends_with(',') { "," } else { "" };
-                format!("{}\"wall_time_s\": 0{comma}", &l[..at])
+        .map(|l| {
+            for key in ["\"wall_time_s\": ", "\"real_time_factor\": "] {
+                if let Some(at) = l.find(key) {
+                    let rest = &l[at + key.len()..];
+                    let comma = if rest.ends_with(',') { "," } else { "" };
+                    return format!("{}{key}0{comma}", &l[..at]);
+                }
             }
-            None => l.to_string(),
+            l.to_string()
         })
         .collect::<Vec<_>>()
         .join("\n")
