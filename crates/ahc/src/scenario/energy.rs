@@ -4,17 +4,17 @@
 
 use super::online::{Largest, Sum};
 use crate::plant::Sample;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Mean heat of the passive compensator [W].
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct CompensatorHeat {
     pub orifice_heat_w: f64,
     pub friction_heat_w: f64,
 }
 
 /// The energy metrics of one record: means over the samples from `from_s` on [W].
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Energy {
     /// Start of the averaged record (LC1: its evaluation window) [s].
     pub from_s: f64,
