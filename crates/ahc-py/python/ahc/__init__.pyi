@@ -485,6 +485,8 @@ class PlanConfig(TypedDict, total=False):
     hs_max_m: float
     # Hs step of the allowable sea state's bisection [m]; 0.01 <= value <= 1
     resolution_m: float
+    # start each stationary phase's search from the frequency-domain screen's estimate (measured once per phase); the time domain decides every verdict; true or false
+    screen: bool
     # α table for the forecast limit OPWF = α·OPLIM: CSV planned_duration_h,hs_m,alpha, relative to the config file; empty = no OPWF; a string
     alpha_file: str
     # planned operation period T_POP the α table is read at [h]; 0.1 <= value <= 1000
@@ -908,6 +910,8 @@ ConfigKey = Literal[
     "plan.hs_max_m",
     # Hs step of the allowable sea state's bisection [m]; 0.01 <= value <= 1
     "plan.resolution_m",
+    # start each stationary phase's search from the frequency-domain screen's estimate (measured once per phase); the time domain decides every verdict; true or false
+    "plan.screen",
     # α table for the forecast limit OPWF = α·OPLIM: CSV planned_duration_h,hs_m,alpha, relative to the config file; empty = no OPWF; a string
     "plan.alpha_file",
     # planned operation period T_POP the α table is read at [h]; 0.1 <= value <= 1000
