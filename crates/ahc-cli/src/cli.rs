@@ -204,9 +204,11 @@ pub enum Command {
     /// lift` runs it. At each sea state it runs `plan.seeds` seeds with random amplitudes over
     /// `load_cases.reference_period_s` (3 h) after the run-in, fits a Gumbel distribution to
     /// each response's maxima and judges the criteria (slack, DAF, line and wire capacity,
-    /// snap loads, contact speed) on the most probable maxima; a bisection on Hs to
-    /// `plan.resolution_m` finds OPLIM. With an α table, OPWF = α·OPLIM; with a scatter
-    /// diagram, the share of it in which the lift may start.
+    /// snap loads, contact speed) on the most probable maxima; a search on Hs to
+    /// `plan.resolution_m`, from the frequency-domain screen's estimate for a stationary phase
+    /// and from the bottom otherwise, finds OPLIM. With an α table, OPWF = α·OPLIM; with a
+    /// scatter diagram, the share of it in which the lift may start. The embedded catalogue
+    /// sizes the default sea's lift drive for 3 sheaves (`--sheaves 3`).
     ///
     /// Writes DIR/plan.json (every sea state run: criteria, extremes, every seed's maxima),
     /// plan.csv (one row per phase and Tp), seeds.csv, plots/plan_oplim.svg|png, plan.html and
