@@ -186,7 +186,7 @@ fn bad_plans_exit_2_naming_the_key() {
             &["plan.planned_duration_h", "12 h"],
         ),
         (&["--phases", "deck"], &["--phases", "deck"]),
-        (&["--phases", "station:5000"], &["depths", "5000"]),
+        (&["--phases", "station:5000"], &["--phases", "5000", "seabed"]),
         (&["--tp", "1"], &["--tp"]),
     ] {
         expect(&plan(extra), 2, needles);

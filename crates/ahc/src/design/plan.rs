@@ -46,7 +46,20 @@ impl PlanPhase {
             },
             "landing" => PlanPhase::Landing,
             _ => match t.strip_prefix("station:").map(str::parse::<f64>) {
-                Some(Ok(depth_m)) if depth_m.is_finite() => PlanPhase::Station { depth_m },
+                Some(Ok(depth_m)) if depth_m > 0.0 && depth_m < p.environment.water_depth_m => {
+                    PlanPhase::Station { depth_m }
+                }
+                Some(Ok(depth_m)) => {
+                    return Err(Error::invalid(
+                        key,
+                        format!("\"{t}\""),
+                        format!(
+                            "a station below the water and above the seabed: 0 < {depth_m} < \
+                             environment.water_depth_m = {} m",
+                            p.environment.water_depth_m
+                        ),
+                    ));
+                }
                 _ => {
                     return Err(Error::invalid(
                         key,
