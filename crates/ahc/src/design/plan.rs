@@ -49,12 +49,12 @@ impl PlanPhase {
                 Some(Ok(depth_m)) if depth_m > 0.0 && depth_m < p.environment.water_depth_m => {
                     PlanPhase::Station { depth_m }
                 }
-                Some(Ok(depth_m)) => {
+                Some(Ok(_)) => {
                     return Err(Error::invalid(
                         key,
                         format!("\"{t}\""),
                         format!(
-                            "a station below the water and above the seabed: 0 < {depth_m} < \
+                            "a station below the water and above the seabed: 0 < depth < \
                              environment.water_depth_m = {} m",
                             p.environment.water_depth_m
                         ),
