@@ -348,6 +348,13 @@ pub struct PlanSweep {
     /// (sets `plan.screen = false`).
     #[arg(long)]
     pub no_screen: bool,
+    /// Also write every seed's full record, streamed as it runs, under
+    /// DIR/records/<phase>/tp-<Tp>/hs-<Hs>/seed-<k>/ (3 h of one seed is ~700 MB of CSV).
+    #[arg(long)]
+    pub records: bool,
+    /// Format of `--records`: `csv` or `parquet` (about an eighth of the CSV).
+    #[arg(long, value_enum, default_value_t = Format::Csv)]
+    pub format: Format,
 }
 
 /// The flags of `ahc operability`.

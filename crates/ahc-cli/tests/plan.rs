@@ -186,11 +186,49 @@ fn bad_plans_exit_2_naming_the_key() {
             &["plan.planned_duration_h", "12 h"],
         ),
         (&["--phases", "deck"], &["--phases", "deck"]),
-        (&["--phases", "station:5000"], &["--phases", "5000", "seabed"]),
+        (
+            &["--phases", "station:5000"],
+            &["--phases", "5000", "seabed"],
+        ),
         (&["--tp", "1"], &["--tp"]),
     ] {
         expect(&plan(extra), 2, needles);
     }
     assert!(!out.exists(), "bad input writes no directory");
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+/// `--records` streams every seed's record without changing the plan, and each record gives
+/// back its seed's maximum: the largest `|payload_m − payload_ref_m|` after the run-in equals
+/// the seed's `payload_excursion_m` in seeds.csv, exactly.
+#[test]
+fn records_hold_every_seeds_series_and_give_back_its_maximum() {
+    let d = temp_dir("plan-records");
+    let args = sweep("1", "8");
+    let (with, without) = (d.join("with"), d.join("without"));
+    expect(&run(&args, &with, &["--records"]), 0, &[]);
+    expect(&run(&args, &without, &[]), 0, &[]);
+    assert_single_machine_result(&without, &with, "plan.json");
+    let seeds = std::fs::read_to_string(with.join("seeds.csv")).unwrap();
+    let mut rows = csv::Reader::from_reader(seeds.as_bytes());
+    let header = rows.headers().unwrap().clone();
+    let at = |name: &str| header.iter().position(|h| h == name).unwrap();
+    for r in rows.records().map(Result::unwrap) {
+        let seed = &r[at("seed")];
+        let file = with.join(format!("records/sea/tp-8/hs-1/seed-{seed}/timeseries.csv"));
+        let text = std::fs::read_to_string(&file).unwrap();
+        let mut series = csv::Reader::from_reader(text.as_bytes());
+        let h = series.headers().unwrap().clone();
+        let col = |name: &str| h.iter().position(|c| c == name).unwrap();
+        let (t, x, x_ref) = (col("t_s"), col("payload_m"), col("payload_ref_m"));
+        let largest = series
+            .records()
+            .map(Result::unwrap)
+            .filter(|s| s[t].parse::<f64>().unwrap() >= 60.0 - 1e-9)
+            .map(|s| (s[x].parse::<f64>().unwrap() - s[x_ref].parse::<f64>().unwrap()).abs())
+            .fold(0.0, f64::max);
+        let expected: f64 = r[at("payload_excursion_m")].parse().unwrap();
+        assert_eq!(largest, expected, "seed {seed}");
+    }
     std::fs::remove_dir_all(&d).unwrap();
 }

@@ -402,3 +402,67 @@ fn html(run: &PlanRun) -> String {
     h.push_str("</body></html>\n");
     h
 }
+
+/// The full records of a plan's seeds (`--records`, docs/outputs.md §12): each seed's time
+/// series streamed into `records/<phase>/tp-<Tp>/hs-<Hs>/seed-<k>/timeseries.csv` (or
+/// `.parquet`) under the run directory as it runs.
+pub struct RecordFiles {
+    dir: std::path::PathBuf,
+    format: crate::series_file::Format,
+    /// The first write that failed, for the front end to report (the library only hears that
+    /// a run stopped).
+    failed: std::sync::Mutex<Option<crate::Error>>,
+}
+
+impl RecordFiles {
+    pub fn new(run_dir: &Path, format: crate::series_file::Format) -> Self {
+        RecordFiles {
+            dir: run_dir.join("records"),
+            format,
+            failed: std::sync::Mutex::new(None),
+        }
+    }
+
+    /// The write that stopped the plan, if one did.
+    pub fn take_failure(&self) -> Option<crate::Error> {
+        self.failed.lock().unwrap_or_else(|p| p.into_inner()).take()
+    }
+
+    fn fail(&self, e: crate::Error, t: f64, what: &Path) -> ahc::Error {
+        let mut slot = self.failed.lock().unwrap_or_else(|p| p.into_inner());
+        slot.get_or_insert(e);
+        ahc::Error::SolverFailed {
+            t,
+            reason: format!("{} could not be written", what.display()),
+        }
+    }
+}
+
+impl ahc::design::plan::Records for RecordFiles {
+    fn record(
+        &self,
+        key: &ahc::design::plan::RecordKey,
+        run: &mut dyn FnMut(
+            &mut dyn ahc::scenario::sink::Sink,
+        ) -> ahc::Result<ahc::scenario::load_case::Summary>,
+    ) -> ahc::Result<ahc::scenario::load_case::Summary> {
+        let dir = self
+            .dir
+            .join(key.label.replace(' ', "-"))
+            .join(format!("tp-{}", tick(key.tp_s)))
+            .join(format!("hs-{}", tick(key.hs_m)))
+            .join(format!("seed-{}", key.seed));
+        std::fs::create_dir_all(&dir)
+            .map_err(|e| self.fail(crate::Error::io("create", &dir)(e), 0.0, &dir))?;
+        let mut file = crate::series_file::SeriesFile::create(&dir, self.format)
+            .map_err(|e| self.fail(e, 0.0, &dir))?;
+        let summary = run(&mut file);
+        if let Some(e) = file.take_failure() {
+            return Err(self.fail(e, 0.0, &dir));
+        }
+        let summary = summary?;
+        file.finish()
+            .map_err(|e| self.fail(e, summary.duration_s, &dir))?;
+        Ok(summary)
+    }
+}

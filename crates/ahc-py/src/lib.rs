@@ -579,7 +579,7 @@ fn plan(
                 alpha.as_ref(),
                 scatter.as_ref(),
                 None,
-                &done,
+                ahc::design::plan::Hooks::progress(&done),
             )
         })
     })?

@@ -8,7 +8,7 @@
 //! `AHC_PLAN_PERIOD_S` to run the first case smaller.
 
 use ahc::design::catalog::Catalog;
-use ahc::design::plan::{PlanPhase, SweepSettings, evaluate};
+use ahc::design::plan::{Hooks, PlanPhase, SweepSettings, evaluate};
 use ahc::params::{ControlMode, Params};
 use ahc::pipeline::plan_phase_params;
 use std::fmt::Write;
@@ -48,8 +48,16 @@ fn case(name: &str, phase: PlanPhase, sheaves: u32, seeds: u32, period_s: f64) -
         .expect("the phase's drive sizes");
     let settings = SweepSettings::of(&p);
     let start = Instant::now();
-    let e = evaluate(&phases[0].1, sheaves, phase, 2.5, 8.0, &settings, &|| ())
-        .expect("the sea state runs");
+    let e = evaluate(
+        &phases[0].1,
+        sheaves,
+        phase,
+        2.5,
+        8.0,
+        &settings,
+        Hooks::progress(&|| ()),
+    )
+    .expect("the sea state runs");
     let wall_s = start.elapsed().as_secs_f64();
     let simulated_s = seeds as f64 * (p.load_cases.sea_settling_s + period_s);
     let bytes = serde_json::to_vec(&e).expect("serializes").len() as f64;

@@ -5,14 +5,14 @@
 use crate::cli::{Common, PlanArgs, PlanSweep};
 use crate::terminal::Table;
 use crate::terminal::progress::{Progress, Show};
-use ahc::design::plan::{AlphaTable, PlanPhase, seed_runs_at_most};
+use ahc::design::plan::{AlphaTable, Hooks, PlanPhase, seed_runs_at_most};
 use ahc::design::shard::Shard;
 use ahc::params::{ControlMode, Params};
 use ahc::pipeline::{self, PlanRun};
 use ahc_io::display::{fixed, tick};
 use ahc_io::lists::{self, parse_list};
 use ahc_io::manifest::{entries_used_by, manifest, shard_manifest};
-use ahc_io::plan::{short_failure, write_plan};
+use ahc_io::plan::{RecordFiles, short_failure, write_plan};
 use ahc_io::{RunDir, load};
 use anyhow::Result;
 use std::time::Instant;
@@ -139,6 +139,20 @@ pub fn run(a: &PlanArgs) -> Result<()> {
     let show = Show::Now.unless(common.quiet);
     let progress = Progress::start(show, "plan", total, "seed runs");
     let start = Instant::now();
+    let records = a.sweep.records.then(|| {
+        let format = match a.sweep.format {
+            crate::cli::Format::Csv => ahc_io::series_file::Format::Csv,
+            crate::cli::Format::Parquet => ahc_io::series_file::Format::Parquet,
+        };
+        RecordFiles::new(dir.path(), format)
+    });
+    let tick = || progress.inc();
+    let hooks = Hooks {
+        progress: &tick,
+        records: records
+            .as_ref()
+            .map(|r| r as &dyn ahc::design::plan::Records),
+    };
     let result = pipeline::plan(
         params,
         catalog,
@@ -149,10 +163,18 @@ pub fn run(a: &PlanArgs) -> Result<()> {
         alpha.as_ref(),
         scatter.as_ref(),
         shard,
-        &|| progress.inc(),
+        hooks,
     );
     progress.finish();
-    let run = result?;
+    let run = match result {
+        Ok(run) => run,
+        Err(e) => {
+            return Err(match records.as_ref().and_then(RecordFiles::take_failure) {
+                Some(failure) => failure.into(),
+                None => e.into(),
+            });
+        }
+    };
     let wall = start.elapsed().as_secs_f64();
     write_plan(dir.path(), &run, Some(wall))?;
     let used = match (&run.lift_sizing, &run.sea_sizing) {

@@ -11,8 +11,9 @@ use crate::mechanics::Rig;
 use crate::params::{Amplitudes, Params};
 use crate::scenario::criteria::{Criteria, Judged, ResponseStats, Responses};
 use crate::scenario::lift::Phase;
-use crate::scenario::load_case::{self, LoadCase};
+use crate::scenario::load_case::{self, LoadCase, Setup};
 use crate::scenario::requirement::Measured;
+use crate::scenario::sink::{Discard, Sink};
 use crate::{Error, Result};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -143,6 +144,43 @@ impl SweepSettings {
     }
 }
 
+/// Which seed's record of which sea state of which phase (docs/plan.md §2, `--records`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RecordKey {
+    pub label: String,
+    pub tp_s: f64,
+    pub hs_m: f64,
+    pub seed: u64,
+}
+
+/// Where a plan's seeds write their full records when asked (`--records`): each streamed
+/// as it runs, so memory stays flat however long the reference period.
+pub trait Records: Sync {
+    /// Run `run` with the sink of `key`'s record, and close the record after it.
+    fn record(
+        &self,
+        key: &RecordKey,
+        run: &mut dyn FnMut(&mut dyn Sink) -> Result<load_case::Summary>,
+    ) -> Result<load_case::Summary>;
+}
+
+/// What a plan reports as it runs: each finished seed run, and each seed's record when asked.
+#[derive(Clone, Copy)]
+pub struct Hooks<'a> {
+    pub progress: &'a (dyn Fn() + Sync),
+    pub records: Option<&'a dyn Records>,
+}
+
+impl<'a> Hooks<'a> {
+    /// Progress only, no records.
+    pub fn progress(progress: &'a (dyn Fn() + Sync)) -> Self {
+        Hooks {
+            progress,
+            records: None,
+        }
+    }
+}
+
 /// One seed's run: its responses' statistics, the landing's contact speed and the load case's
 /// own failed requirements (reported, not judged by the plan).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -231,7 +269,8 @@ pub struct Evaluation {
 /// The sea state `hs_m`, `tp_s` laid over a phase's parameters `phase_params` (with its lift
 /// line and drive), run for `settings.seeds` seeds in parallel with random amplitudes, each
 /// seed's maxima fitted and the criteria judged on their most probable maxima
-/// (docs/plan.md §2). `progress` is called once per finished seed.
+/// (docs/plan.md §2). `hooks.progress` is called once per finished seed; with
+/// `hooks.records` each seed's record is streamed there.
 pub fn evaluate(
     phase_params: &Params,
     sheaves: u32,
@@ -239,7 +278,7 @@ pub fn evaluate(
     hs_m: f64,
     tp_s: f64,
     settings: &SweepSettings,
-    progress: &(dyn Fn() + Sync),
+    hooks: Hooks<'_>,
 ) -> Result<Evaluation> {
     let mut q = cell_params(phase_params, hs_m, tp_s, settings.reference_period_s);
     q.sea.amplitudes = Amplitudes::Random;
@@ -249,8 +288,23 @@ pub fn evaluate(
         .map(|k| {
             let mut p = q.clone();
             p.sea.seed = settings.first_seed + k;
-            let s = load_case::summary(&p, sheaves, case, None)?;
-            progress();
+            let s = match hooks.records {
+                None => load_case::summary(&p, sheaves, case, None)?,
+                Some(records) => {
+                    let key = RecordKey {
+                        label: phase.label(),
+                        tp_s,
+                        hs_m,
+                        seed: p.sea.seed,
+                    };
+                    records.record(&key, &mut |sink| {
+                        Ok(Setup::new(&p, sheaves, case, None)?
+                            .run(sink, &mut Discard)?
+                            .0)
+                    })?
+                }
+            };
+            (hooks.progress)();
             Ok(SeedRun {
                 seed: p.sea.seed,
                 contact_speed_m_s: s.landing_speed(),
@@ -614,7 +668,7 @@ pub fn plan(
     alpha: Option<&AlphaTable>,
     shard: Option<Shard>,
     guess: &(dyn Fn(usize, f64) -> Option<ScreenEstimate> + Sync),
-    progress: &(dyn Fn() + Sync),
+    hooks: Hooks<'_>,
 ) -> Result<LiftPlan> {
     let settings = SweepSettings::of(p);
     for &tp in tp_s {
@@ -634,7 +688,7 @@ pub fn plan(
         .map(|&index| {
             let (i, tp) = points[index];
             let (phase, q) = &phases[i];
-            let run = |hs| evaluate(q, sheaves, *phase, hs, tp, &settings, progress);
+            let run = |hs| evaluate(q, sheaves, *phase, hs, tp, &settings, hooks);
             let ceiling = hs_ceiling(p, tp);
             let (screen, (oplim, evaluations)) = match hs_m {
                 Some(list) => (None, scan(list, run, |e| e.pass)?),

@@ -6,7 +6,7 @@ use super::{drive, lift_drive, on_drive};
 use crate::design::catalog::Catalog;
 use crate::design::operability::{Scatter, cell_params};
 use crate::design::plan::{
-    self as plan_design, AlphaTable, LiftPlan, PlanPhase, ScreenEstimate, workable_percent,
+    self as plan_design, AlphaTable, Hooks, LiftPlan, PlanPhase, ScreenEstimate, workable_percent,
 };
 use crate::design::screen::{self, Screen};
 use crate::design::shard::{Shard, check_complete};
@@ -91,7 +91,7 @@ pub fn plan_phase_params(
 
 /// The allowable sea state of every phase at every peak period in `tp_s` (docs/plan.md §3), by
 /// bisection or over the sea states `hs_m` alone, the cells split by `shard`; with a `scatter` a whole plan also gives the share of the year
-/// the lift may start. `progress` is called once per finished seed run.
+/// the lift may start. `hooks` hear of every finished seed run and take its record if asked.
 #[allow(clippy::too_many_arguments)]
 pub fn plan(
     params: &Params,
@@ -103,7 +103,7 @@ pub fn plan(
     alpha: Option<&AlphaTable>,
     scatter: Option<&Scatter>,
     shard: Option<Shard>,
-    progress: &(dyn Fn() + Sync),
+    hooks: Hooks<'_>,
 ) -> Result<PlanRun> {
     if tp_s.is_empty() {
         return Err(Error::invalid("tp", "none", "at least one peak period"));
@@ -134,7 +134,7 @@ pub fn plan(
         alpha,
         shard,
         &guess,
-        progress,
+        hooks,
     )?;
     plan.scatter = scatter.cloned();
     if shard.is_none() {

@@ -67,7 +67,7 @@ pub fn operability(s: &OperabilitySweep) -> Result<Vec<String>> {
 }
 
 /// `--sheaves`, `--phases`, `--tp`, `--hs`, `--seeds`, `--duration`, `--alpha`,
-/// `--planned-hours`, `--scatter`, `--sampled`, `--no-screen`.
+/// `--planned-hours`, `--scatter`, `--sampled`, `--no-screen`, `--records`, `--format`.
 pub fn plan(s: &PlanSweep) -> Result<Vec<String>> {
     let mut args = vec![
         "--phases".to_string(),
@@ -96,10 +96,17 @@ pub fn plan(s: &PlanSweep) -> Result<Vec<String>> {
             args.extend([flag.to_string(), absolute(p)?]);
         }
     }
-    for (on, flag) in [(s.sampled, "--sampled"), (s.no_screen, "--no-screen")] {
+    for (on, flag) in [
+        (s.sampled, "--sampled"),
+        (s.no_screen, "--no-screen"),
+        (s.records, "--records"),
+    ] {
         if on {
             args.push(flag.to_string());
         }
+    }
+    if s.format != crate::cli::Format::Csv {
+        args.extend(["--format".to_string(), "parquet".to_string()]);
     }
     Ok(args)
 }
@@ -207,6 +214,9 @@ mod tests {
             "/s.csv",
             "--sampled",
             "--no-screen",
+            "--records",
+            "--format",
+            "parquet",
         ];
         let parse = |args: &[String]| match Cli::try_parse_from(args).unwrap().command {
             Command::Plan(a) => (a.common, a.sweep),
