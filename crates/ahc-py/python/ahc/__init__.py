@@ -2,7 +2,7 @@
 
 The functions run the same pipelines as the ``ahc`` command line and return its documents as
 dicts (and time series as numpy arrays): ``simulate``, ``static``, ``size``, ``optimize``,
-``operability``, ``lift``, ``tune``, ``study``, ``export_fmu``, ``default_config``; ``help(ahc.simulate)``
+``operability``, ``lift``, ``plan``, ``tune``, ``study``, ``export_fmu``, ``default_config``; ``help(ahc.simulate)``
 says what each takes, in which units, and returns. Bad input raises :class:`BadInput` (a
 ``ValueError`` with ``.key``, ``.value``, ``.allowed``); a failed run raises
 :class:`SolverFailed` (a ``RuntimeError`` with ``.t`` and ``.reason``); Ctrl-C stops a long
@@ -20,6 +20,7 @@ from ._ahc import (
     default_config,
     export_fmu,
     lift,
+    plan,
     operability,
     optimize,
     simulate,
@@ -39,6 +40,7 @@ __all__ = [
     "default_config",
     "export_fmu",
     "lift",
+    "plan",
     "operability",
     "optimize",
     "simulate",
