@@ -307,13 +307,13 @@ pub struct PlanSweep {
     pub sheaves: OneSheave,
     /// Phases, comma-separated: sea (load case 3 on the rig), in-air, splash, station (at
     /// `lift.station_depth_m`), station:DEPTH_M, landing (at `environment.water_depth_m`).
-    #[arg(long, value_name = "LIST", default_value = "splash,station,landing")]
+    #[arg(long, value_name = "LIST", default_value = ahc::design::plan::DEFAULT_PHASES)]
     pub phases: String,
     /// Peak periods [s]: a list (`6,8,10`) or a range `a..b:step`.
     #[arg(
         long,
         value_name = "LIST",
-        default_value = "6,8,10",
+        default_value = ahc::design::plan::DEFAULT_TP_S,
         allow_hyphen_values = true
     )]
     pub tp: String,

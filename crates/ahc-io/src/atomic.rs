@@ -34,6 +34,20 @@ pub fn write_json(path: &Path, value: &impl serde::Serialize) -> Result<()> {
     write_atomic(path, text.as_bytes())
 }
 
+/// A result as the document a run writes (`lift.json`, `plan.json`, `operability.json`): the
+/// library's value plus `wall_time_s` when given, the only field that differs between two runs
+/// of the same inputs.
+pub fn timed_document(
+    value: &impl serde::Serialize,
+    wall_time_s: Option<f64>,
+) -> Result<serde_json::Value> {
+    let mut v = serde_json::to_value(value)?;
+    if let Some(w) = wall_time_s {
+        v["wall_time_s"] = serde_json::json!(w);
+    }
+    Ok(v)
+}
+
 /// `value` as JSON, refused when it holds a bare `null`: every `null` must have a `reason` or a
 /// `<key>_reason` string next to it (docs/outputs.md §5; serde writes `inf` and `NaN` as `null`, so this
 /// also catches a non-finite number that slipped through).

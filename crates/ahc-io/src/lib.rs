@@ -52,7 +52,7 @@ pub mod sources;
 pub mod study;
 pub mod timeseries;
 
-pub use atomic::{checked_json, write_atomic, write_json};
+pub use atomic::{checked_json, timed_document, write_atomic, write_json};
 pub use error::{Error, Input, Result};
 pub use run_dir::{RunDir, sha256};
 pub use sources::{Config, Sources};

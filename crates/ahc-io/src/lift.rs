@@ -13,7 +13,6 @@ use ahc::scenario::lift::Phase;
 // The slack criterion every load case judges a wire by: taut at 10 % of its static tension.
 use ahc::scenario::static_hold::MIN_TENSION_RATIO;
 use plotters::style::RGBColor;
-use serde_json::json;
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -24,22 +23,16 @@ pub const TENSION_FIGURE: &str = "lift_tension";
 
 /// `lift.json`, `lift.csv`, `plots/lift_*.{svg,png}` and `lift.html` of `run` into `dir`.
 pub fn write_lift(dir: &Path, run: &LiftRun, wall_time_s: Option<f64>) -> Result<()> {
-    write_json(&dir.join("lift.json"), &document(run, wall_time_s)?)?;
+    write_json(
+        &dir.join("lift.json"),
+        &crate::timed_document(run, wall_time_s)?,
+    )?;
     write_atomic(&dir.join("lift.csv"), &csv(run)?)?;
     let plots = dir.join("plots");
     write_chart(&plots, PERIOD_FIGURE, &period_chart(run))?;
     write_chart(&plots, AMPLIFICATION_FIGURE, &amplification_chart(run))?;
     write_chart(&plots, TENSION_FIGURE, &tension_chart(run))?;
     write_atomic(&dir.join("lift.html"), html(run).as_bytes())
-}
-
-/// The library's run plus `wall_time_s` when given.
-pub fn document(run: &LiftRun, wall_time_s: Option<f64>) -> Result<serde_json::Value> {
-    let mut v = serde_json::to_value(run)?;
-    if let Some(w) = wall_time_s {
-        v["wall_time_s"] = json!(w);
-    }
-    Ok(v)
 }
 
 /// Column names of [`csv`] and of the phase table, with the SI unit in each.

@@ -31,11 +31,7 @@ pub fn config(sources: &Sources) -> Result<Params> {
             )),
         })
         .collect::<Result<Vec<_>>>()?;
-    let base = sources
-        .config
-        .as_ref()
-        .map(Config::base)
-        .unwrap_or_default();
+    let base = sources.data_dir();
     let params = ahc::params::from_sources(text.as_deref(), &sets).and_then(|mut p| {
         ahc::environment::load_files(&mut p, |name| std::fs::read_to_string(base.join(name)))?;
         ahc::scenario::check(&p)?;
@@ -69,8 +65,22 @@ pub fn scatter(path: &Path, key: &str) -> Result<Scatter> {
         .map_err(|source| Error::within(Input::Scatter(path.to_path_buf()), source))
 }
 
+/// The α table of a lift plan (docs/plan.md §3): the file `given` names (with the argument's
+/// name), else `plan.alpha_file` relative to the config, else none.
+pub fn plan_alpha(
+    sources: &Sources,
+    params: &ahc::params::Params,
+    given: Option<(&Path, &str)>,
+) -> Result<Option<ahc::design::plan::AlphaTable>> {
+    match (given, params.plan.alpha_file.as_str()) {
+        (Some((path, key)), _) => alpha_table(path, key).map(Some),
+        (None, "") => Ok(None),
+        (None, file) => alpha_table(&sources.data_dir().join(file), "plan.alpha_file").map(Some),
+    }
+}
+
 /// The α table of a lift plan (docs/plan.md §3) at `path`; `key` names the flag or config key.
-pub fn alpha_table(path: &Path, key: &str) -> Result<ahc::design::plan::AlphaTable> {
+fn alpha_table(path: &Path, key: &str) -> Result<ahc::design::plan::AlphaTable> {
     let text = read_text(path, "α table", key)?;
     ahc::design::plan::AlphaTable::from_csv(&text, key)
         .map_err(|source| Error::within(Input::Alpha(path.to_path_buf()), source))

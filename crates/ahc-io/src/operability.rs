@@ -10,7 +10,6 @@ use crate::plots::write_chart;
 use crate::timeseries::csv_number;
 use crate::{write_atomic, write_json};
 use ahc::design::operability::{Cell, Operability};
-use serde_json::json;
 use std::path::Path;
 
 /// Name of the heat map under `plots/`.
@@ -19,19 +18,12 @@ pub const HEAT_MAP: &str = "operability_eta";
 /// `operability.json`, `operability.csv` and `plots/operability_eta.*` of `o` into `dir`
 /// (`wall_time_s` when the grid ran alone, not inside a study).
 pub fn write_operability(dir: &Path, o: &Operability, wall_time_s: Option<f64>) -> Result<()> {
-    write_json(&dir.join("operability.json"), &document(o, wall_time_s)?)?;
+    write_json(
+        &dir.join("operability.json"),
+        &crate::timed_document(o, wall_time_s)?,
+    )?;
     write_atomic(&dir.join("operability.csv"), &csv(o)?)?;
     write_chart(&dir.join("plots"), HEAT_MAP, &heat_map(o))
-}
-
-/// The library's document plus `wall_time_s` when given (the only field that differs between
-/// two runs of the same inputs).
-pub fn document(o: &Operability, wall_time_s: Option<f64>) -> Result<serde_json::Value> {
-    let mut v = serde_json::to_value(o)?;
-    if let Some(w) = wall_time_s {
-        v["wall_time_s"] = json!(w);
-    }
-    Ok(v)
 }
 
 /// Every position of the Hs × Tp grid, Hs-major, with its cell (`None` where a shard of a split

@@ -10,7 +10,6 @@ use crate::report::esc;
 use crate::{Result, write_atomic, write_json};
 use ahc::design::plan::{Cell, Evaluation, ResponseExtremes};
 use ahc::pipeline::PlanRun;
-use serde_json::json;
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -19,20 +18,14 @@ pub const OPLIM_FIGURE: &str = "plan_oplim";
 
 /// Every file of `run` into `dir`.
 pub fn write_plan(dir: &Path, run: &PlanRun, wall_time_s: Option<f64>) -> Result<()> {
-    write_json(&dir.join("plan.json"), &document(run, wall_time_s)?)?;
+    write_json(
+        &dir.join("plan.json"),
+        &crate::timed_document(run, wall_time_s)?,
+    )?;
     write_atomic(&dir.join("plan.csv"), &csv(run)?)?;
     write_atomic(&dir.join("seeds.csv"), &seeds_csv(run)?)?;
     write_chart(&dir.join("plots"), OPLIM_FIGURE, &oplim_chart(run))?;
     write_atomic(&dir.join("plan.html"), html(run).as_bytes())
-}
-
-/// The library's plan plus `wall_time_s` when given.
-pub fn document(run: &PlanRun, wall_time_s: Option<f64>) -> Result<serde_json::Value> {
-    let mut v = serde_json::to_value(run)?;
-    if let Some(w) = wall_time_s {
-        v["wall_time_s"] = json!(w);
-    }
-    Ok(v)
 }
 
 /// A number for CSV: shortest round-trip form, empty when absent.
@@ -252,6 +245,45 @@ fn criteria_rows(e: &Evaluation) -> Vec<(&'static str, Vec<String>)> {
         .collect()
 }
 
+/// The OPLIM table for a reader, as the terminal and `plan.html` show it: header and rows, each
+/// with whether the phase allows any sea state there (docs/plan.md §3).
+pub fn table(run: &PlanRun) -> (Vec<String>, Vec<(bool, Vec<String>)>) {
+    let header = [
+        "phase",
+        "T_p [s]",
+        "OPLIM H_s [m]",
+        "α",
+        "OPWF H_s [m]",
+        "sea states run",
+        "governing criterion",
+    ]
+    .map(String::from)
+    .to_vec();
+    let rows = (run.plan.cells.iter())
+        .map(|c| {
+            let governing = match c.governing.is_empty() {
+                true => "none up to the grid's top".into(),
+                false => (c.governing.iter())
+                    .map(|f| short_failure(f))
+                    .collect::<Vec<_>>()
+                    .join("; "),
+            };
+            let at_least = if c.at_ceiling { "≥ " } else { "" };
+            let row = vec![
+                c.label.clone(),
+                tick(c.tp_s),
+                format!("{at_least}{}", fixed(c.oplim_hs_m, 1)),
+                c.alpha.map_or("–".into(), |a| fixed(a, 2)),
+                c.opwf_hs_m.map_or("–".into(), |v| fixed(v, 2)),
+                c.evaluations.len().to_string(),
+                governing,
+            ];
+            (c.oplim_hs_m > 0.0, row)
+        })
+        .collect();
+    (header, rows)
+}
+
 /// `plan.html`: inputs, the OPLIM table and figure, then every sea state run with its criteria,
 /// extremes and seeds.
 fn html(run: &PlanRun) -> String {
@@ -304,45 +336,10 @@ fn html(run: &PlanRun) -> String {
             fixed(w, 1)
         );
     }
-    let header: Vec<String> = [
-        "phase",
-        "T_p [s]",
-        "OPLIM H_s [m]",
-        "α",
-        "OPWF H_s [m]",
-        "sea states run",
-        "governing criterion",
-    ]
-    .map(String::from)
-    .to_vec();
-    let rows: Vec<(&str, Vec<String>)> = p
-        .cells
-        .iter()
-        .map(|c| {
-            (
-                if c.oplim_hs_m > 0.0 { "" } else { "fail" },
-                vec![
-                    c.label.clone(),
-                    tick(c.tp_s),
-                    format!(
-                        "{}{}",
-                        if c.at_ceiling { "≥ " } else { "" },
-                        fixed(c.oplim_hs_m, 1)
-                    ),
-                    c.alpha.map_or("–".into(), |a| fixed(a, 2)),
-                    c.opwf_hs_m.map_or("–".into(), |v| fixed(v, 2)),
-                    c.evaluations.len().to_string(),
-                    if c.governing.is_empty() {
-                        "none up to the grid's top".into()
-                    } else {
-                        (c.governing.iter())
-                            .map(|f| short_failure(f))
-                            .collect::<Vec<_>>()
-                            .join("; ")
-                    },
-                ],
-            )
-        })
+    let (header, rows) = table(run);
+    let rows: Vec<(&str, Vec<String>)> = rows
+        .into_iter()
+        .map(|(allows, r)| (if allows { "" } else { "fail" }, r))
         .collect();
     crate::report::table(&mut h, &header, &rows);
     let _ = write!(

@@ -12,6 +12,14 @@ pub struct Sources {
     pub catalog: Option<PathBuf>,
 }
 
+impl Sources {
+    /// The directory the data files the config names are relative to (empty: the working
+    /// one).
+    pub fn data_dir(&self) -> PathBuf {
+        self.config.as_ref().map(Config::base).unwrap_or_default()
+    }
+}
+
 /// A config: a TOML file, or TOML text given directly (Python's TOML strings and dicts).
 #[derive(Debug, Clone, PartialEq)]
 pub enum Config {

@@ -532,33 +532,33 @@ fn plan(
     let mut i = inputs(py, config, set, catalog)?;
     let bad = |e: ahc::Error| py_err(py, e);
     let p = &mut i.params;
-    p.controller.mode = ControlMode::sampled_if(sampled);
-    if let Some(on) = screen {
-        p.plan.screen = on;
+    ahc::design::plan::Overrides {
+        seeds: seeds.map(|n| (n, "seeds")),
+        reference_period_s: duration.map(|d| (d, "duration")),
+        planned_duration_h: planned_hours.map(|h| (h, "planned_hours")),
+        sampled,
+        screen,
     }
-    if let Some(n) = seeds {
-        Params::check_as("plan.seeds", "seeds", &i64::from(n).into()).map_err(bad)?;
-        p.plan.seeds = n;
-    }
-    if let Some(d) = duration {
-        Params::check_as("load_cases.reference_period_s", "duration", &d.into()).map_err(bad)?;
-        p.load_cases.reference_period_s = d;
-    }
-    if let Some(h) = planned_hours {
-        Params::check_as("plan.planned_duration_h", "planned_hours", &h.into()).map_err(bad)?;
-        p.plan.planned_duration_h = h;
-    }
+    .apply(p)
+    .map_err(bad)?;
     let n = sheaves.unwrap_or(p.rig.sheaves);
-    let names = phases.unwrap_or_else(|| vec!["splash".into(), "station".into(), "landing".into()]);
+    let names = phases.unwrap_or_else(|| {
+        (ahc::design::plan::DEFAULT_PHASES.split(','))
+            .map(String::from)
+            .collect()
+    });
     let phases = names
         .iter()
         .map(|t| PlanPhase::parse(t, p, "phases"))
         .collect::<ahc::Result<Vec<_>>>()
         .map_err(bad)?;
-    let tp = tp.unwrap_or_else(|| vec![6.0, 8.0, 10.0]);
-    let alpha = alpha
-        .map(|path| load::alpha_table(&path, "alpha").map_err(|e| io_err(py, e)))
-        .transpose()?;
+    let tp = tp.unwrap_or_else(|| {
+        (ahc::design::plan::DEFAULT_TP_S.split(','))
+            .map(|t| t.parse().expect("the default peak periods are numbers"))
+            .collect()
+    });
+    let alpha = load::plan_alpha(&i.sources, p, alpha.as_deref().map(|a| (a, "alpha")))
+        .map_err(|e| io_err(py, e))?;
     let scatter = scatter
         .map(|path| load::scatter(&path, "scatter").map_err(|e| io_err(py, e)))
         .transpose()?;

@@ -59,11 +59,7 @@ impl Inputs {
 
 pub fn run(a: &LiftArgs) -> Result<()> {
     let common = &a.common;
-    let shard = a
-        .shard
-        .as_deref()
-        .map(|s| Shard::parse(s, "--shard"))
-        .transpose()?;
+    let shard = Shard::parse_flag(a.shard.as_deref(), "--shard")?;
     let inputs = Inputs::of(common, &a.sweep)?;
     let Inputs {
         sources,
@@ -92,7 +88,7 @@ pub fn run(a: &LiftArgs) -> Result<()> {
     }
     dir.commit(m)?;
     if common.json {
-        crate::failure::print_json(&lift::document(&run, Some(wall))?)?;
+        crate::failure::print_json(&ahc_io::timed_document(&run, Some(wall))?)?;
     } else {
         print!("{}", render(&run));
     }

@@ -76,11 +76,7 @@ impl Inputs {
 
 pub fn run(a: &OperabilityArgs) -> Result<()> {
     let common = &a.common;
-    let shard = a
-        .shard
-        .as_deref()
-        .map(|s| Shard::parse(s, "--shard"))
-        .transpose()?;
+    let shard = Shard::parse_flag(a.shard.as_deref(), "--shard")?;
     let inputs = Inputs::of(common, &a.sweep)?;
     let Inputs {
         sources,
@@ -116,7 +112,7 @@ pub fn run(a: &OperabilityArgs) -> Result<()> {
     }
     dir.commit(m)?;
     if common.json {
-        crate::failure::print_json(&operability::document(&o, Some(wall))?)?;
+        crate::failure::print_json(&ahc_io::timed_document(&o, Some(wall))?)?;
     } else {
         print!("{}", render(&o));
     }

@@ -68,7 +68,7 @@ fn sweep(i: &Inputs) -> (Optimization, f64) {
 }
 
 pub fn run(common: &Common, sweep: &OptimizeSweep, out: &Path, shard: Option<&str>) -> Result<()> {
-    let shard = shard.map(|s| Shard::parse(s, "--shard")).transpose()?;
+    let shard = Shard::parse_flag(shard, "--shard")?;
     let inputs = Inputs::of(common, sweep)?;
     let dir = RunDir::prepare(out)?;
     if let Some(shard) = shard {

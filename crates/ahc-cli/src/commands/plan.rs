@@ -5,23 +5,17 @@
 use crate::cli::{Common, PlanArgs, PlanSweep};
 use crate::terminal::Table;
 use crate::terminal::progress::{Progress, Show};
-use ahc::design::plan::{AlphaTable, Hooks, PlanPhase, seed_runs_at_most};
+use ahc::design::plan::{AlphaTable, Hooks, Overrides, PlanPhase, seed_runs_at_most};
 use ahc::design::shard::Shard;
-use ahc::params::{ControlMode, Params};
+use ahc::params::Params;
 use ahc::pipeline::{self, PlanRun};
 use ahc_io::display::{fixed, tick};
 use ahc_io::lists::{self, parse_list};
 use ahc_io::manifest::{entries_used_by, manifest, shard_manifest};
-use ahc_io::plan::{RecordFiles, short_failure, write_plan};
+use ahc_io::plan::{RecordFiles, write_plan};
 use ahc_io::{RunDir, load};
 use anyhow::Result;
 use std::time::Instant;
-
-/// `value` of `flag` checked by the rule of config key `key`.
-fn checked<T: Into<toml::Value> + Copy>(key: &str, flag: &str, value: T) -> Result<T> {
-    Params::check_as(key, flag, &value.into())?;
-    Ok(value)
-}
 
 /// What the flags ask for, each checked (bad input names its flag or key) before any work:
 /// `ahc slurm plan` checks them the same way before it writes a script.
@@ -42,21 +36,14 @@ impl Inputs {
         let sources = common.sources();
         let mut params = load::config(&sources)?;
         // The flags override their config keys, checked by the keys' rules.
-        if let Some(n) = a.seeds {
-            params.plan.seeds = checked("plan.seeds", "--seeds", i64::from(n))? as u32;
+        Overrides {
+            seeds: a.seeds.map(|n| (n, "--seeds")),
+            reference_period_s: a.duration.map(|d| (d, "--duration")),
+            planned_duration_h: a.planned_hours.map(|h| (h, "--planned-hours")),
+            sampled: a.sampled,
+            screen: a.no_screen.then_some(false),
         }
-        if let Some(d) = a.duration {
-            params.load_cases.reference_period_s =
-                checked("load_cases.reference_period_s", "--duration", d)?;
-        }
-        params.controller.mode = ControlMode::sampled_if(a.sampled);
-        if a.no_screen {
-            params.plan.screen = false;
-        }
-        if let Some(h) = a.planned_hours {
-            params.plan.planned_duration_h =
-                checked("plan.planned_duration_h", "--planned-hours", h)?;
-        }
+        .apply(&mut params)?;
         let sheaves = lists::single_sheave(a.sheaves.sheaves.as_deref(), &params)?;
         let catalog = load::catalog(&sources)?;
         let phases = a
@@ -69,14 +56,11 @@ impl Inputs {
             a.hs.as_deref()
                 .map(|s| parse_list("--hs", s, "sea.significant_wave_height_m"))
                 .transpose()?;
-        let alpha_path = match (&a.alpha, params.plan.alpha_file.as_str()) {
-            (Some(p), _) => Some((p.clone(), "--alpha")),
-            (None, "") => None,
-            (None, f) => Some((config_dir(&sources).join(f), "plan.alpha_file")),
-        };
-        let alpha = alpha_path
-            .map(|(path, key)| load::alpha_table(&path, key))
-            .transpose()?;
+        let alpha = load::plan_alpha(
+            &sources,
+            &params,
+            a.alpha.as_deref().map(|p| (p, "--alpha")),
+        )?;
         let scatter = a
             .scatter
             .as_deref()
@@ -114,11 +98,7 @@ impl Inputs {
 
 pub fn run(a: &PlanArgs) -> Result<()> {
     let common = &a.common;
-    let shard = a
-        .shard
-        .as_deref()
-        .map(|s| Shard::parse(s, "--shard"))
-        .transpose()?;
+    let shard = Shard::parse_flag(a.shard.as_deref(), "--shard")?;
     let inputs = Inputs::of(common, &a.sweep)?;
     let Inputs {
         sources,
@@ -191,7 +171,7 @@ pub fn run(a: &PlanArgs) -> Result<()> {
     }
     dir.commit(m)?;
     if common.json {
-        crate::failure::print_json(&ahc_io::plan::document(&run, Some(wall))?)?;
+        crate::failure::print_json(&ahc_io::timed_document(&run, Some(wall))?)?;
     } else {
         print!("{}", render(&run));
     }
@@ -208,15 +188,6 @@ pub fn run(a: &PlanArgs) -> Result<()> {
     Ok(())
 }
 
-/// The directory a config's data files are relative to.
-fn config_dir(sources: &ahc_io::Sources) -> std::path::PathBuf {
-    sources
-        .config
-        .as_ref()
-        .map(ahc_io::sources::Config::base)
-        .unwrap_or_default()
-}
-
 /// The terminal text: the OPLIM table and the governing criteria.
 fn render(run: &PlanRun) -> String {
     let p = &run.plan;
@@ -226,36 +197,11 @@ fn render(run: &PlanRun) -> String {
         p.settings.seeds,
         tick(p.settings.reference_period_s)
     );
+    let (header, rows) = ahc_io::plan::table(run);
     let mut t = Table::default();
-    t.row(
-        "phase",
-        [
-            "Tp [s]",
-            "OPLIM Hs [m]",
-            "OPWF Hs [m]",
-            "runs",
-            "governing criterion",
-        ]
-        .map(String::from)
-        .to_vec(),
-    );
-    for c in &p.cells {
-        t.row(
-            c.label.clone(),
-            vec![
-                tick(c.tp_s),
-                format!(
-                    "{}{}",
-                    if c.at_ceiling { "≥ " } else { "" },
-                    fixed(c.oplim_hs_m, 1)
-                ),
-                c.opwf_hs_m.map_or("–".into(), |v| fixed(v, 2)),
-                c.evaluations.len().to_string(),
-                c.governing
-                    .first()
-                    .map_or_else(|| "–".into(), |f| short_failure(f)),
-            ],
-        );
+    t.row(header[0].clone(), header[1..].to_vec());
+    for (_, r) in rows {
+        t.row(r[0].clone(), r[1..].to_vec());
     }
     out.push_str(&t.render());
     if let Some(w) = p.workable_percent {

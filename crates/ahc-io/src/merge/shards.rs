@@ -16,6 +16,32 @@ pub struct ShardDir {
     pub document: Value,
 }
 
+/// Every shard's document read back into the library's `T`; `file` names it in errors.
+pub fn read_back<T: serde::de::DeserializeOwned>(
+    shards: &[ShardDir],
+    file: &str,
+) -> Result<Vec<T>> {
+    shards
+        .iter()
+        .map(|s| {
+            serde_json::from_value::<T>(s.document.clone()).map_err(|e| {
+                Error::Internal(format!(
+                    "{}: {file} does not read back ({e})",
+                    s.dir.display()
+                ))
+            })
+        })
+        .collect()
+}
+
+/// The shards' wall times summed: the merged run's.
+pub fn wall_time(shards: &[ShardDir]) -> f64 {
+    shards
+        .iter()
+        .filter_map(|s| s.document["wall_time_s"].as_f64())
+        .sum()
+}
+
 /// The document a sharded command writes.
 pub fn document_file(command: &str) -> Option<&'static str> {
     match command {

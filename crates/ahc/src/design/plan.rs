@@ -6,8 +6,7 @@
 use super::operability::{MAX_STEEPNESS, Scatter, cell_params};
 use super::shard::Shard;
 use crate::environment::motion::spectrum;
-use crate::extremes::{Extremes, Settings};
-use crate::mechanics::Rig;
+use crate::extremes::{Extremes, MIN_MAXIMA, Settings};
 use crate::params::{Amplitudes, Params};
 use crate::scenario::criteria::{Criteria, Judged, ResponseStats, Responses};
 use crate::scenario::lift::Phase;
@@ -105,6 +104,46 @@ impl PlanPhase {
             None => "sea".into(),
             Some(phase) => phase.label(),
         }
+    }
+}
+
+/// The phases a plan runs unless told otherwise: the subsea lift's own (docs/plan.md §4).
+pub const DEFAULT_PHASES: &str = "splash,station,landing";
+/// The peak periods a plan runs unless told otherwise [s], as a list.
+pub const DEFAULT_TP_S: &str = "6,8,10";
+
+/// What a front end's arguments set over the config of a plan, each value with the name the
+/// front end gives it (`--seeds` or `seeds`), checked by its config key's rule.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Overrides<'a> {
+    pub seeds: Option<(u32, &'a str)>,
+    pub reference_period_s: Option<(f64, &'a str)>,
+    pub planned_duration_h: Option<(f64, &'a str)>,
+    /// The sampled controller; otherwise its continuous equivalent, as sweeps run.
+    pub sampled: bool,
+    pub screen: Option<bool>,
+}
+
+impl Overrides<'_> {
+    /// `p` with the arguments set; bad input names the argument and its key's range.
+    pub fn apply(&self, p: &mut Params) -> Result<()> {
+        if let Some((n, name)) = self.seeds {
+            Params::check_as("plan.seeds", name, &i64::from(n).into())?;
+            p.plan.seeds = n;
+        }
+        if let Some((d, name)) = self.reference_period_s {
+            Params::check_as("load_cases.reference_period_s", name, &d.into())?;
+            p.load_cases.reference_period_s = d;
+        }
+        if let Some((h, name)) = self.planned_duration_h {
+            Params::check_as("plan.planned_duration_h", name, &h.into())?;
+            p.plan.planned_duration_h = h;
+        }
+        p.controller.mode = crate::params::ControlMode::sampled_if(self.sampled);
+        if let Some(on) = self.screen {
+            p.plan.screen = on;
+        }
+        Ok(())
     }
 }
 
@@ -227,14 +266,12 @@ impl ResponseExtremes {
     /// The most probable maximum; when every seed gave the same maximum (a response pinned at
     /// a bound) that value, else why there is none.
     pub fn mpm(&self) -> Measured {
-        match (&self.extremes, &self.reason) {
-            (Some(e), _) => Ok(e.mpm.value),
-            (None, _)
-                if !self.maxima.is_empty() && self.maxima.iter().all(|m| *m == self.maxima[0]) =>
-            {
-                Ok(self.maxima[0])
-            }
-            (None, reason) => Err(reason.clone().unwrap_or_else(|| "no maxima".into())),
+        if let Some(e) = &self.extremes {
+            return Ok(e.mpm.value);
+        }
+        match self.maxima.first() {
+            Some(&m) if self.maxima.iter().all(|x| *x == m) => Ok(m),
+            _ => Err(self.reason.clone().unwrap_or_else(|| "no maxima".into())),
         }
     }
 }
@@ -288,8 +325,13 @@ pub fn evaluate(
         .map(|k| {
             let mut p = q.clone();
             p.sea.seed = settings.first_seed + k;
+            let run = |sink: &mut dyn Sink| {
+                Ok(Setup::new(&p, sheaves, case, None)?
+                    .run(sink, &mut Discard)?
+                    .0)
+            };
             let s = match hooks.records {
-                None => load_case::summary(&p, sheaves, case, None)?,
+                None => run(&mut Discard)?,
                 Some(records) => {
                     let key = RecordKey {
                         label: phase.label(),
@@ -297,11 +339,7 @@ pub fn evaluate(
                         hs_m,
                         seed: p.sea.seed,
                     };
-                    records.record(&key, &mut |sink| {
-                        Ok(Setup::new(&p, sheaves, case, None)?
-                            .run(sink, &mut Discard)?
-                            .0)
-                    })?
+                    records.record(&key, &mut |sink| run(sink))?
                 }
             };
             (hooks.progress)();
@@ -323,7 +361,10 @@ pub fn evaluate(
             settings.extremes(),
         )
     };
-    let line = q.line.length_m > 0.0;
+    // Every record of the phase has the same static tensions.
+    let statics = (runs.first().map(|r| r.responses.statics))
+        .ok_or_else(|| Error::invalid("seeds", 0, format!(">= {MIN_MAXIMA} seeds")))?;
+    let line = statics.static_hook_tension_n.is_some();
     let contact = (case == LoadCase::Landing).then(|| {
         let speeds: Option<Vec<f64>> = runs.iter().map(|r| r.contact_speed_m_s).collect();
         match speeds {
@@ -357,8 +398,6 @@ pub fn evaluate(
             .as_ref()
             .map(ResponseExtremes::mpm),
     };
-    let rig = Rig::new(&q, sheaves)?;
-    let static_wire = rig.static_tensions()?.into_iter().fold(f64::MIN, f64::max);
     let over = if phase.stationary() {
         format!("{} s", settings.reference_period_s)
     } else {
@@ -367,8 +406,7 @@ pub fn evaluate(
     let criteria = Criteria::judge(
         &q,
         &judged,
-        rig.lift.as_ref().map(|l| l.static_tension[0]),
-        static_wire,
+        statics,
         format!(
             "most probable maximum (Gumbel mode) of {} seeds' maxima over {over}",
             settings.seeds

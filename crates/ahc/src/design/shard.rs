@@ -33,6 +33,11 @@ impl Shard {
         Ok(Shard { index, count })
     }
 
+    /// [`Shard::parse`] of a flag that may be absent (the whole sweep).
+    pub fn parse_flag(text: Option<&str>, key: &str) -> Result<Option<Shard>> {
+        text.map(|t| Shard::parse(t, key)).transpose()
+    }
+
     /// Whether point `i` (0-based) belongs to this shard.
     pub fn picks(&self, i: usize) -> bool {
         i % self.count as usize == (self.index - 1) as usize

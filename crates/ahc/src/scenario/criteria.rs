@@ -33,10 +33,22 @@ pub struct ResponseStats {
     pub rayleigh_mpm_reason: Option<String>,
 }
 
+/// The static tensions the weight tolerance scales (docs/plan.md §1): the lift line's at the
+/// hook, with a line, and the largest of the rig wire's sections [N]. They do not depend on
+/// the sea: every record of a phase has the same.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct StaticTensions {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub static_hook_tension_n: Option<f64>,
+    pub static_wire_tension_n: f64,
+}
+
 /// The responses of a record the criteria judge (docs/plan.md §1), while the payload hangs
 /// free (until first seabed contact).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Responses {
+    #[serde(flatten)]
+    pub statics: StaticTensions,
     /// Fall of tension below static over static, at the payload's end of the lift line (without
     /// a line: the largest of every rig wire section) [-].
     pub slack_share: ResponseStats,
@@ -55,14 +67,22 @@ pub struct Responses {
     pub snap_events: usize,
 }
 
+/// The lift line at rest: its static tension at the hook and at the payload [N], and the
+/// payload's hydrodynamics, whose net load follows its submergence.
+#[derive(Debug, Clone)]
+struct LineStatics {
+    top: f64,
+    payload_end: f64,
+    hydro: PayloadHydro,
+}
+
 /// The static levels a record's responses are measured from.
 #[derive(Debug, Clone)]
 struct Statics {
-    /// Every wire section's static upper-end tension [N].
+    /// Every wire section's static upper-end tension, and the largest of them [N].
     wire: Vec<f64>,
-    /// The lift line's static tension at the hook and at the payload, at rest at the start,
-    /// and the payload's submerged weight then [N].
-    line: Option<(f64, f64)>,
+    wire_max: f64,
+    line: Option<LineStatics>,
 }
 
 /// One response fed sample by sample.
@@ -140,21 +160,21 @@ pub struct ResponseRecord {
     landed: bool,
     first_s: Option<f64>,
     last_s: f64,
-    /// The payload's hydrodynamics, with a line: its net load follows its submergence.
-    payload: Option<PayloadHydro>,
 }
 
 impl ResponseRecord {
     pub fn new(plant: &Plant) -> Result<Self> {
         let rig = &plant.rig;
-        let line = rig
-            .lift
-            .as_ref()
-            .map(|l| (l.static_tension[0], l.static_tension[l.nodes() - 1]));
+        let wire = rig.static_tensions()?;
         Ok(ResponseRecord {
             statics: Statics {
-                wire: rig.static_tensions()?,
-                line,
+                wire_max: wire.iter().copied().fold(f64::MIN, f64::max),
+                wire,
+                line: rig.lift.as_ref().map(|l| LineStatics {
+                    top: l.static_tension[0],
+                    payload_end: l.static_tension[l.nodes() - 1],
+                    hydro: l.payload,
+                }),
             },
             slack: Channel::new(),
             daf: Channel::new(),
@@ -167,7 +187,6 @@ impl ResponseRecord {
             landed: false,
             first_s: None,
             last_s: 0.0,
-            payload: rig.lift.as_ref().map(|l| l.payload),
         })
     }
 
@@ -180,15 +199,12 @@ impl ResponseRecord {
         }
         self.first_s.get_or_insert(s.t);
         self.last_s = s.t;
-        let (low_share, high_ratio, slack) = match (&s.line, self.statics.line) {
-            (Some(l), Some((top0, payload0))) => {
+        let (low_share, high_ratio, slack) = match (&s.line, &self.statics.line) {
+            (Some(l), Some(at_rest)) => {
                 // The static tension follows the payload's submergence (the splash zone): the
                 // payload's end carries its submerged weight, the hook that change too.
-                let payload_static = self
-                    .payload
-                    .as_ref()
-                    .map_or(payload0, |h| h.submerged_weight(l.submerged));
-                let top_static = top0 + payload_static - payload0;
+                let payload_static = at_rest.hydro.submerged_weight(l.submerged);
+                let top_static = at_rest.top + payload_static - at_rest.payload_end;
                 self.hook.push(l.top_tension, l.top_tension - top_static);
                 (
                     1.0 - l.payload_tension / payload_static,
@@ -208,8 +224,7 @@ impl ResponseRecord {
         self.slack.push(low_share, low_share);
         self.daf.push(high_ratio, high_ratio - 1.0);
         let wire_max = s.wire_tension.iter().copied().fold(f64::MIN, f64::max);
-        let wire_static = self.statics.wire.iter().copied().fold(f64::MIN, f64::max);
-        self.wire.push(wire_max, wire_max - wire_static);
+        self.wire.push(wire_max, wire_max - self.statics.wire_max);
         let reference = s.control.map_or(0.0, |c| c.payload_ref);
         let residual = s.payload - reference;
         self.excursion.push(residual.abs(), residual);
@@ -225,15 +240,16 @@ impl ResponseRecord {
     /// The statistics of everything pushed.
     pub fn finish(&self) -> Responses {
         let record_s = self.first_s.map_or(0.0, |t0| self.last_s - t0);
-        let wire_static = self.statics.wire.iter().copied().fold(f64::MIN, f64::max);
+        let top = self.statics.line.as_ref().map(|l| l.top);
         Responses {
+            statics: StaticTensions {
+                static_hook_tension_n: top,
+                static_wire_tension_n: self.statics.wire_max,
+            },
             slack_share: self.slack.finish(0.0, record_s, false),
             dynamic_amplification: self.daf.finish(1.0, record_s, false),
-            hook_tension_n: self
-                .statics
-                .line
-                .map(|(top0, _)| self.hook.finish(top0, record_s, false)),
-            wire_tension_n: self.wire.finish(wire_static, record_s, false),
+            hook_tension_n: top.map(|top| self.hook.finish(top, record_s, false)),
+            wire_tension_n: self.wire.finish(self.statics.wire_max, record_s, false),
             payload_excursion_m: self.excursion.finish(0.0, record_s, true),
             valve_stroke: self.stroke.finish(0.0, record_s, true),
             snap_events: self.snaps,
@@ -254,7 +270,8 @@ pub struct Judged {
 
 impl Judged {
     /// A record's own extremes, with LC2's contact speed when it landed.
-    pub fn record(r: &Responses, line: bool, contact_speed_m_s: Option<Measured>) -> Judged {
+    pub fn record(r: &Responses, contact_speed_m_s: Option<Measured>) -> Judged {
+        let line = r.hook_tension_n.is_some();
         Judged {
             slack_share: Ok(r.slack_share.max),
             dynamic_amplification: Ok(r.dynamic_amplification.max),
@@ -293,15 +310,16 @@ pub struct Criteria {
 }
 
 impl Criteria {
-    /// `values` judged against `p`'s limits (docs/plan.md §1); `static_hook_n` and
-    /// `static_wire_n` are the static tensions the weight tolerance scales.
+    /// `values` judged against `p`'s limits (docs/plan.md §1), the weight tolerance scaling
+    /// the static tensions `statics`.
     pub fn judge(
         p: &Params,
         values: &Judged,
-        static_hook_n: Option<f64>,
-        static_wire_n: f64,
+        statics: StaticTensions,
         statistic: impl Into<String>,
     ) -> Criteria {
+        let (static_hook_n, static_wire_n) =
+            (statics.static_hook_tension_n, statics.static_wire_tension_n);
         let c = &p.criteria;
         let tol = c.weight_tolerance;
         let shift = |m: &Measured, static_n: f64| m.clone().map(|v| v + tol * static_n);
@@ -408,6 +426,10 @@ mod tests {
     #[test]
     fn criteria_scale_by_the_weight_tolerance() {
         let p = Params::default();
+        let statics = StaticTensions {
+            static_hook_tension_n: Some(90e3),
+            static_wire_tension_n: 40e3,
+        };
         let judged = Judged {
             slack_share: Ok(0.45),
             dynamic_amplification: Ok(1.2),
@@ -416,7 +438,7 @@ mod tests {
             snap_events: Some(0.0),
             contact_speed_m_s: Some(Ok(0.2)),
         };
-        let c = Criteria::judge(&p, &judged, Some(90e3), 40e3, "test");
+        let c = Criteria::judge(&p, &judged, statics, "test");
         let tol = p.criteria.weight_tolerance;
         assert_eq!(c.slack.value, Some(0.45 / (1.0 - tol)));
         assert!(c.slack.pass && c.dynamic_amplification.pass);
@@ -434,7 +456,7 @@ mod tests {
             slack_share: Ok(0.9),
             ..judged
         };
-        let c = Criteria::judge(&p, &slack, Some(90e3), 40e3, "test");
+        let c = Criteria::judge(&p, &slack, statics, "test");
         assert!(!c.slack.pass, "0.9 / 0.95 > 0.9");
     }
 }

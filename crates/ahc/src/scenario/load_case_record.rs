@@ -211,8 +211,7 @@ impl<'a> LoadCaseRecord<'a> {
     /// uncompensated reference.
     pub fn finish(&self, stats: RunStats, uncompensated: Option<Uncompensated>) -> Result<Summary> {
         let (p, plant, case) = (self.p, self.plant, self.case);
-        let static_tensions = plant.rig.static_tensions()?;
-        let m = self.run.finish(&static_tensions);
+        let m = self.run.finish(&plant.rig.static_tensions()?);
         let sea = self.sea.as_ref().map(SeaRecord::finish);
         let landing = (self.landing.as_ref())
             .zip(self.lowering_start_s)
@@ -268,11 +267,9 @@ impl<'a> LoadCaseRecord<'a> {
             p,
             &Judged::record(
                 &responses,
-                plant.rig.lift.is_some(),
                 landing.as_ref().map(|l| l.landing_speed_m_s.clone()),
             ),
-            plant.rig.lift.as_ref().map(|l| l.static_tension[0]),
-            static_tensions.iter().copied().fold(f64::MIN, f64::max),
+            responses.statics,
             RECORD_STATISTIC,
         );
         Ok(Summary {
