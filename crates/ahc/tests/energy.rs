@@ -33,15 +33,24 @@ fn integrals(plant: &Plant, samples: &[Sample], tank: f64) -> Vec<(f64, f64, f64
 
 /// Source: conservation of energy in the circuit (docs/model.md §15.4). Under the paper's
 /// heave with the sized 7-sheave drive, over every 1 s of load case 1 the HPU's input equals
-/// the oil's stored energy change plus the heat in valves, relief, leakage and motor plus the
-/// shaft power, to 1e-3 of the power that passed (trapezoids on 1 ms samples; the pressures
-/// stay above the cavitation zone, where the oil's energy is exact). The reported heat is
-/// never negative, and the summary's means are those of the samples.
+/// the oil's and the accumulators' stored energy change plus the heat in valves, relief,
+/// leakage and motor plus the shaft power, to 1e-3 of the power that passed (trapezoids on 1 ms
+/// samples; the pressures stay above the cavitation zone, where the oil's energy is exact). The
+/// reported heat is never negative, the summary's means are those of the samples, and the oil's
+/// heat is the hydraulic circuit's. The active drive runs with its pumps sized for the peak and
+/// with pumps for the mean and accumulators (the paper's heave-only duty, where the
+/// accumulators work: the supply falls by 38 bar).
 #[test]
 fn the_circuits_energy_balance_closes_over_every_interval() {
-    for kind in [CompensatorKind::Active, CompensatorKind::SemiActive] {
+    for (kind, accumulator) in [
+        (CompensatorKind::Active, false),
+        (CompensatorKind::Active, true),
+        (CompensatorKind::SemiActive, false),
+    ] {
         let mut p = Params::default();
         p.compensator.kind = kind;
+        p.sizing.hpu_accumulator = accumulator;
+        p.sizing.include_lowering = !accumulator;
         p.solver.output_interval_s = 1e-3;
         let (p, _) = ahc::pipeline::drive(&p, &Catalog::embedded(), 7).unwrap();
         let plant = Plant::hydraulic(&p, 7).unwrap();
@@ -56,6 +65,13 @@ fn the_circuits_energy_balance_closes_over_every_interval() {
             })
             .fold(f64::INFINITY, f64::min);
         assert!(lowest > zone, "{kind:?}: a pressure fell to {lowest} Pa");
+        let supply_min = (samples.iter())
+            .filter(|s| s.t > 5.0)
+            .map(|s| s.hydraulic.as_ref().unwrap().supply_pressure)
+            .fold(f64::INFINITY, f64::min);
+        if accumulator {
+            assert!(supply_min < 240e5, "the accumulators work: {supply_min} Pa");
+        }
         for s in samples {
             let w = &s.hydraulic.as_ref().unwrap().power;
             for (what, v) in [
@@ -90,6 +106,65 @@ fn the_circuits_energy_balance_closes_over_every_interval() {
         assert!((e.hpu_mean_power_w - mean).abs() <= 1e-9 * mean.abs());
         assert!(e.hpu_peak_power_w >= e.hpu_mean_power_w);
         assert_eq!(e.compensator.is_some(), kind != CompensatorKind::Active);
-        eprintln!("{kind:?}: {e:?}");
+        let oil = e.valve_heat_w + e.relief_heat_w + e.leakage_heat_w + e.motor_loss_w;
+        assert!((e.oil_heat_w - oil).abs() <= 1e-9 * oil);
+        let rise = 3600.0 * oil / (p.hpu.oil_mass_kg * p.hpu.oil_specific_heat_j_kg_k);
+        assert!((e.oil_temperature_rise_k_per_h - rise).abs() <= 1e-9 * rise);
+        assert_eq!(p.hpu.accumulator_volume_l > 0.0, accumulator);
+        eprintln!("{kind:?}, accumulator {accumulator}: {e:?}");
     }
+}
+
+/// Source: the accumulator sizing of docs/model.md §8.2. On the paper's heave-only duty the
+/// 7-sheave drive gets pumps for the mean flow (300 l/min for a 344 l/min peak) and
+/// accumulators for the half-period deficit between the HPU's 260 bar and the 220 bar of motor
+/// and valve drops. In load case 1 the supply stays inside that band (the bank is the next
+/// catalogue size above the required gas volume, so it need not reach the bottom), the pumps
+/// never give more than their flow, η still passes, and the peak power drawn falls below the
+/// peak-sized drive's.
+#[test]
+fn pumps_for_the_mean_and_accumulators_hold_the_supply_in_its_band() {
+    let run = |accumulator: bool| {
+        let mut p = Params::default();
+        p.sizing.hpu_accumulator = accumulator;
+        p.sizing.include_lowering = false;
+        let (p, sizing) = ahc::pipeline::drive(&p, &Catalog::embedded(), 7).unwrap();
+        let (rec, summary) = load_case::run(&p, 7, LoadCase::Heave, None).unwrap();
+        (p, sizing.unwrap(), rec, summary)
+    };
+    let (_, peak_sized, _, peak_summary) = run(false);
+    assert!(peak_sized.hpu.accumulator.is_none());
+    let (p, sized, rec, summary) = run(true);
+    let a = sized.hpu.accumulator.as_ref().expect("accumulators sized");
+    assert!(sized.hpu.flow_l_min < sized.hpu.required_flow_l_min);
+    assert!(sized.hpu.flow_l_min >= 2.0 / std::f64::consts::PI * sized.hpu.required_flow_l_min);
+    assert!(a.volume_l >= a.required_volume_l);
+    let after_start = rec.samples.iter().filter(|s| s.t > 5.0);
+    let (mut low, mut pump): (f64, f64) = (f64::INFINITY, 0.0);
+    for s in after_start {
+        let h = s.hydraulic.as_ref().unwrap();
+        low = low.min(h.supply_pressure);
+        pump = pump.max(h.hpu_flow);
+    }
+    eprintln!(
+        "supply falls to {:.1} bar (band {}–{} bar), pumps at most {:.1} l/min of {}",
+        low / 1e5,
+        a.min_pressure_bar,
+        a.max_pressure_bar,
+        pump * 60_000.0,
+        sized.hpu.flow_l_min
+    );
+    assert!(
+        low >= a.min_pressure_bar * 1e5
+            && low < 0.5 * (a.min_pressure_bar + a.max_pressure_bar) * 1e5
+    );
+    assert!(pump * 60_000.0 <= sized.hpu.flow_l_min * (1.0 + 1e-9));
+    assert!(p.hpu.max_flow_l_min * f64::from(p.hpu.count) == sized.hpu.flow_l_min);
+    let eta = summary.window.compensation_efficiency.clone().unwrap();
+    assert!(eta >= 0.95, "{eta}");
+    let (e, e_peak) = (summary.energy.unwrap(), peak_summary.energy.unwrap());
+    assert!(
+        e.hpu_peak_power_w < e_peak.hpu_peak_power_w,
+        "{e:?} {e_peak:?}"
+    );
 }

@@ -44,3 +44,45 @@ fn the_cheapest_family_that_passes_wins() {
         passive.candidate.verdict
     );
 }
+
+/// Source: docs/model.md §15.3. The semi-active crown is locked while load case 2 lowers: from
+/// the lowering's start the lock valve closes in 0.5 s and the stroke stops within its 0.05 s
+/// time constant, so the drum alone lowers and lands the payload, and the 7-sheave design
+/// passes every LC2 requirement as the active one does, landing at the same creep speed
+/// within 1 cm/s. Unlocked, the crown's gas springs stroke as the lowering changes the load and
+/// again when the seabed takes it, and the drum that follows them fails LC2.
+#[test]
+fn the_semi_active_crown_is_locked_for_the_landing() {
+    use ahc::scenario::load_case::{self, LoadCase};
+    let sized = |kind, lock| {
+        let mut p = Params::default();
+        p.compensator.kind = kind;
+        p.compensator.lock_for_landing = lock;
+        p.controller.mode = ControlMode::Continuous;
+        ahc::pipeline::drive(&p, &Catalog::embedded(), 7).unwrap().0
+    };
+    let landing = |p: &Params| load_case::run(p, 7, LoadCase::Landing, None).unwrap();
+    let (_, active) = landing(&sized(CompensatorKind::Active, true));
+    let semi = sized(CompensatorKind::SemiActive, true);
+    let (rec, locked) = landing(&semi);
+    let failed = |s: &load_case::Summary| s.requirements.failures();
+    assert!(failed(&active).is_empty(), "{:?}", failed(&active));
+    assert!(failed(&locked).is_empty(), "{:?}", failed(&locked));
+    let start = semi.lowering.start_s;
+    let late = (rec.samples.iter())
+        .filter(|s| s.t > start + 0.5 + 10.0 * 0.05)
+        .map(|s| s.compensator.unwrap().stroke_speed.abs())
+        .fold(0.0, f64::max);
+    assert!(late < 1e-4, "the locked stroke moves at {late} m/s");
+    let speed = |s: &load_case::Summary| {
+        s.landing
+            .as_ref()
+            .unwrap()
+            .landing_speed_m_s
+            .clone()
+            .unwrap()
+    };
+    assert!((speed(&locked) - speed(&active)).abs() < 0.01);
+    let (_, unlocked) = landing(&sized(CompensatorKind::SemiActive, false));
+    assert!(!failed(&unlocked).is_empty());
+}

@@ -393,6 +393,15 @@ fn print_load_case(s: &load_case::Summary, run: &pipeline::ScenarioRun) {
     if let Some(l) = &s.line {
         print_line(l);
     }
+    if let Some(e) = &s.energy {
+        println!(
+            "  energy                    HPU mean {:.1} / peak {:.1} kW; {:.1} kW heats the oil, {:+.1} K/h against the cooler",
+            e.hpu_mean_power_w / 1e3,
+            e.hpu_peak_power_w / 1e3,
+            e.oil_heat_w / 1e3,
+            e.oil_temperature_rise_k_per_h
+        );
+    }
     println!(
         "  wire tension min / max    {:.1} / {:.1} kN, ≥ {:.0} % of static, min slip margin {:.3}",
         s.min_wire_force_n / 1e3,

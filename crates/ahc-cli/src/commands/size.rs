@@ -129,6 +129,21 @@ fn render(results: &[(u32, Result<HydraulicSizing, ahc::Error>)], params: &Param
         "  required pressure [bar]",
         col(&|s| format!("{:.0}", s.hpu.required_pressure_bar)),
     );
+    if sized.iter().any(|s| s.hpu.accumulator.is_some()) {
+        t.row(
+            "  accumulators [l] (deficit)",
+            col(&|s| {
+                s.hpu.accumulator.as_ref().map_or("–".into(), |a| {
+                    format!(
+                        "{} × {:.0} ({:.2})",
+                        a.count,
+                        a.volume_l / f64::from(a.count),
+                        a.deficit_l
+                    )
+                })
+            }),
+        );
+    }
     t.row(
         "installed power [kW]",
         col(&|s| format!("{:.0}", s.installed_power_kw)),

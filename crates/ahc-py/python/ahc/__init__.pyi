@@ -123,6 +123,8 @@ class CompensatorConfig(TypedDict, total=False):
     end_stop_stiffness_n_m: float
     # mass of the moving crown frame on the cylinders, its sheaves excluded [kg]; 0 <= value <= 1000000
     crown_mass_kg: float
+    # semi-active: close the cylinders' lock valve when load case 2's lowering slows to its creep, so that the drum alone sets the payload down on a crown fixed to the rig; true or false
+    lock_for_landing: bool
 
 class CostConfig(TypedDict, total=False):
     """Keys of `[cost]`."""
@@ -275,8 +277,20 @@ class HpuConfig(TypedDict, total=False):
     max_flow_l_min: float
     # pressure-compensator droop at full flow [bar]; 0.1 <= value <= 100
     compensator_droop_bar: float
-    # supply line and accumulator oil volume [l]; 0.1 <= value <= 10000
+    # supply line oil volume [l]; 0.1 <= value <= 10000
     line_volume_l: float
+    # gas volume V_0 of the supply line's accumulators at their pre-charge; 0 = none (a drive sized with sizing.hpu_accumulator sets it) [l]; 0 <= value <= 10000
+    accumulator_volume_l: float
+    # gas pre-charge p_0 of the accumulators, below the lowest working pressure [bar]; 1 <= value <= 700
+    accumulator_precharge_bar: float
+    # polytropic exponent of the accumulators' gas, 1.0 isothermal to 1.4 adiabatic nitrogen [-]; 1 <= value <= 1.4
+    accumulator_gas_exponent: float
+    # oil in the tank and circuit that the drive's heat warms [kg]; 1 <= value <= 1000000
+    oil_mass_kg: float
+    # specific heat of the oil [J/(kg K)]; 500 <= value <= 5000
+    oil_specific_heat_j_kg_k: float
+    # heat the oil cooler removes [kW]; 0 = no cooler; 0 <= value <= 100000
+    cooler_power_kw: float
 
 class ValveConfig(TypedDict, total=False):
     """Keys of `[valve]`."""
@@ -375,6 +389,8 @@ class SizingConfig(TypedDict, total=False):
     max_motors: int
     # size for heave + LC2 lowering speed (false: heave only, as the paper); true or false
     include_lowering: bool
+    # size the HPUs for the heave's mean flow and accumulators for its peaks (false: HPUs for the peak flow, as the paper); true or false
+    hpu_accumulator: bool
     # add payload and drum acceleration torque (false: static torque, as the paper's eq 38); true or false
     include_acceleration: bool
     # size for this sea state's expected largest heave speed and acceleration, Hs [m]; 0 = for the [heave] sinusoid; 0 <= value <= 20
@@ -632,6 +648,8 @@ ConfigKey = Literal[
     "compensator.end_stop_stiffness_n_m",
     # mass of the moving crown frame on the cylinders, its sheaves excluded [kg]; 0 <= value <= 1000000
     "compensator.crown_mass_kg",
+    # semi-active: close the cylinders' lock valve when load case 2's lowering slows to its creep, so that the drum alone sets the payload down on a crown fixed to the rig; true or false
+    "compensator.lock_for_landing",
     # hours a year the compensator works [h]; 0 <= value <= 8760
     "cost.operating_hours_per_year",
     # price of one kWh drawn by the HPU, in the cost model's units (the paper's Table 4 units) [1/kWh]; 0 <= value <= 1
@@ -740,8 +758,20 @@ ConfigKey = Literal[
     "hpu.max_flow_l_min",
     # pressure-compensator droop at full flow [bar]; 0.1 <= value <= 100
     "hpu.compensator_droop_bar",
-    # supply line and accumulator oil volume [l]; 0.1 <= value <= 10000
+    # supply line oil volume [l]; 0.1 <= value <= 10000
     "hpu.line_volume_l",
+    # gas volume V_0 of the supply line's accumulators at their pre-charge; 0 = none (a drive sized with sizing.hpu_accumulator sets it) [l]; 0 <= value <= 10000
+    "hpu.accumulator_volume_l",
+    # gas pre-charge p_0 of the accumulators, below the lowest working pressure [bar]; 1 <= value <= 700
+    "hpu.accumulator_precharge_bar",
+    # polytropic exponent of the accumulators' gas, 1.0 isothermal to 1.4 adiabatic nitrogen [-]; 1 <= value <= 1.4
+    "hpu.accumulator_gas_exponent",
+    # oil in the tank and circuit that the drive's heat warms [kg]; 1 <= value <= 1000000
+    "hpu.oil_mass_kg",
+    # specific heat of the oil [J/(kg K)]; 500 <= value <= 5000
+    "hpu.oil_specific_heat_j_kg_k",
+    # heat the oil cooler removes [kW]; 0 = no cooler; 0 <= value <= 100000
+    "hpu.cooler_power_kw",
     # servo valves in parallel, all driven by the same command n_sv; integer 1..=20
     "valve.count",
     # catalogue flow of one valve at the nominal drop, full stroke [l/min]; 1 <= value <= 10000
@@ -820,6 +850,8 @@ ConfigKey = Literal[
     "sizing.max_motors",
     # size for heave + LC2 lowering speed (false: heave only, as the paper); true or false
     "sizing.include_lowering",
+    # size the HPUs for the heave's mean flow and accumulators for its peaks (false: HPUs for the peak flow, as the paper); true or false
+    "sizing.hpu_accumulator",
     # add payload and drum acceleration torque (false: static torque, as the paper's eq 38); true or false
     "sizing.include_acceleration",
     # size for this sea state's expected largest heave speed and acceleration, Hs [m]; 0 = for the [heave] sinusoid; 0 <= value <= 20

@@ -103,10 +103,11 @@ pub struct CylinderEntry {
     pub cost_per_m_stroke: f64,
 }
 
-/// A gas bottle of a compensator's gas volume (docs/model.md §15.2).
+/// A gas vessel: a bottle of a compensator's gas volume (docs/model.md §15.2) or an HPU's
+/// accumulator (docs/model.md §6.1), its volume at pre-charge.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct GasBottleEntry {
+pub struct VesselEntry {
     pub name: String,
     pub volume_l: f64,
     pub rated_pressure_bar: f64,
@@ -126,7 +127,8 @@ pub struct Catalog {
     pub drum: Vec<DrumEntry>,
     pub block: Vec<BlockEntry>,
     pub cylinder: Vec<CylinderEntry>,
-    pub gas_bottle: Vec<GasBottleEntry>,
+    pub gas_bottle: Vec<VesselEntry>,
+    pub accumulator: Vec<VesselEntry>,
 }
 
 /// A user file: any subset of the lists; the ones it has replace the embedded ones.
@@ -142,7 +144,8 @@ struct Partial {
     drum: Option<Vec<DrumEntry>>,
     block: Option<Vec<BlockEntry>>,
     cylinder: Option<Vec<CylinderEntry>>,
-    gas_bottle: Option<Vec<GasBottleEntry>>,
+    gas_bottle: Option<Vec<VesselEntry>>,
+    accumulator: Option<Vec<VesselEntry>>,
 }
 
 const EMBEDDED: [&str; 9] = [
@@ -183,6 +186,7 @@ impl Catalog {
             block: vec![],
             cylinder: vec![],
             gas_bottle: vec![],
+            accumulator: vec![],
         };
         for text in EMBEDDED {
             let part = parse(text).expect("embedded catalogue parses (tested)");
@@ -215,6 +219,7 @@ impl Catalog {
         put(&mut self.block, p.block);
         put(&mut self.cylinder, p.cylinder);
         put(&mut self.gas_bottle, p.gas_bottle);
+        put(&mut self.accumulator, p.accumulator);
     }
 
     /// Names identify entries in reports, manifests and `--space` design points: two entries of
@@ -242,7 +247,8 @@ impl Catalog {
         unique("drum", self.drum.iter().map(|e| &e.name))?;
         unique("block", self.block.iter().map(|e| &e.name))?;
         unique("cylinder", self.cylinder.iter().map(|e| &e.name))?;
-        unique("gas_bottle", self.gas_bottle.iter().map(|e| &e.name))
+        unique("gas_bottle", self.gas_bottle.iter().map(|e| &e.name))?;
+        unique("accumulator", self.accumulator.iter().map(|e| &e.name))
     }
 
     /// Every rating positive and finite, efficiencies in (0, 1], every list non-empty; errors
@@ -277,6 +283,7 @@ impl Catalog {
             ("block", self.block.len()),
             ("cylinder", self.cylinder.len()),
             ("gas_bottle", self.gas_bottle.len()),
+            ("accumulator", self.accumulator.len()),
         ];
         for (name, len) in lists {
             if len == 0 {
@@ -393,13 +400,18 @@ impl Catalog {
                 ));
             }
         }
-        for (i, b) in self.gas_bottle.iter().enumerate() {
-            for (f, x) in [
-                ("volume_l", b.volume_l),
-                ("rated_pressure_bar", b.rated_pressure_bar),
-                ("cost", b.cost),
-            ] {
-                positive("gas_bottle", i, f, x)?;
+        for (list, vessels) in [
+            ("gas_bottle", &self.gas_bottle),
+            ("accumulator", &self.accumulator),
+        ] {
+            for (i, b) in vessels.iter().enumerate() {
+                for (f, x) in [
+                    ("volume_l", b.volume_l),
+                    ("rated_pressure_bar", b.rated_pressure_bar),
+                    ("cost", b.cost),
+                ] {
+                    positive(list, i, f, x)?;
+                }
             }
         }
         Ok(())

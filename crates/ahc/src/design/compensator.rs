@@ -2,7 +2,7 @@
 //! cylinder whose bore carries the crown's load within its rating over the stroke, and the
 //! cheapest set of gas bottles holding the gas volume the spring period asks for.
 
-use super::catalog::{Catalog, CylinderEntry, GasBottleEntry};
+use super::catalog::{Catalog, CylinderEntry, VesselEntry};
 use crate::mechanics::Rig;
 use crate::params::{CompensatorKind, Params};
 use crate::{Error, Result};
@@ -94,7 +94,7 @@ pub fn size_compensator(
     let rig = Rig::new(&chosen, sheaves)?;
     let comp = rig.compensator.as_ref().expect("a passive family has one");
     let gas_l = comp.gas_volume * comp.cylinders * 1e3;
-    let bottles = |b: &GasBottleEntry| (gas_l / b.volume_l).ceil().max(1.0);
+    let bottles = |b: &VesselEntry| (gas_l / b.volume_l).ceil().max(1.0);
     let Some(bottle) = catalog
         .gas_bottle
         .iter()

@@ -88,6 +88,47 @@ pub struct HpuChoice {
     pub flow_l_min: f64,
     #[serde(rename = "total_cost")]
     pub cost: f64,
+    /// The accumulators that carry the peaks of a pump sized for the mean flow
+    /// (`sizing.hpu_accumulator`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub accumulator: Option<AccumulatorChoice>,
+}
+
+/// Accumulators on the supply line (docs/model.md §8.2): the oil a heave period's peak draws
+/// beyond the pumps, held between the HPU's setting and the motor and valve drops.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AccumulatorChoice {
+    pub name: String,
+    pub count: u32,
+    /// Oil the peaks of one half heave period draw beyond the pumps [l].
+    pub deficit_l: f64,
+    /// Pressures the oil is held between: the HPU's setting down to the motor and valve drops.
+    pub max_pressure_bar: f64,
+    pub min_pressure_bar: f64,
+    pub precharge_bar: f64,
+    /// Gas volume at pre-charge that gives the deficit within the band, and the bank's.
+    pub required_volume_l: f64,
+    #[serde(rename = "total_volume_l")]
+    pub volume_l: f64,
+    #[serde(rename = "total_cost")]
+    pub cost: f64,
+}
+
+/// Oil a pump of flow `f · Q_h` (f ≥ 2/π, the mean) leaves short of a flow demand `Q_h |sin ωt|`
+/// over half a period, `(Q_h/ω) (2 cos θ_1 − f (π − 2θ_1))` with `sin θ_1 = f` [m³]
+/// (docs/model.md §8.2).
+pub fn peak_deficit(peak_flow_m3_s: f64, omega_rad_s: f64, f: f64) -> f64 {
+    let f = f.clamp(2.0 / PI, 1.0);
+    let t1 = f.asin();
+    peak_flow_m3_s / omega_rad_s * (2.0 * t1.cos() - f * (PI - 2.0 * t1))
+}
+
+/// Gas volume at pre-charge `p_0` that gives up `deficit` of oil between `p_max` and `p_min`,
+/// `ΔV / ((p_0/p_min)^{1/n} − (p_0/p_max)^{1/n})` (docs/model.md §8.2); `None` when the
+/// pre-charge is not below `p_min`.
+pub fn accumulator_volume(deficit: f64, p_max: f64, p_min: f64, p_0: f64, n: f64) -> Option<f64> {
+    (p_0 < p_min && p_min < p_max)
+        .then(|| deficit / ((p_0 / p_min).powf(1.0 / n) - (p_0 / p_max).powf(1.0 / n)))
 }
 
 /// The sized drive of one configuration.
@@ -167,6 +208,13 @@ pub fn size(p: &Params, catalog: &Catalog, sheaves: u32) -> Result<HydraulicSizi
     let r = rig.drum_radius;
     let design = crate::environment::design::design_heave(p)?;
     let v_heave = design.speed_m_s;
+    // The design heave's angular frequency, `a/v` of its largest speed and acceleration: the
+    // rate at which the accumulators cycle (docs/model.md §8.2).
+    let heave_omega = if v_heave > 0.0 {
+        design.accel_m_s2 / v_heave
+    } else {
+        1.0
+    };
     let s = &p.sizing;
     let lowering = if s.include_lowering {
         p.lowering.max_speed_m_s
@@ -236,6 +284,7 @@ pub fn size(p: &Params, catalog: &Catalog, sheaves: u32) -> Result<HydraulicSizi
                 required_pressure,
                 f_h_required,
                 motors,
+                heave_omega,
             ) else {
                 continue;
             };
@@ -287,6 +336,73 @@ pub fn size(p: &Params, catalog: &Catalog, sheaves: u32) -> Result<HydraulicSizi
     Ok(sized)
 }
 
+/// The cheapest HPUs with accumulators for a flow of `q` [l/min] whose heave part `q_heave`
+/// peaks once every half period of `band.1` [rad/s]: pumps for the mean `q − q_h + (2/π) q_h`,
+/// accumulators for the rest between the HPU's setting and `band.0` [bar] (docs/model.md §8.2).
+fn accumulated_hpus<'a>(
+    p: &Params,
+    catalog: &Catalog,
+    hpus: &'a [HpuEntry],
+    q: f64,
+    q_heave: f64,
+    (p_min_bar, omega): (f64, f64),
+) -> Option<(&'a HpuEntry, u32, Option<AccumulatorChoice>)> {
+    let mean = q - q_heave + 2.0 / PI * q_heave;
+    let priced = |h: &'a HpuEntry| -> Option<(u32, Option<AccumulatorChoice>)> {
+        let (_, nh) = cheapest_bank(
+            std::slice::from_ref(h),
+            8,
+            mean,
+            |h| h.flow_l_min,
+            |h| h.cost,
+        )?;
+        let flow = f64::from(nh) * h.flow_l_min;
+        if flow >= q {
+            return Some((nh, None));
+        }
+        let f = (flow - (q - q_heave)) / q_heave;
+        let deficit = peak_deficit(q_heave / 60_000.0, omega, f);
+        let hp = &p.hpu;
+        let volume = accumulator_volume(
+            deficit,
+            h.pressure_bar * 1e5,
+            p_min_bar * 1e5,
+            hp.accumulator_precharge_bar * 1e5,
+            hp.accumulator_gas_exponent,
+        )? * 1e3;
+        let rated: Vec<_> = (catalog.accumulator.iter())
+            .filter(|a| a.rated_pressure_bar >= h.pressure_bar)
+            .cloned()
+            .collect();
+        let (a, na) = cheapest_bank(&rated, 16, volume, |a| a.volume_l, |a| a.cost)?;
+        Some((
+            nh,
+            Some(AccumulatorChoice {
+                name: a.name.clone(),
+                count: na,
+                deficit_l: deficit * 1e3,
+                max_pressure_bar: h.pressure_bar,
+                min_pressure_bar: p_min_bar,
+                precharge_bar: hp.accumulator_precharge_bar,
+                required_volume_l: volume,
+                volume_l: f64::from(na) * a.volume_l,
+                cost: f64::from(na) * a.cost,
+            }),
+        ))
+    };
+    let mut best: Option<(&HpuEntry, u32, Option<AccumulatorChoice>, f64)> = None;
+    for h in hpus {
+        let Some((nh, accumulator)) = priced(h) else {
+            continue;
+        };
+        let cost = f64::from(nh) * h.cost + accumulator.as_ref().map_or(0.0, |a| a.cost);
+        if best.as_ref().is_none_or(|b| cost < b.3 - 1e-12) {
+            best = Some((h, nh, accumulator, cost));
+        }
+    }
+    best.map(|(h, nh, a, _)| (h, nh, a))
+}
+
 /// Motor, valves and HPUs behind gearbox `g`, priced; `None` if the catalogue has none that fit.
 #[allow(clippy::too_many_arguments)]
 fn price(
@@ -301,6 +417,7 @@ fn price(
     required_pressure: f64,
     f_h_required: f64,
     motors: u32,
+    heave_omega: f64,
 ) -> Option<HydraulicSizing> {
     let s = &p.sizing;
     let k = f64::from(motors);
@@ -338,9 +455,15 @@ fn price(
         .filter(|h| h.pressure_bar >= required_pressure)
         .cloned()
         .collect();
-    let (h, nh) = cheapest_bank(&hpus, 8, q, |h| h.flow_l_min, |h| h.cost)?;
+    let (h, nh, accumulator) = if s.hpu_accumulator {
+        let band = (required_pressure - s.pressure_margin_bar, heave_omega);
+        accumulated_hpus(p, catalog, &hpus, q, q_heave, band)?
+    } else {
+        let (h, nh) = cheapest_bank(&hpus, 8, q, |h| h.flow_l_min, |h| h.cost)?;
+        (h, nh, None)
+    };
     let valve_cost = f64::from(nv) * v.cost;
-    let hpu_cost = f64::from(nh) * h.cost;
+    let hpu_cost = f64::from(nh) * h.cost + accumulator.as_ref().map_or(0.0, |a| a.cost);
     Some(HydraulicSizing {
         sheaves: 0,
         falls: 0,
@@ -387,6 +510,7 @@ fn price(
             required_flow_l_min: q,
             flow_l_min: f64::from(nh) * h.flow_l_min,
             cost: hpu_cost,
+            accumulator,
         },
         installed_power_kw: h.pressure_bar * 1e5 * f64::from(nh) * h.flow_l_min / 60_000.0 / 1e3,
         hydraulic_cost: g.cost + k * m.cost + valve_cost + hpu_cost,
@@ -506,6 +630,9 @@ impl HydraulicSizing {
             q.hpu.count = self.hpu.count;
             q.hpu.supply_pressure_bar = h.pressure_bar;
             q.hpu.max_flow_l_min = h.flow_l_min;
+            if let Some(a) = &self.hpu.accumulator {
+                q.hpu.accumulator_volume_l = a.volume_l;
+            }
         }
         q
     }
@@ -514,6 +641,36 @@ impl HydraulicSizing {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Source: the rectified sine's integral (docs/model.md §8.2). The half-period deficit of a
+    /// pump of `f Q_h` under `Q_h |sin ωt|` equals a 100,000-step midpoint sum to 1e-6; at the
+    /// mean `f = 2/π` it is `0.421 Q_h/ω`, at the peak nothing.
+    #[test]
+    fn the_peak_deficit_is_the_flow_above_the_pump() {
+        let (q, w) = (6e-3, 0.628);
+        for f in [2.0 / PI, 0.8, 0.95] {
+            let n = 100_000;
+            let dt = PI / w / n as f64;
+            let sum: f64 = (0..n)
+                .map(|i| (q * (w * (i as f64 + 0.5) * dt).sin() - f * q).max(0.0) * dt)
+                .sum();
+            let d = peak_deficit(q, w, f);
+            assert!((d / sum - 1.0).abs() < 1e-6, "f {f}: {d} against {sum}");
+        }
+        assert!((peak_deficit(q, w, 2.0 / PI) * w / q - 0.4211).abs() < 1e-4);
+        assert!(peak_deficit(q, w, 1.0).abs() < 1e-15);
+    }
+
+    /// Source: Boyle's law (docs/model.md §8.2). An isothermal accumulator of the sized volume
+    /// gives up exactly the deficit between the two pressures: `p V_g = p_0 V_0`.
+    #[test]
+    fn the_accumulator_volume_gives_the_deficit_in_the_band() {
+        let (p_max, p_min, p_0) = (260e5, 220e5, 198e5);
+        let v0 = accumulator_volume(1e-3, p_max, p_min, p_0, 1.0).unwrap();
+        let oil = |p: f64| v0 - p_0 * v0 / p;
+        assert!(((oil(p_max) - oil(p_min)) / 1e-3 - 1.0).abs() < 1e-12);
+        assert!(accumulator_volume(1e-3, p_max, p_min, 230e5, 1.4).is_none());
+    }
 
     /// Source: paper §4.1 and Table 2. With the paper's drum torque 12,880 N m, i_g = 23.2,
     /// 150 bar and η_hm = 0.92, eq 40 gives D_min ≈ 253 cm³ (±1 cm³) and the 250 cm³ class is

@@ -246,6 +246,7 @@ section! {
         friction_velocity_m_s: f64 = 1e-3, closed(1e-5, 0.1), "tanh smoothing width v_ε of the seal friction [m/s]", "as sheave.friction_velocity_m_s";
         end_stop_stiffness_n_m: f64 = 1e7, closed(1e3, 1e10), "stiffness of the end stops past either end of the stroke [N/m]", "assumed: stiff against the gas spring and the wire";
         crown_mass_kg: f64 = 2000.0, closed(0.0, 1e6), "mass of the moving crown frame on the cylinders, its sheaves excluded [kg]", "assumed";
+        lock_for_landing: bool = true, Rule::Bool, "semi-active: close the cylinders' lock valve when load case 2's lowering slows to its creep, so that the drum alone sets the payload down on a crown fixed to the rig", "docs/model.md §15.3: on the seabed the gas springs would lift the crown and the drum, following it, pay out without end";
     }
 }
 
@@ -367,7 +368,13 @@ section! {
         tank_pressure_bar: f64 = 1.0, closed(0.5, 20.0), "tank (return) pressure p_T, absolute [bar]", "docs/model.md §6 (assumed)";
         max_flow_l_min: f64 = 0.0, closed(0.0, 1e5), "largest flow of one unit [l/min]; 0 = unlimited", "catalogue; 0 = ideal source";
         compensator_droop_bar: f64 = 5.0, closed(0.1, 100.0), "pressure-compensator droop at full flow [bar]", "assumed: a stiff compensator";
-        line_volume_l: f64 = 10.0, closed(0.1, 1e4), "supply line and accumulator oil volume [l]", "assumed";
+        line_volume_l: f64 = 10.0, closed(0.1, 1e4), "supply line oil volume [l]", "assumed";
+        accumulator_volume_l: f64 = 0.0, closed(0.0, 1e4), "gas volume V_0 of the supply line's accumulators at their pre-charge; 0 = none (a drive sized with sizing.hpu_accumulator sets it) [l]", "docs/model.md §6.1";
+        accumulator_precharge_bar: f64 = 198.0, closed(1.0, 700.0), "gas pre-charge p_0 of the accumulators, below the lowest working pressure [bar]", "rule of thumb: 90 % of the lowest working pressure, here the 220 bar of motor and valve drops (paper §4.1.5)";
+        accumulator_gas_exponent: f64 = 1.4, closed(1.0, 1.4), "polytropic exponent of the accumulators' gas, 1.0 isothermal to 1.4 adiabatic nitrogen [-]", "assumed: a bladder cycled at wave periods is near adiabatic";
+        oil_mass_kg: f64 = 1000.0, closed(1.0, 1e6), "oil in the tank and circuit that the drive's heat warms [kg]", "assumed: a tank of three minutes of the paper's 2 × 200 l/min, at 0.87 kg/l";
+        oil_specific_heat_j_kg_k: f64 = 1900.0, closed(500.0, 5000.0), "specific heat of the oil [J/(kg K)]", "mineral hydraulic oil, about 1.9 kJ/(kg K)";
+        cooler_power_kw: f64 = 0.0, closed(0.0, 1e5), "heat the oil cooler removes [kW]; 0 = no cooler", "docs/model.md §15.4";
     }
 }
 
@@ -437,6 +444,7 @@ section! {
         max_valves: u32 = 4, Rule::Int { min: 1, max: 20 }, "most servo valves in parallel the sizing may choose", "assumed";
         max_motors: u32 = 4, Rule::Int { min: 1, max: 16 }, "most motors on one gearbox the sizing may choose", "assumed (draw-works use 1–4)";
         include_lowering: bool = true, Rule::Bool, "size for heave + LC2 lowering speed (false: heave only, as the paper)", "docs/model.md §6: the real duty";
+        hpu_accumulator: bool = false, Rule::Bool, "size the HPUs for the heave's mean flow and accumulators for its peaks (false: HPUs for the peak flow, as the paper)", "docs/model.md §8.2";
         include_acceleration: bool = true, Rule::Bool, "add payload and drum acceleration torque (false: static torque, as the paper's eq 38)", "docs/model.md §6";
         design_hs_m: f64 = 0.0, closed(0.0, 20.0), "size for this sea state's expected largest heave speed and acceleration, Hs [m]; 0 = for the [heave] sinusoid", "docs/seas.md §8";
         design_tp_s: f64 = 10.0, closed(2.0, 30.0), "design sea state's peak period Tp [s]", "docs/seas.md §8";
@@ -581,6 +589,30 @@ impl Params {
                 "hpu.supply_pressure_bar",
                 self.hpu.supply_pressure_bar,
                 format!("> hpu.tank_pressure_bar = {}", self.hpu.tank_pressure_bar),
+            ));
+        }
+        if self.hpu.accumulator_volume_l > 0.0
+            && self.hpu.accumulator_precharge_bar >= self.hpu.supply_pressure_bar
+        {
+            return Err(Error::invalid(
+                "hpu.accumulator_precharge_bar",
+                self.hpu.accumulator_precharge_bar,
+                format!(
+                    "< hpu.supply_pressure_bar = {} (a gas charged above the supply holds no oil)",
+                    self.hpu.supply_pressure_bar
+                ),
+            ));
+        }
+        let lowest_working =
+            self.sizing.motor_pressure_drop_bar + self.sizing.valve_pressure_drop_bar;
+        if self.sizing.hpu_accumulator && self.hpu.accumulator_precharge_bar >= lowest_working {
+            return Err(Error::invalid(
+                "hpu.accumulator_precharge_bar",
+                self.hpu.accumulator_precharge_bar,
+                format!(
+                    "< sizing.motor_pressure_drop_bar + sizing.valve_pressure_drop_bar = \
+                     {lowest_working} (the lowest pressure the accumulators work down to)"
+                ),
             ));
         }
         if self.motor.vapour_pressure_bar >= self.hpu.tank_pressure_bar {

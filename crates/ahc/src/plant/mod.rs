@@ -101,7 +101,14 @@ pub struct Plant {
     /// The `[heave]` sinusoid's angular frequency: a compensated load starts in its forced
     /// response to it ([`Plant::initial_state`]).
     heave_omega: f64,
+    /// When the compensator's lock valve starts to close ([`Plant::lock_compensator`]).
+    lock_from_s: Option<f64>,
 }
+
+/// Time the compensator's lock valve takes to close [s] (docs/model.md §15.3).
+const LOCK_CLOSING_S: f64 = 0.5;
+/// Time constant in which a locked compensator's stroke speed dies away [s].
+const LOCK_STOP_S: f64 = 0.05;
 
 /// What one evaluation of the equations ([`Plant::equations`]) is for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -189,7 +196,7 @@ pub struct CompensatorSample {
     pub stroke_speed: f64,
     /// Gas pressure of one cylinder [Pa].
     pub gas_pressure: f64,
-    /// Heat flow in the orifices and the seals, `F ẏ_c` [W].
+    /// Heat flow in the orifices (with the lock valve) and the seals, `F ẏ_c` [W].
     pub orifice_power: f64,
     pub friction_power: f64,
     /// Gas and end-stop energy against full extension [J].
@@ -237,6 +244,8 @@ struct Evaluation {
 struct Crown {
     accel: f64,
     losses: crate::mechanics::compensator::Losses,
+    /// The lock valve's force on the crown, up [N].
+    lock_force: f64,
 }
 
 /// What the equations of the hydraulic drive compute at one instant; the recorder derives its
@@ -273,6 +282,7 @@ impl Plant {
             encoder_gain: f64::NAN,
             family: p.compensator.kind,
             heave_omega: 2.0 * std::f64::consts::PI * p.heave.frequency_hz,
+            lock_from_s: None,
         };
         let r = plant.rig.drum_radius;
         plant.drum_mass = plant.drum_inertia() / (r * r);
@@ -490,6 +500,21 @@ impl Plant {
         y
     }
 
+    /// Close the compensator's lock valve from `t_s` on (docs/model.md §15.3): over
+    /// [`LOCK_CLOSING_S`] the crown goes from riding its gas springs to stroking with the rig,
+    /// its stroke speed dying away in [`LOCK_STOP_S`].
+    pub fn lock_compensator(&mut self, t_s: f64) {
+        self.lock_from_s = Some(t_s);
+    }
+
+    /// How far the lock valve has closed at `t`, 0 … 1 (a smoothstep).
+    fn lock_share(&self, t: f64) -> f64 {
+        self.lock_from_s.map_or(0.0, |t0| {
+            let u = ((t - t0) / LOCK_CLOSING_S).clamp(0.0, 1.0);
+            u * u * (3.0 - 2.0 * u)
+        })
+    }
+
     /// The heave the drum's controller compensates, and its rate (docs/model.md §15.3): the
     /// rig's for the active family; none for the passive one, whose drum only follows the
     /// payload's reference; the crown's (the rig's heave less the compensator's stroke, from
@@ -586,9 +611,15 @@ impl Plant {
             let up = c.spring_force(stroke) + c.stop_force(stroke) + losses.total()
                 - c.mass * self.rig.gravity
                 - self.rig.crown_pull(spring);
+            // A closing lock valve blends in `ÿ_c = −ẏ_c/τ`; the force that takes, up on the
+            // crown, throttles in the valve as the orifice's does (docs/model.md §15.3).
+            let free = heave.zdd - up / c.mass;
+            let lock = self.lock_share(t);
+            let accel = free + lock * (-rate / LOCK_STOP_S - free);
             e.crown = Some(Crown {
-                accel: heave.zdd - up / c.mass,
+                accel,
                 losses,
+                lock_force: c.mass * (free - accel),
             });
         }
         (e.drum_torque, e.hydraulic) = match &self.drive {
@@ -716,7 +747,7 @@ impl Plant {
             stroke,
             stroke_speed: rate,
             gas_pressure: c.gas_pressure(stroke),
-            orifice_power: crown.losses.orifice * rate,
+            orifice_power: (crown.losses.orifice + crown.lock_force) * rate,
             friction_power: crown.losses.friction * rate,
             stored_energy: c.stored_energy(stroke),
         })
@@ -760,14 +791,16 @@ impl Plant {
     }
 
     /// Energy of the compressed oil in the motor chambers and the supply line at the pressures
-    /// of `h`, `Σ V p² / (2β)` [J] (docs/model.md §15.4): exact while every pressure stays above the
-    /// cavitation zone, where the bulk modulus is constant; 0 without the hydraulic drive.
+    /// of `h`, `Σ V p² / (2β)`, and of the accumulators' gas [J] (docs/model.md §15.4): exact
+    /// while every pressure stays above the cavitation zone, where the bulk modulus is constant;
+    /// 0 without the hydraulic drive.
     pub fn oil_energy(&self, h: &HydraulicSample) -> f64 {
         match &self.drive {
             DrumDrive::Hydraulic(d) => {
                 let (p_a, p_b, p_s) = (h.pressure_a, h.pressure_b, h.supply_pressure);
                 (d.motor.volume * (p_a * p_a + p_b * p_b) + d.hpu.line_volume * p_s * p_s)
                     / (2.0 * d.motor.bulk_modulus)
+                    + d.hpu.accumulator_energy(p_s)
             }
             _ => 0.0,
         }

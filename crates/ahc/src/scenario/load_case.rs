@@ -15,7 +15,7 @@ use crate::Result;
 use crate::control::cascade::Gains;
 use crate::control::trajectory::Reference;
 use crate::environment::RigMotion;
-use crate::params::{Params, SeaKind};
+use crate::params::{CompensatorKind, Params, SeaKind};
 use crate::plant::Plant;
 use crate::sim::{RunStats, output_rows};
 use serde::{Deserialize, Serialize};
@@ -374,14 +374,21 @@ impl Setup {
             LoadCase::Sea | LoadCase::Splash => crate::environment::irregular(p),
             LoadCase::Heave | LoadCase::Landing => p.clone(),
         };
-        let plant = Plant::hydraulic(&p, sheaves)?;
+        let mut plant = Plant::hydraulic(&p, sheaves)?;
         let lc = &p.load_cases;
         let (reference, duration_s) = match case {
             LoadCase::Heave => (Reference::hold(), duration_s.unwrap_or(lc.heave_duration_s)),
-            LoadCase::Landing => (
-                Reference::lowering(&p.lowering, super::lowering_distance(&p))?,
-                duration_s.unwrap_or(lc.landing_duration_s),
-            ),
+            LoadCase::Landing => {
+                let r = Reference::lowering(&p.lowering, super::lowering_distance(&p))?;
+                let c = &p.compensator;
+                if c.kind == CompensatorKind::SemiActive
+                    && c.lock_for_landing
+                    && let Some(t) = r.start_time()
+                {
+                    plant.lock_compensator(t);
+                }
+                (r, duration_s.unwrap_or(lc.landing_duration_s))
+            }
             LoadCase::Sea => (
                 Reference::hold(),
                 lc.sea_settling_s + duration_s.unwrap_or(lc.sea_duration_s),

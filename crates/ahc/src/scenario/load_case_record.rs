@@ -3,7 +3,7 @@
 //! `timeseries.csv` would compute them, without keeping the record.
 
 use super::criteria::{Criteria, Judged, RECORD_STATISTIC, ResponseRecord};
-use super::energy::EnergyRecord;
+use super::energy::{EnergyRecord, Oil};
 use super::lift::LineRecord;
 use super::load_case::{
     Landing, LoadCase, POSITION_BAND_M, Requirements, StartTransient, Summary, Uncompensated,
@@ -196,7 +196,7 @@ impl<'a> LoadCaseRecord<'a> {
                 None => LineRecord::default(),
             },
             responses: ResponseRecord::new(plant)?,
-            energy: EnergyRecord::new(energy_from),
+            energy: EnergyRecord::new(energy_from, Oil::of(&p.hpu)),
             max_stroke: Largest(0.0),
             max_dp: Largest(0.0),
             max_pressure: Largest(0.0),
