@@ -337,8 +337,9 @@ pub fn size(p: &Params, catalog: &Catalog, sheaves: u32) -> Result<HydraulicSizi
 }
 
 /// The cheapest HPUs with accumulators for a flow of `q` [l/min] whose heave part `q_heave`
-/// peaks once every half period of `band.1` [rad/s]: pumps for the mean `q − q_h + (2/π) q_h`,
-/// accumulators for the rest between the HPU's setting and `band.0` [bar] (docs/model.md §8.2).
+/// peaks once every half period of the heave's `omega` [rad/s]: pumps for the mean
+/// `q − q_h + (2/π) q_h`, accumulators for the rest between the HPU's setting and `p_min_bar`
+/// (docs/model.md §8.2).
 fn accumulated_hpus<'a>(
     p: &Params,
     catalog: &Catalog,
