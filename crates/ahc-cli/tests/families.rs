@@ -6,17 +6,27 @@ mod shared;
 use serde_json::Value;
 use shared::{ahc, temp_dir};
 
-/// Bad input exits 2 naming key, value and range: an unknown family, a stroke shorter than the
+/// Bad input exits 2 naming key, value and range: an unknown family or one twice, a stroke shorter than the
 /// design heave, a gas exponent outside [1, 1.4], a payload the largest catalogue cylinder
 /// cannot carry.
 #[test]
 fn bad_compensator_input_exits_2_naming_key_value_and_range() {
     let out = temp_dir("bad");
     let out = out.to_str().unwrap();
-    let cases: [(&[&str], &[&str]); 4] = [
+    let cases: [(&[&str], &[&str]); 5] = [
         (
             &["optimize", "--families", "active,foo", "--out", out],
             &["--families", "\"foo\"", "active, passive, semi-active"],
+        ),
+        (
+            &[
+                "optimize",
+                "--families",
+                "passive,active,passive",
+                "--out",
+                out,
+            ],
+            &["--families", "\"passive\" twice", "each at most once"],
         ),
         (
             &[

@@ -1,7 +1,8 @@
 //! The pipelines every front end runs (docs/architecture.md §3): one scenario on the drive
-//! `rig.drive` selects, statics, sizing, tuning, design sweeps (whole or one shard),
-//! operability grids, and the paper's whole study. The CLI writes their results to files, the
-//! Python module hands them over as dicts and arrays; neither computes physics.
+//! `rig.drive` selects, statics, sizing, tuning, design sweeps (whole or one shard), the
+//! compensation families side by side, operability grids, and the paper's whole study. The CLI
+//! writes their results to files, the Python module hands them over as dicts and arrays;
+//! neither computes physics.
 
 use crate::design::catalog::Catalog;
 use crate::design::drive::DriveUsed;
@@ -27,8 +28,10 @@ use crate::sim::{check_kept, check_streamed, output_rows};
 use crate::{Error, Result};
 use serde::Serialize;
 
+mod families;
 mod lift_merge;
 mod plan;
+pub use families::{FamiliesRun, families};
 pub use lift_merge::merge_lifts;
 pub use plan::{PlanRun, merge_plans, plan, plan_phase_params};
 

@@ -11,6 +11,7 @@ use ahc::paper;
 use ahc::params::{ControlMode, Params};
 use ahc::pipeline;
 use ahc_io::display::grouped;
+use ahc_io::families;
 use ahc_io::manifest::{candidates_entries, manifest, shard_manifest};
 use ahc_io::{RunDir, Sources, write_json};
 use ahc_io::{lists, load};
@@ -302,105 +303,33 @@ pub fn render(o: &Optimization, space: bool) -> String {
     out
 }
 
-/// The kinds of `--families`, e.g. `active,passive,semi-active`.
-fn family_list(spec: &str) -> Result<Vec<ahc::params::CompensatorKind>> {
-    use ahc::params::CompensatorKind;
-    let kinds = spec
-        .split(',')
-        .map(|item| {
-            let item = item.trim();
-            CompensatorKind::ALL
-                .iter()
-                .copied()
-                .find(|k| k.name() == item)
-                .ok_or_else(|| {
-                    ahc::Error::invalid(
-                        "--families",
-                        format!("\"{item}\""),
-                        format!("a comma list of {}", CompensatorKind::NAMES.join(", ")),
-                    )
-                })
-        })
-        .collect::<std::result::Result<Vec<_>, _>>()?;
-    Ok(kinds)
-}
-
-/// The heave amplitudes of the families' efficiency figure [m]: from a calm sea's to past the
-/// paper's "> ~4 m" (paper §1).
-const FAMILY_AMPLITUDES_M: [f64; 6] = [0.5, 1.0, 2.0, 3.0, 4.0, 5.0];
-
 /// `ahc optimize --families`: every family for every sheave count, side by side, costed over
-/// its life (docs/model.md §15.6).
+/// its life (docs/model.md §15.6); the run and its files are the library's and ahc-io's, which
+/// Python's `ahc.optimize_families` shares.
 pub fn run_families(common: &Common, sweep: &OptimizeSweep, out: &Path, list: &str) -> Result<()> {
-    let kinds = family_list(list)?;
+    let kinds = ahc::design::families::parse_families(list, "--families")?;
     let i = Inputs::of(common, sweep)?;
     let dir = RunDir::prepare(out)?;
     let total = (kinds.len() * i.sheaves.len()) as u64;
     let progress = Progress::start(Show::Now.unless(i.quiet), "optimize", total, "candidates");
     let start = Instant::now();
-    let o = ahc::design::families::optimize_families(
-        &i.params,
-        &i.catalog,
-        &i.sheaves,
-        &kinds,
-        i.mode,
-        &|| progress.inc(),
-    );
-    // η against heave amplitude on the winner's sheave count (the rig's when none passes),
-    // each family sized for each amplitude (docs/model.md §15.5).
-    let sheaves = o.best.map_or(i.params.rig.sheaves, |b| {
-        o.candidates[b].candidate.point.sheaves
+    let run = pipeline::families(&i.params, &i.catalog, &i.sheaves, &kinds, i.mode, &|| {
+        progress.inc()
     });
-    let by_amplitude = ahc::design::families::efficiency_by_amplitude(
-        &i.params,
-        &i.catalog,
-        sheaves,
-        &kinds,
-        &FAMILY_AMPLITUDES_M,
-    );
     progress.finish();
+    let run = run?;
     let wall = start.elapsed().as_secs_f64();
-    let mut doc = serde_json::to_value(&o)?;
-    let points: Vec<serde_json::Value> = by_amplitude
-        .iter()
-        .map(|p| {
-            let mut v = serde_json::json!({
-                "family": p.kind.name(),
-                "amplitude_m": p.amplitude_m,
-            });
-            if let Some(w) = p.hpu_mean_power_w {
-                v["hpu_mean_power_w"] = serde_json::json!(w);
-            }
-            match &p.compensation_efficiency {
-                Ok(eta) => v["compensation_efficiency"] = serde_json::json!(eta),
-                Err(why) => {
-                    v["compensation_efficiency"] = serde_json::Value::Null;
-                    v["compensation_efficiency_reason"] = serde_json::json!(why);
-                }
-            }
-            v
-        })
-        .collect();
-    doc["efficiency_by_amplitude"] = serde_json::json!({ "sheaves": sheaves, "points": points });
-    doc["wall_time_s"] = serde_json::json!(wall);
-    write_json(&dir.path().join("families.json"), &doc)?;
-    ahc_io::families::write_efficiency(dir.path(), &by_amplitude, sheaves)?;
-    let candidates = o.candidates.iter().map(|c| &c.candidate);
-    dir.commit(manifest(
-        "optimize",
-        &i.sources,
-        &i.params,
-        candidates_entries(candidates),
-    ))?;
+    families::write_families(dir, &run, &i.params, &i.sources, wall)?;
+    let o = &run.optimization;
     if common.json {
-        crate::failure::print_json(&doc)?;
+        crate::failure::print_json(&families::families_document(&run, Some(wall))?)?;
     } else {
-        print!("{}", render_families(&o));
+        print!("{}", render_families(o));
         println!(
             "{} candidates in {wall:.2} s wall; wrote {} and plots/{}.svg|png",
             o.candidates.len(),
-            out.join("families.json").display(),
-            ahc_io::families::EFFICIENCY_FIGURE
+            out.join(families::DOCUMENT).display(),
+            families::EFFICIENCY_FIGURE,
         );
     }
     match o.best {

@@ -9,18 +9,72 @@ use super::optimize::{Candidate, DesignPoint, NO_BEST_REASON, evaluate};
 use super::sizing::drive_params;
 use crate::params::{CompensatorKind, ControlMode, Params};
 use crate::scenario::load_case::{self, LoadCase};
+use crate::scenario::requirement::{Measured, measured_entries};
+use crate::{Error, Result};
 use rayon::prelude::*;
 use serde::Serialize;
 
-/// Load case 1 of one family at one heave amplitude.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+/// The heave amplitudes of the families' efficiency against amplitude [m]: from a calm sea's
+/// to past the paper's "> ~4 m" (paper §1; docs/model.md §15.5).
+pub const AMPLITUDES_M: [f64; 6] = [0.5, 1.0, 2.0, 3.0, 4.0, 5.0];
+
+/// The families of a comma list such as `active,passive,semi-active`, each at most once; bad
+/// input names `key`, the argument it came from (`--families`, `families`).
+pub fn parse_families(spec: &str, key: &str) -> Result<Vec<CompensatorKind>> {
+    let allowed = || format!("a comma list of {}", CompensatorKind::NAMES.join(", "));
+    let mut kinds = Vec::new();
+    for item in spec.split(',').map(str::trim) {
+        let kind = (CompensatorKind::ALL.iter().copied())
+            .find(|k| k.name() == item)
+            .ok_or_else(|| Error::invalid(key, format!("\"{item}\""), allowed()))?;
+        if kinds.contains(&kind) {
+            return Err(Error::invalid(
+                key,
+                format!("\"{item}\" twice"),
+                format!("{}, each at most once", allowed()),
+            ));
+        }
+        kinds.push(kind);
+    }
+    Ok(kinds)
+}
+
+/// Load case 1 of one family at one heave amplitude. Written as `family`, `amplitude_m`,
+/// `hpu_mean_power_w` (with a drive) and `compensation_efficiency`, `null` with
+/// `compensation_efficiency_reason` where there is none (docs/outputs.md §6).
+#[derive(Debug, Clone, PartialEq)]
 pub struct FamilyPoint {
     pub kind: CompensatorKind,
     pub amplitude_m: f64,
     /// η, or why there is none (no drive in the catalogue for the heave, a window too short).
-    pub compensation_efficiency: std::result::Result<f64, String>,
+    pub compensation_efficiency: Measured,
     /// HPU mean power over the evaluation window [W], with a drive.
     pub hpu_mean_power_w: Option<f64>,
+}
+
+impl Serialize for FamilyPoint {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut map = s.serialize_map(None)?;
+        map.serialize_entry("family", self.kind.name())?;
+        map.serialize_entry("amplitude_m", &self.amplitude_m)?;
+        if let Some(w) = self.hpu_mean_power_w {
+            map.serialize_entry("hpu_mean_power_w", &w)?;
+        }
+        measured_entries(
+            &mut map,
+            &[("compensation_efficiency", &self.compensation_efficiency)],
+        )?;
+        map.end()
+    }
+}
+
+/// Load case 1's efficiency of every family against the heave amplitude on one sheave count.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EfficiencyByAmplitude {
+    pub sheaves: u32,
+    /// Family-major, in the order of the families asked for, each over [`AMPLITUDES_M`].
+    pub points: Vec<FamilyPoint>,
 }
 
 /// The stroke a compensator needs for heave amplitude `a`: the configured one, or the design

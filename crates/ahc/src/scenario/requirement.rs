@@ -143,6 +143,16 @@ pub fn serialize_measured<S: serde::Serializer>(
 ) -> Result<S::Ok, S::Error> {
     use serde::ser::SerializeMap;
     let mut map = serializer.serialize_map(None)?;
+    measured_entries(&mut map, entries)?;
+    map.end()
+}
+
+/// The entries of [`serialize_measured`] written into a map already open, for a document that
+/// holds other keys beside its metrics.
+pub fn measured_entries<M: serde::ser::SerializeMap>(
+    map: &mut M,
+    entries: &[(&str, &Measured)],
+) -> Result<(), M::Error> {
     for (key, m) in entries {
         match m {
             Ok(v) if v.is_finite() => map.serialize_entry(key, v)?,
@@ -156,7 +166,7 @@ pub fn serialize_measured<S: serde::Serializer>(
             }
         }
     }
-    map.end()
+    Ok(())
 }
 
 /// A metric read back from a document: its value, or the reason written next to its `null`
