@@ -86,9 +86,11 @@ fn bad_compensator_input_exits_2_naming_key_value_and_range() {
 }
 
 /// Two families on 7 sheaves: the active one passes and wins, the passive one is cheaper over
-/// its life and fails LC1; families.json holds both with their life-cycle costs.
+/// its life and fails LC1; families.json holds both with their life-cycle costs, and
+/// families.html names both, marks the winner, says why the passive one fails and shows the
+/// efficiency figure; the last line names the page.
 #[test]
-fn families_json_puts_the_families_side_by_side() {
+fn families_json_and_page_put_the_families_side_by_side() {
     let out = temp_dir("two");
     let o = ahc(&[
         "optimize",
@@ -123,4 +125,37 @@ fn families_json_puts_the_families_side_by_side() {
         stdout.contains("life-cycle cost") && stdout.contains("LC1 peak [kW]"),
         "{stdout}"
     );
+    let page = out.join("families.html");
+    let last = stdout.lines().last().unwrap_or_default();
+    assert!(last.ends_with(&page.display().to_string()), "{last}");
+    let html = std::fs::read_to_string(&page).unwrap();
+    assert!(html.starts_with("<!doctype html>") && html.trim_end().ends_with("</html>"));
+    for needle in [
+        "<th>active ★</th>",
+        "<th>passive</th>",
+        "Winner: active, 7 sheaves",
+        "<b>passive, 7 sheaves</b>: LC1 compensation efficiency",
+        "life-cycle cost",
+        "LC1 peak [kW]",
+        "compensator.spring_period_s",
+        "cost.discount_rate",
+        "<img src=\"plots/families_efficiency.svg\"",
+        "ca. 85 % when the heave is above ~4 m",
+    ] {
+        assert!(
+            html.contains(needle),
+            "`{needle}` missing from families.html"
+        );
+    }
+    assert!(out.join("plots/families_efficiency.svg").is_file());
+    for tag in ["table", "figure", "ul", "p"] {
+        let opened =
+            html.matches(&format!("<{tag}>")).count() + html.matches(&format!("<{tag} ")).count();
+        assert_eq!(
+            opened,
+            html.matches(&format!("</{tag}>")).count(),
+            "<{tag}> balanced"
+        );
+    }
+    assert!(!html.contains("NaN") && !html.contains("src=\"http"));
 }

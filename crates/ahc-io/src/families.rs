@@ -1,21 +1,27 @@
-//! The files of `ahc optimize --families` (docs/outputs.md §6): `families.json` (the library's
-//! run with the wall time) and `plots/families_efficiency.svg|png` (LC1's compensation
-//! efficiency of every family against the heave amplitude, beside the paper's quoted figures
-//! for passive compensation, docs/model.md §15.5).
+//! The files of `ahc optimize --families` and Python's `ahc.optimize_families(out=...)`
+//! (docs/outputs.md §6): `families.json` (the library's run with the wall time),
+//! `plots/families_efficiency.svg|png` (LC1's compensation efficiency of every family against
+//! the heave amplitude, beside the paper's quoted figures for passive compensation,
+//! docs/model.md §15.5) and `families.html`, which puts the families' costs, energy,
+//! efficiencies and verdicts side by side, so that both front ends write the same run
+//! directory.
 
-use crate::display::PERCENT;
+use crate::display::{PERCENT, fixed, tick};
 use crate::manifest::{candidates_entries, manifest};
 use crate::plots::{Chart, Level, PALETTE, Series, Stroke, write_chart};
-use crate::{Result, RunDir, Sources, write_json};
-use ahc::design::families::FamilyPoint;
+use crate::report::{esc, flat_params, meaning, table, verdict};
+use crate::{Result, RunDir, Sources, write_atomic, write_json};
+use ahc::design::families::{FamilyCandidate, FamilyPoint};
 use ahc::params::{CompensatorKind, Params};
 use ahc::pipeline::FamiliesRun;
+use std::fmt::Write as _;
 use std::path::Path;
 
 /// Name of the figure under `plots/`.
 pub const EFFICIENCY_FIGURE: &str = "families_efficiency";
-/// The run's document.
+/// The run's document and page.
 pub const DOCUMENT: &str = "families.json";
+pub const PAGE: &str = "families.html";
 
 /// The paper's figures for passive compensation (paper §1: "ca. 85 % efficiency when ship
 /// heave is > ~4 m, but only ca. 40 % when < ~2 m"): η [%] and the heave [m] it is quoted for.
@@ -44,6 +50,7 @@ pub fn write_families(
     )?;
     let by = &run.efficiency_by_amplitude;
     write_efficiency(out, &by.points, by.sheaves)?;
+    write_atomic(&out.join(PAGE), html(run, params)?.as_bytes())?;
     let candidates = run.optimization.candidates.iter().map(|c| &c.candidate);
     dir.commit(manifest(
         "optimize",
@@ -122,4 +129,356 @@ pub fn write_efficiency(dir: &Path, points: &[FamilyPoint], sheaves: u32) -> Res
         EFFICIENCY_FIGURE,
         &efficiency_chart(points, sheaves),
     )
+}
+
+/// A candidate's name for a reader: `passive, 3 sheaves`.
+fn name(c: &FamilyCandidate) -> String {
+    format!("{}, {} sheaves", c.family.name(), c.candidate.point.sheaves)
+}
+
+/// A value with `d` decimals, or a dash.
+fn cell(v: Option<f64>, d: usize) -> String {
+    v.map_or("–".into(), |v| fixed(v, d))
+}
+
+/// `a, b and c`.
+fn listed(items: &[String]) -> String {
+    match items {
+        [] => String::new(),
+        [one] => one.clone(),
+        [init @ .., last] => format!("{} and {last}", init.join(", ")),
+    }
+}
+
+/// The verdict in a table cell: the winner, a passing candidate's extra cost over its life, or
+/// that it fails (the reasons follow the table).
+fn short_verdict(c: &FamilyCandidate, winner: bool, best_total: Option<f64>) -> String {
+    let k = &c.candidate;
+    match (winner, k.feasible, c.life_cycle, best_total) {
+        (true, _, _, _) => "winner".into(),
+        (false, true, Some(l), Some(best)) => format!("passes, +{}", fixed(l.total - best, 2)),
+        (false, true, _, _) => "passes".into(),
+        (false, false, _, _) if k.failure.is_some() => "stopped (below)".into(),
+        (false, false, _, _) => "fails (below)".into(),
+    }
+}
+
+/// The side-by-side table: one column per candidate as the terminal shows them, sheave count by
+/// sheave count so that the families of one count stand together, the winner starred.
+fn candidates_table(h: &mut String, run: &FamiliesRun) {
+    let o = &run.optimization;
+    let mut order: Vec<usize> = (0..o.candidates.len()).collect();
+    order.sort_by_key(|&i| o.candidates[i].candidate.point.sheaves);
+    let best_total = o
+        .best
+        .and_then(|b| o.candidates[b].life_cycle)
+        .map(|l| l.total);
+    let mut header = vec!["family".to_string()];
+    header.extend(order.iter().map(|&i| {
+        let star = if o.best == Some(i) { " ★" } else { "" };
+        format!("{}{star}", o.candidates[i].family.name())
+    }));
+    let row = |label: &str, f: &dyn Fn(usize, &FamilyCandidate) -> String| {
+        let mut r = vec![label.to_string()];
+        r.extend(order.iter().map(|&i| f(i, &o.candidates[i])));
+        ("", r)
+    };
+    let cost = |f: fn(&ahc::design::cost::Cost) -> f64| {
+        move |_: usize, c: &FamilyCandidate| cell(c.candidate.cost.as_ref().map(f), 2)
+    };
+    let life = |f: fn(&ahc::design::cost::LifeCycle) -> f64| {
+        move |_: usize, c: &FamilyCandidate| cell(c.life_cycle.as_ref().map(f), 2)
+    };
+    let eta = |lc2: bool| {
+        move |_: usize, c: &FamilyCandidate| {
+            let r = if lc2 {
+                &c.candidate.lc2
+            } else {
+                &c.candidate.lc1
+            };
+            let e = r.as_ref().and_then(|r| r.window.efficiency());
+            cell(e.map(|e| PERCENT.scale * e), 1)
+        }
+    };
+    let kw = |f: fn(&ahc::design::optimize::CaseResult) -> Option<f64>| {
+        move |_: usize, c: &FamilyCandidate| {
+            cell(c.candidate.lc1.as_ref().and_then(f).map(|w| w / 1e3), 1)
+        }
+    };
+    let rows = vec![
+        row("sheaves", &|_, c| c.candidate.point.sheaves.to_string()),
+        row("mechanical", &cost(|k| k.mechanical)),
+        row("hydraulic drive", &cost(|k| k.hydraulic - k.compensator())),
+        row("compensator", &cost(|k| k.compensator())),
+        row("components", &cost(|k| k.total)),
+        row("energy / year", &life(|l| l.energy_per_year)),
+        row("energy over life", &life(|l| l.energy)),
+        row("life-cycle cost", &life(|l| l.total)),
+        row("LC1 η [%]", &eta(false)),
+        row("LC2 η [%]", &eta(true)),
+        row("LC1 kWh per hour", &kw(|r| r.hpu_mean_power_w)),
+        row("LC1 peak [kW]", &kw(|r| r.hpu_peak_power_w)),
+        row("verdict", &|i, c| {
+            short_verdict(c, o.best == Some(i), best_total)
+        }),
+    ];
+    h.push_str("<div class=\"across\">");
+    table(h, &header, &rows);
+    h.push_str("</div>");
+}
+
+/// The inputs that decide the comparison: every `[cost]` and `[compensator]` key, and the
+/// heave and requirement load case 1 runs against, with their meaning from the schema.
+fn inputs_table(h: &mut String, params: &Params, families: &[CompensatorKind]) -> Result<()> {
+    let extra = [
+        "heave.amplitude_m",
+        "heave.frequency_hz",
+        "load_cases.min_compensation_efficiency",
+    ];
+    let rows: Vec<(&str, Vec<String>)> = flat_params(params)?
+        .into_iter()
+        .filter(|(key, _)| {
+            key.starts_with("cost.") || key.starts_with("compensator.") || extra.contains(&&**key)
+        })
+        .map(|(key, value)| {
+            let value = match key.as_str() {
+                "compensator.kind" => {
+                    let names: Vec<String> = families.iter().map(|k| k.name().into()).collect();
+                    format!("{} in turn", listed(&names))
+                }
+                _ => value,
+            };
+            let meaning = meaning(&key);
+            ("", vec![key, value, meaning])
+        })
+        .collect();
+    table(h, &["key", "value", "meaning"].map(String::from), &rows);
+    Ok(())
+}
+
+/// `values` in % with their amplitudes: `1.3, 43.4 and 63.3 % at 0.5, 1 and 2 m`.
+fn at_amplitudes(values: &[(f64, f64)]) -> String {
+    let etas: Vec<String> = values
+        .iter()
+        .map(|(_, e)| fixed(PERCENT.scale * e, 1))
+        .collect();
+    let amplitudes: Vec<String> = values.iter().map(|(a, _)| tick(*a)).collect();
+    format!("{} % at {} m", listed(&etas), listed(&amplitudes))
+}
+
+/// The figure's caption: what it shows, and the passive family's η beside the paper's quoted
+/// figures, said as docs/model.md §15.5 explains them.
+fn caption(run: &FamiliesRun, params: &Params) -> String {
+    let by = &run.efficiency_by_amplitude;
+    let heave_period = 1.0 / params.heave.frequency_hz;
+    let mut s = format!(
+        "LC1's compensation efficiency η of each family against the heave amplitude on {} \
+         sheaves under the {} s heave, every design sized for the amplitude it runs \
+         (docs/model.md §15.5). The two level lines are the paper's figures for passive \
+         compensation: ca. {} % when the heave is above ~{} m, ca. {} % below ~{} m.",
+        by.sheaves,
+        tick(heave_period),
+        PAPER_LARGE_HEAVE.0,
+        PAPER_LARGE_HEAVE.1,
+        PAPER_SMALL_HEAVE.0,
+        PAPER_SMALL_HEAVE.1,
+    );
+    let passive: Vec<(f64, f64)> = (by.points.iter())
+        .filter(|p| p.kind == CompensatorKind::Passive)
+        .filter_map(|p| Some((p.amplitude_m, p.compensation_efficiency.clone().ok()?)))
+        .collect();
+    if passive.is_empty() {
+        s.push_str(" No passive family ran with a value to set beside them.");
+        return s;
+    }
+    let small: Vec<(f64, f64)> = (passive.iter().copied())
+        .filter(|(a, _)| *a <= PAPER_SMALL_HEAVE.1)
+        .collect();
+    let large: Vec<(f64, f64)> = (passive.iter().copied())
+        .filter(|(a, _)| *a >= PAPER_LARGE_HEAVE.1)
+        .collect();
+    let mut parts = Vec::new();
+    if !small.is_empty() {
+        parts.push(format!(
+            "{} against the paper's {} %",
+            at_amplitudes(&small),
+            PAPER_SMALL_HEAVE.0
+        ));
+    }
+    if !large.is_empty() {
+        parts.push(format!(
+            "{} against its {} %",
+            at_amplitudes(&large),
+            PAPER_LARGE_HEAVE.0
+        ));
+    }
+    if !parts.is_empty() {
+        let _ = write!(s, " The passive family here: {}.", parts.join("; "));
+    }
+    let bound = transmissibility_bound(params, heave_period).map(|b| {
+        format!(
+            " (at most {} % for the {} s spring)",
+            fixed(PERCENT.scale * b, 1),
+            tick(params.compensator.spring_period_s)
+        )
+    });
+    let _ = write!(
+        s,
+        " Its η rises with the heave as the paper's claim does: at small heave the seals' \
+         breakaway force holds the crown and the payload rides the heave; at large heave the gas \
+         spring's transmissibility{} less the orifice's losses bounds it. Seal friction, orifice \
+         and spring period are assumptions (the [compensator] keys below), not fitted to the \
+         paper's figures.",
+        bound.unwrap_or_default()
+    );
+    s
+}
+
+/// The undamped gas spring's efficiency, `1 − 1/((T/T_w)² − 1)`, when the spring's period is
+/// far enough above the heave's for it to isolate (docs/model.md §15.5).
+fn transmissibility_bound(params: &Params, heave_period_s: f64) -> Option<f64> {
+    let r2 = (params.compensator.spring_period_s / heave_period_s).powi(2);
+    (r2 > 2.0).then(|| 1.0 - 1.0 / (r2 - 1.0))
+}
+
+/// η of every family at every amplitude, as the figure draws it.
+fn amplitude_table(h: &mut String, run: &FamiliesRun) {
+    let by = &run.efficiency_by_amplitude;
+    let mut amplitudes: Vec<f64> = by.points.iter().map(|p| p.amplitude_m).collect();
+    amplitudes.sort_by(f64::total_cmp);
+    amplitudes.dedup();
+    let mut header = vec!["LC1 η [%] at heave amplitude".to_string()];
+    header.extend(amplitudes.iter().map(|a| format!("{} m", tick(*a))));
+    let rows: Vec<(&str, Vec<String>)> = kinds(&by.points)
+        .into_iter()
+        .map(|kind| {
+            let mut row = vec![kind.name().to_string()];
+            row.extend(amplitudes.iter().map(|a| {
+                let p = (by.points.iter()).find(|p| p.kind == kind && p.amplitude_m == *a);
+                let eta = p.and_then(|p| p.compensation_efficiency.clone().ok());
+                cell(eta.map(|e| PERCENT.scale * e), 1)
+            }));
+            ("", row)
+        })
+        .collect();
+    table(h, &header, &rows);
+    // Each reason once, with the points it holds for, without the error's list of what is
+    // allowed (families.json keeps the whole text).
+    let mut missing: Vec<(String, Vec<String>)> = Vec::new();
+    for p in &by.points {
+        let Err(why) = &p.compensation_efficiency else {
+            continue;
+        };
+        let why = why.split(" (allowed: ").next().unwrap_or(why).to_string();
+        let at = format!("{} at {} m", p.kind.name(), tick(p.amplitude_m));
+        match missing.iter_mut().find(|(w, _)| *w == why) {
+            Some((_, points)) => points.push(at),
+            None => missing.push((why, vec![at])),
+        }
+    }
+    if !missing.is_empty() {
+        h.push_str("<p>No value (–), as families.json gives it:</p><ul>");
+        for (why, points) in missing {
+            let _ = write!(h, "<li>{}: {}</li>", esc(&listed(&points)), esc(&why));
+        }
+        h.push_str("</ul>");
+    }
+}
+
+/// `families.html`: what ran, the winner, the candidates side by side with each failing one's
+/// reasons, the efficiency against the heave amplitude, and the inputs.
+fn html(run: &FamiliesRun, params: &Params) -> Result<String> {
+    let o = &run.optimization;
+    let families = kinds(&run.efficiency_by_amplitude.points);
+    let names: Vec<String> = families.iter().map(|k| k.name().to_string()).collect();
+    let mut counts: Vec<u32> = (o.candidates.iter())
+        .map(|c| c.candidate.point.sheaves)
+        .collect();
+    counts.sort_unstable();
+    counts.dedup();
+    let counts: Vec<String> = counts.iter().map(u32::to_string).collect();
+    let mut h = crate::lift::page_start("ahc optimize --families");
+    let _ = write!(
+        h,
+        "<h1>Compensation families side by side: {} on {} sheaves</h1>",
+        esc(&listed(&names)),
+        listed(&counts)
+    );
+    let c = &params.cost;
+    let _ = write!(
+        h,
+        "<p>Each family is sized from the catalogue for every sheave count (the passive family's \
+         drive for holding and lowering only; the passive and semi-active families' cylinders \
+         and gas bottles), tuned, run through load case 1 (±{} m heave at {} s) and load case 2 \
+         (lowering onto the seabed), and costed over its life: its components plus the HPU's \
+         mean power in load case 1 for {} h a year at {} a kWh, discounted over {} years at \
+         {} % (docs/model.md §15.6). The cheapest over its life that passes every requirement \
+         wins. Costs are in the cost model's units (the paper's Table 4 units); every config \
+         key the run used is in manifest.json.</p>",
+        tick(params.heave.amplitude_m),
+        tick(1.0 / params.heave.frequency_hz),
+        tick(c.operating_hours_per_year),
+        crate::display::scientific(c.energy_price_per_kwh),
+        tick(c.years),
+        tick(PERCENT.scale * c.discount_rate),
+    );
+    match o.best.map(|b| &o.candidates[b]) {
+        Some(w) => {
+            let l = w.life_cycle.expect("the winner has a life-cycle cost");
+            let _ = write!(
+                h,
+                "<p><b>Winner: {}</b> (★), {} over its life: {} for its components and {} for \
+                 its energy ({} a year).</p>",
+                esc(&name(w)),
+                fixed(l.total, 2),
+                fixed(l.components, 2),
+                fixed(l.energy, 2),
+                fixed(l.energy_per_year, 2)
+            );
+        }
+        None => {
+            let _ = write!(
+                h,
+                "<p><b>No candidate passes every requirement</b>; the reasons follow the table. \
+                 The efficiency against the heave amplitude is drawn on rig.sheaves = {}.</p>",
+                run.efficiency_by_amplitude.sheaves
+            );
+        }
+    }
+    h.push_str("<h2>Candidates</h2>");
+    candidates_table(&mut h, run);
+    h.push_str(
+        "<p>Mechanical: travelling block, sheaves, wire and drum; hydraulic drive: gearbox, \
+         motors, servo valves and HPUs; compensator: the crown's cylinders and gas bottles \
+         (families.json counts them in <code>hydraulic</code>). Energy per year at the HPU's \
+         mean power in load case 1; energy over life, its present value. η is LC1's over its \
+         window and LC2's over the landed window.</p>",
+    );
+    let failing: Vec<&FamilyCandidate> = (o.candidates.iter())
+        .filter(|c| !c.candidate.feasible)
+        .collect();
+    if !failing.is_empty() {
+        h.push_str("<h3>Why each failing candidate fails</h3><ul>");
+        for c in failing {
+            let why = verdict(&c.candidate);
+            let why = why.strip_prefix("fails: ").unwrap_or(&why);
+            let _ = write!(h, "<li><b>{}</b>: {}</li>", esc(&name(c)), esc(why));
+        }
+        h.push_str("</ul>");
+    }
+    h.push_str("<h2>Efficiency against the heave amplitude</h2>");
+    let caption = esc(&caption(run, params));
+    let _ = write!(
+        h,
+        "<figure><img src=\"plots/{EFFICIENCY_FIGURE}.svg\" alt=\"LC1 compensation efficiency \
+         of each family against the heave amplitude\"><figcaption>{caption}</figcaption></figure>"
+    );
+    h.push_str("<div class=\"across\">");
+    amplitude_table(&mut h, run);
+    h.push_str("</div>");
+    h.push_str("<h2>Inputs</h2><div class=\"inputs\">");
+    inputs_table(&mut h, params, &families)?;
+    h.push_str("</div>");
+    h.push_str("</body></html>\n");
+    Ok(h)
 }

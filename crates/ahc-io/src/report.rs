@@ -144,7 +144,7 @@ fn requirements(h: &mut String, s: &Summary) {
 
 /// Why a candidate won or lost. A failed one is retold from its requirements in display units,
 /// so a valve at its end stop reads "saturated (100 %)" rather than "1.0000 (limit 1.0000)".
-fn verdict(c: &Candidate) -> String {
+pub(crate) fn verdict(c: &Candidate) -> String {
     if c.feasible || c.failure.is_some() {
         return c.verdict.clone();
     }
@@ -175,8 +175,7 @@ fn inputs(h: &mut String, ran: &Params, config: &Params, gains: Option<Gains>) -
     let rows: Vec<(&str, Vec<String>)> = flat_params(ran)?
         .into_iter()
         .map(|(key, value)| {
-            let doc = ahc::params::SCHEMA.iter().find(|d| d.key == key);
-            let meaning = doc.map_or(String::new(), |d| d.meaning.to_string());
+            let meaning = meaning(&key);
             if let Some((_, g)) = derived.iter().find(|(k, _)| *k == key) {
                 let note = format!(
                     "{meaning}; derived for this drive (controller.gains = derived), the key's {value} is not used"
@@ -196,6 +195,13 @@ fn inputs(h: &mut String, ran: &Params, config: &Params, gains: Option<Gains>) -
     table(h, &["key".into(), "value".into(), "meaning".into()], &rows);
     h.push_str("</div>");
     Ok(())
+}
+
+/// What config key `key` means, from the schema; empty for a key it does not list.
+pub(crate) fn meaning(key: &str) -> String {
+    (ahc::params::SCHEMA.iter())
+        .find(|d| d.key == key)
+        .map_or(String::new(), |d| d.meaning.to_string())
 }
 
 /// `section.key` and value of every parameter, in the config file's order (TOML keeps the

@@ -326,10 +326,11 @@ pub fn run_families(common: &Common, sweep: &OptimizeSweep, out: &Path, list: &s
     } else {
         print!("{}", render_families(o));
         println!(
-            "{} candidates in {wall:.2} s wall; wrote {} and plots/{}.svg|png",
+            "{} candidates in {wall:.2} s wall; wrote {}, plots/{}.svg|png and {}",
             o.candidates.len(),
             out.join(families::DOCUMENT).display(),
             families::EFFICIENCY_FIGURE,
+            out.join(families::PAGE).display()
         );
     }
     match o.best {

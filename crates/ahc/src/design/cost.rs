@@ -28,6 +28,21 @@ pub struct Cost {
     pub items: Vec<Item>,
 }
 
+/// The bill's components of the passive compensator (docs/model.md §15.2): counted in
+/// `hydraulic`, shown apart where the families are compared.
+pub const COMPENSATOR_COMPONENTS: [&str; 2] = ["compensator cylinder", "gas bottle"];
+
+impl Cost {
+    /// The passive compensator's share of `hydraulic`: its cylinders and gas bottles (0 for the
+    /// active family).
+    pub fn compensator(&self) -> f64 {
+        (self.items.iter())
+            .filter(|i| COMPENSATOR_COMPONENTS.contains(&i.component.as_str()))
+            .map(|i| i.cost)
+            .sum()
+    }
+}
+
 /// Entry of `list` whose `key` is nearest to `target`.
 fn nearest<T>(list: &[T], target: f64, key: impl Fn(&T) -> f64) -> Option<&T> {
     list.iter()
@@ -99,14 +114,9 @@ pub fn cost(p: &Params, catalog: &Catalog, sheaves: u32, drive: &HydraulicSizing
             .find(|b| b.name == c.bottle)
             .map_or(0.0, |b| b.cost);
         let cylinder_cost = (c.cost - bottles * bottle_cost) / cylinders;
-        add(
-            &mut items,
-            "compensator cylinder",
-            &c.cylinder,
-            cylinders,
-            cylinder_cost,
-        );
-        add(&mut items, "gas bottle", &c.bottle, bottles, bottle_cost);
+        let [cylinder, bottle] = COMPENSATOR_COMPONENTS;
+        add(&mut items, cylinder, &c.cylinder, cylinders, cylinder_cost);
+        add(&mut items, bottle, &c.bottle, bottles, bottle_cost);
     }
     let total: f64 = items.iter().map(|i| i.cost).sum();
     Cost {
