@@ -2,7 +2,8 @@
 //! to ahc-io's `Sources` and lists, results to dicts and numpy arrays, errors to exceptions — and
 //! computes nothing itself: every number comes from `ahc::pipeline` on inputs ahc-io loads, as
 //! the CLI's do, so a summary here equals the CLI's `summary.json` bit for bit, and
-//! `study(out=...)` writes the CLI's files with the same writers. Long calls run on a worker
+//! `study(out=...)` and `optimize_families(out=...)` write the CLI's files with the same
+//! writers. Long calls run on a worker
 //! thread without the interpreter (`watch`), so several may run from Python threads at once,
 //! a notebook shows their progress, and Ctrl-C stops them at once.
 //!
@@ -288,6 +289,125 @@ fn optimize(
         })
     })?;
     py_of(py, &Document::of(&o, start.elapsed().as_secs_f64()))
+}
+
+/// The compensation families side by side (docs/model.md §15.5–15.6), as
+/// ``ahc optimize --families``: every family sized, tuned, simulated in LC1 and LC2 and costed
+/// over its life (components plus the HPU's discounted energy) for every sheave count; the
+/// cheapest that passes wins; then every family's LC1 efficiency against the heave amplitude
+/// on the winner's sheave count.
+///
+/// Parameters
+/// ----------
+/// sheaves : int or list of int, optional
+///     Odd sheave counts 3 … 41 (default 3, 5, 7, 9, 11, 13).
+/// config, set, catalog
+///     As for :func:`simulate`; ``[cost]`` sets the life-cycle cost, ``[compensator]`` the
+///     passive and semi-active families' gas springs.
+/// families : str or list of str, optional
+///     ``"active"``, ``"passive"``, ``"semi-active"``, as a comma list or a list, each at most
+///     once (default all three, ``"active,passive,semi-active"``).
+/// sampled : bool
+///     Simulate with the sampled 1 kHz controller (default: the continuous mode, faster).
+/// out : str or path, optional
+///     Also write the files of ``ahc optimize --families --out`` there — ``families.json``,
+///     ``families.html``, ``plots/families_efficiency.svg|png``, ``manifest.json`` — whole or
+///     not at all (checked before any work).
+/// progress : bool or callable, optional
+///     As for :func:`simulate`, in candidates.
+///
+/// Returns
+/// -------
+/// dict
+///     The document of ``families.json``: ``candidates`` (each an :func:`optimize` candidate
+///     with ``family`` and ``life_cycle``: ``components``, ``energy_per_year``, ``energy``,
+///     ``total``), ``best`` (the winner's index, or ``None`` with ``best_reason``),
+///     ``efficiency_by_amplitude`` (``sheaves``; ``points``, each ``family``,
+///     ``amplitude_m`` [m], ``compensation_efficiency`` or ``None`` with its reason,
+///     ``hpu_mean_power_w`` [W]) and ``wall_time_s``.
+///
+/// Raises
+/// ------
+/// ahc.BadInput
+///     An unknown family or one given twice (``.key`` ``"families"``), a bad sheave count,
+///     config value or catalogue, or an ``out`` that is not a directory ahc may replace.
+/// OSError
+///     A file of ``out`` cannot be written.
+/// KeyboardInterrupt
+///     Ctrl-C stops every candidate.
+///
+/// Examples
+/// --------
+/// >>> doc = ahc.optimize_families(sheaves=3, families="active,passive")
+/// >>> c = doc["candidates"][doc["best"]]
+/// >>> c["family"], round(c["life_cycle"]["total"], 2)
+/// ('active', 97.47)
+#[pyfunction]
+#[pyo3(signature = (sheaves=None, config=None, set=None, catalog=None, families=None, sampled=false, out=None, progress=None))]
+#[allow(clippy::too_many_arguments)]
+fn optimize_families(
+    py: Python<'_>,
+    sheaves: Option<&Bound<'_, PyAny>>,
+    config: Option<&Bound<'_, PyAny>>,
+    set: Option<&Bound<'_, PyAny>>,
+    catalog: Option<PathBuf>,
+    families: Option<&Bound<'_, PyAny>>,
+    sampled: bool,
+    out: Option<PathBuf>,
+    progress: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Py<PyAny>> {
+    let kinds = family_kinds(py, families)?;
+    let i = inputs(py, config, set, catalog)?;
+    let counts = sheave_counts(py, sheaves)?;
+    let dir = out
+        .as_deref()
+        .map(ahc_io::RunDir::prepare)
+        .transpose()
+        .map_err(|e| io_err(py, e))?;
+    let mode = ControlMode::sampled_if(sampled);
+    let shown = Shown::new(py, progress, "optimize families", "candidates")?;
+    let start = std::time::Instant::now();
+    let run = watch::run(py, &shown, |w| {
+        ahc::watch::watched(w.clone(), || {
+            let done = counting(&w, kinds.len() * counts.len());
+            pipeline::families(&i.params, &i.catalog, &counts, &kinds, mode, &done)
+        })
+    })?
+    .map_err(|e| py_err(py, e))?;
+    let wall = start.elapsed().as_secs_f64();
+    if let Some(dir) = dir {
+        py.detach(|| ahc_io::families::write_families(dir, &run, &i.params, &i.sources, wall))
+            .map_err(|e| io_err(py, e))?;
+    }
+    let doc = ahc_io::families::families_document(&run, Some(wall)).map_err(|e| io_err(py, e))?;
+    json_to_py(py, &doc)
+}
+
+/// The families of `families`: a comma list or a list of names (default all three), checked
+/// as the CLI checks `--families`.
+fn family_kinds(
+    py: Python<'_>,
+    families: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Vec<ahc::params::CompensatorKind>> {
+    use ahc::params::CompensatorKind;
+    let spec = match families {
+        None => CompensatorKind::NAMES.join(","),
+        Some(f) => match f.extract::<String>() {
+            Ok(s) => s,
+            Err(_) => f
+                .extract::<Vec<String>>()
+                .map_err(|_| {
+                    bad_argument(
+                        py,
+                        "families",
+                        f.to_string(),
+                        "a comma list or a list of active, passive, semi-active",
+                    )
+                })?
+                .join(","),
+        },
+    };
+    ahc::design::families::parse_families(&spec, "families").map_err(|e| py_err(py, e))
 }
 
 /// Operability (docs/seas.md §9), as ``ahc operability``: every (Hs, Tp) cell a load case 3
@@ -866,6 +986,7 @@ fn _ahc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(static_, m)?)?;
     m.add_function(wrap_pyfunction!(size, m)?)?;
     m.add_function(wrap_pyfunction!(optimize, m)?)?;
+    m.add_function(wrap_pyfunction!(optimize_families, m)?)?;
     m.add_function(wrap_pyfunction!(operability, m)?)?;
     m.add_function(wrap_pyfunction!(lift, m)?)?;
     m.add_function(wrap_pyfunction!(plan, m)?)?;

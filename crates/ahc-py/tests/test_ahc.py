@@ -241,6 +241,31 @@ def test_plan_gives_the_clis_document(tmp_path):
     assert e.value.key == "seeds"
 
 
+def test_optimize_families_gives_the_clis_document_and_files(tmp_path):
+    doc = ahc.optimize_families(sheaves=3, families=["active", "passive"], out=tmp_path / "py", progress=False)
+    done = subprocess.run(
+        [cli(), "optimize", "--families", "active,passive", "--sheaves", "3", "--json", "--quiet",
+         "--out", str(tmp_path / "cli")],
+        capture_output=True,
+        check=False,
+    )
+    assert done.returncode == 0, done.stderr.decode()
+    assert without_wall_times(doc) == without_wall_times(json.loads(done.stdout))
+    written = json.loads((tmp_path / "py" / "families.json").read_text())
+    assert without_wall_times(written) == without_wall_times(doc)
+    # The page holds no wall time: both front ends write it with the same writer, byte for byte.
+    page = (tmp_path / "py" / "families.html").read_bytes()
+    assert page == (tmp_path / "cli" / "families.html").read_bytes()
+    assert (tmp_path / "py" / "plots" / "families_efficiency.svg").is_file()
+    assert [c["family"] for c in doc["candidates"]] == ["active", "passive"]
+    assert doc["candidates"][doc["best"]]["family"] == "active"
+    assert doc["efficiency_by_amplitude"]["sheaves"] == 3
+    for bad in ("foo", "active,active", ["active", 3]):
+        with pytest.raises(ahc.BadInput) as e:
+            ahc.optimize_families(sheaves=3, families=bad)
+        assert e.value.key == "families", bad
+
+
 def test_tune_and_export_fmu_take_the_clis_arguments(tmp_path):
     doc = ahc.tune(sheaves=3, iterations=3, progress=False)
     done = subprocess.run(

@@ -8,7 +8,7 @@ import pytest
 
 import ahc
 
-FUNCTIONS = ["simulate", "static", "size", "optimize", "operability", "lift", "plan", "tune", "export_fmu", "study", "default_config"]
+FUNCTIONS = ["simulate", "static", "size", "optimize", "optimize_families", "operability", "lift", "plan", "tune", "export_fmu", "study", "default_config"]
 STUBS = pathlib.Path(ahc.__file__).with_name("__init__.pyi")
 
 

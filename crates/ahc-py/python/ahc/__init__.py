@@ -2,8 +2,8 @@
 
 The functions run the same pipelines as the ``ahc`` command line and return its documents as
 dicts (and time series as numpy arrays): ``simulate``, ``static``, ``size``, ``optimize``,
-``operability``, ``lift``, ``plan``, ``tune``, ``study``, ``export_fmu``, ``default_config``; ``help(ahc.simulate)``
-says what each takes, in which units, and returns. Bad input raises :class:`BadInput` (a
+``optimize_families``, ``operability``, ``lift``, ``plan``, ``tune``, ``study``, ``export_fmu``,
+``default_config``; ``help(ahc.simulate)`` says what each takes, in which units, and returns. Bad input raises :class:`BadInput` (a
 ``ValueError`` with ``.key``, ``.value``, ``.allowed``); a failed run raises
 :class:`SolverFailed` (a ``RuntimeError`` with ``.t`` and ``.reason``); Ctrl-C stops a long
 call at once. In a notebook, long calls show a progress bar and results show as tables.
@@ -23,6 +23,7 @@ from ._ahc import (
     plan,
     operability,
     optimize,
+    optimize_families,
     simulate,
     size,
     static,
@@ -43,6 +44,7 @@ __all__ = [
     "plan",
     "operability",
     "optimize",
+    "optimize_families",
     "simulate",
     "size",
     "static",

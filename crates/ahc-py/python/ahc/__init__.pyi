@@ -1135,6 +1135,42 @@ class Optimization(TypedDict, total=False):
     pareto: list[Any]
     wall_time_s: float
 
+class LifeCycle(TypedDict):
+    """Components and the HPU's energy over the service life, in the cost model's units."""
+
+    components: float
+    energy_per_year: float
+    energy: float
+    total: float
+
+class FamilyCandidate(Candidate, total=False):
+    """One family on one sheave count."""
+
+    family: Literal["active", "passive", "semi-active"]
+    life_cycle: LifeCycle
+
+class FamilyPoint(TypedDict, total=False):
+    """LC1 of one family at one heave amplitude."""
+
+    family: Literal["active", "passive", "semi-active"]
+    amplitude_m: float
+    compensation_efficiency: Optional[float]
+    compensation_efficiency_reason: str
+    hpu_mean_power_w: float
+
+class EfficiencyByAmplitude(TypedDict):
+    sheaves: int
+    points: list[FamilyPoint]
+
+class FamiliesDoc(TypedDict, total=False):
+    """``families.json``."""
+
+    candidates: list[FamilyCandidate]
+    best: Optional[int]
+    best_reason: str
+    efficiency_by_amplitude: EfficiencyByAmplitude
+    wall_time_s: float
+
 class Cell(TypedDict, total=False):
     """One sea state of an operability grid."""
 
@@ -1335,6 +1371,19 @@ def optimize(
     progress: Progress = None,
 ) -> Optimization:
     """Design optimization (paper §6.2): the document of ``optimize.json``."""
+
+def optimize_families(
+    sheaves: Sheaves = None,
+    config: Config = None,
+    set: Set = None,
+    catalog: Optional[Path] = None,
+    families: Union[str, Sequence[Literal["active", "passive", "semi-active"]], None] = None,
+    sampled: bool = False,
+    out: Optional[Path] = None,
+    progress: Progress = None,
+) -> FamiliesDoc:
+    """The compensation families side by side (docs/model.md §15.5–15.6): the document of
+    ``families.json``; with ``out`` also the files of ``ahc optimize --families --out``."""
 
 def operability(
     sheaves: Optional[int] = None,
