@@ -405,7 +405,7 @@ pub fn drive_text(sz: &ahc::design::sizing::HydraulicSizing) -> String {
 /// The head of a one-page result (`lift.html`, `plan.html`, `families.html`): readable from
 /// 600 px up, wide tables scrolling in their own box, failing rows shaded. A table whose last
 /// column holds numbers too (`.across`) keeps it a number column; an inputs table (`.inputs`)
-/// reads left to right, every cell wrapping (a key too, on a narrow screen).
+/// reads left to right, its values and meanings wrapping.
 pub fn page_start(title: &str) -> String {
     let title = esc(title);
     format!(
@@ -418,7 +418,7 @@ pub fn page_start(title: &str) -> String {
          td:first-child,th:first-child{{text-align:left}}tr.fail td{{background:#fde8e8}}\
          td:last-child{{white-space:normal;text-align:left;min-width:10rem}}\
          .across td:last-child{{white-space:nowrap;text-align:right;min-width:0}}\
-         .inputs td,.inputs th{{text-align:left;white-space:normal;overflow-wrap:anywhere}}\
+         .inputs td,.inputs th{{text-align:left;white-space:normal}}\
          figure{{margin:1rem 0}}figure img{{width:100%;max-width:960px;height:auto}}\
          </style></head><body>"
     )
