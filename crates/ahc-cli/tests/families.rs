@@ -141,6 +141,8 @@ fn families_json_and_page_put_the_families_side_by_side() {
         "cost.discount_rate",
         "<img src=\"plots/families_efficiency.svg\"",
         "ca. 85 % when the heave is above ~4 m",
+        "<img src=\"plots/families_efficiency_band.svg\"",
+        "LC1 η [%] at heave period",
     ] {
         assert!(
             html.contains(needle),
@@ -148,6 +150,9 @@ fn families_json_and_page_put_the_families_side_by_side() {
         );
     }
     assert!(out.join("plots/families_efficiency.svg").is_file());
+    assert!(out.join("plots/families_efficiency_band.svg").is_file());
+    let band = doc["efficiency_by_period"]["points"].as_array().unwrap();
+    assert_eq!(band.len(), 2 * ahc::design::families::PERIODS_S.len());
     for tag in ["table", "figure", "ul", "p"] {
         let opened =
             html.matches(&format!("<{tag}>")).count() + html.matches(&format!("<{tag} ")).count();

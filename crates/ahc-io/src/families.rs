@@ -11,14 +11,43 @@ use crate::manifest::{candidates_entries, manifest};
 use crate::plots::{Chart, Level, PALETTE, Series, Stroke, write_chart};
 use crate::report::{esc, flat_params, meaning, table, verdict};
 use crate::{Result, RunDir, Sources, write_atomic, write_json};
-use ahc::design::families::{FamilyCandidate, FamilyPoint};
+use ahc::design::families::{EfficiencySweep, FamilyCandidate, FamilyPoint};
 use ahc::params::{CompensatorKind, Params};
 use ahc::pipeline::FamiliesRun;
 use std::fmt::Write as _;
 use std::path::Path;
 
-/// Name of the figure under `plots/`.
+/// Names of the figures under `plots/`: against the heave amplitude, across the wave band.
 pub const EFFICIENCY_FIGURE: &str = "families_efficiency";
+pub const BAND_FIGURE: &str = "families_efficiency_band";
+
+/// What an efficiency sweep varies: the heave's amplitude or its period.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Axis {
+    Amplitude,
+    Period,
+}
+
+impl Axis {
+    fn of(self, p: &FamilyPoint) -> f64 {
+        match self {
+            Axis::Amplitude => p.amplitude_m,
+            Axis::Period => p.period_s,
+        }
+    }
+    fn unit(self) -> &'static str {
+        match self {
+            Axis::Amplitude => "m",
+            Axis::Period => "s",
+        }
+    }
+    fn label(self) -> &'static str {
+        match self {
+            Axis::Amplitude => "heave amplitude",
+            Axis::Period => "heave period",
+        }
+    }
+}
 /// The run's document and page.
 pub const DOCUMENT: &str = "families.json";
 pub const PAGE: &str = "families.html";
@@ -50,6 +79,12 @@ pub fn write_families(
     )?;
     let by = &run.efficiency_by_amplitude;
     write_efficiency(out, &by.points, by.sheaves)?;
+    let band = &run.efficiency_by_period;
+    write_chart(
+        &out.join("plots"),
+        BAND_FIGURE,
+        &band_chart(&band.points, band.sheaves, params),
+    )?;
     write_atomic(&out.join(PAGE), html(run, params)?.as_bytes())?;
     let candidates = run.optimization.candidates.iter().map(|c| &c.candidate);
     dir.commit(manifest(
@@ -71,15 +106,15 @@ fn kinds(points: &[FamilyPoint]) -> Vec<CompensatorKind> {
     kinds
 }
 
-/// η against heave amplitude, one curve per family; an amplitude a family has no value for
-/// (no catalogue drive for that heave) is left out of its curve.
-pub fn efficiency_chart(points: &[FamilyPoint], sheaves: u32) -> Chart {
+/// One curve per family of η against `axis`; a heave a family has no value for (no catalogue
+/// drive for it) is left out of its curve.
+fn family_series(points: &[FamilyPoint], axis: Axis) -> Vec<Series> {
     // One colour per family whichever run it is in: its place among every family.
     let color = |kind: CompensatorKind| {
         let i = CompensatorKind::ALL.iter().position(|k| *k == kind);
         PALETTE[i.unwrap_or(0) % PALETTE.len()]
     };
-    let series = kinds(points)
+    kinds(points)
         .into_iter()
         .map(|kind| Series {
             name: kind.name().to_string(),
@@ -87,7 +122,7 @@ pub fn efficiency_chart(points: &[FamilyPoint], sheaves: u32) -> Chart {
                 .filter(|p| p.kind == kind)
                 .filter_map(|p| {
                     let eta = p.compensation_efficiency.clone().ok()?;
-                    Some((p.amplitude_m, PERCENT.scale * eta))
+                    Some((axis.of(p), PERCENT.scale * eta))
                 })
                 .collect(),
             color: color(kind),
@@ -99,7 +134,11 @@ pub fn efficiency_chart(points: &[FamilyPoint], sheaves: u32) -> Chart {
                 CompensatorKind::SemiActive => Stroke::Dashed,
             },
         })
-        .collect();
+        .collect()
+}
+
+/// η against heave amplitude, one curve per family, beside the paper's quoted figures.
+pub fn efficiency_chart(points: &[FamilyPoint], sheaves: u32) -> Chart {
     let level = |(eta, heave): (f64, f64), above: bool, color| Level {
         name: format!(
             "paper: passive ≈ {eta} % when heave {} ~{heave} m",
@@ -112,11 +151,49 @@ pub fn efficiency_chart(points: &[FamilyPoint], sheaves: u32) -> Chart {
         title: format!("LC1 compensation efficiency against heave amplitude, {sheaves} sheaves"),
         x_label: "heave amplitude [m]".into(),
         y_label: "compensation efficiency η [%]".into(),
-        series,
+        series: family_series(points, Axis::Amplitude),
         levels: vec![
             level(PAPER_LARGE_HEAVE, true, PALETTE[5]),
             level(PAPER_SMALL_HEAVE, false, PALETTE[6]),
         ],
+        y_range: Some((0.0, 105.0)),
+        ..Chart::default()
+    }
+}
+
+/// η against the heave period at one amplitude, one curve per family, with the lossless gas
+/// spring's bound `1 − 1/((T_s/T)² − 1)` where it isolates (docs/model.md §15.5).
+pub fn band_chart(points: &[FamilyPoint], sheaves: u32, params: &Params) -> Chart {
+    let mut series = family_series(points, Axis::Period);
+    let periods: Vec<f64> = points.iter().map(|p| p.period_s).collect();
+    let (low, high) = (
+        periods.iter().copied().fold(f64::INFINITY, f64::min),
+        periods.iter().copied().fold(0.0, f64::max),
+    );
+    let bound: Vec<(f64, f64)> = (0..=100)
+        .map(|i| low + (high - low) * f64::from(i) / 100.0)
+        .filter_map(|t| Some((t, PERCENT.scale * transmissibility_bound(params, t)?)))
+        .collect();
+    if !bound.is_empty() {
+        series.push(Series {
+            name: format!(
+                "lossless {} s gas spring",
+                tick(params.compensator.spring_period_s)
+            ),
+            points: bound,
+            color: PALETTE[4],
+            stroke: Stroke::Dashed,
+        });
+    }
+    let amplitude = points.first().map_or(0.0, |p| p.amplitude_m);
+    Chart {
+        title: format!(
+            "LC1 compensation efficiency across the wave band, ±{} m, {sheaves} sheaves",
+            tick(amplitude)
+        ),
+        x_label: "heave period [s]".into(),
+        y_label: "compensation efficiency η [%]".into(),
+        series,
         y_range: Some((0.0, 105.0)),
         ..Chart::default()
     }
@@ -341,20 +418,20 @@ fn transmissibility_bound(params: &Params, heave_period_s: f64) -> Option<f64> {
     (r2 > 2.0).then(|| 1.0 - 1.0 / (r2 - 1.0))
 }
 
-/// η of every family at every amplitude, as the figure draws it.
-fn amplitude_table(h: &mut String, run: &FamiliesRun) {
-    let by = &run.efficiency_by_amplitude;
-    let mut amplitudes: Vec<f64> = by.points.iter().map(|p| p.amplitude_m).collect();
-    amplitudes.sort_by(f64::total_cmp);
-    amplitudes.dedup();
-    let mut header = vec!["LC1 η [%] at heave amplitude".to_string()];
-    header.extend(amplitudes.iter().map(|a| format!("{} m", tick(*a))));
-    let rows: Vec<(&str, Vec<String>)> = kinds(&by.points)
+/// η of every family at every heave of `sweep` along `axis`, as its figure draws it, and why
+/// a heave has no value.
+fn sweep_table(h: &mut String, sweep: &EfficiencySweep, axis: Axis) {
+    let mut xs: Vec<f64> = sweep.points.iter().map(|p| axis.of(p)).collect();
+    xs.sort_by(f64::total_cmp);
+    xs.dedup();
+    let mut header = vec![format!("LC1 η [%] at {}", axis.label())];
+    header.extend(xs.iter().map(|x| format!("{} {}", tick(*x), axis.unit())));
+    let rows: Vec<(&str, Vec<String>)> = kinds(&sweep.points)
         .into_iter()
         .map(|kind| {
             let mut row = vec![kind.name().to_string()];
-            row.extend(amplitudes.iter().map(|a| {
-                let p = (by.points.iter()).find(|p| p.kind == kind && p.amplitude_m == *a);
+            row.extend(xs.iter().map(|x| {
+                let p = (sweep.points.iter()).find(|p| p.kind == kind && axis.of(p) == *x);
                 let eta = p.and_then(|p| p.compensation_efficiency.clone().ok());
                 cell(eta.map(|e| PERCENT.scale * e), 1)
             }));
@@ -365,12 +442,12 @@ fn amplitude_table(h: &mut String, run: &FamiliesRun) {
     // Each reason once, with the points it holds for, without the error's list of what is
     // allowed (families.json keeps the whole text).
     let mut missing: Vec<(String, Vec<String>)> = Vec::new();
-    for p in &by.points {
+    for p in &sweep.points {
         let Err(why) = &p.compensation_efficiency else {
             continue;
         };
         let why = why.split(" (allowed: ").next().unwrap_or(why).to_string();
-        let at = format!("{} at {} m", p.kind.name(), tick(p.amplitude_m));
+        let at = format!("{} at {} {}", p.kind.name(), tick(axis.of(p)), axis.unit());
         match missing.iter_mut().find(|(w, _)| *w == why) {
             Some((_, points)) => points.push(at),
             None => missing.push((why, vec![at])),
@@ -383,6 +460,29 @@ fn amplitude_table(h: &mut String, run: &FamiliesRun) {
         }
         h.push_str("</ul>");
     }
+}
+
+/// The band figure's caption: what it shows and why the passive family's η moves with the
+/// period (docs/model.md §15.5).
+fn band_caption(run: &FamiliesRun, params: &Params) -> String {
+    let band = &run.efficiency_by_period;
+    let amplitude = band
+        .points
+        .first()
+        .map_or(params.heave.amplitude_m, |p| p.amplitude_m);
+    format!(
+        "LC1's compensation efficiency η of each family at ±{} m of heave against its period on \
+         {} sheaves, every design sized for the heave it runs. The dashed line is the bound of a \
+         lossless gas spring of the {} s design period, 1 − 1/((T_s/T)² − 1): the shorter the \
+         heave's period against the spring's, the better it isolates, and the larger the \
+         payload's inertia force against the seals' fixed breakaway force. In a long swell, \
+         nearer the spring's own period, the passive family passes more of the heave to the \
+         load; the active and semi-active families' drums compensate every period the \
+         catalogue has a drive fast enough for.",
+        tick(amplitude),
+        band.sheaves,
+        tick(params.compensator.spring_period_s),
+    )
 }
 
 /// `families.html`: what ran, the winner, the candidates side by side with each failing one's
@@ -474,7 +574,17 @@ fn html(run: &FamiliesRun, params: &Params) -> Result<String> {
          of each family against the heave amplitude\"><figcaption>{caption}</figcaption></figure>"
     );
     h.push_str("<div class=\"across\">");
-    amplitude_table(&mut h, run);
+    sweep_table(&mut h, &run.efficiency_by_amplitude, Axis::Amplitude);
+    h.push_str("</div>");
+    h.push_str("<h2>Efficiency across the wave band</h2>");
+    let caption = esc(&band_caption(run, params));
+    let _ = write!(
+        h,
+        "<figure><img src=\"plots/{BAND_FIGURE}.svg\" alt=\"LC1 compensation efficiency \
+         of each family against the heave period\"><figcaption>{caption}</figcaption></figure>"
+    );
+    h.push_str("<div class=\"across\">");
+    sweep_table(&mut h, &run.efficiency_by_period, Axis::Period);
     h.push_str("</div>");
     h.push_str("<h2>Inputs</h2><div class=\"inputs\">");
     inputs_table(&mut h, params, &families)?;

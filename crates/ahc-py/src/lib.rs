@@ -311,8 +311,9 @@ fn optimize(
 ///     Simulate with the sampled 1 kHz controller (default: the continuous mode, faster).
 /// out : str or path, optional
 ///     Also write the files of ``ahc optimize --families --out`` there — ``families.json``,
-///     ``families.html``, ``plots/families_efficiency.svg|png``, ``manifest.json`` — whole or
-///     not at all (checked before any work).
+///     ``families.html``, ``plots/families_efficiency.svg|png``,
+///     ``plots/families_efficiency_band.svg|png``, ``manifest.json`` — whole or not at all
+///     (checked before any work).
 /// progress : bool or callable, optional
 ///     As for :func:`simulate`, in candidates.
 ///
@@ -322,9 +323,9 @@ fn optimize(
 ///     The document of ``families.json``: ``candidates`` (each an :func:`optimize` candidate
 ///     with ``family`` and ``life_cycle``: ``components``, ``energy_per_year``, ``energy``,
 ///     ``total``), ``best`` (the winner's index, or ``None`` with ``best_reason``),
-///     ``efficiency_by_amplitude`` (``sheaves``; ``points``, each ``family``,
-///     ``amplitude_m`` [m], ``compensation_efficiency`` or ``None`` with its reason,
-///     ``hpu_mean_power_w`` [W]) and ``wall_time_s``.
+///     ``efficiency_by_amplitude`` and ``efficiency_by_period`` (``sheaves``; ``points``,
+///     each ``family``, ``amplitude_m`` [m], ``period_s`` [s], ``compensation_efficiency``
+///     or ``None`` with its reason, ``hpu_mean_power_w`` [W]) and ``wall_time_s``.
 ///
 /// Raises
 /// ------

@@ -328,3 +328,48 @@ fn passive_efficiency_rises_with_the_heave_amplitude() {
     assert!(eta.windows(2).all(|w| w[1] > w[0] + 0.1), "{eta:?}");
     assert!(eta[2] > 0.5 && eta[2] < bound, "{eta:?}");
 }
+
+/// Source: docs/model.md §15.5. Across the wave band at ±1 m, the lossless passive family
+/// moves the payload by the gas spring's transmissibility at every period:
+/// `η = 1 − 1/((T_s/T)² − 1)` within 1 point at 6 s (95.8 %) and 15 s (66.7 %). With the
+/// default seals and orifice η falls as the period grows, and stays below that bound: the
+/// payload's inertia force `M_eff A ω²` against the seals' fixed breakaway force shrinks with
+/// the square of the frequency.
+#[test]
+fn passive_efficiency_falls_as_the_heave_period_nears_the_springs() {
+    let cat = ahc::design::catalog::Catalog::embedded();
+    let run = |p: &Params, periods: &[f64]| -> Vec<f64> {
+        ahc::design::families::efficiency_by_period(
+            p,
+            &cat,
+            7,
+            &[CompensatorKind::Passive],
+            periods,
+        )
+        .iter()
+        .map(|q| q.compensation_efficiency.clone().unwrap())
+        .collect()
+    };
+    let bound = |t: f64| 1.0 - 1.0 / ((30.0 / t).powi(2) - 1.0);
+    let mut ideal = Params::default();
+    ideal.compensator.seal_friction_share = 0.0;
+    ideal.compensator.orifice_drop_bar = 0.0;
+    let periods = [6.0, 15.0];
+    let eta = run(&ideal, &periods);
+    eprintln!("lossless passive η at {periods:?} s: {eta:?}");
+    for (e, t) in eta.iter().zip(periods) {
+        assert!(
+            (e - bound(t)).abs() < 0.01,
+            "{t} s: {e} against {}",
+            bound(t)
+        );
+    }
+    let periods = [5.0, 10.0, 15.0];
+    let eta = run(&Params::default(), &periods);
+    eprintln!("passive η at {periods:?} s: {eta:?}");
+    assert!(eta.windows(2).all(|w| w[1] < w[0] - 0.1), "{eta:?}");
+    assert!(
+        eta.iter().zip(periods).all(|(e, t)| *e < bound(t)),
+        "{eta:?}"
+    );
+}

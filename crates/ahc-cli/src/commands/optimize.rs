@@ -326,10 +326,11 @@ pub fn run_families(common: &Common, sweep: &OptimizeSweep, out: &Path, list: &s
     } else {
         print!("{}", render_families(o));
         println!(
-            "{} candidates in {wall:.2} s wall; wrote {}, plots/{}.svg|png and {}",
+            "{} candidates in {wall:.2} s wall; wrote {}, plots/{}.svg|png, plots/{}.svg|png and {}",
             o.candidates.len(),
             out.join(families::DOCUMENT).display(),
             families::EFFICIENCY_FIGURE,
+            families::BAND_FIGURE,
             out.join(families::PAGE).display()
         );
     }

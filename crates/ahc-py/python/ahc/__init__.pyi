@@ -1182,15 +1182,16 @@ class FamilyCandidate(Candidate, total=False):
     life_cycle: LifeCycle
 
 class FamilyPoint(TypedDict, total=False):
-    """LC1 of one family at one heave amplitude."""
+    """LC1 of one family under one sinusoidal heave."""
 
     family: Literal["active", "passive", "semi-active"]
     amplitude_m: float
+    period_s: float
     compensation_efficiency: Optional[float]
     compensation_efficiency_reason: str
     hpu_mean_power_w: float
 
-class EfficiencyByAmplitude(TypedDict):
+class EfficiencySweep(TypedDict):
     sheaves: int
     points: list[FamilyPoint]
 
@@ -1200,7 +1201,8 @@ class FamiliesDoc(TypedDict, total=False):
     candidates: list[FamilyCandidate]
     best: Optional[int]
     best_reason: str
-    efficiency_by_amplitude: EfficiencyByAmplitude
+    efficiency_by_amplitude: EfficiencySweep
+    efficiency_by_period: EfficiencySweep
     wall_time_s: float
 
 class Cell(TypedDict, total=False):

@@ -1,7 +1,8 @@
 //! The three families side by side: load case 1's compensation efficiency of the active,
-//! passive and semi-active rig against the heave amplitude, each sized for the amplitude it
-//! runs (docs/model.md §15.5), and the families sized, simulated and costed over their life
-//! for every sheave count, the cheapest that passes chosen (docs/model.md §15.6).
+//! passive and semi-active rig against the heave amplitude and across the wave band's periods,
+//! each sized for the heave it runs (docs/model.md §15.5), and the families sized, simulated
+//! and costed over their life for every sheave count, the cheapest that passes chosen
+//! (docs/model.md §15.6).
 
 use super::catalog::Catalog;
 use super::cost::{LifeCycle, life_cycle};
@@ -17,6 +18,10 @@ use serde::Serialize;
 /// The heave amplitudes of the families' efficiency against amplitude [m]: from a calm sea's
 /// to past the paper's "> ~4 m" (paper §1; docs/model.md §15.5).
 pub const AMPLITUDES_M: [f64; 6] = [0.5, 1.0, 2.0, 3.0, 4.0, 5.0];
+
+/// The heave periods of the families' efficiency across the wave band [s]: the band of swell
+/// and wind sea a vessel heaves in (docs/model.md §15.5).
+pub const PERIODS_S: [f64; 6] = [5.0, 6.0, 8.0, 10.0, 12.0, 15.0];
 
 /// The families of a comma list such as `active,passive,semi-active`, each at most once; bad
 /// input names `key`, the argument it came from (`--families`, `families`).
@@ -39,13 +44,14 @@ pub fn parse_families(spec: &str, key: &str) -> Result<Vec<CompensatorKind>> {
     Ok(kinds)
 }
 
-/// Load case 1 of one family at one heave amplitude. Written as `family`, `amplitude_m`,
-/// `hpu_mean_power_w` (with a drive) and `compensation_efficiency`, `null` with
+/// Load case 1 of one family under one sinusoidal heave. Written as `family`, `amplitude_m`,
+/// `period_s`, `hpu_mean_power_w` (with a drive) and `compensation_efficiency`, `null` with
 /// `compensation_efficiency_reason` where there is none (docs/outputs.md §6).
 #[derive(Debug, Clone, PartialEq)]
 pub struct FamilyPoint {
     pub kind: CompensatorKind,
     pub amplitude_m: f64,
+    pub period_s: f64,
     /// η, or why there is none (no drive in the catalogue for the heave, a window too short).
     pub compensation_efficiency: Measured,
     /// HPU mean power over the evaluation window [W], with a drive.
@@ -58,6 +64,7 @@ impl Serialize for FamilyPoint {
         let mut map = s.serialize_map(None)?;
         map.serialize_entry("family", self.kind.name())?;
         map.serialize_entry("amplitude_m", &self.amplitude_m)?;
+        map.serialize_entry("period_s", &self.period_s)?;
         if let Some(w) = self.hpu_mean_power_w {
             map.serialize_entry("hpu_mean_power_w", &w)?;
         }
@@ -69,11 +76,12 @@ impl Serialize for FamilyPoint {
     }
 }
 
-/// Load case 1's efficiency of every family against the heave amplitude on one sheave count.
+/// Load case 1's efficiency of every family over a sweep of the heave (its amplitude or its
+/// period) on one sheave count.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct EfficiencyByAmplitude {
+pub struct EfficiencySweep {
     pub sheaves: u32,
-    /// Family-major, in the order of the families asked for, each over [`AMPLITUDES_M`].
+    /// Family-major, in the order of the families asked for, each over the sweep.
     pub points: Vec<FamilyPoint>,
 }
 
@@ -84,7 +92,7 @@ pub fn stroke_for(p: &Params, amplitude_m: f64) -> f64 {
 }
 
 /// Load case 1 of `sheaves` for every family of `kinds` at every heave amplitude of
-/// `amplitudes` [m], at `[heave]`'s frequency.
+/// `amplitudes` [m], at `[heave]`'s period.
 pub fn efficiency_by_amplitude(
     p: &Params,
     catalog: &Catalog,
@@ -92,34 +100,67 @@ pub fn efficiency_by_amplitude(
     kinds: &[CompensatorKind],
     amplitudes: &[f64],
 ) -> Vec<FamilyPoint> {
-    let mut out = Vec::with_capacity(kinds.len() * amplitudes.len());
-    for &kind in kinds {
-        for &a in amplitudes {
+    let period = 1.0 / p.heave.frequency_hz;
+    let heaves: Vec<(f64, f64)> = amplitudes.iter().map(|&a| (a, period)).collect();
+    efficiency_under(p, catalog, sheaves, kinds, &heaves)
+}
+
+/// Load case 1 of `sheaves` for every family of `kinds` at every heave period of `periods`
+/// [s], at `[heave]`'s amplitude.
+pub fn efficiency_by_period(
+    p: &Params,
+    catalog: &Catalog,
+    sheaves: u32,
+    kinds: &[CompensatorKind],
+    periods: &[f64],
+) -> Vec<FamilyPoint> {
+    let heaves: Vec<(f64, f64)> = periods.iter().map(|&t| (p.heave.amplitude_m, t)).collect();
+    efficiency_under(p, catalog, sheaves, kinds, &heaves)
+}
+
+/// Load case 1 of every family of `kinds` under every heave `(amplitude [m], period [s])`,
+/// in parallel, each design sized for the heave it runs (drive and compensator stroke) and the
+/// run as long in periods as the configured one is in `[heave]`'s, so that its evaluation
+/// window holds as many periods.
+fn efficiency_under(
+    p: &Params,
+    catalog: &Catalog,
+    sheaves: u32,
+    kinds: &[CompensatorKind],
+    heaves: &[(f64, f64)],
+) -> Vec<FamilyPoint> {
+    let runs: Vec<(CompensatorKind, f64, f64)> = (kinds.iter())
+        .flat_map(|&kind| heaves.iter().map(move |&(a, t)| (kind, a, t)))
+        .collect();
+    runs.par_iter()
+        .map(|&(kind, a, t)| {
             let mut q = p.clone();
             q.compensator.kind = kind;
             q.heave.amplitude_m = a;
+            q.heave.frequency_hz = 1.0 / t;
+            q.load_cases.heave_duration_s =
+                p.load_cases.heave_duration_s * t * p.heave.frequency_hz;
             q.compensator.stroke_m = stroke_for(p, a);
             let summary = q
                 .validate()
                 .and_then(|_| drive_params(&q, catalog, sheaves))
                 .and_then(|q| load_case::summary(&q, sheaves, LoadCase::Heave, None));
-            out.push(match summary {
-                Ok(s) => FamilyPoint {
-                    kind,
-                    amplitude_m: a,
-                    compensation_efficiency: s.window.compensation_efficiency.clone(),
-                    hpu_mean_power_w: s.energy.map(|e| e.hpu_mean_power_w),
-                },
-                Err(e) => FamilyPoint {
-                    kind,
-                    amplitude_m: a,
-                    compensation_efficiency: Err(e.to_string()),
-                    hpu_mean_power_w: None,
-                },
-            });
-        }
-    }
-    out
+            let (compensation_efficiency, hpu_mean_power_w) = match summary {
+                Ok(s) => (
+                    s.window.compensation_efficiency.clone(),
+                    s.energy.map(|e| e.hpu_mean_power_w),
+                ),
+                Err(e) => (Err(e.to_string()), None),
+            };
+            FamilyPoint {
+                kind,
+                amplitude_m: a,
+                period_s: t,
+                compensation_efficiency,
+                hpu_mean_power_w,
+            }
+        })
+        .collect()
 }
 
 /// One family's candidate of a three-family optimization (docs/model.md §15.6): the chain of
