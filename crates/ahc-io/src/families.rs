@@ -2,7 +2,8 @@
 //! (docs/outputs.md §6): `families.json` (the library's run with the wall time),
 //! `plots/families_efficiency.svg|png` (LC1's compensation efficiency of every family against
 //! the heave amplitude, beside the paper's quoted figures for passive compensation,
-//! docs/model.md §15.5) and `families.html`, which puts the families' costs, energy,
+//! docs/model.md §15.5), `plots/families_efficiency_band.svg|png` (the same across the wave
+//! band's periods) and `families.html`, which puts the families' costs, energy,
 //! efficiencies and verdicts side by side, so that both front ends write the same run
 //! directory.
 
@@ -11,7 +12,9 @@ use crate::manifest::{candidates_entries, manifest};
 use crate::plots::{Chart, Level, PALETTE, Series, Stroke, write_chart};
 use crate::report::{esc, flat_params, meaning, table, verdict};
 use crate::{Result, RunDir, Sources, write_atomic, write_json};
-use ahc::design::families::{EfficiencySweep, FamilyCandidate, FamilyPoint};
+use ahc::design::families::{
+    EfficiencySweep, FamilyCandidate, FamilyPoint, lossless_spring_efficiency,
+};
 use ahc::params::{CompensatorKind, Params};
 use ahc::pipeline::FamiliesRun;
 use std::fmt::Write as _;
@@ -137,6 +140,20 @@ fn family_series(points: &[FamilyPoint], axis: Axis) -> Vec<Series> {
         .collect()
 }
 
+/// η's axis: 0 … 105 %, down to the lowest value where one is negative (a payload moving
+/// more than the rig) so that no point is drawn at the edge.
+fn eta_range(points: &[FamilyPoint]) -> (f64, f64) {
+    let lowest = (points.iter())
+        .filter_map(|p| p.compensation_efficiency.clone().ok())
+        .fold(0.0, f64::min);
+    let low = if lowest < 0.0 {
+        (PERCENT.scale * lowest - 5.0).floor()
+    } else {
+        0.0
+    };
+    (low, 105.0)
+}
+
 /// η against heave amplitude, one curve per family, beside the paper's quoted figures.
 pub fn efficiency_chart(points: &[FamilyPoint], sheaves: u32) -> Chart {
     let level = |(eta, heave): (f64, f64), above: bool, color| Level {
@@ -156,13 +173,13 @@ pub fn efficiency_chart(points: &[FamilyPoint], sheaves: u32) -> Chart {
             level(PAPER_LARGE_HEAVE, true, PALETTE[5]),
             level(PAPER_SMALL_HEAVE, false, PALETTE[6]),
         ],
-        y_range: Some((0.0, 105.0)),
+        y_range: Some(eta_range(points)),
         ..Chart::default()
     }
 }
 
 /// η against the heave period at one amplitude, one curve per family, with the lossless gas
-/// spring's bound `1 − 1/((T_s/T)² − 1)` where it isolates (docs/model.md §15.5).
+/// spring's bound `1 − 1/((T/T_w)² − 1)` where it isolates (docs/model.md §15.5).
 pub fn band_chart(points: &[FamilyPoint], sheaves: u32, params: &Params) -> Chart {
     let mut series = family_series(points, Axis::Period);
     let periods: Vec<f64> = points.iter().map(|p| p.period_s).collect();
@@ -194,7 +211,7 @@ pub fn band_chart(points: &[FamilyPoint], sheaves: u32, params: &Params) -> Char
         x_label: "heave period [s]".into(),
         y_label: "compensation efficiency η [%]".into(),
         series,
-        y_range: Some((0.0, 105.0)),
+        y_range: Some(eta_range(points)),
         ..Chart::default()
     }
 }
@@ -288,12 +305,12 @@ fn candidates_table(h: &mut String, run: &FamiliesRun) {
         row("hydraulic drive", &cost(|k| k.hydraulic - k.compensator())),
         row("compensator", &cost(|k| k.compensator())),
         row("components", &cost(|k| k.total)),
-        row("energy / year", &life(|l| l.energy_per_year)),
-        row("energy over life", &life(|l| l.energy)),
+        row("energy cost / year", &life(|l| l.energy_per_year)),
+        row("energy cost over life", &life(|l| l.energy)),
         row("life-cycle cost", &life(|l| l.total)),
         row("LC1 η [%]", &eta(false)),
         row("LC2 η [%]", &eta(true)),
-        row("LC1 kWh per hour", &kw(|r| r.hpu_mean_power_w)),
+        row("LC1 mean [kW]", &kw(|r| r.hpu_mean_power_w)),
         row("LC1 peak [kW]", &kw(|r| r.hpu_peak_power_w)),
         row("verdict", &|i, c| {
             short_verdict(c, o.best == Some(i), best_total)
@@ -411,11 +428,10 @@ fn caption(run: &FamiliesRun, params: &Params) -> String {
     s
 }
 
-/// The undamped gas spring's efficiency, `1 − 1/((T/T_w)² − 1)`, when the spring's period is
-/// far enough above the heave's for it to isolate (docs/model.md §15.5).
+/// The lossless gas spring's efficiency under a heave of `heave_period_s`
+/// ([`lossless_spring_efficiency`]).
 fn transmissibility_bound(params: &Params, heave_period_s: f64) -> Option<f64> {
-    let r2 = (params.compensator.spring_period_s / heave_period_s).powi(2);
-    (r2 > 2.0).then(|| 1.0 - 1.0 / (r2 - 1.0))
+    lossless_spring_efficiency(params.compensator.spring_period_s, heave_period_s)
 }
 
 /// η of every family at every heave of `sweep` along `axis`, as its figure draws it, and why
@@ -472,8 +488,8 @@ fn band_caption(run: &FamiliesRun, params: &Params) -> String {
         .map_or(params.heave.amplitude_m, |p| p.amplitude_m);
     format!(
         "LC1's compensation efficiency η of each family at ±{} m of heave against its period on \
-         {} sheaves, every design sized for the heave it runs. The dashed line is the bound of a \
-         lossless gas spring of the {} s design period, 1 − 1/((T_s/T)² − 1): the shorter the \
+         {} sheaves, every design sized for the heave it runs. The purple dashed line is the bound of a \
+         lossless gas spring of the {} s design period, 1 − 1/((T/T_w)² − 1): the shorter the \
          heave's period against the spring's, the better it isolates, and the larger the \
          payload's inertia force against the seals' fixed breakaway force. In a long swell, \
          nearer the spring's own period, the passive family passes more of the heave to the \
@@ -486,7 +502,8 @@ fn band_caption(run: &FamiliesRun, params: &Params) -> String {
 }
 
 /// `families.html`: what ran, the winner, the candidates side by side with each failing one's
-/// reasons, the efficiency against the heave amplitude, and the inputs.
+/// reasons, the efficiency against the heave amplitude and across the wave band, and the
+/// inputs.
 fn html(run: &FamiliesRun, params: &Params) -> Result<String> {
     let o = &run.optimization;
     let families = kinds(&run.efficiency_by_amplitude.points);
@@ -540,7 +557,7 @@ fn html(run: &FamiliesRun, params: &Params) -> Result<String> {
             let _ = write!(
                 h,
                 "<p><b>No candidate passes every requirement</b>; the reasons follow the table. \
-                 The efficiency against the heave amplitude is drawn on rig.sheaves = {}.</p>",
+                 The efficiencies against the heave are drawn on rig.sheaves = {}.</p>",
                 run.efficiency_by_amplitude.sheaves
             );
         }
@@ -549,10 +566,10 @@ fn html(run: &FamiliesRun, params: &Params) -> Result<String> {
     candidates_table(&mut h, run);
     h.push_str(
         "<p>Mechanical: travelling block, sheaves, wire and drum; hydraulic drive: gearbox, \
-         motors, servo valves and HPUs; compensator: the crown's cylinders and gas bottles \
-         (families.json counts them in <code>hydraulic</code>). Energy per year at the HPU's \
-         mean power in load case 1; energy over life, its present value. η is LC1's over its \
-         window and LC2's over the landed window.</p>",
+         motors, servo valves, HPUs and their accumulators; compensator: the crown's cylinders \
+         and gas bottles (families.json counts them in <code>hydraulic</code>). Energy cost per \
+         year at the HPU's mean power in load case 1 (LC1 mean), over life its present value. \
+         η is LC1's over its window and LC2's over the landed window.</p>",
     );
     let failing: Vec<&FamilyCandidate> = (o.candidates.iter())
         .filter(|c| !c.candidate.feasible)

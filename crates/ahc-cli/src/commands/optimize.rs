@@ -362,7 +362,7 @@ fn render_families(o: &ahc::design::families::FamiliesOptimization) -> String {
         cells(&|c| num(c.candidate.cost.as_ref().map(|k| k.total), 2)),
     );
     t.row(
-        "energy / year",
+        "energy cost / year",
         cells(&|c| num(c.life_cycle.map(|l| l.energy_per_year), 2)),
     );
     t.row(
@@ -383,10 +383,7 @@ fn render_families(o: &ahc::design::families::FamiliesOptimization) -> String {
               f: fn(&ahc::design::optimize::CaseResult) -> Option<f64>| {
         num(c.candidate.lc1.as_ref().and_then(f).map(|w| w / 1e3), 1)
     };
-    t.row(
-        "LC1 kWh per hour",
-        cells(&|c| kw(c, |r| r.hpu_mean_power_w)),
-    );
+    t.row("LC1 mean [kW]", cells(&|c| kw(c, |r| r.hpu_mean_power_w)));
     t.row("LC1 peak [kW]", cells(&|c| kw(c, |r| r.hpu_peak_power_w)));
     t.row(
         "passes",

@@ -123,7 +123,7 @@ class CompensatorConfig(TypedDict, total=False):
     end_stop_stiffness_n_m: float
     # mass of the moving crown frame on the cylinders, its sheaves excluded [kg]; 0 <= value <= 1000000
     crown_mass_kg: float
-    # semi-active: close the cylinders' lock valve when load case 2's lowering slows to its creep, so that the drum alone sets the payload down on a crown fixed to the rig; true or false
+    # semi-active: close the cylinders' lock valve when load case 2's lowering starts, so that the drum alone lowers and sets the payload down on a crown fixed to the rig; true or false
     lock_for_landing: bool
 
 class CostConfig(TypedDict, total=False):
@@ -648,7 +648,7 @@ ConfigKey = Literal[
     "compensator.end_stop_stiffness_n_m",
     # mass of the moving crown frame on the cylinders, its sheaves excluded [kg]; 0 <= value <= 1000000
     "compensator.crown_mass_kg",
-    # semi-active: close the cylinders' lock valve when load case 2's lowering slows to its creep, so that the drum alone sets the payload down on a crown fixed to the rig; true or false
+    # semi-active: close the cylinders' lock valve when load case 2's lowering starts, so that the drum alone lowers and sets the payload down on a crown fixed to the rig; true or false
     "compensator.lock_for_landing",
     # hours a year the compensator works [h]; 0 <= value <= 8760
     "cost.operating_hours_per_year",

@@ -55,8 +55,6 @@ impl Segment {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Reference {
     segments: Vec<Segment>,
-    /// When the lowering slows to its creep above the seabed (LC2 only).
-    approach_s: Option<f64>,
 }
 
 impl Reference {
@@ -64,7 +62,6 @@ impl Reference {
     pub fn hold() -> Self {
         Reference {
             segments: Vec::new(),
-            approach_s: None,
         }
     }
 
@@ -104,7 +101,6 @@ impl Reference {
                 ),
             ));
         }
-        let approach_s = Some(l.start_s + ta + cruise / v + td);
         let mut segments = Vec::new();
         let mut push = |duration: f64, v_start: f64, v_end: f64| {
             let (t0, x0) = segments
@@ -125,10 +121,7 @@ impl Reference {
         push(tu, -vl, -vs);
         push(set_down / vs, -vs, -vs);
         push(ts, -vs, 0.0);
-        Ok(Reference {
-            segments,
-            approach_s,
-        })
+        Ok(Reference { segments })
     }
 
     /// Lower by `distance_m` from `start_s` at `speed` with raised-cosine blends of at most
@@ -153,10 +146,7 @@ impl Reference {
                 v_end,
             });
         }
-        Reference {
-            segments,
-            approach_s: None,
-        }
+        Reference { segments }
     }
 
     /// The drum-side reference `(x_ref + τ² ẍ_ref, ẋ_ref)` for a payload hanging on a
@@ -182,11 +172,6 @@ impl Reference {
     /// Time the profile reaches its end, if it moves at all.
     pub fn end_time(&self) -> Option<f64> {
         self.segments.last().map(|s| s.end().0)
-    }
-
-    /// When a lowering onto the seabed slows to its creep, if it is one.
-    pub fn approach_time(&self) -> Option<f64> {
-        self.approach_s
     }
 
     /// Start of the lowering, if any.

@@ -1,6 +1,7 @@
 //! Dimensionless cost model (paper §6.2, Table 4; docs/model.md §8.3) with explicit component counts:
 //! mechanical = travelling block + n sheaves + wire (length × cost per metre) + drum; hydraulic =
-//! gearbox + motors + servo valves + HPUs. Unit costs come from the catalogues (their files say
+//! gearbox + motors + servo valves + HPUs (+ their accumulators, and the passive and semi-active
+//! families' compensator). Unit costs come from the catalogues (their files say
 //! how each was scaled from the paper's Table 1/2 values).
 
 use super::catalog::Catalog;
@@ -103,6 +104,10 @@ pub fn cost(p: &Params, catalog: &Catalog, sheaves: u32, drive: &HydraulicSizing
     for (component, name, count, bank_cost) in banks {
         let count = f64::from(count);
         add(&mut items, component, name, count, bank_cost / count);
+    }
+    if let Some(a) = &drive.hpu.accumulator {
+        let count = f64::from(a.count);
+        add(&mut items, "accumulator", &a.name, count, a.cost / count);
     }
     // The passive compensator's parts (docs/model.md §15.2); none for the active family.
     if let Ok(Some(c)) = super::compensator::size_compensator(p, catalog, sheaves) {

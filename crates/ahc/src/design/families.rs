@@ -19,6 +19,10 @@ use serde::Serialize;
 /// to past the paper's "> ~4 m" (paper §1; docs/model.md §15.5).
 pub const AMPLITUDES_M: [f64; 6] = [0.5, 1.0, 2.0, 3.0, 4.0, 5.0];
 
+/// The longest load case 1 a sweep point runs [s], the top of `load_cases.heave_duration_s`'s
+/// range: a point scaled past it runs that long rather than fail on a value nobody set.
+const HEAVE_DURATION_MAX_S: f64 = 2e4;
+
 /// The heave periods of the families' efficiency across the wave band [s]: the band of swell
 /// and wind sea a vessel heaves in (docs/model.md §15.5).
 pub const PERIODS_S: [f64; 6] = [5.0, 6.0, 8.0, 10.0, 12.0, 15.0];
@@ -85,6 +89,14 @@ pub struct EfficiencySweep {
     pub points: Vec<FamilyPoint>,
 }
 
+/// The compensation efficiency of an undamped gas spring of natural period `spring_period_s`
+/// under a heave of `heave_period_s`, `1 − 1/((T/T_w)² − 1)`, where it isolates at all
+/// (`(T/T_w)² > 2`, docs/model.md §15.5).
+pub fn lossless_spring_efficiency(spring_period_s: f64, heave_period_s: f64) -> Option<f64> {
+    let r2 = (spring_period_s / heave_period_s).powi(2);
+    (r2 > 2.0).then(|| 1.0 - 1.0 / (r2 - 1.0))
+}
+
 /// The stroke a compensator needs for heave amplitude `a`: the configured one, or the design
 /// heave `2a` with a fifth to spare when that is longer (docs/model.md §15.2).
 pub fn stroke_for(p: &Params, amplitude_m: f64) -> f64 {
@@ -139,7 +151,8 @@ fn efficiency_under(
             q.heave.amplitude_m = a;
             q.heave.frequency_hz = 1.0 / t;
             q.load_cases.heave_duration_s =
-                p.load_cases.heave_duration_s * t * p.heave.frequency_hz;
+                (p.load_cases.heave_duration_s * t * p.heave.frequency_hz)
+                    .min(HEAVE_DURATION_MAX_S);
             q.compensator.stroke_m = stroke_for(p, a);
             let summary = q
                 .validate()

@@ -86,6 +86,7 @@ pub struct HpuChoice {
     pub required_flow_l_min: f64,
     #[serde(rename = "total_flow_l_min")]
     pub flow_l_min: f64,
+    /// The pumps' (the accumulators' apart).
     #[serde(rename = "total_cost")]
     pub cost: f64,
     /// The accumulators that carry the peaks of a pump sized for the mean flow
@@ -102,7 +103,8 @@ pub struct AccumulatorChoice {
     pub count: u32,
     /// Oil the peaks of one half heave period draw beyond the pumps [l].
     pub deficit_l: f64,
-    /// Pressures the oil is held between: the HPU's setting down to the motor and valve drops.
+    /// Pressures the oil is held between: the HPU's setting less the pumps' droop, down to the
+    /// motor and valve drops.
     pub max_pressure_bar: f64,
     pub min_pressure_bar: f64,
     pub precharge_bar: f64,
@@ -118,6 +120,9 @@ pub struct AccumulatorChoice {
 /// over half a period, `(Q_h/ω) (2 cos θ_1 − f (π − 2θ_1))` with `sin θ_1 = f` [m³]
 /// (docs/model.md §8.2).
 pub fn peak_deficit(peak_flow_m3_s: f64, omega_rad_s: f64, f: f64) -> f64 {
+    if !(omega_rad_s > 0.0 && peak_flow_m3_s > 0.0) {
+        return 0.0;
+    }
     let f = f.clamp(2.0 / PI, 1.0);
     let t1 = f.asin();
     peak_flow_m3_s / omega_rad_s * (2.0 * t1.cos() - f * (PI - 2.0 * t1))
@@ -312,8 +317,13 @@ pub fn size(p: &Params, catalog: &Catalog, sheaves: u32) -> Result<HydraulicSizi
                 duty.drum_speed_rpm
             ),
             _ => format!(
-                "no motors, valves and HPUs (sizing.max_motors = {}, sizing.max_valves = {}) drive \
-                 {drum_torque:.0} N m at {:.2} m/s of wire",
+                "no motors, valves and HPUs{} (sizing.max_motors = {}, sizing.max_valves = {}) \
+                 drive {drum_torque:.0} N m at {:.2} m/s of wire",
+                if s.hpu_accumulator {
+                    " with accumulators (16 at most, rated for the HPU's pressure)"
+                } else {
+                    ""
+                },
                 s.max_motors,
                 s.max_valves,
                 v_duty * n_f
@@ -349,24 +359,19 @@ fn accumulated_hpus<'a>(
     (p_min_bar, omega): (f64, f64),
 ) -> Option<(&'a HpuEntry, u32, Option<AccumulatorChoice>)> {
     let mean = q - q_heave + 2.0 / PI * q_heave;
-    let priced = |h: &'a HpuEntry| -> Option<(u32, Option<AccumulatorChoice>)> {
-        let (_, nh) = cheapest_bank(
-            std::slice::from_ref(h),
-            8,
-            mean,
-            |h| h.flow_l_min,
-            |h| h.cost,
-        )?;
+    let priced = |h: &'a HpuEntry, nh: u32| -> Option<Option<AccumulatorChoice>> {
         let flow = f64::from(nh) * h.flow_l_min;
-        if flow >= q {
-            return Some((nh, None));
+        if flow >= q || q_heave <= 0.0 {
+            return Some(None);
         }
         let f = (flow - (q - q_heave)) / q_heave;
         let deficit = peak_deficit(q_heave / 60_000.0, omega, f);
         let hp = &p.hpu;
+        // The pumps give their full flow only below the setting less the droop (§6.1).
+        let top = (h.pressure_bar - hp.compensator_droop_bar) * 1e5;
         let volume = accumulator_volume(
             deficit,
-            h.pressure_bar * 1e5,
+            top,
             p_min_bar * 1e5,
             hp.accumulator_precharge_bar * 1e5,
             hp.accumulator_gas_exponent,
@@ -376,29 +381,34 @@ fn accumulated_hpus<'a>(
             .cloned()
             .collect();
         let (a, na) = cheapest_bank(&rated, 16, volume, |a| a.volume_l, |a| a.cost)?;
-        Some((
-            nh,
-            Some(AccumulatorChoice {
-                name: a.name.clone(),
-                count: na,
-                deficit_l: deficit * 1e3,
-                max_pressure_bar: h.pressure_bar,
-                min_pressure_bar: p_min_bar,
-                precharge_bar: hp.accumulator_precharge_bar,
-                required_volume_l: volume,
-                volume_l: f64::from(na) * a.volume_l,
-                cost: f64::from(na) * a.cost,
-            }),
-        ))
+        Some(Some(AccumulatorChoice {
+            name: a.name.clone(),
+            count: na,
+            deficit_l: deficit * 1e3,
+            max_pressure_bar: top / 1e5,
+            min_pressure_bar: p_min_bar,
+            precharge_bar: hp.accumulator_precharge_bar,
+            required_volume_l: volume,
+            volume_l: f64::from(na) * a.volume_l,
+            cost: f64::from(na) * a.cost,
+        }))
     };
+    // Every pump count from the mean's to the peak's: one more pump may need fewer
+    // accumulators.
     let mut best: Option<(&HpuEntry, u32, Option<AccumulatorChoice>, f64)> = None;
     for h in hpus {
-        let Some((nh, accumulator)) = priced(h) else {
+        let counts = |flow: f64| (1..=8).find(|&n| f64::from(n) * h.flow_l_min >= flow);
+        let Some(first) = counts(mean) else {
             continue;
         };
-        let cost = f64::from(nh) * h.cost + accumulator.as_ref().map_or(0.0, |a| a.cost);
-        if best.as_ref().is_none_or(|b| cost < b.3 - 1e-12) {
-            best = Some((h, nh, accumulator, cost));
+        for nh in first..=counts(q).unwrap_or(8) {
+            let Some(accumulator) = priced(h, nh) else {
+                continue;
+            };
+            let cost = f64::from(nh) * h.cost + accumulator.as_ref().map_or(0.0, |a| a.cost);
+            if best.as_ref().is_none_or(|b| cost < b.3 - 1e-12) {
+                best = Some((h, nh, accumulator, cost));
+            }
         }
     }
     best.map(|(h, nh, a, _)| (h, nh, a))
@@ -464,7 +474,8 @@ fn price(
         (h, nh, None)
     };
     let valve_cost = f64::from(nv) * v.cost;
-    let hpu_cost = f64::from(nh) * h.cost + accumulator.as_ref().map_or(0.0, |a| a.cost);
+    let hpu_cost = f64::from(nh) * h.cost;
+    let accumulator_cost = accumulator.as_ref().map_or(0.0, |a| a.cost);
     Some(HydraulicSizing {
         sheaves: 0,
         falls: 0,
@@ -514,7 +525,7 @@ fn price(
             accumulator,
         },
         installed_power_kw: h.pressure_bar * 1e5 * f64::from(nh) * h.flow_l_min / 60_000.0 / 1e3,
-        hydraulic_cost: g.cost + k * m.cost + valve_cost + hpu_cost,
+        hydraulic_cost: g.cost + k * m.cost + valve_cost + hpu_cost + accumulator_cost,
     })
 }
 
@@ -631,9 +642,8 @@ impl HydraulicSizing {
             q.hpu.count = self.hpu.count;
             q.hpu.supply_pressure_bar = h.pressure_bar;
             q.hpu.max_flow_l_min = h.flow_l_min;
-            if let Some(a) = &self.hpu.accumulator {
-                q.hpu.accumulator_volume_l = a.volume_l;
-            }
+            // The sized drive's accumulators are the bill's: none without them.
+            q.hpu.accumulator_volume_l = self.hpu.accumulator.as_ref().map_or(0.0, |a| a.volume_l);
         }
         q
     }

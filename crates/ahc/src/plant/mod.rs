@@ -196,9 +196,12 @@ pub struct CompensatorSample {
     pub stroke_speed: f64,
     /// Gas pressure of one cylinder [Pa].
     pub gas_pressure: f64,
-    /// Heat flow in the orifices (with the lock valve) and the seals, `F ẏ_c` [W].
+    /// Heat flow in the orifices and the seals, `F ẏ_c` [W].
     pub orifice_power: f64,
     pub friction_power: f64,
+    /// The closing lock valve's power on the stroke, `F_lock ẏ_c` [W] (docs/model.md §15.3): a
+    /// constraint's, so it may change sign while the valve closes; 0 without a lock.
+    pub lock_power: f64,
     /// Gas and end-stop energy against full extension [J].
     pub stored_energy: f64,
 }
@@ -612,7 +615,7 @@ impl Plant {
                 - c.mass * self.rig.gravity
                 - self.rig.crown_pull(spring);
             // A closing lock valve blends in `ÿ_c = −ẏ_c/τ`; the force that takes, up on the
-            // crown, throttles in the valve as the orifice's does (docs/model.md §15.3).
+            // crown, is the lock's (docs/model.md §15.3).
             let free = heave.zdd - up / c.mass;
             let lock = self.lock_share(t);
             let accel = free + lock * (-rate / LOCK_STOP_S - free);
@@ -747,7 +750,8 @@ impl Plant {
             stroke,
             stroke_speed: rate,
             gas_pressure: c.gas_pressure(stroke),
-            orifice_power: (crown.losses.orifice + crown.lock_force) * rate,
+            orifice_power: crown.losses.orifice * rate,
+            lock_power: crown.lock_force * rate,
             friction_power: crown.losses.friction * rate,
             stored_energy: c.stored_energy(stroke),
         })

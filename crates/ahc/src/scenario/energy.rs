@@ -12,6 +12,9 @@ use serde::{Deserialize, Serialize};
 pub struct CompensatorHeat {
     pub orifice_heat_w: f64,
     pub friction_heat_w: f64,
+    /// The lock valve's mean power on the stroke (docs/model.md §15.3), 0 without a lock.
+    #[serde(default)]
+    pub lock_power_w: f64,
 }
 
 /// The energy metrics of one record: means over the samples from `from_s` on [W].
@@ -65,8 +68,8 @@ pub struct EnergyRecord {
     /// HPU, valve, relief, leakage, motor, gearbox, shaft.
     drive: [Sum; 7],
     peak: Largest,
-    /// Orifice, friction.
-    compensator: [Sum; 2],
+    /// Orifice, friction, lock.
+    compensator: [Sum; 3],
 }
 
 impl EnergyRecord {
@@ -104,6 +107,7 @@ impl EnergyRecord {
         if let Some(c) = &s.compensator {
             self.compensator[0].push(c.orifice_power);
             self.compensator[1].push(c.friction_power);
+            self.compensator[2].push(c.lock_power);
         }
     }
 
@@ -129,6 +133,7 @@ impl EnergyRecord {
             compensator: (self.compensator[0].n > 0).then(|| CompensatorHeat {
                 orifice_heat_w: mean(&self.compensator[0]),
                 friction_heat_w: mean(&self.compensator[1]),
+                lock_power_w: mean(&self.compensator[2]),
             }),
         })
     }
