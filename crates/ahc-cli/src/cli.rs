@@ -141,7 +141,8 @@ pub enum Command {
         shard: Option<String>,
         /// Size, simulate and cost each compensation family of the comma list (active, passive,
         /// semi-active) for every sheave count; the cheapest over its life that passes wins
-        /// (docs/model.md §15.6); writes DIR/families.json.
+        /// (docs/model.md §15.6); writes DIR/families.json, families.html and the efficiency
+        /// figures under plots/.
         #[arg(long, value_name = "LIST", conflicts_with_all = ["shard", "space"])]
         families: Option<String>,
     },
