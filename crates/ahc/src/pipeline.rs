@@ -566,15 +566,17 @@ pub fn statics(params: &Params, sheaves: &[u32]) -> Result<Vec<StaticDesign>> {
     sheaves.iter().map(|&n| static_design(params, n)).collect()
 }
 
-/// Hydraulic sizing of every count (paper §4.1), each with its own outcome.
+/// Hydraulic sizing of every count (paper §4.1), each with its own outcome, for the duty the
+/// family's drum has ([`duty_params`]), as the simulations size it.
 pub fn sizings(
     params: &Params,
     catalog: &Catalog,
     sheaves: &[u32],
 ) -> Vec<(u32, Result<HydraulicSizing>)> {
+    let duty = duty_params(params);
     sheaves
         .iter()
-        .map(|&n| (n, size(params, catalog, n)))
+        .map(|&n| (n, size(&duty, catalog, n)))
         .collect()
 }
 

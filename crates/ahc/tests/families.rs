@@ -86,3 +86,35 @@ fn the_semi_active_crown_is_locked_for_the_landing() {
     let (_, unlocked) = landing(&sized(CompensatorKind::SemiActive, false));
     assert!(!failed(&unlocked).is_empty());
 }
+
+/// Source: docs/model.md §15.5. A semi-active drum sized for and compensating a share γ of
+/// the rig's heave leaves the rest to the gas springs, but below the seals' breakaway (about
+/// 0.4 m of residual at the defaults) they do not stroke: the payload moves with the crown
+/// by what the drum leaves out, so LC1's η follows the share (within 2 points at γ = 0.6 and
+/// 0.8), while the drive sized for the share needs less flow than the full one.
+#[test]
+fn a_semi_active_drum_with_a_share_leaves_the_crown_to_its_seals() {
+    use ahc::scenario::load_case::{self, LoadCase};
+    let catalog = Catalog::embedded();
+    let sized = |share: f64| {
+        let mut p = Params::default();
+        p.compensator.kind = CompensatorKind::SemiActive;
+        p.compensator.drum_share = share;
+        p.controller.mode = ControlMode::Continuous;
+        ahc::pipeline::drive(&p, &catalog, 7).unwrap()
+    };
+    let (_, full) = sized(1.0);
+    let full_flow = full.unwrap().valves.required_flow_l_min;
+    for share in [0.6, 0.8] {
+        let (p, sizing) = sized(share);
+        let flow = sizing.unwrap().valves.required_flow_l_min;
+        assert!(
+            flow < full_flow,
+            "{share}: {flow} l/min against {full_flow}"
+        );
+        let (_, s) = load_case::run(&p, 7, LoadCase::Heave, None).unwrap();
+        let eta = s.window.compensation_efficiency.clone().unwrap();
+        eprintln!("drum share {share}: η {eta:.4}, {flow:.0} l/min against {full_flow:.0}");
+        assert!((eta - share).abs() < 0.02, "{share}: η {eta}");
+    }
+}

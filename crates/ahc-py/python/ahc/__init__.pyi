@@ -123,6 +123,8 @@ class CompensatorConfig(TypedDict, total=False):
     end_stop_stiffness_n_m: float
     # mass of the moving crown frame on the cylinders, its sheaves excluded [kg]; 0 <= value <= 1000000
     crown_mass_kg: float
+    # semi-active: share of the rig's heave (from the MRU) the drum is sized for and compensates, the gas springs left the rest; 1 = the drum compensates the crown's whole motion (MRU and stroke sensor) [-]; 0.05 <= value <= 1
+    drum_share: float
     # semi-active: close the cylinders' lock valve when load case 2's lowering starts, so that the drum alone lowers and sets the payload down on a crown fixed to the rig; true or false
     lock_for_landing: bool
 
@@ -648,6 +650,8 @@ ConfigKey = Literal[
     "compensator.end_stop_stiffness_n_m",
     # mass of the moving crown frame on the cylinders, its sheaves excluded [kg]; 0 <= value <= 1000000
     "compensator.crown_mass_kg",
+    # semi-active: share of the rig's heave (from the MRU) the drum is sized for and compensates, the gas springs left the rest; 1 = the drum compensates the crown's whole motion (MRU and stroke sensor) [-]; 0.05 <= value <= 1
+    "compensator.drum_share",
     # semi-active: close the cylinders' lock valve when load case 2's lowering starts, so that the drum alone lowers and sets the payload down on a crown fixed to the rig; true or false
     "compensator.lock_for_landing",
     # hours a year the compensator works [h]; 0 <= value <= 8760

@@ -529,18 +529,23 @@ fn price(
     })
 }
 
-/// The parameters a drive is sized for: `p`, or for the passive family `p` without heave, whose
-/// drum only holds and lowers while the compensator takes the heave (docs/model.md §15.3).
+/// The parameters a drive is sized for: `p`; for the passive family `p` without heave, whose
+/// drum only holds and lowers while the compensator takes the heave (docs/model.md §15.3); for
+/// a semi-active drum with a share of the heave, that share of it (docs/model.md §15.5).
 pub fn duty_params(p: &Params) -> std::borrow::Cow<'_, Params> {
-    match p.compensator.kind {
-        crate::params::CompensatorKind::Passive => {
-            let mut q = p.clone();
-            q.heave.amplitude_m = 0.0;
-            q.sizing.design_hs_m = 0.0;
-            std::borrow::Cow::Owned(q)
-        }
-        _ => std::borrow::Cow::Borrowed(p),
+    use crate::params::CompensatorKind;
+    let share = match p.compensator.kind {
+        CompensatorKind::Passive => 0.0,
+        CompensatorKind::SemiActive => p.compensator.drum_share,
+        CompensatorKind::Active => 1.0,
+    };
+    if share >= 1.0 {
+        return std::borrow::Cow::Borrowed(p);
     }
+    let mut q = p.clone();
+    q.heave.amplitude_m *= share;
+    q.sizing.design_hs_m *= share;
+    std::borrow::Cow::Owned(q)
 }
 
 /// `p` with the drive a simulation of `sheaves` sheaves uses (`rig.drive`): the catalogue sizing

@@ -246,6 +246,7 @@ section! {
         friction_velocity_m_s: f64 = 1e-3, closed(1e-5, 0.1), "tanh smoothing width v_ε of the seal friction [m/s]", "as sheave.friction_velocity_m_s";
         end_stop_stiffness_n_m: f64 = 1e7, closed(1e3, 1e10), "stiffness of the end stops past either end of the stroke [N/m]", "assumed: stiff against the gas spring and the wire";
         crown_mass_kg: f64 = 2000.0, closed(0.0, 1e6), "mass of the moving crown frame on the cylinders, its sheaves excluded [kg]", "assumed";
+        drum_share: f64 = 1.0, closed(0.05, 1.0), "semi-active: share of the rig's heave (from the MRU) the drum is sized for and compensates, the gas springs left the rest; 1 = the drum compensates the crown's whole motion (MRU and stroke sensor) [-]", "docs/model.md §15.5: below 1 the seals hold the crown and η follows the share";
         lock_for_landing: bool = true, Rule::Bool, "semi-active: close the cylinders' lock valve when load case 2's lowering starts, so that the drum alone lowers and sets the payload down on a crown fixed to the rig", "docs/model.md §15.3: on the seabed the gas springs would lift the crown and the drum, following it, pay out without end";
     }
 }

@@ -103,6 +103,8 @@ pub struct Plant {
     heave_omega: f64,
     /// When the compensator's lock valve starts to close ([`Plant::lock_compensator`]).
     lock_from_s: Option<f64>,
+    /// The semi-active drum's share of the rig's heave (`compensator.drum_share`).
+    drum_share: f64,
 }
 
 /// Time the compensator's lock valve takes to close [s] (docs/model.md §15.3).
@@ -286,6 +288,7 @@ impl Plant {
             family: p.compensator.kind,
             heave_omega: 2.0 * std::f64::consts::PI * p.heave.frequency_hz,
             lock_from_s: None,
+            drum_share: p.compensator.drum_share,
         };
         let r = plant.rig.drum_radius;
         plant.drum_mass = plant.drum_inertia() / (r * r);
@@ -487,7 +490,11 @@ impl Plant {
             return self.initial_state(start);
         }
         let mut y = self.equilibrium();
-        let zd = start.zd;
+        // A semi-active drum with a share of the heave starts paying out at that share.
+        let zd = match self.family {
+            CompensatorKind::SemiActive if self.drum_share < 1.0 => self.drum_share * start.zd,
+            _ => start.zd,
+        };
         let m = self.dof();
         let n = self.rig.reeving.sheaves;
         let mut v = -(self.rig.reeving.falls() as f64) * (zd - payload_velocity);
@@ -522,11 +529,14 @@ impl Plant {
     /// rig's for the active family; none for the passive one, whose drum only follows the
     /// payload's reference; the crown's (the rig's heave less the compensator's stroke, from
     /// the MRU and a stroke sensor) for the semi-active one, which corrects what the gas
-    /// springs leave.
+    /// springs leave, or with `compensator.drum_share` below 1 that share of the rig's heave.
     pub fn compensated_heave(&self, y: &[f64], rig: MotionSample) -> (f64, f64) {
         match self.family {
             CompensatorKind::Active => (rig.z, rig.zd),
             CompensatorKind::Passive => (0.0, 0.0),
+            CompensatorKind::SemiActive if self.drum_share < 1.0 => {
+                (self.drum_share * rig.z, self.drum_share * rig.zd)
+            }
             CompensatorKind::SemiActive => {
                 let (crown, crown_rate) = self.crown_offset(y);
                 (rig.z + crown, rig.zd + crown_rate)
