@@ -501,6 +501,26 @@ fn band_caption(run: &FamiliesRun, params: &Params) -> String {
     )
 }
 
+/// A sweep's section: its heading, its figure under `plots/` with `caption`, and its table.
+fn sweep_section(
+    h: &mut String,
+    (title, figure): (&str, &str),
+    caption: &str,
+    sweep: &EfficiencySweep,
+    axis: Axis,
+) {
+    let _ = write!(
+        h,
+        "<h2>{title}</h2><figure><img src=\"plots/{figure}.svg\" alt=\"LC1 compensation \
+         efficiency of each family against the {}\"><figcaption>{}</figcaption></figure>",
+        axis.label(),
+        esc(caption)
+    );
+    h.push_str("<div class=\"across\">");
+    sweep_table(h, sweep, axis);
+    h.push_str("</div>");
+}
+
 /// `families.html`: what ran, the winner, the candidates side by side with each failing one's
 /// reasons, the efficiency against the heave amplitude and across the wave band, and the
 /// inputs.
@@ -583,26 +603,20 @@ fn html(run: &FamiliesRun, params: &Params) -> Result<String> {
         }
         h.push_str("</ul>");
     }
-    h.push_str("<h2>Efficiency against the heave amplitude</h2>");
-    let caption = esc(&caption(run, params));
-    let _ = write!(
-        h,
-        "<figure><img src=\"plots/{EFFICIENCY_FIGURE}.svg\" alt=\"LC1 compensation efficiency \
-         of each family against the heave amplitude\"><figcaption>{caption}</figcaption></figure>"
+    sweep_section(
+        &mut h,
+        ("Efficiency against the heave amplitude", EFFICIENCY_FIGURE),
+        &caption(run, params),
+        &run.efficiency_by_amplitude,
+        Axis::Amplitude,
     );
-    h.push_str("<div class=\"across\">");
-    sweep_table(&mut h, &run.efficiency_by_amplitude, Axis::Amplitude);
-    h.push_str("</div>");
-    h.push_str("<h2>Efficiency across the wave band</h2>");
-    let caption = esc(&band_caption(run, params));
-    let _ = write!(
-        h,
-        "<figure><img src=\"plots/{BAND_FIGURE}.svg\" alt=\"LC1 compensation efficiency \
-         of each family against the heave period\"><figcaption>{caption}</figcaption></figure>"
+    sweep_section(
+        &mut h,
+        ("Efficiency across the wave band", BAND_FIGURE),
+        &band_caption(run, params),
+        &run.efficiency_by_period,
+        Axis::Period,
     );
-    h.push_str("<div class=\"across\">");
-    sweep_table(&mut h, &run.efficiency_by_period, Axis::Period);
-    h.push_str("</div>");
     h.push_str("<h2>Inputs</h2><div class=\"inputs\">");
     inputs_table(&mut h, params, &families)?;
     h.push_str("</div>");
