@@ -490,22 +490,36 @@ impl Plant {
             return self.initial_state(start);
         }
         let mut y = self.equilibrium();
-        // A semi-active drum with a share of the heave starts paying out at that share.
-        let zd = match self.family {
-            CompensatorKind::SemiActive if self.drum_share < 1.0 => self.drum_share * start.zd,
-            _ => start.zd,
+        // The crown's speed over the payload's, which the drum pays out; and the payload's and
+        // the stroke's speeds. A semi-active drum with a share γ of the heave pays out γ ż; the
+        // rest of the heave drives payload and gas springs, which start in their forced
+        // response to it (docs/model.md §15.5).
+        let (relative, payload_velocity, stroke_rate) = match self.family {
+            CompensatorKind::SemiActive if self.drum_share < 1.0 => {
+                let rest = (1.0 - self.drum_share) * start.zd;
+                let (payload, stroke) = self.compensated_start(rest).unwrap_or((rest, 0.0));
+                (
+                    self.drum_share * start.zd,
+                    payload_velocity + payload,
+                    stroke,
+                )
+            }
+            _ => (start.zd - payload_velocity, payload_velocity, 0.0),
         };
         let m = self.dof();
         let n = self.rig.reeving.sheaves;
-        let mut v = -(self.rig.reeving.falls() as f64) * (zd - payload_velocity);
+        let mut v = -(self.rig.reeving.falls() as f64) * relative;
         for j in 0..=n {
             y[m + j] = v;
             if self.rig.reeving.is_fall(j) {
-                v += zd - payload_velocity;
+                v += relative;
             }
         }
         for i in self.hook_index()..=self.payload_index() {
             y[m + i] = payload_velocity;
+        }
+        if let Some(i) = self.compensator_index() {
+            y[m + i] = stroke_rate;
         }
         y
     }
