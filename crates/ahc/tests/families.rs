@@ -118,3 +118,35 @@ fn a_semi_active_drum_with_a_share_leaves_the_crown_to_its_seals() {
         assert!((eta - share).abs() < 0.02, "{share}: η {eta}");
     }
 }
+
+/// Source: the undamped two-mass response of docs/model.md §15.5. Without seals and orifice, a
+/// semi-active drum that compensates a share γ = 0.6 of the rig's heave under a crown of mass
+/// `M_cr` riding the gas springs leaves the payload `((1 − γ) + r² γ M_cr/M)/(r² − 1)` of the
+/// heave, `r = T_s/T_w`: the crown's inertia, shaken by the drum's share, costs more than the
+/// springs save. After 1,000 s (the start's slow swing has died down to a few millimetres) LC1's
+/// η is within 1 point of that (84.9 % against 85.0 %), and below the passive spring's
+/// `1 − 1/(r² − 1)`.
+#[test]
+fn a_drum_with_a_share_shakes_the_crown_on_its_springs() {
+    use ahc::plant::Plant;
+    use ahc::scenario::load_case::{self, LoadCase};
+    let mut p = Params::default();
+    p.compensator.kind = CompensatorKind::SemiActive;
+    p.compensator.drum_share = 0.6;
+    p.compensator.seal_friction_share = 0.0;
+    p.compensator.orifice_drop_bar = 0.0;
+    p.controller.mode = ControlMode::Continuous;
+    p.load_cases.heave_duration_s = 1000.0;
+    let (p, _) = ahc::pipeline::drive(&p, &Catalog::embedded(), 7).unwrap();
+    let plant = Plant::hydraulic(&p, 7).unwrap();
+    let crown = plant.rig.compensator.as_ref().unwrap().mass;
+    let moving = plant.rig.crown_duty(crown).moving_mass;
+    let r2 = (p.compensator.spring_period_s * p.heave.frequency_hz).powi(2);
+    let g = p.compensator.drum_share;
+    let theory = 1.0 - ((1.0 - g) + r2 * g * crown / moving) / (r2 - 1.0);
+    let s = load_case::summary(&p, 7, LoadCase::Heave, None).unwrap();
+    let eta = s.window.compensation_efficiency.clone().unwrap();
+    eprintln!("η {eta:.4} against the two-mass {theory:.4} (M_cr {crown:.0} of {moving:.0} kg)");
+    assert!((eta - theory).abs() < 0.01, "{eta} against {theory}");
+    assert!(eta < 1.0 - 1.0 / (r2 - 1.0));
+}
