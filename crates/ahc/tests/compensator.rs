@@ -7,6 +7,9 @@ use ahc::plant::{DrumDrive, Inputs, Plant};
 use ahc::sim::Method;
 use std::f64::consts::PI;
 
+mod shared;
+use shared::integrate;
+
 /// The passive family on the paper's rig, drum held.
 fn passive() -> Params {
     let mut p = Params::default();
@@ -25,38 +28,6 @@ fn lossless(mut p: Params) -> Params {
     p.solver.rel_tol = 1e-10;
     p.solver.abs_tol = 1e-12;
     p
-}
-
-/// `plant` from `y0` to `t_end` under `p`'s rig motion, `visit`ing `(t, y, ż)` every `every` s.
-fn integrate(
-    p: &Params,
-    plant: &Plant,
-    y0: &[f64],
-    t_end: f64,
-    every: f64,
-    mut visit: impl FnMut(f64, &[f64], f64),
-) {
-    let mut motion = RigMotion::from_params(p).unwrap();
-    let mut rig = RigMotion::from_params(p).unwrap();
-    let mut driven = ahc::plant::Driven {
-        plant,
-        valve_command: 0.0,
-        motion: &mut motion,
-    };
-    ahc::sim::run(
-        &mut driven,
-        ahc::sim::stepper(&p.solver).as_mut(),
-        &mut ahc::sim::NoEvents,
-        0.0,
-        y0,
-        t_end,
-        ahc::sim::Output::every(every),
-        |t, y, _, _| {
-            visit(t, y, rig.at(t).zd);
-            Ok(())
-        },
-    )
-    .unwrap();
 }
 
 /// Source: docs/model.md §15.2. At rest the gas at mid-stroke carries the crown's load
@@ -149,7 +120,7 @@ fn the_load_swings_at_the_designed_period() {
         y0[m + i] = -v;
         y0[m + plant.payload_index()] = v;
         let (mut t, mut x) = (vec![], vec![]);
-        integrate(&p, &plant, &y0, 4.2 * period, period / 500.0, |ti, y, _| {
+        integrate(&p, &plant, &y0, 4.2 * period, period / 500.0, |ti, y| {
             t.push(ti);
             x.push(y[plant.payload_index()]);
         });
@@ -210,7 +181,9 @@ fn balance(p: &Params, sheaves: u32, t_end: f64) -> Balance {
         (None, 0.0_f64, 0.0_f64, e0, 0.0_f64);
     // The wire's fast modes ripple the power: trapezoids of 0.25 ms hold its integral to
     // 1e-7 where 1 ms left 3.5e-6.
-    integrate(p, &plant, &y0, t_end, 2.5e-4, |t, y, zd| {
+    let mut rig = RigMotion::from_params(p).unwrap();
+    integrate(p, &plant, &y0, t_end, 2.5e-4, |t, y| {
+        let zd = rig.at(t).zd;
         let (pin, loss) = powers(y, zd);
         if let Some((t0, pin0, loss0)) = last {
             let dt: f64 = t - t0;
@@ -291,6 +264,24 @@ fn bad_compensator_input_names_key_value_and_range() {
     );
 }
 
+/// A family sweep of [`ahc::design::families`]: efficiency against amplitude or period.
+type Sweep = fn(
+    &Params,
+    &ahc::design::catalog::Catalog,
+    u32,
+    &[CompensatorKind],
+    &[f64],
+) -> Vec<ahc::design::families::FamilyPoint>;
+
+/// `sweep` for the passive family on 7 sheaves: its LC1 efficiencies at `xs`.
+fn passive_efficiency(sweep: Sweep, p: &Params, xs: &[f64]) -> Vec<f64> {
+    let cat = ahc::design::catalog::Catalog::embedded();
+    sweep(p, &cat, 7, &[CompensatorKind::Passive], xs)
+        .iter()
+        .map(|q| q.compensation_efficiency.clone().unwrap())
+        .collect()
+}
+
 /// Source: docs/model.md §15.5, explained, not fitted. On the paper's 7-sheave rig under
 /// its 10 s heave, the passive family without seal friction and orifice moves the payload by
 /// the undamped gas spring's transmissibility, `1/((T/T_w)² − 1)` = 1/8 for the 30 s spring
@@ -301,18 +292,12 @@ fn bad_compensator_input_names_key_value_and_range() {
 /// large motions.
 #[test]
 fn passive_efficiency_rises_with_the_heave_amplitude() {
-    let cat = ahc::design::catalog::Catalog::embedded();
-    let run = |p: &Params, amplitudes: &[f64]| -> Vec<f64> {
-        ahc::design::families::efficiency_by_amplitude(
+    let run = |p: &Params, amplitudes: &[f64]| {
+        passive_efficiency(
+            ahc::design::families::efficiency_by_amplitude,
             p,
-            &cat,
-            7,
-            &[CompensatorKind::Passive],
             amplitudes,
         )
-        .iter()
-        .map(|q| q.compensation_efficiency.clone().unwrap())
-        .collect()
     };
     let mut ideal = Params::default();
     ideal.compensator.seal_friction_share = 0.0;
@@ -337,18 +322,8 @@ fn passive_efficiency_rises_with_the_heave_amplitude() {
 /// the square of the frequency.
 #[test]
 fn passive_efficiency_falls_as_the_heave_period_nears_the_springs() {
-    let cat = ahc::design::catalog::Catalog::embedded();
-    let run = |p: &Params, periods: &[f64]| -> Vec<f64> {
-        ahc::design::families::efficiency_by_period(
-            p,
-            &cat,
-            7,
-            &[CompensatorKind::Passive],
-            periods,
-        )
-        .iter()
-        .map(|q| q.compensation_efficiency.clone().unwrap())
-        .collect()
+    let run = |p: &Params, periods: &[f64]| {
+        passive_efficiency(ahc::design::families::efficiency_by_period, p, periods)
     };
     let bound = |t: f64| 1.0 - 1.0 / ((30.0 / t).powi(2) - 1.0);
     let mut ideal = Params::default();

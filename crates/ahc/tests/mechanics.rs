@@ -8,6 +8,9 @@ use ahc::scenario::simulate;
 use ahc::sim::Method;
 use std::f64::consts::PI;
 
+mod shared;
+use shared::integrate;
+
 /// The rig motion `p` configures.
 fn motion(p: &Params) -> RigMotion {
     RigMotion::from_params(p).unwrap()
@@ -32,37 +35,6 @@ fn offset_start(plant: &Plant, dx: f64) -> Vec<f64> {
     let mut y = plant.equilibrium();
     y[plant.payload_index()] += dx;
     y
-}
-
-/// `plant` from `y0` to `t_end` with `p`'s solver and no inputs, `visit`ing every `every` s.
-fn integrate(
-    p: &Params,
-    plant: &Plant,
-    y0: &[f64],
-    t_end: f64,
-    every: f64,
-    mut visit: impl FnMut(f64, &[f64]),
-) {
-    let mut motion = motion(p);
-    let mut driven = ahc::plant::Driven {
-        plant,
-        valve_command: 0.0,
-        motion: &mut motion,
-    };
-    ahc::sim::run(
-        &mut driven,
-        ahc::sim::stepper(&p.solver).as_mut(),
-        &mut ahc::sim::NoEvents,
-        0.0,
-        y0,
-        t_end,
-        ahc::sim::Output::every(every),
-        |t, y, _, _| {
-            visit(t, y);
-            Ok(())
-        },
-    )
-    .unwrap();
 }
 
 /// Frequency [Hz] from the mean spacing of upward zero crossings of `x − mean(x)`.
