@@ -349,6 +349,10 @@ pub struct PlanSweep {
     /// (sets `plan.screen = false`).
     #[arg(long)]
     pub no_screen: bool,
+    /// Run each sea state's seeds in batches of 5 and stop once every criterion's verdict is
+    /// decided by its interval; `--seeds` is then the most (sets `plan.early_stop = true`).
+    #[arg(long)]
+    pub early_stop: bool,
     /// Also write every seed's full record, streamed as it runs, under
     /// DIR/records/<phase>/tp-<Tp>/hs-<Hs>/seed-<k>/ (3 h of one seed is ~700 MB of CSV).
     #[arg(long)]

@@ -8,7 +8,7 @@ use crate::display::{fixed, tick};
 use crate::plots::{Chart, PALETTE, Series, Stroke, write_chart};
 use crate::report::esc;
 use crate::{Result, write_atomic, write_json};
-use ahc::design::plan::{Cell, Evaluation, ResponseExtremes};
+use ahc::design::plan::{BATCH_SEEDS, Cell, Evaluation, ResponseExtremes};
 use ahc::pipeline::PlanRun;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -160,7 +160,12 @@ fn oplim_chart(run: &PlanRun) -> Chart {
         .fold(run.plan.resolution_m, f64::max);
     Chart {
         title: format!(
-            "Allowable sea state per phase: most probable maxima of {} seeds",
+            "Allowable sea state per phase: most probable maxima of {}{} seeds",
+            if run.plan.settings.early_stop {
+                "up to "
+            } else {
+                ""
+            },
             run.plan.settings.seeds
         ),
         x_label: "peak period T_p [s]".into(),
@@ -303,13 +308,14 @@ fn html(run: &PlanRun) -> String {
     let s = &p.settings;
     let _ = write!(
         h,
-        "<p>Each sea state runs {} seeds (sea.seed {} to {}) with random amplitudes; a \
+        "<p>Each sea state runs {}{} seeds (sea.seed {} to {}) with random amplitudes; a \
          stationary phase's maxima are over {} s after the run-in, the splash zone's and the \
          landing's over their run. The maxima are fitted by a Gumbel distribution (maximum \
          likelihood); every criterion is judged on its mode, the most probable maximum, shown \
          with its {} % bootstrap interval ({} resamples) (docs/plan.md §2). The allowable Hs \
          (OPLIM) is the largest on a {} m grid up to {} m at which every criterion holds \
-         (docs/plan.md §3). Every config key the plan ran with is in manifest.json.</p>",
+         (docs/plan.md §3).{} Every config key the plan ran with is in manifest.json.</p>",
+        if s.early_stop { "up to " } else { "" },
         s.seeds,
         s.first_seed,
         s.first_seed + s.seeds as u64 - 1,
@@ -317,7 +323,18 @@ fn html(run: &PlanRun) -> String {
         tick(100.0 * s.confidence),
         s.resamples,
         tick(p.resolution_m),
-        tick(p.hs_max_m)
+        tick(p.hs_max_m),
+        if s.early_stop {
+            format!(
+                " The seeds ran in batches of {BATCH_SEEDS}, and a sea state stopped once every \
+                 criterion passed at the upper end of its interval or one failed at the lower \
+                 end, the intervals at the {} level shared among the batches (plan.early_stop; \
+                 each sea state below lists the seeds it ran).",
+                tick(100.0 * s.stopping_level()) + " %"
+            )
+        } else {
+            String::new()
+        }
     );
     for (name, sz) in [("lift", &run.lift_sizing), ("load case 3", &run.sea_sizing)] {
         if let Some(sz) = sz {

@@ -603,6 +603,10 @@ fn lift(
 /// screen : bool
 ///     Start each stationary phase's search from the frequency-domain screen (default
 ///     ``plan.screen``, true).
+/// early_stop : bool
+///     Run each sea state's seeds in batches of 5 and stop once every criterion's verdict is
+///     decided by its interval; ``seeds`` is then the most (default ``plan.early_stop``,
+///     false).
 /// progress : bool or callable, optional
 ///     As for :func:`simulate`, in seed runs.
 ///
@@ -629,7 +633,7 @@ fn lift(
 /// >>> doc["cells"][0]["evaluations"][0]["criteria"]["statistic"]
 /// "most probable maximum (Gumbel mode) of 5 seeds' maxima over 120 s"
 #[pyfunction]
-#[pyo3(signature = (sheaves=None, config=None, set=None, catalog=None, phases=None, tp=None, hs=None, seeds=None, duration=None, alpha=None, planned_hours=None, scatter=None, sampled=false, screen=None, progress=None))]
+#[pyo3(signature = (sheaves=None, config=None, set=None, catalog=None, phases=None, tp=None, hs=None, seeds=None, duration=None, alpha=None, planned_hours=None, scatter=None, sampled=false, screen=None, early_stop=None, progress=None))]
 #[allow(clippy::too_many_arguments)]
 fn plan(
     py: Python<'_>,
@@ -647,6 +651,7 @@ fn plan(
     scatter: Option<PathBuf>,
     sampled: bool,
     screen: Option<bool>,
+    early_stop: Option<bool>,
     progress: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Py<PyAny>> {
     use ahc::design::plan::PlanPhase;
@@ -659,6 +664,7 @@ fn plan(
         planned_duration_h: planned_hours.map(|h| (h, "planned_hours")),
         sampled,
         screen,
+        early_stop,
     }
     .apply(p)
     .map_err(bad)?;

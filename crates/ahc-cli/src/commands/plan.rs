@@ -42,6 +42,7 @@ impl Inputs {
             planned_duration_h: a.planned_hours.map(|h| (h, "--planned-hours")),
             sampled: a.sampled,
             screen: a.no_screen.then_some(false),
+            early_stop: a.early_stop.then_some(true),
         }
         .apply(&mut params)?;
         let sheaves = lists::single_sheave(a.sheaves.sheaves.as_deref(), &params)?;
@@ -179,7 +180,8 @@ pub fn run(a: &PlanArgs) -> Result<()> {
         .plan
         .cells
         .iter()
-        .map(|c| c.evaluations.len() * run.plan.settings.seeds as usize)
+        .flat_map(|c| &c.evaluations)
+        .map(|e| e.seeds.len())
         .sum();
     eprintln!(
         "{runs} seed runs in {wall:.1} s wall; wrote {}/ (plan.json, plan.csv, seeds.csv, plan.html, plots/plan_oplim.svg|png, manifest.json)",
@@ -192,8 +194,9 @@ pub fn run(a: &PlanArgs) -> Result<()> {
 fn render(run: &PlanRun) -> String {
     let p = &run.plan;
     let mut out = format!(
-        "Lift plan — {} sheaves; {} seeds per sea state, maxima over {} s (stationary phases)\n",
+        "Lift plan — {} sheaves; {}{} seeds per sea state, maxima over {} s (stationary phases)\n",
         p.sheaves,
+        if p.settings.early_stop { "up to " } else { "" },
         p.settings.seeds,
         tick(p.settings.reference_period_s)
     );

@@ -499,6 +499,8 @@ class PlanConfig(TypedDict, total=False):
     confidence: float
     # bootstrap resamples of the maxima; integer 100..=100000
     resamples: int
+    # run a sea state's seeds in batches of 5 and stop once every criterion's bootstrap interval of its most probable maximum (at the confidence level shared among the batches) lies on one side of its limit; plan.seeds is then the most; true or false
+    early_stop: bool
     # largest Hs the bisection for the allowable sea state tries [m]; 0.2 <= value <= 20
     hs_max_m: float
     # Hs step of the allowable sea state's bisection [m]; 0.01 <= value <= 1
@@ -942,6 +944,8 @@ ConfigKey = Literal[
     "plan.confidence",
     # bootstrap resamples of the maxima; integer 100..=100000
     "plan.resamples",
+    # run a sea state's seeds in batches of 5 and stop once every criterion's bootstrap interval of its most probable maximum (at the confidence level shared among the batches) lies on one side of its limit; plan.seeds is then the most; true or false
+    "plan.early_stop",
     # largest Hs the bisection for the allowable sea state tries [m]; 0.2 <= value <= 20
     "plan.hs_max_m",
     # Hs step of the allowable sea state's bisection [m]; 0.01 <= value <= 1
@@ -1463,6 +1467,7 @@ def plan(
     scatter: Optional[Path] = None,
     sampled: bool = False,
     screen: Optional[bool] = None,
+    early_stop: Optional[bool] = None,
     progress: Progress = None,
 ) -> PlanDoc:
     """A lift plan (docs/plan.md): per phase and Tp the largest Hs every criterion allows on its most probable maximum over seeds; the document of ``plan.json``."""

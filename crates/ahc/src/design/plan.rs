@@ -8,7 +8,7 @@ use super::shard::Shard;
 use crate::environment::motion::spectrum;
 use crate::extremes::{Extremes, MIN_MAXIMA, Settings};
 use crate::params::{Amplitudes, Params};
-use crate::scenario::criteria::{Criteria, Judged, ResponseStats, Responses};
+use crate::scenario::criteria::{Criteria, Judged, ResponseStats, Responses, StaticTensions};
 use crate::scenario::lift::Phase;
 use crate::scenario::load_case::{self, LoadCase, Setup};
 use crate::scenario::requirement::Measured;
@@ -122,6 +122,8 @@ pub struct Overrides<'a> {
     /// The sampled controller; otherwise its continuous equivalent, as sweeps run.
     pub sampled: bool,
     pub screen: Option<bool>,
+    /// Stop a sea state's seeds once its verdict is decided (`plan.early_stop`).
+    pub early_stop: Option<bool>,
 }
 
 impl Overrides<'_> {
@@ -143,6 +145,9 @@ impl Overrides<'_> {
         if let Some(on) = self.screen {
             p.plan.screen = on;
         }
+        if let Some(on) = self.early_stop {
+            p.plan.early_stop = on;
+        }
         Ok(())
     }
 }
@@ -158,6 +163,9 @@ pub struct SweepSettings {
     pub quantile: f64,
     pub confidence: f64,
     pub resamples: u32,
+    /// Seeds run in batches, stopping once the verdict is decided (`plan.early_stop`).
+    #[serde(default)]
+    pub early_stop: bool,
 }
 
 impl SweepSettings {
@@ -170,6 +178,7 @@ impl SweepSettings {
             quantile: p.plan.quantile,
             confidence: p.plan.confidence,
             resamples: p.plan.resamples,
+            early_stop: p.plan.early_stop,
         }
     }
 
@@ -181,7 +190,37 @@ impl SweepSettings {
             seed: self.first_seed,
         }
     }
+
+    /// How many seeds have run after each batch: every seed at once, or with `early_stop`
+    /// [`BATCH_SEEDS`] more a time up to `seeds` (docs/plan.md §2).
+    pub fn batches(&self) -> Vec<u64> {
+        let all = u64::from(self.seeds);
+        match self.early_stop {
+            false => vec![all],
+            true => (1..)
+                .map(|b| (b * BATCH_SEEDS).min(all))
+                .take(all.div_ceil(BATCH_SEEDS) as usize)
+                .collect(),
+        }
+    }
+
+    /// The intervals an early stop is decided on (docs/plan.md §2): the confidence left out,
+    /// `1 − level`, shared among the looks at the seeds (Bonferroni), so that stopping at any
+    /// of them is wrong no more often than one interval at `confidence` is.
+    pub fn stopping_level(&self) -> f64 {
+        1.0 - (1.0 - self.confidence) / self.batches().len().max(1) as f64
+    }
+
+    fn stopping(&self) -> Settings {
+        Settings {
+            level: self.stopping_level(),
+            ..self.extremes()
+        }
+    }
 }
+
+/// Seeds per batch of an early-stopping sweep: the fewest a Gumbel fit takes.
+pub const BATCH_SEEDS: u64 = MIN_MAXIMA as u64;
 
 /// Which seed's record of which sea state of which phase (docs/plan.md §2, `--records`).
 #[derive(Debug, Clone, PartialEq)]
@@ -266,8 +305,14 @@ impl ResponseExtremes {
     /// The most probable maximum; when every seed gave the same maximum (a response pinned at
     /// a bound) that value, else why there is none.
     pub fn mpm(&self) -> Measured {
+        self.mpm_at(|e| e.mpm.value)
+    }
+
+    /// `pick` of the fit's estimate of the most probable maximum (its value or an end of its
+    /// interval), or [`ResponseExtremes::mpm`]'s pinned value or reason without a fit.
+    fn mpm_at(&self, pick: impl Fn(&Extremes) -> f64) -> Measured {
         if let Some(e) = &self.extremes {
-            return Ok(e.mpm.value);
+            return Ok(pick(e));
         }
         match self.maxima.first() {
             Some(&m) if self.maxima.iter().all(|x| *x == m) => Ok(m),
@@ -303,11 +348,84 @@ pub struct Evaluation {
     pub seeds: Vec<SeedRun>,
 }
 
+impl SweepExtremes {
+    /// The seeds' extremes of every judged response, fitted with `settings`, and the phase's
+    /// static tensions (every record of a phase has the same).
+    fn of(runs: &[SeedRun], case: LoadCase, settings: Settings) -> Result<(Self, StaticTensions)> {
+        let fit = |pick: &dyn Fn(&Responses) -> &ResponseStats| {
+            ResponseExtremes::of(
+                runs.iter().map(|r| pick(&r.responses).max).collect(),
+                runs.iter()
+                    .map(|r| pick(&r.responses).rayleigh_mpm)
+                    .collect(),
+                settings,
+            )
+        };
+        let statics = (runs.first().map(|r| r.responses.statics))
+            .ok_or_else(|| Error::invalid("seeds", 0, format!(">= {MIN_MAXIMA} seeds")))?;
+        let line = statics.static_hook_tension_n.is_some();
+        let contact = (case == LoadCase::Landing).then(|| {
+            let speeds: Option<Vec<f64>> = runs.iter().map(|r| r.contact_speed_m_s).collect();
+            match speeds {
+                Some(v) => ResponseExtremes::of(v, vec![], settings),
+                None => ResponseExtremes {
+                    maxima: vec![],
+                    extremes: None,
+                    reason: Some("a seed's payload never touched the seabed".into()),
+                    rayleigh_mpm: None,
+                },
+            }
+        });
+        let extremes = SweepExtremes {
+            slack_share: fit(&|r| &r.slack_share),
+            dynamic_amplification: fit(&|r| &r.dynamic_amplification),
+            hook_tension_n: line.then(|| fit(&|r| r.hook_tension_n.as_ref().expect("a line"))),
+            wire_tension_n: fit(&|r| &r.wire_tension_n),
+            payload_excursion_m: fit(&|r| &r.payload_excursion_m),
+            valve_stroke: fit(&|r| &r.valve_stroke),
+            contact_speed_m_s: contact,
+            snap_events: runs.iter().map(|r| r.responses.snap_events).sum(),
+        };
+        Ok((extremes, statics))
+    }
+
+    /// What the criteria judge: `at` of each judged response's extremes, and the snap events.
+    fn judged(&self, at: impl Fn(&ResponseExtremes) -> Measured) -> Judged {
+        Judged {
+            slack_share: at(&self.slack_share),
+            dynamic_amplification: at(&self.dynamic_amplification),
+            hook_tension_n: self.hook_tension_n.as_ref().map(&at),
+            wire_tension_n: at(&self.wire_tension_n),
+            snap_events: (self.hook_tension_n.is_some()).then_some(self.snap_events as f64),
+            contact_speed_m_s: self.contact_speed_m_s.as_ref().map(&at),
+        }
+    }
+}
+
+/// Whether more seeds can still change the verdict on `runs` (docs/plan.md §2): not once every
+/// criterion passes at the upper end of its most probable maximum's interval, nor once one
+/// fails, on a value, at the lower end (every criterion is an upper limit).
+fn decided(q: &Params, case: LoadCase, runs: &[SeedRun], settings: Settings) -> Result<bool> {
+    let (extremes, statics) = SweepExtremes::of(runs, case, settings)?;
+    let judge = |end: fn(&Extremes) -> f64| {
+        Criteria::judge(q, &extremes.judged(|r| r.mpm_at(end)), statics, "")
+    };
+    if judge(|e| e.mpm.high).failures().is_empty() {
+        return Ok(true);
+    }
+    let low = judge(|e| e.mpm.low);
+    Ok(low
+        .entries()
+        .iter()
+        .any(|(_, r)| !r.pass && r.value.is_some()))
+}
+
 /// The sea state `hs_m`, `tp_s` laid over a phase's parameters `phase_params` (with its lift
 /// line and drive), run for `settings.seeds` seeds in parallel with random amplitudes, each
 /// seed's maxima fitted and the criteria judged on their most probable maxima
-/// (docs/plan.md §2). `hooks.progress` is called once per finished seed; with
-/// `hooks.records` each seed's record is streamed there.
+/// (docs/plan.md §2); with `settings.early_stop` in batches, until the verdict is decided.
+/// `hooks.progress` is called once per finished seed; with `hooks.records` each seed's record
+/// is streamed there.
 pub fn evaluate(
     phase_params: &Params,
     sheaves: u32,
@@ -320,97 +438,69 @@ pub fn evaluate(
     let mut q = cell_params(phase_params, hs_m, tp_s, settings.reference_period_s);
     q.sea.amplitudes = Amplitudes::Random;
     let case = phase.load_case();
-    let runs: Vec<SeedRun> = (0..settings.seeds as u64)
-        .into_par_iter()
-        .map(|k| {
-            let mut p = q.clone();
-            p.sea.seed = settings.first_seed + k;
-            let run = |sink: &mut dyn Sink| {
-                Ok(Setup::new(&p, sheaves, case, None)?
-                    .run(sink, &mut Discard)?
-                    .0)
-            };
-            let s = match hooks.records {
-                None => run(&mut Discard)?,
-                Some(records) => {
-                    let key = RecordKey {
-                        label: phase.label(),
-                        tp_s,
-                        hs_m,
-                        seed: p.sea.seed,
-                    };
-                    records.record(&key, &mut |sink| run(sink))?
-                }
-            };
-            (hooks.progress)();
-            Ok(SeedRun {
-                seed: p.sea.seed,
-                contact_speed_m_s: s.landing_speed(),
-                requirement_failures: s.requirements.failures(),
-                steps: s.solver.solver.steps,
-                responses: s.responses,
-            })
+    let seed_run = |k: u64| -> Result<SeedRun> {
+        let mut p = q.clone();
+        p.sea.seed = settings.first_seed + k;
+        let run = |sink: &mut dyn Sink| {
+            Ok(Setup::new(&p, sheaves, case, None)?
+                .run(sink, &mut Discard)?
+                .0)
+        };
+        let s = match hooks.records {
+            None => run(&mut Discard)?,
+            Some(records) => {
+                let key = RecordKey {
+                    label: phase.label(),
+                    tp_s,
+                    hs_m,
+                    seed: p.sea.seed,
+                };
+                records.record(&key, &mut |sink| run(sink))?
+            }
+        };
+        (hooks.progress)();
+        Ok(SeedRun {
+            seed: p.sea.seed,
+            contact_speed_m_s: s.landing_speed(),
+            requirement_failures: s.requirements.failures(),
+            steps: s.solver.solver.steps,
+            responses: s.responses,
         })
-        .collect::<Result<_>>()?;
-    let fit = |pick: &dyn Fn(&Responses) -> &ResponseStats| {
-        ResponseExtremes::of(
-            runs.iter().map(|r| pick(&r.responses).max).collect(),
-            runs.iter()
-                .map(|r| pick(&r.responses).rayleigh_mpm)
-                .collect(),
-            settings.extremes(),
-        )
     };
-    // Every record of the phase has the same static tensions.
-    let statics = (runs.first().map(|r| r.responses.statics))
-        .ok_or_else(|| Error::invalid("seeds", 0, format!(">= {MIN_MAXIMA} seeds")))?;
-    let line = statics.static_hook_tension_n.is_some();
-    let contact = (case == LoadCase::Landing).then(|| {
-        let speeds: Option<Vec<f64>> = runs.iter().map(|r| r.contact_speed_m_s).collect();
-        match speeds {
-            Some(v) => ResponseExtremes::of(v, vec![], settings.extremes()),
-            None => ResponseExtremes {
-                maxima: vec![],
-                extremes: None,
-                reason: Some("a seed's payload never touched the seabed".into()),
-                rayleigh_mpm: None,
-            },
+    let mut runs: Vec<SeedRun> = Vec::new();
+    for upto in settings.batches() {
+        let batch = (runs.len() as u64..upto)
+            .into_par_iter()
+            .map(seed_run)
+            .collect::<Result<Vec<_>>>()?;
+        runs.extend(batch);
+        if upto < u64::from(settings.seeds) && decided(&q, case, &runs, settings.stopping())? {
+            break;
         }
-    });
-    let extremes = SweepExtremes {
-        slack_share: fit(&|r| &r.slack_share),
-        dynamic_amplification: fit(&|r| &r.dynamic_amplification),
-        hook_tension_n: line.then(|| fit(&|r| r.hook_tension_n.as_ref().expect("a line"))),
-        wire_tension_n: fit(&|r| &r.wire_tension_n),
-        payload_excursion_m: fit(&|r| &r.payload_excursion_m),
-        valve_stroke: fit(&|r| &r.valve_stroke),
-        contact_speed_m_s: contact,
-        snap_events: runs.iter().map(|r| r.responses.snap_events).sum(),
-    };
-    let judged = Judged {
-        slack_share: extremes.slack_share.mpm(),
-        dynamic_amplification: extremes.dynamic_amplification.mpm(),
-        hook_tension_n: extremes.hook_tension_n.as_ref().map(ResponseExtremes::mpm),
-        wire_tension_n: extremes.wire_tension_n.mpm(),
-        snap_events: line.then_some(extremes.snap_events as f64),
-        contact_speed_m_s: extremes
-            .contact_speed_m_s
-            .as_ref()
-            .map(ResponseExtremes::mpm),
-    };
+    }
+    let (extremes, statics) = SweepExtremes::of(&runs, case, settings.extremes())?;
     let over = if phase.stationary() {
         format!("{} s", settings.reference_period_s)
     } else {
         "the phase's run".into()
     };
+    let mut statistic = format!(
+        "most probable maximum (Gumbel mode) of {} seeds' maxima over {over}",
+        runs.len()
+    );
+    if runs.len() < settings.seeds as usize {
+        statistic += &format!(
+            "; stopped after {} of {} seeds, every verdict decided by the {} % intervals",
+            runs.len(),
+            settings.seeds,
+            100.0 * settings.stopping_level()
+        );
+    }
     let criteria = Criteria::judge(
         &q,
-        &judged,
+        &extremes.judged(ResponseExtremes::mpm),
         statics,
-        format!(
-            "most probable maximum (Gumbel mode) of {} seeds' maxima over {over}",
-            settings.seeds
-        ),
+        statistic,
     );
     Ok(Evaluation {
         hs_m,

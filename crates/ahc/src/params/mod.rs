@@ -519,6 +519,7 @@ section! {
         quantile: f64 = 0.9, Rule::Real { min: 0.5, max: 0.999, open_min: false }, "quantile of the maximum stated beside the most probable one [-]", "docs/plan.md §2";
         confidence: f64 = 0.9, Rule::Real { min: 0.5, max: 0.999, open_min: false }, "confidence level of the bootstrap intervals [-]", "docs/plan.md §2";
         resamples: u32 = 1000, Rule::Int { min: 100, max: 100000 }, "bootstrap resamples of the maxima", "docs/plan.md §2";
+        early_stop: bool = false, Rule::Bool, "run a sea state's seeds in batches of 5 and stop once every criterion's bootstrap interval of its most probable maximum (at the confidence level shared among the batches) lies on one side of its limit; plan.seeds is then the most", "docs/plan.md §2";
         hs_max_m: f64 = 6.0, closed(0.2, 20.0), "largest Hs the bisection for the allowable sea state tries [m]", "docs/plan.md §3";
         resolution_m: f64 = 0.1, closed(0.01, 1.0), "Hs step of the allowable sea state's bisection [m]", "docs/plan.md §3: 0.1 m";
         screen: bool = true, Rule::Bool, "start each stationary phase's search from the frequency-domain screen's estimate (measured once per phase); the time domain decides every verdict", "docs/plan.md §3, docs/seas.md §11";

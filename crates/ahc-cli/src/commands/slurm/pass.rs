@@ -67,7 +67,8 @@ pub fn operability(s: &OperabilitySweep) -> Result<Vec<String>> {
 }
 
 /// `--sheaves`, `--phases`, `--tp`, `--hs`, `--seeds`, `--duration`, `--alpha`,
-/// `--planned-hours`, `--scatter`, `--sampled`, `--no-screen`, `--records`, `--format`.
+/// `--planned-hours`, `--scatter`, `--sampled`, `--no-screen`, `--early-stop`, `--records`,
+/// `--format`.
 pub fn plan(s: &PlanSweep) -> Result<Vec<String>> {
     let mut args = vec![
         "--phases".to_string(),
@@ -99,6 +100,7 @@ pub fn plan(s: &PlanSweep) -> Result<Vec<String>> {
     for (on, flag) in [
         (s.sampled, "--sampled"),
         (s.no_screen, "--no-screen"),
+        (s.early_stop, "--early-stop"),
         (s.records, "--records"),
     ] {
         if on {
@@ -214,6 +216,7 @@ mod tests {
             "/s.csv",
             "--sampled",
             "--no-screen",
+            "--early-stop",
             "--records",
             "--format",
             "parquet",
