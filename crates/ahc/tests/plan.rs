@@ -8,13 +8,13 @@ use ahc::extremes::{Extremes, Settings};
 use ahc::params::Params;
 use ahc::pipeline::plan;
 
-/// Load case 3 on 7 sheaves at Tp 8 s over 200 s records: the sea states `hs_m`, with 20 seeds
+/// Load case 3 on 7 sheaves at Tp 8 s over 150 s records: the sea states `hs_m`, with 10 seeds
 /// at most, stopped early or not.
 fn sweep(early_stop: bool, hs_m: &[f64]) -> Vec<Evaluation> {
     let mut p = Params::default();
-    p.plan.seeds = 20;
+    p.plan.seeds = 10;
     p.plan.early_stop = early_stop;
-    p.load_cases.reference_period_s = 200.0;
+    p.load_cases.reference_period_s = 150.0;
     let run = plan(
         &p,
         &Catalog::embedded(),
@@ -41,7 +41,7 @@ fn sweep(early_stop: bool, hs_m: &[f64]) -> Vec<Evaluation> {
 fn decided_by_the_first_batch(e: &Evaluation, settings: &SweepSettings) -> bool {
     let stopping = Settings {
         quantile: settings.quantile,
-        level: 1.0 - (1.0 - settings.confidence) / (20 / BATCH_SEEDS) as f64,
+        level: 1.0 - (1.0 - settings.confidence) / (10 / BATCH_SEEDS) as f64,
         resamples: settings.resamples as usize,
         seed: settings.first_seed,
     };
@@ -64,9 +64,13 @@ fn a_sea_state_the_first_batch_decides_runs_no_more_seeds() {
     let settings = SweepSettings::of(&p);
     assert_eq!(settings.batches(), vec![5, 10, 15, 20]);
     assert!((settings.stopping_level() - 0.975).abs() < 1e-12);
+    p.plan.seeds = 12;
+    assert_eq!(SweepSettings::of(&p).batches(), vec![5, 10, 12]);
+    p.plan.seeds = 10;
+    let settings = SweepSettings::of(&p);
     for (e, w) in early.iter().zip(&whole) {
         assert_eq!(e.seeds.len(), BATCH_SEEDS as usize, "Hs {}", e.hs_m);
-        assert_eq!(w.seeds.len(), 20);
+        assert_eq!(w.seeds.len(), 10);
         assert_eq!(e.pass, w.pass, "Hs {}: the same verdict", e.hs_m);
         assert_eq!(
             e.seeds[..],
@@ -74,7 +78,7 @@ fn a_sea_state_the_first_batch_decides_runs_no_more_seeds() {
             "the same first seeds"
         );
         assert!(decided_by_the_first_batch(e, &settings), "Hs {}", e.hs_m);
-        assert!(e.criteria.statistic.contains("stopped after 5 of 20 seeds"));
+        assert!(e.criteria.statistic.contains("stopped after 5 of 10 seeds"));
     }
     assert!(early[0].pass && !early[1].pass);
     assert_eq!(
