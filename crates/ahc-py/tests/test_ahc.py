@@ -239,6 +239,18 @@ def test_plan_gives_the_clis_document(tmp_path):
     with pytest.raises(ahc.BadInput) as e:
         ahc.plan(**{**args, "seeds": 3})
     assert e.value.key == "seeds"
+    # Stopped early: Hs 1 m passes the first batch of 5 of 10 seeds by far (docs/plan.md §2).
+    early = ahc.plan(**{**args, "seeds": 10}, early_stop=True, progress=False)
+    done = subprocess.run(
+        [cli(), "plan", "--sheaves", "7", "--phases", "sea", "--tp", "8", "--hs", "1", "--seeds", "10",
+         "--duration", "120", "--early-stop", "--json", "--out", str(tmp_path / "early")],
+        capture_output=True,
+        check=False,
+    )
+    assert done.returncode == 0, done.stderr.decode()
+    assert without_wall_times(early) == without_wall_times(json.loads(done.stdout))
+    assert early["settings"]["early_stop"] is True
+    assert len(early["cells"][0]["evaluations"][0]["seeds"]) == 5
 
 
 def test_optimize_families_gives_the_clis_document_and_files(tmp_path):
