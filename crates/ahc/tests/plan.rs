@@ -8,11 +8,14 @@ use ahc::extremes::{Extremes, Settings};
 use ahc::params::Params;
 use ahc::pipeline::plan;
 
-/// Load case 3 on 7 sheaves at Tp 8 s over 150 s records: the sea states `hs_m`, with 10 seeds
-/// at most, stopped early or not.
+/// Seeds of the sweeps at most: two batches.
+const SEEDS: u32 = 10;
+
+/// Load case 3 on 7 sheaves at Tp 8 s over 150 s records: the sea states `hs_m`, with
+/// [`SEEDS`] at most, stopped early or not.
 fn sweep(early_stop: bool, hs_m: &[f64]) -> Vec<Evaluation> {
     let mut p = Params::default();
-    p.plan.seeds = 10;
+    p.plan.seeds = SEEDS;
     p.plan.early_stop = early_stop;
     p.load_cases.reference_period_s = 150.0;
     let run = plan(
@@ -41,7 +44,7 @@ fn sweep(early_stop: bool, hs_m: &[f64]) -> Vec<Evaluation> {
 fn decided_by_the_first_batch(e: &Evaluation, settings: &SweepSettings) -> bool {
     let stopping = Settings {
         quantile: settings.quantile,
-        level: 1.0 - (1.0 - settings.confidence) / (10 / BATCH_SEEDS) as f64,
+        level: 1.0 - (1.0 - settings.confidence) / (u64::from(SEEDS) / BATCH_SEEDS) as f64,
         resamples: settings.resamples as usize,
         seed: settings.first_seed,
     };
@@ -55,7 +58,7 @@ fn decided_by_the_first_batch(e: &Evaluation, settings: &SweepSettings) -> bool 
 
 #[test]
 fn a_sea_state_the_first_batch_decides_runs_no_more_seeds() {
-    // 0.5 m passes and 4.5 m fails the design DAF 1.3 by far (docs/plan.md §5: OPLIM 2.6 m).
+    // 0.5 m passes and 4.5 m fails the design DAF 1.3 by far (docs/plan.md §2: OPLIM 2.6 m there).
     let hs = [0.5, 4.5];
     let early = sweep(true, &hs);
     let whole = sweep(false, &hs);
@@ -66,11 +69,11 @@ fn a_sea_state_the_first_batch_decides_runs_no_more_seeds() {
     assert!((settings.stopping_level() - 0.975).abs() < 1e-12);
     p.plan.seeds = 12;
     assert_eq!(SweepSettings::of(&p).batches(), vec![5, 10, 12]);
-    p.plan.seeds = 10;
+    p.plan.seeds = SEEDS;
     let settings = SweepSettings::of(&p);
     for (e, w) in early.iter().zip(&whole) {
         assert_eq!(e.seeds.len(), BATCH_SEEDS as usize, "Hs {}", e.hs_m);
-        assert_eq!(w.seeds.len(), 10);
+        assert_eq!(w.seeds.len(), SEEDS as usize);
         assert_eq!(e.pass, w.pass, "Hs {}: the same verdict", e.hs_m);
         assert_eq!(
             e.seeds[..],

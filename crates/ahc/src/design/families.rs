@@ -19,10 +19,6 @@ use serde::Serialize;
 /// to past the paper's "> ~4 m" (paper §1; docs/model.md §15.5).
 pub const AMPLITUDES_M: [f64; 6] = [0.5, 1.0, 2.0, 3.0, 4.0, 5.0];
 
-/// The longest load case 1 a sweep point runs [s], the top of `load_cases.heave_duration_s`'s
-/// range: a point scaled past it runs that long rather than fail on a value nobody set.
-const HEAVE_DURATION_MAX_S: f64 = 2e4;
-
 /// The heave periods of the families' efficiency across the wave band [s]: the band of swell
 /// and wind sea a vessel heaves in (docs/model.md §15.5).
 pub const PERIODS_S: [f64; 6] = [5.0, 6.0, 8.0, 10.0, 12.0, 15.0];
@@ -144,6 +140,10 @@ fn efficiency_under(
     let runs: Vec<(CompensatorKind, f64, f64)> = (kinds.iter())
         .flat_map(|&kind| heaves.iter().map(move |&(a, t)| (kind, a, t)))
         .collect();
+    // A point scaled past the key's range runs the longest load case 1 it allows rather than
+    // fail on a value nobody set.
+    let longest = Params::upper_bound("load_cases.heave_duration_s")
+        .expect("load_cases.heave_duration_s is a real key");
     runs.par_iter()
         .map(|&(kind, a, t)| {
             let mut q = p.clone();
@@ -151,8 +151,7 @@ fn efficiency_under(
             q.heave.amplitude_m = a;
             q.heave.frequency_hz = 1.0 / t;
             q.load_cases.heave_duration_s =
-                (p.load_cases.heave_duration_s * t * p.heave.frequency_hz)
-                    .min(HEAVE_DURATION_MAX_S);
+                (p.load_cases.heave_duration_s * t * p.heave.frequency_hz).min(longest);
             q.compensator.stroke_m = stroke_for(p, a);
             let summary = q
                 .validate()

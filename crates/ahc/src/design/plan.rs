@@ -493,7 +493,7 @@ pub fn evaluate(
             "; stopped after {} of {} seeds, every verdict decided by the {} % intervals",
             runs.len(),
             settings.seeds,
-            100.0 * settings.stopping_level()
+            (1e5 * settings.stopping_level()).round() / 1e3
         );
     }
     let criteria = Criteria::judge(

@@ -750,6 +750,14 @@ impl Params {
             None => Ok(()),
         }
     }
+
+    /// The largest value a real key's rule allows, from its one declaration.
+    pub fn upper_bound(schema_key: &str) -> Option<f64> {
+        match SCHEMA.iter().find(|k| k.key == schema_key)?.rule {
+            crate::schema::Rule::Real { max, .. } => Some(max),
+            _ => None,
+        }
+    }
 }
 
 #[cfg(test)]
